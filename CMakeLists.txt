@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(fragsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(FRAGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FRAGSIM_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(FRAGSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+# Reproducible floating point: no fused multiply-add contraction anywhere.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -ffp-contract=off)
+if(FRAGSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Code version recorded in every output: project version plus git commit when available.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FRAGSIM_GIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FRAGSIM_GIT)
+  set(FRAGSIM_GIT "unknown")
+endif()
+configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
+
+file(GLOB_RECURSE FRAGSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(fragsim_lib STATIC ${FRAGSIM_SOURCES} ${CMAKE_BINARY_DIR}/generated/version.cpp)
+target_include_directories(fragsim_lib PUBLIC include PRIVATE src)
+target_link_libraries(fragsim_lib
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus PkgConfig::CAIRO)
+# CGAL's default kernel needs exact predicates; keep its headers out of our warnings.
+set_source_files_properties(src/geometry/voronoi.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")
+
+add_executable(fragsim apps/fragsim/main.cpp)
+target_link_libraries(fragsim PRIVATE fragsim_lib CLI11::CLI11)
+target_include_directories(fragsim PRIVATE src)
+
+if(FRAGSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE FRAGSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(fragsim_tests ${FRAGSIM_TEST_SOURCES})
+  target_link_libraries(fragsim_tests PRIVATE fragsim_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(fragsim_tests PRIVATE src tests)
+  target_compile_definitions(fragsim_tests PRIVATE
+    FRAGSIM_BINARY="$<TARGET_FILE:fragsim>" FRAGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(fragsim_tests fragsim)
+  include(GoogleTest)
+  gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(FRAGSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB FRAGSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(fragsim_bench ${FRAGSIM_BENCH_SOURCES})
+  target_link_libraries(fragsim_bench PRIVATE fragsim_lib benchmark::benchmark benchmark::benchmark_main)
+  target_include_directories(fragsim_bench PRIVATE src)
+endif()
