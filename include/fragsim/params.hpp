@@ -1,0 +1,67 @@
+#pragma once
+// Definitions of a run: every parameter with its unit, default and allowed range.
+// Units are CGS (cm, g, s, dyn, erg) as in MODEL.md. The configuration reference
+// in README.md lists the same keys; keep the two in step.
+#include <cstdint>
+#include <string>
+
+namespace fragsim {
+
+/// The random lattice (MODEL.md section 1).
+struct LatticeDef {
+  double a = 1.0;          ///< lattice constant (unit: cm, > 0)
+  double xi = 1.0;         ///< disorder: side of the site sub-square over a (unit: -, 0 < xi <= 1)
+  double w_min_rel = 1e-3; ///< shortest edge that carries a beam, over a (unit: -, >= 0)
+};
+
+/// The material: beams, polygons, failure thresholds, optional dissipation.
+struct MaterialDef {
+  double rho = 1.0;        ///< density (unit: g/cm^3, > 0)
+  double h = 1.0;          ///< out-of-plane thickness (unit: cm, > 0)
+  double Y_b = 3.0e9;      ///< beam Young's modulus (unit: dyn/cm^2, > 0); calibrated, see docs/MATERIAL.md
+  double nu_b = 0.2;       ///< beam Poisson ratio, sets G_b = Y_b / (2 (1 + nu_b)) (unit: -, -1 < nu_b < 0.5)
+  bool euler_bernoulli = false; ///< true: Phi = 0 (no shear correction)
+  double Y_p = 0.0;        ///< polygon (contact) modulus (unit: dyn/cm^2, >= 0; 0 means "equal to Y_b")
+  double t_eps = 0.03;     ///< failure elongation (unit: -, > 0)
+  double t_theta_deg = 4.0;///< failure bending (unit: degree, > 0)
+  bool break_in_compression = false; ///< true: eps_+ = |eps|; false: eps_+ = max(eps, 0)
+  double gamma_n = 0.0;    ///< normal viscous damping of contacts (unit: 1/s, >= 0)
+  double mu = 0.0;         ///< Coulomb friction coefficient of contacts (unit: -, >= 0)
+  double v_slip = 1.0;     ///< slip speed below which friction is viscous (unit: cm/s, > 0)
+
+  [[nodiscard]] double polygon_modulus() const { return Y_p > 0.0 ? Y_p : Y_b; }
+  [[nodiscard]] double shear_modulus() const { return Y_b / (2.0 * (1.0 + nu_b)); }
+};
+
+/// The collision of two discs (MODEL.md section 6).
+struct CollisionDef {
+  double R_A = 20.0;       ///< radius of disc A (unit: cm, > 0)
+  double R_B = 0.0;        ///< radius of disc B (unit: cm, >= 0; 0 means "equal to R_A")
+  double v0 = 1000.0;      ///< speed of each disc towards the other (unit: cm/s, > 0)
+  double b = 0.0;          ///< impact parameter (unit: cm, |b| < R_A + R_B)
+  double gap_rel = 0.05;   ///< initial smallest gap along the motion, over a (unit: -, > 0)
+  std::uint64_t seed = 1;  ///< seed of every random stream of the run
+
+  [[nodiscard]] double radius_B() const { return R_B > 0.0 ? R_B : R_A; }
+};
+
+/// Time stepping and the end of a run (MODEL.md sections 5 and 7).
+struct RunDef {
+  double c_dt = 0.1;       ///< safety factor of the automatic time step (unit: -, 0 < c_dt <= 1)
+  double dt = 0.0;         ///< time step (unit: s, >= 0; 0 means automatic); above the estimate is refused
+  double t_quiet = 0.0;    ///< quiet time that ends a run (unit: s, >= 0; 0 means max(500 dt, 3 * 2R/c))
+  double t_cap = 0.0;      ///< cap on simulated time (unit: s, >= 0; 0 means 40 * 2R/c)
+  double ledger_tol = 0.05;///< relative ledger error that counts as a blown-up run (unit: -, > 0)
+  int sample_every = 0;    ///< steps between energy samples (unit: steps, >= 0; 0 means about 400 samples per 2R/c... auto)
+  int snapshots = 0;       ///< number of VTK snapshots (unit: -, >= 0; 0 means none)
+};
+
+/// Everything that defines one collision run.
+struct RunConfig {
+  LatticeDef lattice;
+  MaterialDef material;
+  CollisionDef collision;
+  RunDef run;
+};
+
+}  // namespace fragsim

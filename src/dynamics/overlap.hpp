@@ -1,0 +1,43 @@
+#pragma once
+// Narrow phase of the contact law (MODEL.md section 4): the intersection of two
+// convex polygons and the elastic repulsion it implies. Allocation-free: every
+// buffer lives on the stack. Called for every candidate pair of every step.
+#include <cstdint>
+
+namespace fragsim {
+
+/// Upper bound on the vertex count of one polygon (Voronoi cells of the lattice have
+/// far fewer; the tessellation checks this bound).
+inline constexpr int kMaxPolyVerts = 24;
+
+/// Geometry of the overlap of polygon i with polygon j.
+struct Overlap {
+  double area = 0.0;           ///< overlap area A_ov (unit: cm^2); 0 when the polygons do not overlap
+  double cx = 0.0, cy = 0.0;   ///< overlap centroid C (unit: cm)
+  double nx = 0.0, ny = 0.0;   ///< unit normal, oriented from i to j
+  double chord = 0.0;          ///< |P1 P2| when the boundaries cross in exactly two points, else 0 (unit: cm)
+  double delta = 0.0;          ///< penetration depth: area / chord, or sqrt(area) when degenerate (unit: cm)
+};
+
+/// Overlap of two convex counter-clockwise polygons given by world vertex arrays
+/// (xi[k], yi[k]), k < ni, and their centroids (cix, ciy), (cjx, cjy).
+/// Returns false (and leaves `out` with area 0) when the areas do not overlap; a
+/// cheap separating-axis test rejects most separated pairs before any clipping.
+bool convex_overlap(const double* xi, const double* yi, int ni, double cix, double ciy,
+                    const double* xj, const double* yj, int nj, double cjx, double cjy,
+                    Overlap& out);
+
+/// Elastic contact force of MODEL.md section 4 for one overlap.
+struct ContactForce {
+  double fn = 0.0;           ///< magnitude F_n = Y_p h A_ov / L_c (unit: dyn)
+  double fx = 0.0, fy = 0.0; ///< force on j (unit: dyn); i receives (-fx, -fy)
+  double tq_i = 0.0;         ///< torque on i about its centroid, (C - c_i) x F_i (unit: dyn cm)
+  double tq_j = 0.0;         ///< torque on j about its centroid, (C - c_j) x F_j (unit: dyn cm)
+  double energy = 0.0;       ///< contact energy estimate U_c = F_n delta / 2 (unit: erg)
+};
+
+/// `yh` = Y_p * h (unit: dyn/cm); `inv_Lc` = (1/r_i + 1/r_j) / 2 with r_k = sqrt(A_k / pi) (unit: 1/cm).
+ContactForce elastic_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy,
+                             double yh, double inv_Lc);
+
+}  // namespace fragsim

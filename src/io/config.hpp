@@ -1,0 +1,38 @@
+#pragma once
+// The configuration file (TOML, read with toml++): sections [lattice], [material],
+// [collision], [run], whose keys are the fields of params.hpp with the same names.
+// Every key is optional (the default applies); an unknown key, a wrong type or a
+// value out of range is an error that names the key, the value and the range.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fragsim/params.hpp"
+
+namespace fragsim {
+
+/// Bad input on the set-up path. what() is a complete message for the user.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses TOML text; `origin` names the source in messages (a path or "<string>").
+RunConfig parse_config(const std::string& toml_text, const std::string& origin);
+/// Reads and parses a file; a missing or unreadable file is a ConfigError naming the path.
+RunConfig load_config(const std::filesystem::path& path);
+/// Applies "section.key=value" overrides in order (value in TOML syntax: 2.5, true, 7,
+/// "text"); each is checked like the file's keys. Integers are accepted for floats.
+void apply_overrides(RunConfig& cfg, const std::vector<std::string>& overrides);
+/// Range checks across all keys (also called by parse_config and apply_overrides).
+void validate(const RunConfig& cfg);
+
+/// Every input, after defaults, as JSON (the same sections and keys).
+nlohmann::json config_to_json(const RunConfig& cfg);
+/// The configuration as TOML text that parse_config reads back to the same values.
+std::string config_to_toml(const RunConfig& cfg);
+
+}  // namespace fragsim
