@@ -52,8 +52,8 @@ struct RunDef {
   double t_quiet = 0.0;    ///< quiet time that ends a run (unit: s, >= 0; 0 means max(500 dt, 3 * 2R/c))
   double t_cap = 0.0;      ///< cap on simulated time (unit: s, >= 0; 0 means 40 * 2R/c)
   double ledger_tol = 0.05;///< relative ledger error that counts as a blown-up run (unit: -, > 0)
-  int sample_every = 0;    ///< steps between energy samples (unit: steps, >= 0; 0 means about 400 samples per 2R/c... auto)
-  int snapshots = 0;       ///< number of VTK snapshots (unit: -, >= 0; 0 means none)
+  int sample_every = 0;    ///< steps between energy samples (unit: steps, >= 0; 0 means 50 samples per 2R/c)
+  int snapshots = 0;       ///< VTK snapshots per wave-crossing time 2R/c (unit: -, >= 0; 0 means none)
 };
 
 /// Everything that defines one collision run.

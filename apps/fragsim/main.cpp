@@ -1,0 +1,225 @@
+// fragsim: the command line. A thin layer over the library: parse, check, run, write.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/snapshot.hpp"
+#include "dynamics/world.hpp"
+#include "fragsim/run.hpp"
+#include "fragsim/version.hpp"
+#include "io/config.hpp"
+#include "io/picture.hpp"
+#include "io/run_output.hpp"
+#include "io/vtk.hpp"
+
+namespace fs = std::filesystem;
+using namespace fragsim;
+
+namespace {
+
+constexpr int kExitRuntime = 1;   // I/O or other failure while running
+constexpr int kExitBadInput = 2;  // configuration, arguments, output folder
+constexpr int kExitBlowUp = 3;    // the simulation blew up
+
+/// Creates (or, with force, reuses) the output folder and proves it is writable,
+/// before any simulation starts.
+void prepare_output_dir(const fs::path& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      throw ConfigError("--out " + dir.string() + " exists and is not a folder. Choose another path.");
+    }
+    if (!force && !fs::is_empty(dir, ec)) {
+      throw ConfigError("--out " + dir.string() +
+                        " already exists and holds files; fragsim does not overwrite results. Choose another "
+                        "folder, or add --force to overwrite the files of a run there.");
+    }
+  } else if (!fs::create_directories(dir, ec) || ec) {
+    throw ConfigError("--out " + dir.string() + " cannot be created: " + ec.message() +
+                      ". Choose a folder you can write to.");
+  }
+  const fs::path probe = dir / ".fragsim-write-test";
+  {
+    std::ofstream t(probe);
+    if (!t || !(t << "ok")) {
+      throw ConfigError("--out " + dir.string() + " is not writable. Choose a folder you can write to.");
+    }
+  }
+  fs::remove(probe, ec);
+}
+
+std::string human_seconds(double s) {
+  char buf[64];
+  if (!std::isfinite(s) || s < 0) return "?";
+  if (s < 60) {
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  } else if (s < 3600) {
+    std::snprintf(buf, sizeof buf, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
+  } else {
+    std::snprintf(buf, sizeof buf, "%.0f h %02.0f min", std::floor(s / 3600), std::fmod(s / 60, 60));
+  }
+  return buf;
+}
+
+/// Progress on a terminal: one line redrawn in place. In a pipe or under CI: a line
+/// every ten seconds.
+class ProgressPrinter {
+ public:
+  ProgressPrinter(std::size_t polygons, bool quiet)
+      : polygons_(polygons), quiet_(quiet), tty_(isatty(STDERR_FILENO) && !std::getenv("CI")) {}
+  void operator()(const Progress& p) {
+    if (quiet_) return;
+    if (!tty_ && p.wall - last_line_ < 10.0) return;
+    last_line_ = p.wall;
+    const double per_sim_s = p.wall / std::max(p.time, 1e-300);
+    const double eta_min = std::max(0.0, p.earliest_end - p.time) * per_sim_s;
+    const double eta_cap = std::max(0.0, p.t_cap - p.time) * per_sim_s;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "t = %.3e s (cap %.3e s) | step %llu | broken %u | %.2e polygon-steps/s | ETA >= %s (cap %s)",
+                  p.time, p.t_cap, static_cast<unsigned long long>(p.steps), p.broken,
+                  p.steps_per_second * static_cast<double>(polygons_), human_seconds(eta_min).c_str(),
+                  human_seconds(eta_cap).c_str());
+    if (tty_) {
+      std::fprintf(stderr, "\r\033[K%s", buf);
+    } else {
+      std::fprintf(stderr, "%s\n", buf);
+    }
+    std::fflush(stderr);
+    drew_ = true;
+  }
+  void finish() const {
+    if (tty_ && drew_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::size_t polygons_;
+  bool quiet_;
+  bool tty_;
+  bool drew_ = false;
+  double last_line_ = -1e300;
+};
+
+int cmd_run(const std::string& config_path, const std::vector<std::string>& overrides, std::string out_dir,
+            bool force, bool quiet) {
+  RunConfig cfg = load_config(config_path);
+  apply_overrides(cfg, overrides);
+  if (out_dir.empty()) out_dir = (fs::path("runs") / fs::path(config_path).stem()).string();
+  const fs::path dir(out_dir);
+  prepare_output_dir(dir, force);
+
+  Collision col(cfg);
+  const World& w = col.world();
+  if (!quiet) {
+    std::fprintf(stderr,
+                 "fragsim %s: %zu polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
+                 std::string(code_version()).c_str(), w.poly.size(), w.polys_per_body[0], w.polys_per_body[1],
+                 w.n_beams_initial, w.dt, w.dt_estimate(), col.E_0());
+  }
+  ProgressPrinter progress(w.poly.size(), quiet);
+  std::vector<std::pair<double, std::string>> vtk_files;
+  if (cfg.run.snapshots > 0) fs::create_directories(dir / "vtk");
+  RunHooks hooks;
+  hooks.on_progress = [&](const Progress& p) { progress(p); };
+  hooks.on_snapshot = [&](const Snapshot& s) {
+    char name[64];
+    std::snprintf(name, sizeof name, "vtk/state_%05zu.vtp", vtk_files.size());
+    write_vtp(s, dir / name);
+    vtk_files.emplace_back(s.time, name);
+  };
+  hooks.on_final = [&](const Snapshot& s) {
+    PictureOptions opt;
+    char title[160];
+    std::snprintf(title, sizeof title, "R = %g cm, v0 = %g cm/s, t = %.3g s", cfg.collision.R_A, cfg.collision.v0,
+                  s.time);
+    opt.title = title;
+    write_picture_svg(s, dir / "final.svg", opt);
+    write_picture_png(s, dir / "final.png", opt);
+    if (cfg.run.snapshots > 0) {
+      write_vtp(s, dir / "vtk/final.vtp");
+      vtk_files.emplace_back(s.time, "vtk/final.vtp");
+    }
+  };
+  RunResult r = col.run(hooks);
+  progress.finish();
+  write_summary(dir / "summary.json", run_summary(cfg, r));
+  write_energy_csv(dir / "energy.csv", r);
+  write_breaks_csv(dir / "breaks.csv", r);
+  if (!vtk_files.empty()) write_pvd(vtk_files, dir / "states.pvd");
+  if (!quiet) {
+    const double broken = r.broken_A + r.broken_B;
+    std::printf("%s after %.4e s simulated, %llu steps, %.1f s wall\n", r.relaxed ? "relaxed" : "time cap reached",
+                r.t_sim, static_cast<unsigned long long>(r.steps), r.wall);
+    std::printf("E_0 = %.4e erg, E_R = %.4e erg (eps_R = %.4f), broken beams %g of %u, E_R per break = %.4e erg\n",
+                r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_A + r.N_c_B, broken > 0 ? r.E_R / broken : 0.0);
+    std::printf("fragments %zu, largest %.1f g of %.1f g; ledger error %.2e of E_0 (max %.2e)\n", r.fragments.size(),
+                r.fragments.empty() ? 0.0 : r.fragments[0].mass, r.M_A + r.M_B,
+                std::fabs(r.final_energy.error) / r.E_0, r.max_rel_error);
+    std::printf("wrote %s/{summary.json, energy.csv, breaks.csv, final.svg, final.png%s}\n", dir.string().c_str(),
+                vtk_files.empty() ? "" : ", states.pvd, vtk/");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "fragsim: impact fracture and fragmentation of brittle discs (the 2-d discrete element model of Kun and "
+      "Herrmann).\n\nStart with:\n  fragsim run examples/reference.toml --out runs/reference\n  fragsim defaults   "
+      "(every key with its default)\n"};
+  app.set_version_flag("--version", std::string("fragsim ") + std::string(code_version()));
+  app.require_subcommand(1);
+
+  auto* run = app.add_subcommand("run", "Run one collision of two discs and write its results to --out.");
+  std::string config_path, out_dir;
+  std::vector<std::string> overrides;
+  bool force = false, quiet = false;
+  run->add_option("CONFIG", config_path, "configuration file (TOML); see README.md for every key")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--set", overrides, "override a key: --set collision.v0=800 (repeatable)");
+  run->add_option("--out", out_dir, "output folder (default runs/<config name>); must not hold files")
+      ->type_name("DIR");
+  run->add_flag("--force", force, "write into an output folder that already holds files");
+  run->add_flag("-q,--quiet", quiet, "no progress, no summary on the terminal");
+
+  auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
+  auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
+    if (*defaults) {
+      std::cout << config_to_toml(RunConfig{});
+      return 0;
+    }
+    if (*reference) {
+      std::cout << config_reference_markdown();
+      return 0;
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "fragsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "\nfragsim: error: %s\n", e.what());
+    return kExitBlowUp;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nfragsim: error: %s\n", e.what());
+    return kExitRuntime;
+  }
+  return 0;
+}

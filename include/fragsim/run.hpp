@@ -1,0 +1,116 @@
+#pragma once
+// One collision of two discs, from its definition to its result (MODEL.md 6-9).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fragsim/params.hpp"
+
+namespace fragsim {
+
+class World;
+struct Snapshot;
+
+/// A run that went wrong after it started (NaN, runaway energy). what() says what to change.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One row of energy.csv: the ledger at one instant (unit: erg, time in s).
+struct EnergySample {
+  double time = 0.0;
+  double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_R = 0.0, E_diss = 0.0;
+  double error = 0.0;       ///< E_0 - (sum of the terms)
+  std::uint32_t broken = 0; ///< beams broken so far
+};
+
+struct FragmentInfo {
+  int body = 0;                 ///< 0 = A, 1 = B
+  double mass = 0.0;            ///< (unit: g)
+  std::uint32_t polygons = 0;
+  double vx = 0.0, vy = 0.0;    ///< centre-of-mass velocity (unit: cm/s)
+  double cx = 0.0, cy = 0.0;    ///< centre of mass (unit: cm)
+  double kinetic = 0.0;         ///< (unit: erg)
+};
+
+struct BreakInfo {
+  double time = 0.0;            ///< (unit: s)
+  std::uint64_t step = 0;
+  std::uint32_t beam = 0, i = 0, j = 0;
+  int body = 0;
+  double eps = 0.0, theta_i = 0.0, theta_j = 0.0;  ///< theta in rad
+  double U = 0.0;               ///< released energy (unit: erg)
+};
+
+/// Progress of a running collision, for a progress bar.
+struct Progress {
+  double time = 0.0, t_cap = 0.0;     ///< simulated time and its cap (unit: s)
+  double earliest_end = 0.0;          ///< last break + t_quiet: the run cannot end before (unit: s)
+  std::uint64_t steps = 0;
+  std::uint32_t broken = 0;
+  double wall = 0.0;                  ///< wall time so far (unit: s)
+  double steps_per_second = 0.0;
+};
+
+struct RunResult {
+  // Derived quantities.
+  std::uint32_t polygons_A = 0, polygons_B = 0;
+  std::uint32_t N_c_A = 0, N_c_B = 0;   ///< beams of the intact discs
+  double M_A = 0.0, M_B = 0.0;          ///< (unit: g)
+  double E_0 = 0.0;                     ///< (unit: erg)
+  double dt = 0.0, dt_estimate = 0.0;   ///< used and largest stable time step (unit: s)
+  double wave_time = 0.0;               ///< 2 R / c with c = sqrt(Y_b / rho), R the larger radius (unit: s)
+  double t_quiet = 0.0, t_cap = 0.0;    ///< (unit: s)
+  std::uint64_t steps = 0;
+  double t_sim = 0.0;                   ///< simulated time (unit: s)
+  double wall = 0.0;                    ///< wall time (unit: s)
+  bool relaxed = false;                 ///< false: the time cap ended the run
+  double first_contact = -1.0;          ///< time the discs first touched (unit: s), -1 if never
+  // Outcome.
+  double E_R = 0.0;                     ///< released energy (unit: erg)
+  std::uint32_t broken_A = 0, broken_B = 0;
+  EnergySample final_energy;
+  double max_rel_error = 0.0;           ///< largest |error| / E_0 over the samples
+  std::vector<EnergySample> energy;
+  std::vector<BreakInfo> breaks;
+  std::vector<FragmentInfo> fragments;  ///< heaviest first
+  double profile_beams = 0.0, profile_contacts = 0.0, profile_broad = 0.0, profile_integrate = 0.0;  ///< (unit: s)
+};
+
+struct RunHooks {
+  std::function<void(const Progress&)> on_progress;       ///< called about twice a second
+  std::function<void(const Snapshot&)> on_snapshot;       ///< called at snapshot times (run.snapshots)
+  std::function<void(const Snapshot&)> on_final;          ///< called once with the final state
+};
+
+/// A collision set up and checked, not yet run. Construction does every check of the
+/// set-up path (e.g. a dt above the stability estimate) and throws ConfigError.
+class Collision {
+ public:
+  explicit Collision(const RunConfig& cfg);
+  ~Collision();
+  Collision(const Collision&) = delete;
+  Collision& operator=(const Collision&) = delete;
+
+  [[nodiscard]] const RunConfig& config() const { return cfg_; }
+  [[nodiscard]] const World& world() const { return *world_; }
+  [[nodiscard]] World& world() { return *world_; }
+  [[nodiscard]] double E_0() const { return E_0_; }
+  [[nodiscard]] double wave_time() const { return wave_time_; }
+  [[nodiscard]] double t_quiet() const { return t_quiet_; }
+  [[nodiscard]] double t_cap() const { return t_cap_; }
+
+  /// Runs to relaxation or to the time cap. Throws SimulationError on a blow-up.
+  RunResult run(const RunHooks& hooks = {});
+
+ private:
+  RunConfig cfg_;
+  std::unique_ptr<World> world_;
+  double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0;
+};
+
+}  // namespace fragsim

@@ -1,0 +1,257 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "analysis/fragments.hpp"
+#include "core/random.hpp"
+#include "core/snapshot.hpp"
+#include "dynamics/world.hpp"
+#include "fragsim/run.hpp"
+#include "geometry/geometry.hpp"
+#include "io/config.hpp"
+
+namespace fragsim {
+
+namespace {
+
+/// Distance a point moving along +x (dir = +1) or -x (dir = -1) travels before it meets an
+/// edge of polygon k; infinity when it misses.
+double ray_to_polygon(double px, double py, double dir, const Polygons& P, std::size_t k) {
+  double best = std::numeric_limits<double>::infinity();
+  const std::uint32_t b0 = P.vbeg[k], b1 = P.vbeg[k + 1];
+  for (std::uint32_t v = b0; v < b1; ++v) {
+    const std::uint32_t u = (v + 1 < b1) ? v + 1 : b0;
+    const double y0 = P.wy[v], y1 = P.wy[u];
+    if ((py < std::min(y0, y1)) || (py > std::max(y0, y1)) || y0 == y1) continue;
+    const double xq = P.wx[v] + (py - y0) * (P.wx[u] - P.wx[v]) / (y1 - y0);
+    const double d = (xq - px) * dir;
+    if (d >= 0.0) best = std::min(best, d);
+  }
+  return best;
+}
+
+/// Smallest gap along x between the polygons of body 0 (left, centre cA, radius RA) and
+/// body 1 (right, centre cB, radius RB). Only polygons near the facing surfaces can matter.
+double gap_along_x(const World& w, Vec2 cA, Vec2 cB, double RA, double RB, double a) {
+  const Polygons& P = w.poly;
+  std::vector<std::size_t> front_A, front_B;
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const Vec2 c{P.x[k], P.y[k]};
+    if (P.body[k] == 0 && c.x > cA.x && norm(c - cA) > RA - 3.0 * a) front_A.push_back(k);
+    if (P.body[k] == 1 && c.x < cB.x && norm(c - cB) > RB - 3.0 * a) front_B.push_back(k);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t ka : front_A) {
+    for (std::size_t kb : front_B) {
+      if (std::fabs(P.y[kb] - P.y[ka]) > P.r_bound[ka] + P.r_bound[kb]) continue;
+      for (std::uint32_t v = P.vbeg[ka]; v < P.vbeg[ka + 1]; ++v) {
+        best = std::min(best, ray_to_polygon(P.wx[v], P.wy[v], +1.0, P, kb));
+      }
+      for (std::uint32_t v = P.vbeg[kb]; v < P.vbeg[kb + 1]; ++v) {
+        best = std::min(best, ray_to_polygon(P.wx[v], P.wy[v], -1.0, P, ka));
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
+  validate(cfg_);
+  const LatticeDef& lat = cfg_.lattice;
+  const MaterialDef& mat = cfg_.material;
+  const CollisionDef& col = cfg_.collision;
+  const double RA = col.R_A, RB = col.radius_B();
+  const BodyGeometry gA = make_disc(lat, RA, col.seed, static_cast<std::uint64_t>(Stream::lattice_body_A));
+  const BodyGeometry gB = make_disc(lat, RB, col.seed, static_cast<std::uint64_t>(Stream::lattice_body_B));
+
+  // Place B far to the right, measure the gap along the motion, then move B to the
+  // requested gap. Each disc is centred at its own origin by make_disc.
+  const double x_far = RA + RB + 4.0 * lat.a;
+  const double gap = col.gap_rel * lat.a;
+  double shift = 0.0;
+  {
+    const BodyPlacement probe[2] = {{&gA, {0.0, 0.0}, {0.0, 0.0}}, {&gB, {x_far, col.b}, {0.0, 0.0}}};
+    const World w(probe, mat);
+    const double D = gap_along_x(w, {0.0, 0.0}, {x_far, col.b}, RA, RB, lat.a);
+    if (!std::isfinite(D)) {
+      std::ostringstream m;
+      m << "collision.b = " << col.b << " cm: the discs (R_A = " << RA << " cm, R_B = " << RB
+        << " cm) do not meet. Use an impact parameter |b| < R_A + R_B - 2 a.";
+      throw ConfigError(m.str());
+    }
+    shift = D - gap;
+  }
+  const double xB = x_far - shift;
+  const BodyPlacement place[2] = {{&gA, {-0.5 * xB, -0.5 * col.b}, {col.v0, 0.0}},
+                                  {&gB, {0.5 * xB, 0.5 * col.b}, {-col.v0, 0.0}}};
+  world_ = std::make_unique<World>(place, mat);
+  World& w = *world_;
+
+  const double c = std::sqrt(mat.Y_b / mat.rho);
+  wave_time_ = 2.0 * std::max(RA, RB) / c;
+  const double dt_est = w.dt_estimate();
+  if (cfg_.run.dt > 0.0) {
+    if (cfg_.run.dt > dt_est) {
+      std::ostringstream m;
+      m.precision(4);
+      m << "run.dt = " << cfg_.run.dt << " s is above the stability estimate " << dt_est
+        << " s of this lattice and material. Give run.dt <= " << dt_est
+        << " s, or remove run.dt to use the automatic c_dt * estimate = " << cfg_.run.c_dt * dt_est << " s.";
+      throw ConfigError(m.str());
+    }
+    w.set_dt(cfg_.run.dt);
+  } else {
+    w.set_dt(cfg_.run.c_dt * dt_est);
+  }
+  t_quiet_ = cfg_.run.t_quiet > 0.0 ? cfg_.run.t_quiet : std::max(500.0 * w.dt, 3.0 * wave_time_);
+  t_cap_ = cfg_.run.t_cap > 0.0 ? cfg_.run.t_cap : 40.0 * wave_time_;
+  E_0_ = w.kinetic_energy();
+}
+
+Collision::~Collision() = default;
+
+namespace {
+
+EnergySample sample_of(const Ledger& l, std::uint32_t broken) {
+  EnergySample s;
+  s.time = l.time;
+  s.K = l.K;
+  s.U_beams = l.U_beams;
+  s.U_contacts = l.U_contacts;
+  s.E_R = l.E_R;
+  s.E_diss = l.E_diss;
+  s.error = l.error();
+  s.broken = broken;
+  return s;
+}
+
+/// True when some contact joins polygons of different fragments.
+bool fragments_touch(const World& w) {
+  const Components comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+  for (const auto& [i, j] : w.contacts) {
+    if (comp.label[i] != comp.label[j]) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+RunResult Collision::run(const RunHooks& hooks) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall0 = Clock::now();
+  World& w = *world_;
+  const RunDef& rd = cfg_.run;
+  RunResult r;
+  r.polygons_A = w.polys_per_body[0];
+  r.polygons_B = w.polys_per_body[1];
+  r.N_c_A = w.beams_per_body[0];
+  r.N_c_B = w.beams_per_body[1];
+  r.M_A = w.mass_per_body[0];
+  r.M_B = w.mass_per_body[1];
+  r.E_0 = E_0_;
+  r.dt = w.dt;
+  r.dt_estimate = w.dt_estimate();
+  r.wave_time = wave_time_;
+  r.t_quiet = t_quiet_;
+  r.t_cap = t_cap_;
+
+  const auto sample_every = static_cast<std::uint64_t>(
+      rd.sample_every > 0 ? rd.sample_every : std::max(1.0, std::round(wave_time_ / 50.0 / w.dt)));
+  const double snapshot_interval = rd.snapshots > 0 ? wave_time_ / rd.snapshots : 0.0;
+  double next_snapshot = 0.0;
+  // The end-of-run test (fragments and contacts) costs a union-find: do it a few times
+  // per quiet time, never on every step.
+  const auto check_every = static_cast<std::uint64_t>(std::max(1.0, std::floor(0.02 * t_quiet_ / w.dt)));
+
+  w.compute_forces();
+  std::size_t n_breaks_seen = w.breaks.size();
+  double last_break = 0.0;
+  auto record = [&]() {
+    const Ledger l = w.ledger(E_0_);
+    const EnergySample s = sample_of(l, static_cast<std::uint32_t>(w.breaks.size()));
+    r.energy.push_back(s);
+    const double rel = l.rel_error();
+    r.max_rel_error = std::max(r.max_rel_error, rel);
+    if (!std::isfinite(l.K) || !std::isfinite(l.total()) || rel > rd.ledger_tol) {
+      std::ostringstream m;
+      m.precision(4);
+      m << "the simulation blew up at t = " << w.time << " s (step " << w.steps << "): ";
+      if (!std::isfinite(l.K)) {
+        m << "the kinetic energy is not a number";
+      } else {
+        m << "the energy ledger is off by " << 100.0 * rel << "% of E_0, past run.ledger_tol = " << rd.ledger_tol;
+      }
+      m << ". The time step dt = " << w.dt << " s is probably too large for this state: reduce run.c_dt (now "
+        << rd.c_dt << "), e.g. --set run.c_dt=" << rd.c_dt / 2.0 << (rd.dt > 0 ? ", or remove run.dt" : "") << ".";
+      throw SimulationError(m.str());
+    }
+  };
+  record();
+  if (hooks.on_snapshot && snapshot_interval > 0.0) {
+    hooks.on_snapshot(take_snapshot(w));
+    next_snapshot = snapshot_interval;
+  }
+  auto last_progress = Clock::now();
+  bool relaxed = false;
+  while (true) {
+    w.step();
+    if (w.breaks.size() != n_breaks_seen) {
+      n_breaks_seen = w.breaks.size();
+      last_break = w.time;
+    }
+    if (w.bodies_touch && r.first_contact < 0.0) r.first_contact = w.time;
+    if (w.steps % sample_every == 0) record();
+    if (hooks.on_snapshot && snapshot_interval > 0.0 && w.time >= next_snapshot) {
+      hooks.on_snapshot(take_snapshot(w));
+      next_snapshot += snapshot_interval;
+    }
+    if (w.steps % check_every == 0 && r.first_contact >= 0.0 && w.time - last_break >= t_quiet_ &&
+        !fragments_touch(w)) {
+      relaxed = true;
+      break;
+    }
+    if (w.time >= t_cap_) break;
+    if (hooks.on_progress && (w.steps & 255u) == 0) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >= 0.5) {
+        last_progress = now;
+        Progress p;
+        p.time = w.time;
+        p.t_cap = t_cap_;
+        p.earliest_end = std::max(last_break, r.first_contact) + t_quiet_;
+        p.steps = w.steps;
+        p.broken = static_cast<std::uint32_t>(w.breaks.size());
+        p.wall = std::chrono::duration<double>(now - wall0).count();
+        p.steps_per_second = static_cast<double>(w.steps) / std::max(p.wall, 1e-9);
+        hooks.on_progress(p);
+      }
+    }
+  }
+  if (w.steps % sample_every != 0) record();
+  r.relaxed = relaxed;
+  r.steps = w.steps;
+  r.t_sim = w.time;
+  r.E_R = w.E_R;
+  r.final_energy = r.energy.back();
+  for (const BreakRecord& b : w.breaks) {
+    (b.body == 0 ? r.broken_A : r.broken_B) += 1;
+    r.breaks.push_back({b.time, b.step, b.beam, b.i, b.j, b.body, b.eps, b.theta_i, b.theta_j, b.U});
+  }
+  const FragmentSet fs = find_fragments(w);
+  for (const Fragment& f : fs.fragments) {
+    r.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy, f.cx, f.cy, f.kinetic});
+  }
+  r.profile_beams = w.profile.beams;
+  r.profile_contacts = w.profile.contacts;
+  r.profile_broad = w.profile.broad_phase;
+  r.profile_integrate = w.profile.integrate;
+  if (hooks.on_final) hooks.on_final(take_snapshot(w));
+  r.wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace fragsim

@@ -1,0 +1,351 @@
+#include "dynamics/world.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "dynamics/overlap.hpp"
+
+namespace fragsim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
+  const double h = mat.h;
+  const double Y_b = mat.Y_b;
+  const double G_b = mat.shear_modulus();
+  contact.yh = mat.polygon_modulus() * h;
+  contact.gamma_n = mat.gamma_n;
+  contact.mu = mat.mu;
+  contact.v_slip = mat.v_slip;
+  rule.inv_t_eps = 1.0 / mat.t_eps;
+  rule.inv_t_theta = 1.0 / (mat.t_theta_deg * std::numbers::pi / 180.0);
+  rule.compression = mat.break_in_compression;
+
+  std::size_t n = 0, nb = 0;
+  for (const auto& b : bodies) {
+    n += b.geometry->cells.size();
+    nb += b.geometry->edges.size();
+  }
+  Polygons& P = poly;
+  for (auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq, &P.m, &P.J, &P.inv_m, &P.inv_J,
+                  &P.area, &P.inv_r, &P.r_bound}) {
+    v->reserve(n);
+  }
+  P.vbeg.reserve(n + 1);
+  P.vbeg.push_back(0);
+
+  // Stiffness per polygon for the time-step estimate: beams plus contact stiffness of edges.
+  std::vector<double> k_lin(n, 0.0), k_rot(n, 0.0);
+
+  std::uint32_t base = 0;
+  std::uint32_t beam_id = 0;
+  for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+    const BodyGeometry& g = *bodies[bi].geometry;
+    const Vec2 off = bodies[bi].offset, vel = bodies[bi].velocity;
+    double body_mass = 0.0;
+    for (const Cell& c : g.cells) {
+      const double m = mat.rho * h * c.area;
+      const double J = mat.rho * h * c.inertia;
+      P.x.push_back(c.centroid.x + off.x);
+      P.y.push_back(c.centroid.y + off.y);
+      P.phi.push_back(0.0);
+      P.vx.push_back(vel.x);
+      P.vy.push_back(vel.y);
+      P.w.push_back(0.0);
+      P.fx.push_back(0.0);
+      P.fy.push_back(0.0);
+      P.tq.push_back(0.0);
+      P.m.push_back(m);
+      P.J.push_back(J);
+      P.inv_m.push_back(1.0 / m);
+      P.inv_J.push_back(1.0 / J);
+      P.area.push_back(c.area);
+      P.inv_r.push_back(1.0 / std::sqrt(c.area / std::numbers::pi));
+      P.body.push_back(static_cast<std::uint8_t>(bi));
+      double rb = 0.0;
+      for (const Vec2& v : c.verts) {
+        P.lx.push_back(v.x - c.centroid.x);
+        P.ly.push_back(v.y - c.centroid.y);
+        rb = std::max(rb, norm(v - c.centroid));
+      }
+      P.r_bound.push_back(rb);
+      P.vbeg.push_back(static_cast<std::uint32_t>(P.lx.size()));
+      body_mass += m;
+    }
+    for (const CellEdge& e : g.edges) {
+      const std::uint32_t i = base + e.i, j = base + e.j;
+      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+      const double L0 = std::sqrt(dx * dx + dy * dy);
+      BeamConst bc = beam_constants(L0, e.w, h, Y_b, G_b, mat.euler_bernoulli);
+      beams.id.push_back(beam_id++);
+      beams.i.push_back(i);
+      beams.j.push_back(j);
+      beams.L0.push_back(L0);
+      beams.alpha0.push_back(std::atan2(dy, dx));
+      beams.phi_i0.push_back(0.0);
+      beams.phi_j0.push_back(0.0);
+      beams.k_a.push_back(bc.k_a);
+      beams.k_s.push_back(bc.k_s);
+      beams.k_q.push_back(bc.k_q);
+      const double k_rot_beam = 0.5 * (bc.k_s + bc.k_q);  // dM_i/dtheta_i
+      k_lin[i] += bc.k_a;
+      k_lin[j] += bc.k_a;
+      k_rot[i] += k_rot_beam;
+      k_rot[j] += k_rot_beam;
+    }
+    polys_per_body.push_back(static_cast<std::uint32_t>(g.cells.size()));
+    beams_per_body.push_back(static_cast<std::uint32_t>(g.edges.size()));
+    mass_per_body.push_back(body_mass);
+    base += static_cast<std::uint32_t>(g.cells.size());
+  }
+  n_beams_initial = beam_id;
+  (void)nb;
+  P.wx.assign(P.lx.size(), 0.0);
+  P.wy.assign(P.ly.size(), 0.0);
+
+  // Contact stiffness of every edge: Y_p h w / L_c, taking the polygon against an equal one
+  // (1/L_c = 1/r_i); its rotational part is that of a spring spread along the edge, k w^2 / 12.
+  double r_max = 0.0;
+  dt_estimate_ = INFINITY;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t b0 = P.vbeg[k], b1 = P.vbeg[k + 1];
+    for (std::uint32_t v = b0; v < b1; ++v) {
+      const std::uint32_t u = (v + 1 < b1) ? v + 1 : b0;
+      const double w = std::hypot(P.lx[u] - P.lx[v], P.ly[u] - P.ly[v]);
+      const double kc = contact.yh * w * P.inv_r[k];
+      k_lin[k] += kc;
+      k_rot[k] += kc * w * w / 12.0;
+    }
+    dt_estimate_ = std::min(dt_estimate_, std::sqrt(P.m[k] / k_lin[k]));
+    dt_estimate_ = std::min(dt_estimate_, std::sqrt(P.J[k] / k_rot[k]));
+    r_max = std::max(r_max, P.r_bound[k]);
+  }
+  broad_.init(n, r_max);
+  breaking_.reserve(beams.size());
+  contacts.reserve(8 * n);
+  breaks.reserve(beams.size());
+  update_vertices();
+}
+
+void World::update_vertices() {
+  Polygons& P = poly;
+  const std::size_t n = P.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double c = std::cos(P.phi[k]), s = std::sin(P.phi[k]);
+    const double x = P.x[k], y = P.y[k];
+    for (std::uint32_t v = P.vbeg[k]; v < P.vbeg[k + 1]; ++v) {
+      P.wx[v] = x + c * P.lx[v] - s * P.ly[v];
+      P.wy[v] = y + s * P.lx[v] + c * P.ly[v];
+    }
+  }
+}
+
+void World::beams_and_breaking() {
+  Polygons& P = poly;
+  Beams& B = beams;
+  double* fx = P.fx.data();
+  double* fy = P.fy.data();
+  double* tq = P.tq.data();
+  const std::size_t nb = B.size();
+  double U = 0.0;
+  breaking_.clear();
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::uint32_t i = B.i[b], j = B.j[b];
+    const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
+    const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
+    // Every beam is tested against the same state; a breaking beam exerts no force.
+    if (rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0) {
+      breaking_.push_back(static_cast<std::uint32_t>(b));
+      BreakRecord r;
+      r.time = time;
+      r.step = steps;
+      r.beam = B.id[b];
+      r.i = i;
+      r.j = j;
+      r.body = P.body[i];
+      r.eps = e.eps;
+      r.theta_i = e.theta_i;
+      r.theta_j = e.theta_j;
+      r.U = e.U;
+      breaks.push_back(r);
+      E_R += e.U;
+      continue;
+    }
+    U += e.U;
+    fx[i] += e.fx_i;
+    fy[i] += e.fy_i;
+    fx[j] -= e.fx_i;
+    fy[j] -= e.fy_i;
+    tq[i] += e.T_i;
+    tq[j] += e.T_j;
+  }
+  U_beams = U;
+  if (!breaking_.empty()) apply_breaks();
+}
+
+void World::apply_breaks() {
+  // Remove the broken beams from every array, keeping the rest in index order.
+  Beams& B = beams;
+  std::size_t w = 0, next = 0;
+  const std::size_t nb = B.size();
+  for (std::size_t r = 0; r < nb; ++r) {
+    if (next < breaking_.size() && breaking_[next] == r) {
+      ++next;
+      continue;
+    }
+    if (w != r) {
+      B.id[w] = B.id[r];
+      B.i[w] = B.i[r];
+      B.j[w] = B.j[r];
+      B.L0[w] = B.L0[r];
+      B.alpha0[w] = B.alpha0[r];
+      B.phi_i0[w] = B.phi_i0[r];
+      B.phi_j0[w] = B.phi_j0[r];
+      B.k_a[w] = B.k_a[r];
+      B.k_s[w] = B.k_s[r];
+      B.k_q[w] = B.k_q[r];
+    }
+    ++w;
+  }
+  for (auto* v : {&B.id, &B.i, &B.j}) v->resize(w);
+  for (auto* v : {&B.L0, &B.alpha0, &B.phi_i0, &B.phi_j0, &B.k_a, &B.k_s, &B.k_q}) v->resize(w);
+}
+
+void World::contact_pass() {
+  Polygons& P = poly;
+  double* fx = P.fx.data();
+  double* fy = P.fy.data();
+  double* tq = P.tq.data();
+  const double* wx = P.wx.data();
+  const double* wy = P.wy.data();
+  const bool dissipative = contact.gamma_n > 0.0 || contact.mu > 0.0;
+  double U = 0.0, P_diss = 0.0;
+  bool touch = false;
+  contacts.clear();
+  broad_.for_each_candidate(P.x.data(), P.y.data(), P.r_bound.data(), [&](std::uint32_t i, std::uint32_t j) {
+    const std::uint32_t bi = P.vbeg[i], bj = P.vbeg[j];
+    Overlap ov;
+    if (!convex_overlap(wx + bi, wy + bi, static_cast<int>(P.vbeg[i + 1] - bi), P.x[i], P.y[i], wx + bj, wy + bj,
+                        static_cast<int>(P.vbeg[j + 1] - bj), P.x[j], P.y[j], ov)) {
+      return;
+    }
+    contacts.emplace_back(i, j);
+    touch = touch || (P.body[i] != P.body[j]);
+    const double inv_Lc = 0.5 * (P.inv_r[i] + P.inv_r[j]);
+    ContactForce f = elastic_contact(ov, P.x[i], P.y[i], P.x[j], P.y[j], contact.yh, inv_Lc);
+    U += f.energy;
+    if (dissipative) {
+      // Relative velocity of j with respect to i at the overlap centroid.
+      const double rix = ov.cx - P.x[i], riy = ov.cy - P.y[i];
+      const double rjx = ov.cx - P.x[j], rjy = ov.cy - P.y[j];
+      const double vrx = (P.vx[j] - P.w[j] * rjy) - (P.vx[i] - P.w[i] * riy);
+      const double vry = (P.vy[j] + P.w[j] * rjx) - (P.vy[i] + P.w[i] * rix);
+      const double vn = vrx * ov.nx + vry * ov.ny;  // > 0: separating
+      const double m_eff = P.m[i] * P.m[j] / (P.m[i] + P.m[j]);
+      // Damping never makes the normal force attractive.
+      const double fd = std::max(-contact.gamma_n * m_eff * vn, -f.fn);
+      const double fn_total = f.fn + fd;
+      const double tx = -ov.ny, ty = ov.nx;
+      const double vt = vrx * tx + vry * ty;
+      const double ft = -contact.mu * fn_total * std::clamp(vt / contact.v_slip, -1.0, 1.0);
+      const double ex = fd * ov.nx + ft * tx, ey = fd * ov.ny + ft * ty;  // extra force on j
+      f.fx += ex;
+      f.fy += ey;
+      f.tq_j += rjx * ey - rjy * ex;
+      f.tq_i -= rix * ey - riy * ex;
+      P_diss -= fd * vn + ft * vt;
+    }
+    fx[j] += f.fx;
+    fy[j] += f.fy;
+    fx[i] -= f.fx;
+    fy[i] -= f.fy;
+    tq[i] += f.tq_i;
+    tq[j] += f.tq_j;
+  });
+  U_contacts = U;
+  bodies_touch = touch;
+  E_diss += P_diss * dt;
+}
+
+void World::compute_forces() {
+  Polygons& P = poly;
+  std::fill(P.fx.begin(), P.fx.end(), 0.0);
+  std::fill(P.fy.begin(), P.fy.end(), 0.0);
+  std::fill(P.tq.begin(), P.tq.end(), 0.0);
+  if (!profiling) {
+    beams_and_breaking();
+    broad_.build(P.x.data(), P.y.data(), P.size());
+    contact_pass();
+    return;
+  }
+  auto t0 = Clock::now();
+  beams_and_breaking();
+  profile.beams += seconds_since(t0);
+  t0 = Clock::now();
+  broad_.build(P.x.data(), P.y.data(), P.size());
+  profile.broad_phase += seconds_since(t0);
+  t0 = Clock::now();
+  contact_pass();
+  profile.contacts += seconds_since(t0);
+}
+
+void World::step() {
+  Polygons& P = poly;
+  const std::size_t n = P.size();
+  const double h = 0.5 * dt;
+  const auto t0 = profiling ? Clock::now() : Clock::time_point{};
+  for (std::size_t k = 0; k < n; ++k) {
+    P.vx[k] += h * P.fx[k] * P.inv_m[k];
+    P.vy[k] += h * P.fy[k] * P.inv_m[k];
+    P.w[k] += h * P.tq[k] * P.inv_J[k];
+    P.x[k] += dt * P.vx[k];
+    P.y[k] += dt * P.vy[k];
+    P.phi[k] += dt * P.w[k];
+  }
+  update_vertices();
+  time += dt;
+  ++steps;
+  if (profiling) profile.integrate += seconds_since(t0);
+  compute_forces();
+  const auto t1 = profiling ? Clock::now() : Clock::time_point{};
+  for (std::size_t k = 0; k < n; ++k) {
+    P.vx[k] += h * P.fx[k] * P.inv_m[k];
+    P.vy[k] += h * P.fy[k] * P.inv_m[k];
+    P.w[k] += h * P.tq[k] * P.inv_J[k];
+  }
+  if (profiling) profile.integrate += seconds_since(t1);
+}
+
+double World::kinetic_energy() const {
+  const Polygons& P = poly;
+  double K = 0.0;
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    K += 0.5 * (P.m[k] * (P.vx[k] * P.vx[k] + P.vy[k] * P.vy[k]) + P.J[k] * P.w[k] * P.w[k]);
+  }
+  return K;
+}
+
+Ledger World::ledger(double E_0) const {
+  Ledger l;
+  l.time = time;
+  l.K = kinetic_energy();
+  l.U_beams = U_beams;
+  l.U_contacts = U_contacts;
+  l.E_R = E_R;
+  l.E_diss = E_diss;
+  l.E_0 = E_0;
+  return l;
+}
+
+}  // namespace fragsim

@@ -1,0 +1,34 @@
+#pragma once
+// The breaking rule of MODEL.md section 3 and the record of a break.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace fragsim {
+
+/// Failure thresholds of the beams.
+struct BreakRule {
+  double inv_t_eps = 1.0 / 0.03;    ///< 1 / t_eps
+  double inv_t_theta = 1.0 / 0.0698;///< 1 / t_theta (unit: 1/rad)
+  bool compression = false;         ///< compression counts too (eps_+ = |eps|)
+
+  /// p of MODEL.md section 3; the beam breaks when p >= 1.
+  [[nodiscard]] double load(double eps, double theta_i, double theta_j) const {
+    const double ep = compression ? std::fabs(eps) : std::max(eps, 0.0);
+    const double a = ep * inv_t_eps;
+    return a * a + std::max(std::fabs(theta_i), std::fabs(theta_j)) * inv_t_theta;
+  }
+};
+
+/// One break, as it happened.
+struct BreakRecord {
+  double time = 0.0;        ///< (unit: s)
+  std::uint64_t step = 0;   ///< step in which the beam broke
+  std::uint32_t beam = 0;   ///< original beam index
+  std::uint32_t i = 0, j = 0;
+  std::uint8_t body = 0;    ///< 0 = A, 1 = B
+  double eps = 0.0, theta_i = 0.0, theta_j = 0.0;  ///< state at the break (theta in rad)
+  double U = 0.0;           ///< elastic energy released (unit: erg)
+};
+
+}  // namespace fragsim

@@ -1,0 +1,126 @@
+#include "io/run_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "fragsim/version.hpp"
+#include "io/config.hpp"
+
+namespace fragsim {
+
+namespace {
+
+std::ofstream open_for_writing(const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string() + ": check that the folder exists and is writable");
+  out.precision(17);
+  return out;
+}
+
+void check_written(std::ofstream& out, const std::filesystem::path& path) {
+  out.flush();
+  if (!out) throw std::runtime_error("writing " + path.string() + " failed (disk full?)");
+}
+
+}  // namespace
+
+nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time) {
+  using nlohmann::json;
+  json s;
+  s["code_version"] = std::string(code_version());
+  s["inputs"] = config_to_json(cfg);
+  const double M = r.M_A + r.M_B;
+  s["derived"] = {
+      {"polygons_A", r.polygons_A},   {"polygons_B", r.polygons_B},
+      {"N_c_A", r.N_c_A},             {"N_c_B", r.N_c_B},
+      {"N_c", r.N_c_A + r.N_c_B},     {"M_A_g", r.M_A},
+      {"M_B_g", r.M_B},               {"M_tot_g", M},
+      {"E_0_erg", r.E_0},             {"dt_s", r.dt},
+      {"dt_estimate_s", r.dt_estimate}, {"wave_time_s", r.wave_time},
+      {"t_quiet_s", r.t_quiet},       {"t_cap_s", r.t_cap},
+  };
+  json run = {{"steps", r.steps},
+              {"t_sim_s", r.t_sim},
+              {"relaxed", r.relaxed},
+              {"end", r.relaxed ? "relaxed" : "time cap"},
+              {"first_contact_s", r.first_contact}};
+  if (include_wall_time) {
+    run["wall_s"] = r.wall;
+    run["polygon_steps_per_s"] = r.wall > 0 ? static_cast<double>(r.steps) * (r.polygons_A + r.polygons_B) / r.wall : 0.0;
+  }
+  s["run"] = run;
+  const EnergySample& e = r.final_energy;
+  const auto rel = [&](double x) { return r.E_0 > 0 ? x / r.E_0 : 0.0; };
+  s["ledger"] = {{"E_0_erg", r.E_0},
+                 {"K_erg", e.K},
+                 {"U_beams_erg", e.U_beams},
+                 {"U_contacts_erg", e.U_contacts},
+                 {"E_R_erg", e.E_R},
+                 {"E_diss_erg", e.E_diss},
+                 {"error_erg", e.error},
+                 {"K_rel", rel(e.K)},
+                 {"U_beams_rel", rel(e.U_beams)},
+                 {"U_contacts_rel", rel(e.U_contacts)},
+                 {"E_R_rel", rel(e.E_R)},
+                 {"E_diss_rel", rel(e.E_diss)},
+                 {"rel_error", std::fabs(rel(e.error))},
+                 {"max_rel_error", r.max_rel_error}};
+  s["outcome"] = {{"E_R_erg", r.E_R},
+                  {"eps_R", rel(r.E_R)},
+                  {"broken", r.broken_A + r.broken_B},
+                  {"broken_A", r.broken_A},
+                  {"broken_B", r.broken_B},
+                  {"E_R_per_break_erg", (r.broken_A + r.broken_B) > 0 ? r.E_R / (r.broken_A + r.broken_B) : 0.0},
+                  {"fragments", r.fragments.size()}};
+  json frags = json::array();
+  for (const FragmentInfo& f : r.fragments) {
+    frags.push_back({{"body", f.body == 0 ? "A" : "B"},
+                     {"mass_g", f.mass},
+                     {"polygons", f.polygons},
+                     {"vx_cm_s", f.vx},
+                     {"vy_cm_s", f.vy},
+                     {"cx_cm", f.cx},
+                     {"cy_cm", f.cy},
+                     {"kinetic_erg", f.kinetic}});
+  }
+  s["fragments"] = frags;
+  if (include_wall_time) {
+    s["profile_s"] = {{"beams", r.profile_beams},
+                      {"contacts", r.profile_contacts},
+                      {"broad_phase", r.profile_broad},
+                      {"integrate", r.profile_integrate}};
+  }
+  return s;
+}
+
+void write_summary(const std::filesystem::path& path, const nlohmann::json& summary) {
+  std::ofstream out = open_for_writing(path);
+  out << summary.dump(2) << '\n';
+  check_written(out, path);
+}
+
+void write_energy_csv(const std::filesystem::path& path, const RunResult& r) {
+  std::ofstream out = open_for_writing(path);
+  out << "time_s,K_erg,U_beams_erg,U_contacts_erg,E_R_erg,E_diss_erg,total_erg,error_erg,rel_error,broken\n";
+  for (const EnergySample& e : r.energy) {
+    const double total = e.K + e.U_beams + e.U_contacts + e.E_R + e.E_diss;
+    out << e.time << ',' << e.K << ',' << e.U_beams << ',' << e.U_contacts << ',' << e.E_R << ',' << e.E_diss << ','
+        << total << ',' << e.error << ',' << (r.E_0 > 0 ? std::fabs(e.error) / r.E_0 : 0.0) << ',' << e.broken
+        << '\n';
+  }
+  check_written(out, path);
+}
+
+void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
+  std::ofstream out = open_for_writing(path);
+  out << "time_s,step,beam,i,j,body,eps,theta_i_rad,theta_j_rad,U_erg\n";
+  for (const BreakInfo& b : r.breaks) {
+    out << b.time << ',' << b.step << ',' << b.beam << ',' << b.i << ',' << b.j << ',' << (b.body == 0 ? 'A' : 'B')
+        << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << '\n';
+  }
+  check_written(out, path);
+}
+
+}  // namespace fragsim

@@ -1,0 +1,20 @@
+#pragma once
+// The files of one run: summary.json, energy.csv, breaks.csv.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "fragsim/params.hpp"
+#include "fragsim/run.hpp"
+
+namespace fragsim {
+
+/// The summary of a run: every input, the derived quantities, the ledger, the fragments.
+/// `include_wall_time` false leaves out every wall-clock figure (for determinism checks).
+nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time = true);
+
+void write_summary(const std::filesystem::path& path, const nlohmann::json& summary);
+void write_energy_csv(const std::filesystem::path& path, const RunResult& r);
+void write_breaks_csv(const std::filesystem::path& path, const RunResult& r);
+
+}  // namespace fragsim
