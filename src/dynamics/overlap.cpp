@@ -1,0 +1,258 @@
+// Narrow phase of the contact law (MODEL.md section 4).
+//
+// convex_overlap is the hottest function of the simulator: it runs for every
+// candidate pair of every step. It is allocation-free (fixed stack buffers), has
+// no library calls on the rejection path and only one division per crossing.
+//
+// Stages:
+//  1. Separating-axis rejection, one axis per polygon: the edge of i whose unit
+//     outward normal points most towards c_j, and the same for j. Vertices on the
+//     edge line count as separated (>= 0), so polygons that share an edge exactly
+//     are rejected here whenever the shared edge is the one chosen.
+//  2. Sutherland-Hodgman clipping of i by the half-planes of j's edges. A clip
+//     line that leaves every vertex inside is skipped without copying; one that
+//     leaves none strictly inside ends the computation (zero area).
+//  3. Area and centroid of the clip polygon (shoelace, relative to its first
+//     vertex to keep the round-off independent of the distance to the origin).
+//  4. Crossing points: every edge of the clip polygon carries the polygon it
+//     lies on (i or j). A vertex whose incoming and outgoing edges come from
+//     different polygons is a point where the two boundaries cross; vertices of
+//     i inside j and of j inside i have both edges from the same polygon.
+//     Collinear overlapping edges (squares side by side) are handled too: the
+//     shared part keeps the tag of i, so its ends are the crossings.
+#include "dynamics/overlap.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace fragsim {
+
+namespace {
+
+// Clipping a convex polygon by one half-plane adds at most one vertex, so the
+// clip polygon has at most ni + nj vertices.
+constexpr int kBuf = 2 * kMaxPolyVerts + 4;
+
+// Edge tags: the polygon the edge leaving a vertex of the clip polygon lies on.
+constexpr unsigned char kEdgeOfJ = 0;
+constexpr unsigned char kEdgeOfI = 1;
+
+struct OnesTable {
+  unsigned char v[kBuf];
+  constexpr OnesTable() : v{} {
+    for (auto& t : v) t = kEdgeOfI;
+  }
+};
+// Tags of the unclipped polygon i: every edge is an edge of i.
+constexpr OnesTable kAllEdgesOfI{};
+
+/// True when all vertices of b lie on the outer side (>= 0) of the edge of a whose
+/// unit outward normal has the largest dot product with (dx, dy).
+/// Edge k runs from vertex k-1 to vertex k; for a counter-clockwise polygon its
+/// outward normal is (ey, -ex). Comparing s/|e| without a square root: s|s|/|e|^2
+/// is monotone in s/|e|, and the comparison is cross-multiplied to avoid division.
+inline bool sat_separates(const double* ax, const double* ay, int na, double dx, double dy,
+                          const double* bx, const double* by, int nb) {
+  int best = 0;
+  double best_q = 0.0, best_l2 = 1.0;
+  double px = ax[na - 1], py = ay[na - 1];
+  for (int k = 0; k < na; ++k) {
+    const double ex = ax[k] - px, ey = ay[k] - py;
+    const double s = ey * dx - ex * dy;
+    const double q = s * std::fabs(s);
+    const double l2 = ex * ex + ey * ey;
+    const bool better = (k == 0) | (q * best_l2 > best_q * l2);
+    best = better ? k : best;
+    best_q = better ? q : best_q;
+    best_l2 = better ? l2 : best_l2;
+    px = ax[k];
+    py = ay[k];
+  }
+  const int prev = (best == 0 ? na : best) - 1;
+  const double x0 = ax[prev], y0 = ay[prev];
+  const double nx = ay[best] - y0, ny = -(ax[best] - x0);
+  // Rounding note: for a vertex of b equal to an end of this edge, the products
+  // below cancel exactly, so an exactly shared edge gives exactly 0.
+  bool all_out = true;
+  for (int m = 0; m < nb; ++m) all_out &= (nx * (bx[m] - x0) + ny * (by[m] - y0) >= 0.0);
+  return all_out;
+}
+
+/// Twice the signed area of a polygon, relative to (rx, ry).
+inline double twice_area(const double* x, const double* y, int n, double rx, double ry) {
+  double a2 = 0.0;
+  double px = x[n - 1] - rx, py = y[n - 1] - ry;
+  for (int k = 0; k < n; ++k) {
+    const double qx = x[k] - rx, qy = y[k] - ry;
+    a2 += px * qy - py * qx;
+    px = qx;
+    py = qy;
+  }
+  return a2;
+}
+
+}  // namespace
+
+bool convex_overlap(const double* xi, const double* yi, int ni, double cix, double ciy,
+                    const double* xj, const double* yj, int nj, double cjx, double cjy,
+                    Overlap& out) {
+  assert(ni >= 3 && ni <= kMaxPolyVerts && nj >= 3 && nj <= kMaxPolyVerts);
+  out = Overlap{};
+  const double dx = cjx - cix, dy = cjy - ciy;
+
+  // 1. Separating-axis rejection.
+  if (sat_separates(xi, yi, ni, dx, dy, xj, yj, nj)) return false;
+  if (sat_separates(xj, yj, nj, -dx, -dy, xi, yi, ni)) return false;
+
+  // 2. Clip i by j. `cur*` point at the current polygon: the input arrays until
+  // the first clip line that cuts, then one of the two ping-pong buffers.
+  double bufx[2][kBuf], bufy[2][kBuf];
+  unsigned char buft[2][kBuf];
+  double side[kBuf];
+  const double* cx = xi;
+  const double* cy = yi;
+  const unsigned char* ct = kAllEdgesOfI.v;
+  int n = ni;
+  int dst = 0;
+
+  double ax = xj[nj - 1], ay = yj[nj - 1];
+  for (int k = 0; k < nj; ++k) {
+    // Clip edge a -> b of j; inside is the left side, cross(b - a, p - a) >= 0.
+    const double bx = xj[k], by = yj[k];
+    const double ex = bx - ax, ey = by - ay;
+    int n_in = 0, n_pos = 0;
+    for (int m = 0; m < n; ++m) {
+      const double s = ex * (cy[m] - ay) - ey * (cx[m] - ax);
+      side[m] = s;
+      n_in += (s >= 0.0);
+      n_pos += (s > 0.0);
+    }
+    ax = bx;
+    ay = by;
+    if (n_in == n) continue;     // the line does not cut: nothing to do
+    if (n_pos == 0) return false; // nothing strictly inside: zero area
+
+    double* ox = bufx[dst];
+    double* oy = bufy[dst];
+    unsigned char* ot = buft[dst];
+    int o = 0;
+    int p = n - 1;
+    double sp = side[p];
+    for (int m = 0; m < n; ++m) {
+      const double sc = side[m];
+      const bool in_p = sp >= 0.0, in_c = sc >= 0.0;
+      if (in_p != in_c) {
+        // The edge p -> m crosses the clip line: emit the crossing point. If we
+        // are entering, the edge leaving it is the rest of p -> m (same tag);
+        // if leaving, it runs along the clip line (an edge of j).
+        const double t = sp / (sp - sc);
+        ox[o] = cx[p] + t * (cx[m] - cx[p]);
+        oy[o] = cy[p] + t * (cy[m] - cy[p]);
+        ot[o] = in_c ? ct[p] : kEdgeOfJ;
+        ++o;
+      }
+      if (in_c) {
+        ox[o] = cx[m];
+        oy[o] = cy[m];
+        ot[o] = ct[m];
+        ++o;
+      }
+      p = m;
+      sp = sc;
+    }
+    cx = ox;
+    cy = oy;
+    ct = ot;
+    n = o;
+    dst ^= 1;
+  }
+  if (n < 3) return false;
+
+  // 3. Area and centroid, as a fan of triangles from vertex 0.
+  const double rx = cx[0], ry = cy[0];
+  double a2 = 0.0, sx = 0.0, sy = 0.0;
+  double ux = cx[1] - rx, uy = cy[1] - ry;
+  for (int m = 2; m < n; ++m) {
+    const double vx = cx[m] - rx, vy = cy[m] - ry;
+    const double c = ux * vy - uy * vx;
+    a2 += c;
+    sx += c * (ux + vx);
+    sy += c * (uy + vy);
+    ux = vx;
+    uy = vy;
+  }
+  const double area = 0.5 * a2;
+  // Touching polygons (an exactly shared edge or corner, or one that differs by
+  // round-off) give a sliver of round-off size: no contact. The overlap is a
+  // subset of both polygons, hence no larger than the smaller one: passing the
+  // test against i's area is enough, and j's area is only needed when it fails.
+  constexpr double kRelTiny = 1e-14;
+  if (!(area > kRelTiny * 0.5 * twice_area(xi, yi, ni, cix, ciy)) &&
+      !(area > kRelTiny * 0.5 * twice_area(xj, yj, nj, cjx, cjy)))
+    return false;
+
+  out.area = area;
+  const double inv3a2 = 1.0 / (3.0 * a2);
+  out.cx = rx + sx * inv3a2;
+  out.cy = ry + sy * inv3a2;
+
+  // 4. Crossing points: vertices where the edge tag changes.
+  int n_cross = 0;
+  int cross_idx[2] = {0, 0};
+  unsigned char tp = ct[n - 1];
+  for (int m = 0; m < n; ++m) {
+    const unsigned char tc = ct[m];
+    if (tc != tp) {
+      if (n_cross < 2) cross_idx[n_cross] = m;
+      ++n_cross;
+    }
+    tp = tc;
+  }
+  if (n_cross == 2) {
+    const double qx = cx[cross_idx[1]] - cx[cross_idx[0]];
+    const double qy = cy[cross_idx[1]] - cy[cross_idx[0]];
+    const double chord = std::sqrt(qx * qx + qy * qy);
+    if (chord > 0.0) {
+      const double inv = 1.0 / chord;
+      double nx = qy * inv, ny = -qx * inv;
+      if (nx * dx + ny * dy < 0.0) {
+        nx = -nx;
+        ny = -ny;
+      }
+      out.nx = nx;
+      out.ny = ny;
+      out.chord = chord;
+      out.delta = area * inv;
+      return true;
+    }
+  }
+  // Degenerate: containment, touching corners, or more than two crossings.
+  const double d = std::sqrt(dx * dx + dy * dy);
+  if (d > 0.0) {
+    out.nx = dx / d;
+    out.ny = dy / d;
+  } else {
+    out.nx = 1.0;
+    out.ny = 0.0;
+  }
+  out.chord = 0.0;
+  out.delta = std::sqrt(area);
+  return true;
+}
+
+ContactForce elastic_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy,
+                             double yh, double inv_Lc) {
+  ContactForce f;
+  f.fn = yh * ov.area * inv_Lc;
+  f.fx = f.fn * ov.nx;
+  f.fy = f.fn * ov.ny;
+  // i receives (-fx, -fy) at C: (C - c_i) x (-F) = -((C - c_i) x F).
+  const double rix = ov.cx - cix, riy = ov.cy - ciy;
+  const double rjx = ov.cx - cjx, rjy = ov.cy - cjy;
+  f.tq_i = -(rix * f.fy - riy * f.fx);
+  f.tq_j = rjx * f.fy - rjy * f.fx;
+  f.energy = 0.5 * f.fn * ov.delta;
+  return f;
+}
+
+}  // namespace fragsim
