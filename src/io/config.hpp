@@ -34,5 +34,8 @@ void validate(const RunConfig& cfg);
 nlohmann::json config_to_json(const RunConfig& cfg);
 /// The configuration as TOML text that parse_config reads back to the same values.
 std::string config_to_toml(const RunConfig& cfg);
+/// The configuration reference as a markdown table (key, type, unit, default,
+/// allowed range, meaning), rendered from the same key table the parser uses.
+std::string config_reference_markdown();
 
 }  // namespace fragsim
