@@ -283,6 +283,7 @@ void World::compute_forces() {
   std::fill(P.fx.begin(), P.fx.end(), 0.0);
   std::fill(P.fy.begin(), P.fy.end(), 0.0);
   std::fill(P.tq.begin(), P.tq.end(), 0.0);
+  update_vertices();
   if (!profiling) {
     beams_and_breaking();
     broad_.build(P.x.data(), P.y.data(), P.size());
@@ -313,7 +314,6 @@ void World::step() {
     P.y[k] += dt * P.vy[k];
     P.phi[k] += dt * P.w[k];
   }
-  update_vertices();
   time += dt;
   ++steps;
   if (profiling) profile.integrate += seconds_since(t0);

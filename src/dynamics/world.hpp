@@ -81,7 +81,8 @@ class World {
   BreakRule rule;
   ContactParams contact;
 
-  /// Forces of the current state (and breaking, if any beam is over its threshold).
+  /// World vertices and forces of the current state (and breaking, if any beam is over
+  /// its threshold). Call it after changing positions by hand.
   void compute_forces();
   /// One velocity-Verlet step. compute_forces() must have been called once before the first.
   void step();
