@@ -1,0 +1,158 @@
+// The command line: bad input is refused before any simulation starts, with a message
+// that names the key or path; a good run writes every file; runs are deterministic.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+struct CliResult {
+  int code = -1;
+  std::string output;
+};
+
+CliResult run_cli(const std::string& args) {
+  const std::string cmd = std::string(FRAGSIM_BINARY) + " " + args + " 2>&1";
+  CliResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fragsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string small() {
+    return write("small.toml", "[collision]\nR_A = 4.0\nv0 = 1200.0\nseed = 3\n");
+  }
+  fs::path dir_;
+};
+
+void expect_refused(const CliResult& r, const std::string& must_name) {
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(must_name));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("polygon-steps")));  // refused before stepping
+}
+
+TEST_F(Cli, VersionIsPrinted) {
+  const CliResult r = run_cli("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.output, HasSubstr("fragsim 0."));
+}
+
+TEST_F(Cli, MalformedTomlNamesTheFile) {
+  const std::string f = write("bad.toml", "[collision\nR_A = 5\n");
+  const CliResult r = run_cli("run " + f + " --out " + (dir_ / "o").string());
+  expect_refused(r, "bad.toml");
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+}
+
+TEST_F(Cli, UnknownKeyIsNamed) {
+  expect_refused(run_cli("run " + write("k.toml", "[collision]\nradius = 5\n") + " --out " + (dir_ / "o").string()),
+                 "collision.radius");
+}
+
+TEST_F(Cli, WrongTypeIsNamed) {
+  expect_refused(run_cli("run " + write("t.toml", "[collision]\nR_A = \"big\"\n") + " --out " + (dir_ / "o").string()),
+                 "collision.R_A");
+}
+
+TEST_F(Cli, NonPositiveRadiusIsRefused) {
+  expect_refused(run_cli("run " + write("r.toml", "[collision]\nR_A = 0.0\n") + " --out " + (dir_ / "o").string()),
+                 "collision.R_A");
+  expect_refused(run_cli("run " + small() + " --set collision.R_A=-3 --out " + (dir_ / "o2").string()),
+                 "collision.R_A");
+}
+
+TEST_F(Cli, NonPositiveFailureElongationIsRefused) {
+  expect_refused(run_cli("run " + small() + " --set material.t_eps=0 --out " + (dir_ / "o").string()), "material.t_eps");
+}
+
+TEST_F(Cli, DisorderOutsideUnitIntervalIsRefused) {
+  expect_refused(run_cli("run " + small() + " --set lattice.xi=0 --out " + (dir_ / "o").string()), "lattice.xi");
+  expect_refused(run_cli("run " + small() + " --set lattice.xi=1.5 --out " + (dir_ / "o2").string()), "lattice.xi");
+}
+
+TEST_F(Cli, TimeStepAboveStabilityEstimateIsRefused) {
+  const CliResult r = run_cli("run " + small() + " --set run.dt=1e-3 --out " + (dir_ / "o").string());
+  expect_refused(r, "run.dt");
+  EXPECT_THAT(r.output, HasSubstr("stability estimate"));
+}
+
+TEST_F(Cli, ExistingOutputFolderNeedsForce) {
+  fs::create_directories(dir_ / "o");
+  std::ofstream(dir_ / "o" / "mine.txt") << "precious";
+  const CliResult r = run_cli("run " + small() + " --out " + (dir_ / "o").string());
+  expect_refused(r, (dir_ / "o").string());
+  EXPECT_THAT(r.output, HasSubstr("--force"));
+  std::ifstream in(dir_ / "o" / "mine.txt");
+  std::string s;
+  in >> s;
+  EXPECT_EQ(s, "precious");
+}
+
+TEST_F(Cli, UnwritableOutputFolderIsRefused) {
+  const std::string file = write("plain_file", "x");
+  const CliResult r = run_cli("run " + small() + " --out " + file + "/sub");
+  expect_refused(r, file + "/sub");
+}
+
+TEST_F(Cli, BlowUpIsReportedWithAHint) {
+  // A ledger tolerance no run can meet makes the first energy sample after t = 0 a blow-up.
+  const CliResult r = run_cli("run " + small() + " --set run.ledger_tol=1e-15 -q --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("blew up"));
+  EXPECT_THAT(r.output, HasSubstr("run.c_dt"));
+}
+
+TEST_F(Cli, RunWritesEveryFileAndIsDeterministic) {
+  const std::string cfg = small();
+  const CliResult a = run_cli("run " + cfg + " --set run.snapshots=1 --out " + (dir_ / "a").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  for (const char* f : {"summary.json", "energy.csv", "breaks.csv", "final.svg", "final.png", "states.pvd",
+                        "vtk/final.vtp", "vtk/state_00000.vtp"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "a" / f)) << f;
+  }
+  const CliResult b = run_cli("run " + cfg + " --set run.snapshots=1 -q --out " + (dir_ / "b").string());
+  ASSERT_EQ(b.code, 0) << b.output;
+  auto load = [](const fs::path& p) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(p));
+    j["run"].erase("wall_s");
+    j["run"].erase("polygon_steps_per_s");
+    j.erase("profile_s");
+    return j;
+  };
+  const nlohmann::json ja = load(dir_ / "a" / "summary.json"), jb = load(dir_ / "b" / "summary.json");
+  EXPECT_EQ(ja.dump(), jb.dump());
+  EXPECT_GT(ja["outcome"]["broken"].get<int>(), 0);
+  EXPECT_EQ(ja["inputs"]["collision"]["R_A"].get<double>(), 4.0);
+  EXPECT_TRUE(ja["fragments"].is_array());
+  // --force lets a second run reuse the folder.
+  EXPECT_EQ(run_cli("run " + cfg + " -q --force --out " + (dir_ / "b").string()).code, 0);
+}
+
+}  // namespace
