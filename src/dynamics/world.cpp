@@ -278,6 +278,8 @@ void World::contact_pass() {
   E_diss += P_diss * dt;
 }
 
+void World::broad_phase() { broad_.build(poly.x.data(), poly.y.data(), poly.size()); }
+
 void World::compute_forces() {
   Polygons& P = poly;
   std::fill(P.fx.begin(), P.fx.end(), 0.0);
@@ -286,7 +288,7 @@ void World::compute_forces() {
   update_vertices();
   if (!profiling) {
     beams_and_breaking();
-    broad_.build(P.x.data(), P.y.data(), P.size());
+    broad_phase();
     contact_pass();
     return;
   }
@@ -294,7 +296,7 @@ void World::compute_forces() {
   beams_and_breaking();
   profile.beams += seconds_since(t0);
   t0 = Clock::now();
-  broad_.build(P.x.data(), P.y.data(), P.size());
+  broad_phase();
   profile.broad_phase += seconds_since(t0);
   t0 = Clock::now();
   contact_pass();

@@ -89,10 +89,14 @@ class World {
   [[nodiscard]] double kinetic_energy() const;
   [[nodiscard]] Ledger ledger(double E_0) const;
 
+  // The named stages of compute_forces, public so that benchmarks can time each one.
+  // They add into fx, fy, tq; compute_forces zeroes those first.
+  void update_vertices();      ///< world vertices from x, y, phi
+  void beams_and_breaking();   ///< beam forces; beams over threshold break instead (one batch)
+  void broad_phase();          ///< bin centroids into the hashed grid
+  void contact_pass();         ///< candidate pairs -> overlaps -> contact forces
+
  private:
-  void update_vertices();
-  void beams_and_breaking();
-  void contact_pass();
   void apply_breaks();
   double dt_estimate_ = 0.0;
   BroadPhase broad_;

@@ -1,0 +1,103 @@
+// Engine benchmarks: the stages of one step and whole runs, in polygon-steps per second.
+// Scenes come from the same definitions as the tests (Collision of MODEL.md section 6).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "dynamics/world.hpp"
+#include "fragsim/run.hpp"
+
+namespace fragsim {
+namespace {
+
+/// Two intact discs of radius R pressed together: unbreakable beams, run from the
+/// collision set-up until they have been in contact for 300 steps.
+std::unique_ptr<Collision> discs_in_contact(double R) {
+  RunConfig c;
+  c.collision.R_A = R;
+  c.collision.v0 = 1000.0;
+  c.material.t_eps = 1e9;
+  c.material.t_theta_deg = 1e9;
+  auto col = std::make_unique<Collision>(c);
+  World& w = col->world();
+  w.compute_forces();
+  int in_contact = 0;
+  while (in_contact < 300) {
+    w.step();
+    if (w.bodies_touch) ++in_contact;
+  }
+  return col;
+}
+
+void report(benchmark::State& state, const World& w) {
+  state.counters["polygons"] = static_cast<double>(w.poly.size());
+  state.counters["polygon_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(w.poly.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_BeamPass(benchmark::State& state) {
+  auto col = discs_in_contact(static_cast<double>(state.range(0)));
+  World& w = col->world();
+  for (auto _ : state) {
+    w.beams_and_breaking();
+    benchmark::ClobberMemory();
+  }
+  state.counters["beams"] = static_cast<double>(w.beams.size());
+  report(state, w);
+}
+BENCHMARK(BM_BeamPass)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+void BM_ContactPass(benchmark::State& state) {
+  auto col = discs_in_contact(static_cast<double>(state.range(0)));
+  World& w = col->world();
+  w.broad_phase();
+  for (auto _ : state) {
+    w.contact_pass();
+    benchmark::ClobberMemory();
+  }
+  state.counters["contacts"] = static_cast<double>(w.contacts.size());
+  report(state, w);
+}
+BENCHMARK(BM_ContactPass)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+void BM_BroadPhase(benchmark::State& state) {
+  auto col = discs_in_contact(static_cast<double>(state.range(0)));
+  World& w = col->world();
+  for (auto _ : state) {
+    w.broad_phase();
+    benchmark::ClobberMemory();
+  }
+  report(state, w);
+}
+BENCHMARK(BM_BroadPhase)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+void BM_WholeStep(benchmark::State& state) {
+  auto col = discs_in_contact(static_cast<double>(state.range(0)));
+  World& w = col->world();
+  for (auto _ : state) w.step();
+  report(state, w);
+}
+BENCHMARK(BM_WholeStep)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+void BM_CollisionToRelaxation(benchmark::State& state) {
+  std::uint64_t steps = 0;
+  std::size_t polygons = 0;
+  for (auto _ : state) {
+    RunConfig c;
+    c.collision.R_A = static_cast<double>(state.range(0));
+    c.collision.v0 = static_cast<double>(state.range(1));
+    Collision col(c);
+    const RunResult r = col.run();
+    steps += r.steps;
+    polygons = r.polygons_A + r.polygons_B;
+    state.counters["broken"] = r.broken_A + r.broken_B;
+    state.counters["relaxed"] = r.relaxed;
+  }
+  state.counters["steps_per_run"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
+  state.counters["polygon_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps * polygons), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CollisionToRelaxation)->Args({10, 1000})->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace fragsim
