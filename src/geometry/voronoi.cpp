@@ -113,9 +113,10 @@ Vec2 voronoi_vertex(FaceHandle f, std::uint32_t n, const Box& box) {
 
 double dist(Vec2 a, Vec2 b) { return norm(b - a); }
 
-// Co-circular sites (common in a near-square lattice) give several faces with the same
-// circumcentre up to rounding; keep one vertex of each such run, including across the
-// wrap-around.
+// Co-circular points give several faces with the same circumcentre up to rounding; keep
+// one vertex of each such run, including across the wrap-around. They occur at every box
+// side (sites s, t and their images s', t' across a side always lie on one circle) and at
+// the nearly square quadruples of a lattice with small disorder.
 void merge_close(std::vector<Vec2>& v, double tol) {
   std::vector<Vec2> out;
   out.reserve(v.size());
