@@ -1,0 +1,301 @@
+// Pictures of a state with Cairo. World coordinates (cm, y up) are mapped onto the
+// page (px, y down) by one uniform scale; the world box is the bounding box of all
+// vertices with a 4% margin. Colours: the twelve heaviest fragments in a
+// qualitative palette, one-polygon fragments light grey, other small fragments in
+// mid greys varying with their id.
+#include "io/picture.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+namespace fragsim {
+namespace {
+
+struct Rgb {
+  double r, g, b;
+};
+
+constexpr Rgb hex(unsigned v) {
+  return {static_cast<double>((v >> 16) & 0xffu) / 255.0, static_cast<double>((v >> 8) & 0xffu) / 255.0,
+          static_cast<double>(v & 0xffu) / 255.0};
+}
+
+/// The twelve heaviest fragments: Tableau 10 without its grey, then three more
+/// well-separated hues (D3 olive, Kelly violet and reddish brown).
+constexpr std::array<Rgb, 12> kPalette{
+    hex(0x4E79A7),  // blue
+    hex(0xF28E2B),  // orange
+    hex(0xE15759),  // red
+    hex(0x59A14F),  // green
+    hex(0xB07AA1),  // mauve
+    hex(0xEDC948),  // yellow
+    hex(0x76B7B2),  // teal
+    hex(0xFF9DA7),  // pink
+    hex(0x9C755F),  // brown
+    hex(0xBCBD22),  // olive
+    hex(0x604E97),  // violet
+    hex(0x882D17),  // reddish brown
+};
+constexpr Rgb kSingle = hex(0xD9D9D9);   // fragments of one polygon
+constexpr Rgb kOutline = hex(0x3C3C3C);  // polygon edges
+constexpr Rgb kBeam = hex(0x141414);     // intact beams
+constexpr Rgb kText = hex(0x202020);
+
+Rgb fragment_colour(const Snapshot& s, std::size_t k) {
+  if (k >= s.fragment.size()) {  // no fragment data: colour by body
+    const std::size_t b = k < s.body.size() ? s.body[k] : 0;
+    return kPalette[b % 2];
+  }
+  const std::int32_t id = s.fragment[k];
+  if (id < 0) return kSingle;
+  const auto uid = static_cast<std::uint32_t>(id);
+  const bool single = uid < s.fragment_size.size() && s.fragment_size[uid] <= 1;
+  if (single) return kSingle;
+  if (uid < kPalette.size()) return kPalette[uid];
+  // Small fragments: greys from 0.48 to 0.74, spread by the golden ratio so that
+  // neighbouring ids differ.
+  const double f = std::fmod(static_cast<double>(uid) * 0.6180339887498949, 1.0);
+  const double g = 0.48 + 0.26 * f;
+  return {g, g, g};
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* p) const { cairo_surface_destroy(p); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* p) const { cairo_destroy(p); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+
+[[noreturn]] void fail(const char* what, const std::filesystem::path& path, const std::string& why) {
+  throw std::runtime_error(std::string(what) + ": cannot write '" + path.string() + "': " + why);
+}
+
+void check(cairo_status_t st, const char* what, const std::filesystem::path& path) {
+  if (st != CAIRO_STATUS_SUCCESS) fail(what, path, cairo_status_to_string(st));
+}
+
+/// A clear message before Cairo's generic "error while writing to output stream".
+void check_folder(const char* what, const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+    fail(what, path, "the folder '" + dir.string() + "' does not exist");
+}
+
+/// The mapping from world (cm) to page (px) and the page size.
+struct Layout {
+  double x0 = 0, y1 = 0;   ///< world left and top edge, margin included
+  double scale = 1;        ///< px per cm
+  double top = 0;          ///< height of the title band (px)
+  double bottom = 0;       ///< height of the band below the world that holds the scale bar (px)
+  double margin_px = 0;    ///< the 4% margin (px)
+  double width = 0, height = 0;
+  double poly_px = 1;      ///< mean polygon size sqrt(mean area) (px)
+  double font = 12;        ///< title font size (px)
+
+  [[nodiscard]] double px(double x) const { return (x - x0) * scale; }
+  [[nodiscard]] double py(double y) const { return top + (y1 - y) * scale; }
+};
+
+double bar_font(const Layout& L) { return std::max(10.0, 0.75 * L.font); }
+
+Layout make_layout(const Snapshot& s, const PictureOptions& opt, const char* what,
+                   const std::filesystem::path& path) {
+  if (opt.width_px < 16 || opt.width_px > 32767)
+    fail(what, path, "the width " + std::to_string(opt.width_px) + " px is not in 16 .. 32767");
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (std::size_t v = 0; v < s.vx.size() && v < s.vy.size(); ++v) {
+    if (!std::isfinite(s.vx[v]) || !std::isfinite(s.vy[v])) continue;
+    xmin = std::min(xmin, s.vx[v]);
+    xmax = std::max(xmax, s.vx[v]);
+    ymin = std::min(ymin, s.vy[v]);
+    ymax = std::max(ymax, s.vy[v]);
+  }
+  if (!(xmin <= xmax)) {  // nothing to draw: a unit box
+    xmin = ymin = -1;
+    xmax = ymax = 1;
+  }
+  double wx = xmax - xmin, wy = ymax - ymin;
+  const double extent = std::max({wx, wy, 1e-12});
+  if (wx < 1e-3 * extent) {  // degenerate: keep a sensible aspect ratio
+    xmin -= 0.5 * extent;
+    xmax += 0.5 * extent;
+  }
+  if (wy < 1e-3 * extent) {
+    ymin -= 0.5 * extent;
+    ymax += 0.5 * extent;
+  }
+  wx = xmax - xmin;
+  wy = ymax - ymin;
+  const double margin = 0.04 * std::max(wx, wy);
+  Layout L;
+  L.x0 = xmin - margin;
+  L.y1 = ymax + margin;
+  L.width = opt.width_px;
+  L.scale = L.width / (wx + 2 * margin);
+  L.font = std::max(11.0, L.width / 55.0);
+  L.top = opt.title.empty() ? 0.0 : std::ceil(1.9 * L.font);
+  L.margin_px = margin * L.scale;
+  L.bottom = std::ceil(std::max(0.0, 2.4 * bar_font(L) - L.margin_px));
+  L.height = std::ceil(L.top + (wy + 2 * margin) * L.scale + L.bottom);
+  if (L.height > 32767) fail(what, path, "the picture would be taller than 32767 px; give a smaller width");
+
+  // Mean polygon size from the shoelace areas.
+  double area = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k + 1 < s.vbeg.size(); ++k) {
+    const std::uint32_t b = s.vbeg[k], e = s.vbeg[k + 1];
+    if (e > s.vx.size() || e > s.vy.size() || e < b + 3) continue;
+    double a2 = 0;
+    for (std::uint32_t v = b; v < e; ++v) {
+      const std::uint32_t w = v + 1 < e ? v + 1 : b;
+      a2 += s.vx[v] * s.vy[w] - s.vx[w] * s.vy[v];
+    }
+    area += std::fabs(0.5 * a2);
+    ++n;
+  }
+  L.poly_px = n > 0 ? std::sqrt(area / static_cast<double>(n)) * L.scale : 0.02 * L.width;
+  return L;
+}
+
+void set(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+/// A round length near a fifth of the world width: 1, 2 or 5 times a power of ten.
+double nice_length(double target) {
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= target) return m * p;
+  return p;
+}
+
+std::string length_label(double cm) {
+  char buf[64];
+  if (cm >= 100.0)
+    std::snprintf(buf, sizeof buf, "%g m", cm / 100.0);
+  else if (cm >= 1.0)
+    std::snprintf(buf, sizeof buf, "%g cm", cm);
+  else if (cm >= 0.1)
+    std::snprintf(buf, sizeof buf, "%g mm", cm * 10.0);
+  else
+    std::snprintf(buf, sizeof buf, "%g um", cm * 1e4);
+  return buf;
+}
+
+void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions& opt) {
+  set(cr, {1, 1, 1});
+  cairo_paint(cr);
+
+  const std::size_t npoly = s.vbeg.empty() ? 0 : s.vbeg.size() - 1;
+  auto polygon_path = [&](std::size_t k) -> bool {
+    const std::uint32_t b = s.vbeg[k], e = s.vbeg[k + 1];
+    if (e > s.vx.size() || e > s.vy.size() || e < b + 3) return false;
+    cairo_new_path(cr);
+    cairo_move_to(cr, L.px(s.vx[b]), L.py(s.vy[b]));
+    for (std::uint32_t v = b + 1; v < e; ++v) cairo_line_to(cr, L.px(s.vx[v]), L.py(s.vy[v]));
+    cairo_close_path(cr);
+    return true;
+  };
+
+  // Fills first, then all outlines on top, so shared edges look the same everywhere.
+  for (std::size_t k = 0; k < npoly; ++k) {
+    if (!polygon_path(k)) continue;
+    set(cr, fragment_colour(s, k));
+    cairo_fill(cr);
+  }
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_width(cr, std::clamp(0.035 * L.poly_px, 0.25, 2.0));
+  set(cr, kOutline);
+  for (std::size_t k = 0; k < npoly; ++k)
+    if (polygon_path(k)) cairo_stroke(cr);
+
+  if (opt.draw_beams && !s.beams.empty()) {
+    cairo_new_path(cr);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_width(cr, std::max(0.08 * L.poly_px, 0.3));
+    set(cr, kBeam, 0.9);
+    for (const auto& [i, j] : s.beams) {
+      if (i >= s.cx.size() || j >= s.cx.size() || i >= s.cy.size() || j >= s.cy.size()) continue;
+      cairo_move_to(cr, L.px(s.cx[i]), L.py(s.cy[i]));
+      cairo_line_to(cr, L.px(s.cx[j]), L.py(s.cy[j]));
+    }
+    cairo_stroke(cr);
+  }
+
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_text_extents_t te;
+
+  if (!opt.title.empty()) {
+    cairo_set_font_size(cr, L.font);
+    cairo_text_extents(cr, opt.title.c_str(), &te);
+    set(cr, kText);
+    cairo_move_to(cr, 0.5 * (L.width - te.width) - te.x_bearing, 0.5 * L.top - (te.y_bearing + 0.5 * te.height));
+    cairo_show_text(cr, opt.title.c_str());
+  }
+
+  // Scale bar in the lower-left corner, below the world box (it never hides a
+  // polygon): a bar of a round length with its label to the right.
+  const double world_w = L.width / L.scale;
+  const double len = nice_length(0.2 * world_w);
+  const double bar = len * L.scale;
+  const double fs = bar_font(L);
+  const std::string label = length_label(len);
+  cairo_set_font_size(cr, fs);
+  cairo_text_extents(cr, label.c_str(), &te);
+  const double thick = std::max(2.0, 0.25 * fs);
+  const double x = L.margin_px;
+  const double ymid = L.height - 1.2 * fs;
+  set(cr, kText);
+  cairo_new_path(cr);
+  cairo_rectangle(cr, x, ymid - 0.5 * thick, bar, thick);
+  cairo_fill(cr);
+  cairo_move_to(cr, x + bar + 0.5 * fs - te.x_bearing, ymid - (te.y_bearing + 0.5 * te.height));
+  cairo_show_text(cr, label.c_str());
+}
+
+}  // namespace
+
+void write_picture_svg(const Snapshot& s, const std::filesystem::path& path, const PictureOptions& opt) {
+  const char* what = "write_picture_svg";
+  check_folder(what, path);
+  const Layout L = make_layout(s, opt, what, path);
+  Surface surf(cairo_svg_surface_create(path.c_str(), L.width, L.height));
+  check(cairo_surface_status(surf.get()), what, path);
+  cairo_svg_surface_set_document_unit(surf.get(), CAIRO_SVG_UNIT_PX);
+  {
+    Context cr(cairo_create(surf.get()));
+    check(cairo_status(cr.get()), what, path);
+    draw(cr.get(), s, L, opt);
+    check(cairo_status(cr.get()), what, path);
+  }
+  cairo_surface_finish(surf.get());  // the SVG is written here
+  check(cairo_surface_status(surf.get()), what, path);
+}
+
+void write_picture_png(const Snapshot& s, const std::filesystem::path& path, const PictureOptions& opt) {
+  const char* what = "write_picture_png";
+  check_folder(what, path);
+  const Layout L = make_layout(s, opt, what, path);
+  Surface surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(L.width), static_cast<int>(L.height)));
+  check(cairo_surface_status(surf.get()), what, path);
+  {
+    Context cr(cairo_create(surf.get()));
+    check(cairo_status(cr.get()), what, path);
+    draw(cr.get(), s, L, opt);
+    check(cairo_status(cr.get()), what, path);
+  }
+  cairo_surface_flush(surf.get());
+  check(cairo_surface_write_to_png(surf.get(), path.c_str()), what, path);
+}
+
+}  // namespace fragsim

@@ -1,0 +1,185 @@
+// VTK XML PolyData (.vtp, ASCII) and ParaView collections (.pvd). Every polygon
+// is one cell with its own points (the polygons are rigid and separate, so no
+// points are shared). Floating-point numbers are written as the shortest text
+// that reads back to the same double (std::to_chars), i.e. at full precision.
+#include "io/vtk.hpp"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace fragsim {
+namespace {
+
+[[noreturn]] void fail(const char* what, const std::filesystem::path& path, const std::string& why) {
+  throw std::runtime_error(std::string(what) + ": cannot write '" + path.string() + "': " + why);
+}
+
+void check_folder(const char* what, const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+    fail(what, path, "the folder '" + dir.string() + "' does not exist");
+}
+
+/// Shortest round-trip text of a double.
+void put(std::string& out, double v) {
+  std::array<char, 32> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  out.append(buf.data(), res.ptr);
+}
+
+template <class Int>
+void put_int(std::string& out, Int v) {
+  std::array<char, 24> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  out.append(buf.data(), res.ptr);
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      case '\'': r += "&apos;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+/// Writes `text` to `path`, checking the open, the write and the close.
+void write_file(const char* what, const std::filesystem::path& path, const std::string& text) {
+  check_folder(what, path);
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) fail(what, path, errno != 0 ? std::strerror(errno) : "cannot open the file");
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) fail(what, path, "writing failed (disk full?)");
+}
+
+/// Items per line in the ASCII arrays.
+constexpr std::size_t kPerLine = 8;
+
+void newline_every(std::string& out, std::size_t k, std::size_t n) {
+  if (k + 1 == n)
+    out += '\n';
+  else
+    out += (k + 1) % kPerLine == 0 ? "\n" : " ";
+}
+
+}  // namespace
+
+void write_vtp(const Snapshot& s, const std::filesystem::path& path) {
+  const char* what = "write_vtp";
+  const std::size_t n = s.vbeg.empty() ? 0 : s.vbeg.size() - 1;
+  const std::size_t np = s.vx.size();
+  auto require = [&](bool ok, const std::string& why) {
+    if (!ok) fail(what, path, "inconsistent snapshot: " + why);
+  };
+  require(s.vy.size() == np, "vx and vy differ in size");
+  require(n == 0 || (s.vbeg.front() == 0 && s.vbeg.back() == np), "vbeg does not span the vertex arrays");
+  for (std::size_t k = 0; k < n; ++k) require(s.vbeg[k] <= s.vbeg[k + 1], "vbeg is not increasing");
+  require(s.fragment.size() == n && s.body.size() == n && s.ux.size() == n && s.uy.size() == n &&
+              s.omega.size() == n,
+          "fragment, body, ux, uy and omega must have one entry per polygon (" + std::to_string(n) + ")");
+
+  std::string o;
+  o.reserve(np * 48 + n * 64 + 1024);
+  o += "<?xml version=\"1.0\"?>\n";
+  o += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+  o += "  <PolyData>\n";
+  o += "    <FieldData>\n";
+  o += "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n";
+  put(o, s.time);
+  o += "\n      </DataArray>\n";
+  o += "    </FieldData>\n";
+  o += "    <Piece NumberOfPoints=\"" + std::to_string(np) +
+       "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(n) +
+       "\">\n";
+
+  o += "      <Points>\n";
+  o += "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t v = 0; v < np; ++v) {
+    put(o, s.vx[v]);
+    o += ' ';
+    put(o, s.vy[v]);
+    o += " 0\n";
+  }
+  o += "        </DataArray>\n";
+  o += "      </Points>\n";
+
+  o += "      <Polys>\n";
+  o += "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t v = 0; v < np; ++v) {
+    put_int(o, v);
+    newline_every(o, v, np);
+  }
+  o += "        </DataArray>\n";
+  o += "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    put_int(o, s.vbeg[k + 1]);
+    newline_every(o, k, n);
+  }
+  o += "        </DataArray>\n";
+  o += "      </Polys>\n";
+
+  o += "      <CellData Scalars=\"fragment\" Vectors=\"velocity\">\n";
+  o += "        <DataArray type=\"Int32\" Name=\"fragment\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    put_int(o, s.fragment[k]);
+    newline_every(o, k, n);
+  }
+  o += "        </DataArray>\n";
+  o += "        <DataArray type=\"UInt8\" Name=\"body\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    put_int(o, static_cast<unsigned>(s.body[k]));
+    newline_every(o, k, n);
+  }
+  o += "        </DataArray>\n";
+  o += "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    put(o, s.ux[k]);
+    o += ' ';
+    put(o, s.uy[k]);
+    o += " 0\n";
+  }
+  o += "        </DataArray>\n";
+  o += "        <DataArray type=\"Float64\" Name=\"omega\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    put(o, s.omega[k]);
+    newline_every(o, k, n);
+  }
+  o += "        </DataArray>\n";
+  o += "      </CellData>\n";
+  o += "    </Piece>\n";
+  o += "  </PolyData>\n";
+  o += "</VTKFile>\n";
+  write_file(what, path, o);
+}
+
+void write_pvd(const std::vector<std::pair<double, std::string>>& entries, const std::filesystem::path& path) {
+  std::string o;
+  o += "<?xml version=\"1.0\"?>\n";
+  o += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+  o += "  <Collection>\n";
+  for (const auto& [t, file] : entries) {
+    o += "    <DataSet timestep=\"";
+    put(o, t);
+    o += "\" group=\"\" part=\"0\" file=\"" + xml_escape(file) + "\"/>\n";
+  }
+  o += "  </Collection>\n";
+  o += "</VTKFile>\n";
+  write_file("write_pvd", path, o);
+}
+
+}  // namespace fragsim

@@ -1,0 +1,224 @@
+// Pictures: SVG and PNG of a small hand-made snapshot.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#include <cairo.h>
+
+#include "io/picture.hpp"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh folder per test (tests may run in parallel processes).
+fs::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_picture_") + info->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// 3 x 3 unit squares, polygon k = 3 j + i covers [i, i+1] x [j, j+1]. Columns 0
+/// and 1 are fragment 0 (6 polygons), column 2 fragment 1 (3 polygons); one beam
+/// joins polygons 0 and 1 (bottom row).
+Snapshot squares() {
+  Snapshot s;
+  s.time = 1e-3;
+  s.vbeg.push_back(0);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const double x = i, y = j;
+      const std::array<double, 8> v{x, y, x + 1, y, x + 1, y + 1, x, y + 1};  // counter-clockwise
+      for (int c = 0; c < 4; ++c) {
+        s.vx.push_back(v[2 * c]);
+        s.vy.push_back(v[2 * c + 1]);
+      }
+      s.vbeg.push_back(static_cast<std::uint32_t>(s.vx.size()));
+      s.cx.push_back(x + 0.5);
+      s.cy.push_back(y + 0.5);
+      s.ux.push_back(0.0);
+      s.uy.push_back(0.0);
+      s.omega.push_back(0.0);
+      s.body.push_back(0);
+      s.fragment.push_back(i < 2 ? 0 : 1);
+    }
+  s.fragment_size = {6, 3};
+  s.beams = {{0u, 1u}};
+  return s;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Png {
+  cairo_surface_t* surf = nullptr;
+  explicit Png(const fs::path& p) : surf(cairo_image_surface_create_from_png(p.c_str())) {}
+  ~Png() { cairo_surface_destroy(surf); }
+  Png(const Png&) = delete;
+  Png& operator=(const Png&) = delete;
+  [[nodiscard]] bool ok() const { return cairo_surface_status(surf) == CAIRO_STATUS_SUCCESS; }
+  [[nodiscard]] int width() const { return cairo_image_surface_get_width(surf); }
+  [[nodiscard]] int height() const { return cairo_image_surface_get_height(surf); }
+  /// (r, g, b) in 0..255 of pixel (x, y), y down.
+  [[nodiscard]] std::array<int, 3> rgb(int x, int y) const {
+    cairo_surface_flush(surf);
+    const unsigned char* data = cairo_image_surface_get_data(surf);
+    const int stride = cairo_image_surface_get_stride(surf);
+    std::uint32_t px = 0;
+    std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
+    return {static_cast<int>((px >> 16) & 0xff), static_cast<int>((px >> 8) & 0xff), static_cast<int>(px & 0xff)};
+  }
+};
+
+/// The pixel of world point (x, y) for the 3 x 3 squares without a title: the
+/// world box [0, 3]^2 with a 4% margin (0.12) on each side, y up.
+std::array<int, 2> pixel_of(double x, double y, int width) {
+  const double scale = width / 3.24;
+  return {static_cast<int>(std::floor((x + 0.12) * scale)), static_cast<int>(std::floor((3.12 - y) * scale))};
+}
+
+bool is_white(std::array<int, 3> c) { return c[0] > 250 && c[1] > 250 && c[2] > 250; }
+bool is_grey(std::array<int, 3> c) { return std::abs(c[0] - c[1]) < 4 && std::abs(c[1] - c[2]) < 4; }
+
+TEST(Picture, SvgIsWritten) {
+  const fs::path d = test_dir();
+  PictureOptions opt;
+  opt.title = "3 x 3 squares, t = 1 ms";
+  write_picture_svg(squares(), d / "p.svg", opt);
+  ASSERT_TRUE(fs::exists(d / "p.svg"));
+  const std::string svg = slurp(d / "p.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("width=\"1400"), std::string::npos) << svg.substr(0, 400);
+  fs::remove_all(d);
+}
+
+TEST(Picture, PngHasSignatureWidthAndAspectRatio) {
+  const fs::path d = test_dir();
+  PictureOptions opt;
+  opt.width_px = 600;
+  write_picture_png(squares(), d / "p.png", opt);
+  const std::string bytes = slurp(d / "p.png");
+  ASSERT_GE(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  Png png(d / "p.png");
+  ASSERT_TRUE(png.ok());
+  EXPECT_EQ(png.width(), 600);
+  // A square world (600 px) plus the band of the scale bar below it.
+  EXPECT_GE(png.height(), 600);
+  EXPECT_LE(png.height(), 640);
+
+  opt.title = "with a title";
+  write_picture_png(squares(), d / "t.png", opt);
+  Png t(d / "t.png");
+  ASSERT_TRUE(t.ok());
+  EXPECT_EQ(t.width(), 600);
+  EXPECT_GT(t.height(), png.height());  // the title band is added on top
+  fs::remove_all(d);
+}
+
+TEST(Picture, FragmentsAreFilledWithDistinctColours) {
+  const fs::path d = test_dir();
+  PictureOptions opt;
+  opt.width_px = 500;
+  write_picture_png(squares(), d / "p.png", opt);
+  Png png(d / "p.png");
+  ASSERT_TRUE(png.ok());
+  // Inside the middle square (fragment 0, the heaviest), away from edges and beams.
+  const auto p0 = pixel_of(1.3, 1.7, opt.width_px);
+  const auto c0 = png.rgb(p0[0], p0[1]);
+  EXPECT_FALSE(is_white(c0));
+  EXPECT_FALSE(is_grey(c0));  // the largest fragments are coloured
+  // The right column, fragment 1, has another colour.
+  const auto p1 = pixel_of(2.3, 1.7, opt.width_px);
+  const auto c1 = png.rgb(p1[0], p1[1]);
+  EXPECT_FALSE(is_white(c1));
+  EXPECT_FALSE(is_grey(c1));
+  EXPECT_GT(std::abs(c0[0] - c1[0]) + std::abs(c0[1] - c1[1]) + std::abs(c0[2] - c1[2]), 60);
+  // The margin is white.
+  const auto corner = png.rgb(png.width() - 3, 2);
+  EXPECT_TRUE(is_white(corner));
+  // The beam from (0.5, 0.5) to (1.5, 0.5) is a dark line.
+  const auto pb = pixel_of(0.8, 0.5, opt.width_px);
+  const auto cb = png.rgb(pb[0], pb[1]);
+  EXPECT_LT(cb[0] + cb[1] + cb[2], 3 * 80);
+  // Without beams the same pixel has the fill colour of fragment 0.
+  opt.draw_beams = false;
+  write_picture_png(squares(), d / "nb.png", opt);
+  Png nb(d / "nb.png");
+  ASSERT_TRUE(nb.ok());
+  const auto cnb = nb.rgb(pb[0], pb[1]);
+  EXPECT_EQ(cnb, nb.rgb(p0[0], p0[1]));
+  fs::remove_all(d);
+}
+
+TEST(Picture, SmallFragmentsAreGrey) {
+  const fs::path d = test_dir();
+  Snapshot s = squares();
+  // Right column: polygon 2 alone (fragment 12, one polygon), 5 and 8 together (fragment 13).
+  s.fragment[2] = 12;
+  s.fragment[5] = 13;
+  s.fragment[8] = 13;
+  s.fragment_size.resize(14, 1);
+  s.fragment_size[1] = 0;
+  s.fragment_size[12] = 1;
+  s.fragment_size[13] = 2;
+  PictureOptions opt;
+  opt.width_px = 500;
+  write_picture_png(s, d / "p.png", opt);
+  Png png(d / "p.png");
+  ASSERT_TRUE(png.ok());
+  const auto p_single = pixel_of(2.3, 0.7, opt.width_px);
+  const auto c_single = png.rgb(p_single[0], p_single[1]);
+  EXPECT_TRUE(is_grey(c_single));
+  EXPECT_GT(c_single[0], 200);  // light grey
+  EXPECT_FALSE(is_white(c_single));
+  const auto p_small = pixel_of(2.3, 1.7, opt.width_px);
+  const auto c_small = png.rgb(p_small[0], p_small[1]);
+  EXPECT_TRUE(is_grey(c_small));
+  EXPECT_GT(c_small[0], 100);  // mid grey
+  EXPECT_LT(c_small[0], 200);
+  fs::remove_all(d);
+}
+
+TEST(Picture, MissingFolderThrowsNamingThePath) {
+  const fs::path bad = fs::temp_directory_path() / "fragsim_no_such_folder_xyz" / "sub" / "p.png";
+  for (const auto& p : {bad, fs::path(bad).replace_extension(".svg")}) {
+    try {
+      if (p.extension() == ".png")
+        write_picture_png(squares(), p);
+      else
+        write_picture_svg(squares(), p);
+      ADD_FAILURE() << "no exception for " << p;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Picture, EmptySnapshotStillGivesAPicture) {
+  const fs::path d = test_dir();
+  write_picture_png(Snapshot{}, d / "e.png");
+  Png png(d / "e.png");
+  ASSERT_TRUE(png.ok());
+  EXPECT_EQ(png.width(), 1400);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace fragsim

@@ -1,0 +1,163 @@
+// VTK output: a .vtp of a two-polygon snapshot and a .pvd collection.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/vtk.hpp"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_vtk_") + info->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::size_t count(const std::string& hay, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
+  return n;
+}
+
+/// The text between the opening tag of the DataArray named `name` and its end.
+std::string array_text(const std::string& xml, const std::string& name) {
+  const std::size_t a = xml.find("Name=\"" + name + "\"");
+  if (a == std::string::npos) return {};
+  const std::size_t b = xml.find('>', a) + 1;
+  const std::size_t e = xml.find("</DataArray>", b);
+  return xml.substr(b, e - b);
+}
+
+template <class T>
+std::vector<T> numbers(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<T> v;
+  T x{};
+  while (in >> x) v.push_back(x);
+  return v;
+}
+
+/// A triangle (fragment 0, body A) and a square (fragment 1, body B), with
+/// coordinates that need all 17 digits.
+Snapshot two_polygons() {
+  Snapshot s;
+  s.time = 1.0 / 3.0 * 1e-3;
+  s.vbeg = {0, 3, 7};
+  s.vx = {0.1, 1.0 / 3.0, 0.0, 2.0, 3.0, 3.0, 2.0};
+  s.vy = {0.0, 0.0, 2.0 / 3.0, 0.0, 0.0, 1.0, 1.0 + 1e-16 * 3};
+  s.cx = {0.144, 2.5};
+  s.cy = {0.222, 0.5};
+  s.ux = {-1234.5678901234567, 250.0};
+  s.uy = {0.1 + 0.2, -7.0};
+  s.omega = {3.0, -0.001};
+  s.body = {0, 1};
+  s.fragment = {0, 1};
+  s.fragment_size = {1, 1};
+  return s;
+}
+
+TEST(Vtk, VtpHasPolysPointsAndCellData) {
+  const fs::path d = test_dir();
+  const Snapshot s = two_polygons();
+  write_vtp(s, d / "s.vtp");
+  const std::string x = slurp(d / "s.vtp");
+  EXPECT_EQ(x.rfind("<?xml", 0), 0u);
+  EXPECT_NE(x.find("<VTKFile type=\"PolyData\""), std::string::npos);
+  EXPECT_NE(x.find("NumberOfPolys=\"2\""), std::string::npos);
+  EXPECT_NE(x.find("NumberOfPoints=\"7\""), std::string::npos);
+  EXPECT_NE(x.find("type=\"Int32\" Name=\"fragment\""), std::string::npos);
+  EXPECT_NE(x.find("type=\"UInt8\" Name=\"body\""), std::string::npos);
+  EXPECT_NE(x.find("type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\""), std::string::npos);
+  EXPECT_NE(x.find("type=\"Float64\" Name=\"omega\""), std::string::npos);
+  EXPECT_EQ(count(x, "<DataArray"), count(x, "</DataArray>"));
+  EXPECT_EQ(count(x, "<DataArray"), 8u);  // TimeValue, Points, connectivity, offsets and 4 cell arrays
+
+  // Points: 3-d, z = 0, exact.
+  const auto pts = numbers<double>(array_text(x, "Points"));
+  ASSERT_EQ(pts.size(), 21u);
+  for (std::size_t v = 0; v < 7; ++v) {
+    EXPECT_EQ(pts[3 * v], s.vx[v]) << v;
+    EXPECT_EQ(pts[3 * v + 1], s.vy[v]) << v;
+    EXPECT_EQ(pts[3 * v + 2], 0.0) << v;
+  }
+  EXPECT_EQ(numbers<long>(array_text(x, "connectivity")), (std::vector<long>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(numbers<long>(array_text(x, "offsets")), (std::vector<long>{3, 7}));
+  EXPECT_EQ(numbers<int>(array_text(x, "fragment")), (std::vector<int>{0, 1}));
+  EXPECT_EQ(numbers<int>(array_text(x, "body")), (std::vector<int>{0, 1}));  // numbers, not characters
+  const auto vel = numbers<double>(array_text(x, "velocity"));
+  EXPECT_EQ(vel, (std::vector<double>{-1234.5678901234567, 0.1 + 0.2, 0.0, 250.0, -7.0, 0.0}));
+  EXPECT_EQ(numbers<double>(array_text(x, "omega")), (std::vector<double>{3.0, -0.001}));
+  EXPECT_EQ(numbers<double>(array_text(x, "TimeValue")), (std::vector<double>{s.time}));
+  fs::remove_all(d);
+}
+
+TEST(Vtk, EmptySnapshotIsAValidFile) {
+  const fs::path d = test_dir();
+  write_vtp(Snapshot{}, d / "e.vtp");
+  const std::string x = slurp(d / "e.vtp");
+  EXPECT_NE(x.find("NumberOfPolys=\"0\""), std::string::npos);
+  EXPECT_NE(x.find("NumberOfPoints=\"0\""), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(Vtk, InconsistentSnapshotThrows) {
+  const fs::path d = test_dir();
+  Snapshot s = two_polygons();
+  s.fragment.pop_back();
+  EXPECT_THROW(write_vtp(s, d / "bad.vtp"), std::runtime_error);
+  fs::remove_all(d);
+}
+
+TEST(Vtk, PvdListsTheEntries) {
+  const fs::path d = test_dir();
+  const std::vector<std::pair<double, std::string>> e{
+      {0.0, "vtk/state_00000.vtp"}, {1.0 / 3.0, "vtk/state_00001.vtp"}, {2.5e-3, "vtk/final & last.vtp"}};
+  write_pvd(e, d / "states.pvd");
+  const std::string x = slurp(d / "states.pvd");
+  EXPECT_NE(x.find("<VTKFile type=\"Collection\""), std::string::npos);
+  EXPECT_EQ(count(x, "<DataSet "), 3u);
+  EXPECT_NE(x.find("timestep=\"0\" group=\"\" part=\"0\" file=\"vtk/state_00000.vtp\""), std::string::npos) << x;
+  EXPECT_NE(x.find("timestep=\"0.3333333333333333\""), std::string::npos) << x;
+  EXPECT_NE(x.find("file=\"vtk/state_00001.vtp\""), std::string::npos);
+  EXPECT_NE(x.find("file=\"vtk/final &amp; last.vtp\""), std::string::npos);
+  EXPECT_LT(x.find("state_00000"), x.find("state_00001"));  // in the given order
+  fs::remove_all(d);
+}
+
+TEST(Vtk, MissingFolderThrowsNamingThePath) {
+  const fs::path dir = fs::temp_directory_path() / "fragsim_no_such_folder_vtk";
+  fs::remove_all(dir);
+  const fs::path vtp = dir / "s.vtp", pvd = dir / "s.pvd";
+  try {
+    write_vtp(two_polygons(), vtp);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(vtp.string()), std::string::npos) << e.what();
+  }
+  try {
+    write_pvd({{0.0, "a.vtp"}}, pvd);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(pvd.string()), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fragsim
