@@ -12,7 +12,9 @@
 #include <stdexcept>
 #include <string>
 
-#include <cairo.h>
+// Through its folder: the test target has no cairo include path of its own (cairo
+// reaches it only as a link dependency of fragsim_lib).
+#include <cairo/cairo.h>
 
 #include "io/picture.hpp"
 
