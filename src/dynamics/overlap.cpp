@@ -22,8 +22,10 @@
 //     shared part keeps the tag of i, so its ends are the crossings.
 #include "dynamics/overlap.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 namespace fragsim {
 
@@ -34,6 +36,8 @@ namespace {
 constexpr int kBuf = 2 * kMaxPolyVerts + 4;
 
 // Edge tags: the polygon the edge leaving a vertex of the clip polygon lies on.
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 constexpr unsigned char kEdgeOfJ = 0;
 constexpr unsigned char kEdgeOfI = 1;
 
@@ -46,36 +50,80 @@ struct OnesTable {
 // Tags of the unclipped polygon i: every edge is an edge of i.
 constexpr OnesTable kAllEdgesOfI{};
 
-/// True when all vertices of b lie on the outer side (>= 0) of the edge of a whose
-/// unit outward normal has the largest dot product with (dx, dy).
-/// Edge k runs from vertex k-1 to vertex k; for a counter-clockwise polygon its
-/// outward normal is (ey, -ex). Comparing s/|e| without a square root: s|s|/|e|^2
-/// is monotone in s/|e|, and the comparison is cross-multiplied to avoid division.
-inline bool sat_separates(const double* ax, const double* ay, int na, double dx, double dy,
-                          const double* bx, const double* by, int nb) {
-  int best = 0;
-  double best_q = 0.0, best_l2 = 1.0;
-  double px = ax[na - 1], py = ay[na - 1];
-  for (int k = 0; k < na; ++k) {
-    const double ex = ax[k] - px, ey = ay[k] - py;
-    const double s = ey * dx - ex * dy;
-    const double q = s * std::fabs(s);
-    const double l2 = ex * ex + ey * ey;
-    const bool better = (k == 0) | (q * best_l2 > best_q * l2);
-    best = better ? k : best;
-    best_q = better ? q : best_q;
-    best_l2 = better ? l2 : best_l2;
-    px = ax[k];
-    py = ay[k];
+/// Result of the separating-axis test of one polygon's edges against the other
+/// polygon's vertices.
+struct SatAxis {
+  int to = -1;      ///< the chosen edge runs from vertex to - 1 to vertex to; -1: separated
+  double lo = 0.0;  ///< with sides stored: least side of b's vertices for that edge's line
+  double hi = 0.0;  ///< with sides stored: greatest side
+};
+
+/// The edge of a whose unit outward normal has the largest dot product with
+/// (dx, dy), and whether all vertices of b lie on its outer side (>= 0).
+///
+/// The unit outward normals of a convex polygon turn monotonically, and (dx, dy)
+/// lies in the normal cone of a's support vertex in that direction, so the best
+/// edge is one of the two edges at the support vertex: a running maximum (short
+/// dependency chain) plus one comparison, instead of an argmax over ratios.
+/// For a counter-clockwise polygon the outward normal of edge a -> b is
+/// (ey, -ex); comparing s/|e| without a square root, s|s|/|e|^2 is monotone in
+/// s/|e| and the comparison is cross-multiplied.
+///
+/// With kStoreSides, side[m] receives the clipping side of b's vertex m for that
+/// edge, cross(e, v - a) = -(outward distance times |e|), bit for bit what the
+/// clipping loop would compute (IEEE a - b == -(b - a)), so the first clip
+/// step needs no side pass of its own.
+template <bool kStoreSides>
+inline SatAxis sat_axis(const double* ax, const double* ay, int na, double dx, double dy,
+                        const double* bx, const double* by, int nb, double* side) {
+  int top = 0;
+  double best = ax[0] * dx + ay[0] * dy;
+  for (int k = 1; k < na; ++k) {
+    const double h = ax[k] * dx + ay[k] * dy;
+    top = h > best ? k : top;
+    best = std::max(best, h);
   }
-  const int prev = (best == 0 ? na : best) - 1;
-  const double x0 = ax[prev], y0 = ay[prev];
-  const double nx = ay[best] - y0, ny = -(ax[best] - x0);
+  const int prev = (top == 0 ? na : top) - 1;
+  const int next = (top + 1 == na ? 0 : top + 1);
+  // Edge prev -> top and edge top -> next.
+  const double e1x = ax[top] - ax[prev], e1y = ay[top] - ay[prev];
+  const double e2x = ax[next] - ax[top], e2y = ay[next] - ay[top];
+  const double s1 = e1y * dx - e1x * dy, s2 = e2y * dx - e2x * dy;
+  const bool second = s2 * std::fabs(s2) * (e1x * e1x + e1y * e1y) >
+                      s1 * std::fabs(s1) * (e2x * e2x + e2y * e2y);
+  // Select by index, not by value: the choice is data-dependent and a branch
+  // here would be mispredicted half the time.
+  const int pick = -static_cast<int>(second);  // all ones when second
+  const int from = prev ^ ((prev ^ top) & pick);
+  const int to = top ^ ((top ^ next) & pick);
+  const double x0 = ax[from], y0 = ay[from];
+  const double nx = ay[to] - y0, ny = x0 - ax[to];
   // Rounding note: for a vertex of b equal to an end of this edge, the products
   // below cancel exactly, so an exactly shared edge gives exactly 0.
-  bool all_out = true;
-  for (int m = 0; m < nb; ++m) all_out &= (nx * (bx[m] - x0) + ny * (by[m] - y0) >= 0.0);
-  return all_out;
+  SatAxis r;
+  if constexpr (kStoreSides) {
+    double lo = kInf, hi = -kInf;
+    for (int m = 0; m < nb; ++m) {
+      const double s = -(nx * (bx[m] - x0) + ny * (by[m] - y0));
+      side[m] = s;
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    r.to = hi <= 0.0 ? -1 : to;
+    r.lo = lo;
+    r.hi = hi;
+  } else {
+    // Two accumulators: half the dependency chain.
+    double lo0 = kInf, lo1 = kInf;
+    int m = 0;
+    for (; m + 1 < nb; m += 2) {
+      lo0 = std::min(lo0, nx * (bx[m] - x0) + ny * (by[m] - y0));
+      lo1 = std::min(lo1, nx * (bx[m + 1] - x0) + ny * (by[m + 1] - y0));
+    }
+    if (m < nb) lo0 = std::min(lo0, nx * (bx[m] - x0) + ny * (by[m] - y0));
+    r.to = std::min(lo0, lo1) >= 0.0 ? -1 : to;
+  }
+  return r;
 }
 
 /// Twice the signed area of a polygon, relative to (rx, ry).
@@ -101,36 +149,60 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   const double dx = cjx - cix, dy = cjy - ciy;
 
   // 1. Separating-axis rejection.
-  if (sat_separates(xi, yi, ni, dx, dy, xj, yj, nj)) return false;
-  if (sat_separates(xj, yj, nj, -dx, -dy, xi, yi, ni)) return false;
+  double side[kBuf];
+  if (sat_axis<false>(xi, yi, ni, dx, dy, xj, yj, nj, nullptr).to < 0) return false;
+  const SatAxis sj = sat_axis<true>(xj, yj, nj, -dx, -dy, xi, yi, ni, side);
+  if (sj.to < 0) return false;
 
   // 2. Clip i by j. `cur*` point at the current polygon: the input arrays until
   // the first clip line that cuts, then one of the two ping-pong buffers.
   double bufx[2][kBuf], bufy[2][kBuf];
   unsigned char buft[2][kBuf];
-  double side[kBuf];
   const double* cx = xi;
   const double* cy = yi;
   const unsigned char* ct = kAllEdgesOfI.v;
   int n = ni;
   int dst = 0;
 
-  double ax = xj[nj - 1], ay = yj[nj - 1];
-  for (int k = 0; k < nj; ++k) {
+  // Circumradius of i about c_i: a clip line that leaves the whole circle
+  // inside cannot cut i, and is skipped without looking at the vertices. For
+  // neighbours in contact this skips about half of j's edges.
+  double ri2 = 0.0;
+  for (int m = 0; m < ni; ++m) {
+    const double ux = xi[m] - cix, uy = yi[m] - ciy;
+    ri2 = std::max(ri2, ux * ux + uy * uy);
+  }
+
+  // Start with the edge of j that faces i, found by the SAT, which has left
+  // the sides of i's vertices for it in `side`. For a slight overlap it cuts i
+  // down to a sliver at once, and the later lines then work on few vertices.
+  int k = sj.to;
+  double ax = xj[(k == 0 ? nj : k) - 1], ay = yj[(k == 0 ? nj : k) - 1];
+  for (int r = 0; r < nj; ++r, k = (k + 1 == nj ? 0 : k + 1)) {
     // Clip edge a -> b of j; inside is the left side, cross(b - a, p - a) >= 0.
     const double bx = xj[k], by = yj[k];
     const double ex = bx - ax, ey = by - ay;
-    int n_in = 0, n_pos = 0;
-    for (int m = 0; m < n; ++m) {
-      const double s = ex * (cy[m] - ay) - ey * (cx[m] - ax);
-      side[m] = s;
-      n_in += (s >= 0.0);
-      n_pos += (s > 0.0);
+    double lo = sj.lo, hi = sj.hi;  // extreme sides
+    if (r > 0) {
+      const double sc_i = ex * (ciy - ay) - ey * (cix - ax);  // |e| times the distance of c_i
+      if (sc_i > 0.0 && sc_i * sc_i > ri2 * (ex * ex + ey * ey)) {
+        ax = bx;
+        ay = by;
+        continue;
+      }
+      lo = kInf;
+      hi = -kInf;
+      for (int m = 0; m < n; ++m) {
+        const double s = ex * (cy[m] - ay) - ey * (cx[m] - ax);
+        side[m] = s;
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
     }
     ax = bx;
     ay = by;
-    if (n_in == n) continue;     // the line does not cut: nothing to do
-    if (n_pos == 0) return false; // nothing strictly inside: zero area
+    if (lo >= 0.0) continue;     // the line does not cut: nothing to do
+    if (hi <= 0.0) return false; // nothing strictly inside: zero area
 
     double* ox = bufx[dst];
     double* oy = bufy[dst];
@@ -148,15 +220,15 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
         const double t = sp / (sp - sc);
         ox[o] = cx[p] + t * (cx[m] - cx[p]);
         oy[o] = cy[p] + t * (cy[m] - cy[p]);
-        ot[o] = in_c ? ct[p] : kEdgeOfJ;
+        static_assert(kEdgeOfJ == 0 && kEdgeOfI == 1);
+        ot[o] = static_cast<unsigned char>(ct[p] & -static_cast<int>(in_c));  // in_c ? ct[p] : kEdgeOfJ
         ++o;
       }
-      if (in_c) {
-        ox[o] = cx[m];
-        oy[o] = cy[m];
-        ot[o] = ct[m];
-        ++o;
-      }
+      // Vertex m: written always, kept only when inside (no branch).
+      ox[o] = cx[m];
+      oy[o] = cy[m];
+      ot[o] = ct[m];
+      o += in_c;
       p = m;
       sp = sc;
     }
@@ -185,9 +257,11 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   // Touching polygons (an exactly shared edge or corner, or one that differs by
   // round-off) give a sliver of round-off size: no contact. The overlap is a
   // subset of both polygons, hence no larger than the smaller one: passing the
-  // test against i's area is enough, and j's area is only needed when it fails.
+  // test against an upper bound of i's area (its circumscribed disc) is enough;
+  // the exact areas are only needed when that fails.
   constexpr double kRelTiny = 1e-14;
-  if (!(area > kRelTiny * 0.5 * twice_area(xi, yi, ni, cix, ciy)) &&
+  if (!(area > kRelTiny * std::numbers::pi * ri2) &&
+      !(area > kRelTiny * 0.5 * twice_area(xi, yi, ni, cix, ciy)) &&
       !(area > kRelTiny * 0.5 * twice_area(xj, yj, nj, cjx, cjy)))
     return false;
 

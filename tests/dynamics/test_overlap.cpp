@@ -255,10 +255,14 @@ TEST(ConvexOverlap, SwapSymmetry) {
     EXPECT_NEAR(a.area, b.area, 1e-13);
     EXPECT_NEAR(a.cx, b.cx, 1e-13);
     EXPECT_NEAR(a.cy, b.cy, 1e-13);
-    EXPECT_NEAR(a.nx, -b.nx, 1e-12);
-    EXPECT_NEAR(a.ny, -b.ny, 1e-12);
+    // The two orders compute the crossing points by different intersections,
+    // so a short chord carries a relative round-off of about eps / chord into
+    // the normal and into delta = area / chord.
+    const double tol_n = 1e-12 + (a.chord > 0.0 ? 1e-14 / a.chord : 0.0);
+    EXPECT_NEAR(a.nx, -b.nx, tol_n);
+    EXPECT_NEAR(a.ny, -b.ny, tol_n);
     EXPECT_NEAR(a.chord, b.chord, 1e-12);
-    EXPECT_NEAR(a.delta, b.delta, 1e-12);
+    EXPECT_NEAR(a.delta, b.delta, 1e-12 * (1.0 + a.delta));
     const ContactForce fa = elastic_contact(a, i.cx, i.cy, j.cx, j.cy, 1.0, 1.0);
     const ContactForce fb = elastic_contact(b, j.cx, j.cy, i.cx, i.cy, 1.0, 1.0);
     EXPECT_NEAR(fa.fx, -fb.fx, 1e-12);
