@@ -38,6 +38,10 @@ constexpr int kBuf = 2 * kMaxPolyVerts + 4;
 // Edge tags: the polygon the edge leaving a vertex of the clip polygon lies on.
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// No contact when the overlap area is at most this fraction of the smaller
+// polygon's area: touching neighbours give slivers of round-off size.
+constexpr double kRelTiny = 1e-14;
+
 constexpr unsigned char kEdgeOfJ = 0;
 constexpr unsigned char kEdgeOfI = 1;
 
@@ -183,7 +187,22 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
     const double bx = xj[k], by = yj[k];
     const double ex = bx - ax, ey = by - ay;
     double lo = sj.lo, hi = sj.hi;  // extreme sides
-    if (r > 0) {
+    if (r == 0) {
+      // Touching neighbours (a shared edge equal up to round-off) end here
+      // instead of after the whole clip. The overlap lies in i, inside the disc
+      // of radius r_i about c_i, and in the strip of width hi / |e| along this
+      // line, so its area is at most 2 r_i hi / |e|: when that is below the
+      // no-contact threshold of step 3, stop. The first test is a cheap
+      // necessary condition (pi r_i^2 bounds the area of i from above).
+      const double l2 = ex * ex + ey * ey;
+      const double bound2 = 4.0 * ri2 * hi * hi;  // (2 r_i hi)^2
+      const double api = std::numbers::pi * ri2;
+      if (bound2 <= kRelTiny * kRelTiny * api * api * l2) {
+        const double amin = 0.5 * std::min(twice_area(xi, yi, ni, cix, ciy),
+                                           twice_area(xj, yj, nj, cjx, cjy));
+        if (bound2 <= kRelTiny * kRelTiny * amin * amin * l2) return false;
+      }
+    } else {
       const double sc_i = ex * (ciy - ay) - ey * (cix - ax);  // |e| times the distance of c_i
       if (sc_i > 0.0 && sc_i * sc_i > ri2 * (ex * ex + ey * ey)) {
         ax = bx;
@@ -259,7 +278,6 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   // subset of both polygons, hence no larger than the smaller one: passing the
   // test against an upper bound of i's area (its circumscribed disc) is enough;
   // the exact areas are only needed when that fails.
-  constexpr double kRelTiny = 1e-14;
   if (!(area > kRelTiny * std::numbers::pi * ri2) &&
       !(area > kRelTiny * 0.5 * twice_area(xi, yi, ni, cix, ciy)) &&
       !(area > kRelTiny * 0.5 * twice_area(xj, yj, nj, cjx, cjy)))

@@ -334,6 +334,41 @@ TEST(ConvexOverlap, RoundOffTouchingGivesFalse) {
   }
 }
 
+TEST(ConvexOverlap, ThinOverlapThreshold) {
+  // The no-contact threshold is 1e-14 of the smaller area: a real but thin
+  // overlap is kept (and exact), a round-off sized one is not.
+  const Poly i = rect(0.0, 0.0, 1.0, 1.0);
+  Overlap ov;
+  for (double d : {1e-6, 1e-10, 1e-12}) {
+    const Poly j = rect(1.0 - d, 0.0, 2.0 - d, 1.0);
+    ASSERT_TRUE(overlap(i, j, ov)) << "d " << d;
+    EXPECT_NEAR(ov.area, d, 1e-15) << "d " << d;
+    EXPECT_NEAR(ov.nx, 1.0, 1e-15);
+    ASSERT_TRUE(overlap(j, i, ov)) << "d " << d;
+    EXPECT_NEAR(ov.area, d, 1e-15) << "d " << d;
+  }
+  for (double d : {1e-15, 2e-16}) {
+    const Poly j = rect(1.0 - d, 0.0, 2.0 - d, 1.0);
+    EXPECT_FALSE(overlap(i, j, ov)) << "d " << d;
+    EXPECT_FALSE(overlap(j, i, ov)) << "d " << d;
+  }
+  // Rotated and far from the origin, through the clipping rather than the SAT.
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  auto place = [&](Poly p) {
+    for (int k = 0; k < p.n(); ++k) {
+      const double x = p.x[k], y = p.y[k];
+      p.x[k] = 40.0 + c * x - s * y;
+      p.y[k] = -7.0 + s * x + c * y;
+    }
+    set_centroid(p);
+    return p;
+  };
+  const Poly ir = place(i);
+  const Poly jr = place(rect(1.0 - 1e-9, 0.2, 2.0 - 1e-9, 1.2));
+  ASSERT_TRUE(overlap(ir, jr, ov));
+  EXPECT_NEAR(ov.area, 0.8e-9, 1e-14);
+}
+
 TEST(ConvexOverlap, ContainmentIsDegenerate) {
   const Poly big = regular(6, 2.0, 0.0, 0.0);
   const Poly small = regular(4, 0.3, 0.4, 0.3, 0.2);
