@@ -54,7 +54,7 @@ if(FRAGSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE FRAGSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(fragsim_tests ${FRAGSIM_TEST_SOURCES})
-  target_link_libraries(fragsim_tests PRIVATE fragsim_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(fragsim_tests PRIVATE fragsim_lib GTest::gmock GTest::gtest GTest::gtest_main)
   target_include_directories(fragsim_tests PRIVATE src tests)
   target_compile_definitions(fragsim_tests PRIVATE
     FRAGSIM_BINARY="$<TARGET_FILE:fragsim>" FRAGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

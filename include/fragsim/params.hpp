@@ -51,7 +51,7 @@ struct RunDef {
   double dt = 0.0;         ///< time step (unit: s, >= 0; 0 means automatic); above the estimate is refused
   double t_quiet = 0.0;    ///< quiet time that ends a run (unit: s, >= 0; 0 means max(500 dt, 3 * 2R/c))
   double t_cap = 0.0;      ///< cap on simulated time (unit: s, >= 0; 0 means 40 * 2R/c)
-  double ledger_tol = 0.05;///< relative ledger error that counts as a blown-up run (unit: -, > 0)
+  double ledger_tol = 0.2; ///< growth of the total energy above E_0, over E_0, that counts as a blow-up (unit: -, > 0)
   int sample_every = 0;    ///< steps between energy samples (unit: steps, >= 0; 0 means 50 samples per 2R/c)
   int snapshots = 0;       ///< VTK snapshots per wave-crossing time 2R/c (unit: -, >= 0; 0 means none)
 };

@@ -130,12 +130,41 @@ EnergySample sample_of(const Ledger& l, std::uint32_t broken) {
 }
 
 /// True when some contact joins polygons of different fragments.
-bool fragments_touch(const World& w) {
-  const Components comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+bool fragments_touch(const World& w, const Components& comp) {
   for (const auto& [i, j] : w.contacts) {
     if (comp.label[i] != comp.label[j]) return true;
   }
   return false;
+}
+
+/// True when two different fragments that have polygons near each other (bounding
+/// circles overlapping) close on each other: their centres of mass approach. Fragment
+/// velocities, not polygon velocities, so that vibrations of a fragment do not count.
+bool fragments_closing(const World& w, const Components& comp) {
+  const Polygons& P = w.poly;
+  std::vector<double> m(comp.count, 0.0), x(comp.count, 0.0), y(comp.count, 0.0), vx(comp.count, 0.0),
+      vy(comp.count, 0.0);
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const auto f = comp.label[k];
+    m[f] += P.m[k];
+    x[f] += P.m[k] * P.x[k];
+    y[f] += P.m[k] * P.y[k];
+    vx[f] += P.m[k] * P.vx[k];
+    vy[f] += P.m[k] * P.vy[k];
+  }
+  for (std::size_t f = 0; f < comp.count; ++f) {
+    x[f] /= m[f];
+    y[f] /= m[f];
+    vx[f] /= m[f];
+    vy[f] /= m[f];
+  }
+  bool closing = false;
+  w.for_each_near_pair([&](std::uint32_t i, std::uint32_t j) {
+    const auto f = comp.label[i], g = comp.label[j];
+    if (f == g) return;
+    closing = closing || (vx[g] - vx[f]) * (x[g] - x[f]) + (vy[g] - vy[f]) * (y[g] - y[f]) < 0.0;
+  });
+  return closing;
 }
 
 }  // namespace
@@ -170,20 +199,25 @@ RunResult Collision::run(const RunHooks& hooks) {
   w.compute_forces();
   std::size_t n_breaks_seen = w.breaks.size();
   double last_break = 0.0;
+  double last_touch = 0.0;  // last check at which two fragments touched
   auto record = [&]() {
     const Ledger l = w.ledger(E_0_);
     const EnergySample s = sample_of(l, static_cast<std::uint32_t>(w.breaks.size()));
     r.energy.push_back(s);
     const double rel = l.rel_error();
     r.max_rel_error = std::max(r.max_rel_error, rel);
-    if (!std::isfinite(l.K) || !std::isfinite(l.total()) || rel > rd.ledger_tol) {
+    // Runaway energy: the terms add up to more than E_0 by more than the tolerance. (The
+    // contact term U_c of MODEL.md section 4 is an estimate that runs low while bodies
+    // are pressed together, so a deficit is expected and is not a blow-up.)
+    const double excess = E_0_ > 0 ? (l.total() - E_0_) / E_0_ : 0.0;
+    if (!std::isfinite(l.K) || !std::isfinite(l.total()) || excess > rd.ledger_tol) {
       std::ostringstream m;
       m.precision(4);
       m << "the simulation blew up at t = " << w.time << " s (step " << w.steps << "): ";
       if (!std::isfinite(l.K)) {
         m << "the kinetic energy is not a number";
       } else {
-        m << "the energy ledger is off by " << 100.0 * rel << "% of E_0, past run.ledger_tol = " << rd.ledger_tol;
+        m << "the energy has grown by " << 100.0 * excess << "% of E_0, past run.ledger_tol = " << rd.ledger_tol;
       }
       m << ". The time step dt = " << w.dt << " s is probably too large for this state: reduce run.c_dt (now "
         << rd.c_dt << "), e.g. --set run.c_dt=" << rd.c_dt / 2.0 << (rd.dt > 0 ? ", or remove run.dt" : "") << ".";
@@ -209,10 +243,17 @@ RunResult Collision::run(const RunHooks& hooks) {
       hooks.on_snapshot(take_snapshot(w));
       next_snapshot += snapshot_interval;
     }
-    if (w.steps % check_every == 0 && r.first_contact >= 0.0 && w.time - last_break >= t_quiet_ &&
-        !fragments_touch(w)) {
-      relaxed = true;
-      break;
+    if (w.steps % check_every == 0 && r.first_contact >= 0.0) {
+      // Relaxed: no break and no contact between different fragments during the last
+      // t_quiet, and no two nearby fragments closing on each other. The last two keep a
+      // run from ending while two vibrating bodies are apart for a moment but still
+      // approaching (MODEL.md section 7 asks only that no fragments touch).
+      const Components comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+      if (w.bodies_touch || fragments_touch(w, comp)) last_touch = w.time;
+      if (w.time - last_break >= t_quiet_ && w.time - last_touch >= t_quiet_ && !fragments_closing(w, comp)) {
+        relaxed = true;
+        break;
+      }
     }
     if (w.time >= t_cap_) break;
     if (hooks.on_progress && (w.steps & 255u) == 0) {
@@ -222,7 +263,7 @@ RunResult Collision::run(const RunHooks& hooks) {
         Progress p;
         p.time = w.time;
         p.t_cap = t_cap_;
-        p.earliest_end = std::max(last_break, r.first_contact) + t_quiet_;
+        p.earliest_end = std::max({last_break, last_touch, r.first_contact}) + t_quiet_;
         p.steps = w.steps;
         p.broken = static_cast<std::uint32_t>(w.breaks.size());
         p.wall = std::chrono::duration<double>(now - wall0).count();

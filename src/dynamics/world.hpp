@@ -96,6 +96,13 @@ class World {
   void broad_phase();          ///< bin centroids into the hashed grid
   void contact_pass();         ///< candidate pairs -> overlaps -> contact forces
 
+  /// Calls f(i, j) for every pair whose bounding circles overlap in the state of the last
+  /// compute_forces (the broad phase's candidates).
+  template <class F>
+  void for_each_near_pair(F&& f) const {
+    broad_.for_each_candidate(poly.x.data(), poly.y.data(), poly.r_bound.data(), f);
+  }
+
  private:
   void apply_breaks();
   double dt_estimate_ = 0.0;

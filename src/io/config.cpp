@@ -102,10 +102,10 @@ const std::array kKeys{
     KeyDesc{FRAGSIM_FIELD(run, t_cap), ge(0), kNone, "", "s", "cap on simulated time",
             "0 means 40 * 2R/c"},
     KeyDesc{FRAGSIM_FIELD(run, ledger_tol), gt(0), kNone, "", "-",
-            "relative energy-ledger error that counts as a blown-up run", ""},
+            "growth of the total energy above E_0, over E_0, that counts as a blow-up", ""},
     KeyDesc{FRAGSIM_FIELD(run, sample_every), ge(0), kNone, "", "steps",
-            "steps between energy samples", "0 means automatic (about 400 samples per 2R/c)"},
-    KeyDesc{FRAGSIM_FIELD(run, snapshots), ge(0), kNone, "", "-", "number of VTK snapshots",
+            "steps between energy samples", "0 means 50 samples per 2R/c"},
+    KeyDesc{FRAGSIM_FIELD(run, snapshots), ge(0), kNone, "", "-", "VTK snapshots per wave-crossing time 2R/c",
             "0 means none"},
 };
 #undef FRAGSIM_FIELD

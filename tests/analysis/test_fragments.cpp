@@ -49,7 +49,7 @@ TEST(Fragments, RankedByMassAndMassesSum) {
   const BodyGeometry a = scenes::square_row(5), b = scenes::square_row(3);
   const BodyPlacement p[] = {{&a, {0, 0}, {1, 0}}, {&b, {0, 5}, {-1, 0}}};
   World w(p, MaterialDef{});
-  w.poly.x[1] -= 0.1;  // beam 0 of body A stretched 10 %: breaks, leaving {0} and {1..4}
+  w.poly.x[0] -= 0.1;  // beam 0 of body A stretched 10 %: breaks, leaving {0} and {1..4}
   w.compute_forces();
   const FragmentSet f = find_fragments(w);
   ASSERT_EQ(f.fragments.size(), 3u);
