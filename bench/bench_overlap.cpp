@@ -5,7 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstddef>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace {
 
@@ -94,5 +97,79 @@ void BM_ConvexOverlap_HexRoundOffTouching(benchmark::State& state) {
   run(state, a, b);
 }
 BENCHMARK(BM_ConvexOverlap_HexRoundOffTouching);
+
+// (e) A stream of 1024 different pairs, as in a step of the simulation: jittered
+// hexagons at random orientations, centre distance 95% to 100% of the
+// flat-to-flat contact distance (almost all overlap). Unlike the fixed pairs
+// above, the branch predictor cannot learn one path; time is per pair.
+struct PairSet {
+  std::vector<Hex> a, b;
+};
+
+Hex jittered_hexagon(double cx, double cy, double phi, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> jit(-0.1, 0.1);
+  Hex h{};
+  double a2 = 0.0, sx = 0.0, sy = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double t = phi + std::numbers::pi / 3 * k + jit(rng);
+    h.x[k] = cx + std::cos(t);
+    h.y[k] = cy + std::sin(t);
+  }
+  for (int k = 0; k < 6; ++k) {
+    const int l = (k + 1) % 6;
+    const double c = h.x[k] * h.y[l] - h.x[l] * h.y[k];
+    a2 += c;
+    sx += c * (h.x[k] + h.x[l]);
+    sy += c * (h.y[k] + h.y[l]);
+  }
+  h.cx = sx / (3.0 * a2);
+  h.cy = sy / (3.0 * a2);
+  return h;
+}
+
+PairSet random_pairs(double dist_lo, double dist_hi) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PairSet p;
+  for (int k = 0; k < 1024; ++k) {
+    const double phi = 2.0 * std::numbers::pi * u(rng), dir = 2.0 * std::numbers::pi * u(rng);
+    const double dist = std::sqrt(3.0) * (dist_lo + (dist_hi - dist_lo) * u(rng));
+    p.a.push_back(jittered_hexagon(10.0, 20.0, phi, rng));
+    p.b.push_back(jittered_hexagon(10.0 + dist * std::cos(dir), 20.0 + dist * std::sin(dir),
+                                   phi + 0.3 * u(rng), rng));
+  }
+  return p;
+}
+
+void run_set(benchmark::State& state, const PairSet& p) {
+  Overlap ov;
+  std::size_t hits = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < p.a.size(); ++k) {
+      const Hex& a = p.a[k];
+      const Hex& b = p.b[k];
+      hits += fragsim::convex_overlap(a.x, a.y, 6, a.cx, a.cy, b.x, b.y, 6, b.cx, b.cy, ov);
+      benchmark::DoNotOptimize(ov);
+    }
+  }
+  const double pairs = static_cast<double>(state.iterations()) * static_cast<double>(p.a.size());
+  state.counters["overlapping"] = static_cast<double>(hits) / pairs;
+  state.counters["per_pair"] =
+      benchmark::Counter(pairs, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ConvexOverlap_HexRandomNearContact(benchmark::State& state) {
+  static const PairSet p = random_pairs(0.95, 1.0);
+  run_set(state, p);
+}
+BENCHMARK(BM_ConvexOverlap_HexRandomNearContact);
+
+// (f) Candidate pairs of a broad phase: centre distance 90% to 120% of contact,
+// about half of them separated.
+void BM_ConvexOverlap_HexRandomCandidates(benchmark::State& state) {
+  static const PairSet p = random_pairs(0.9, 1.2);
+  run_set(state, p);
+}
+BENCHMARK(BM_ConvexOverlap_HexRandomCandidates);
 
 }  // namespace

@@ -2,29 +2,42 @@
 //
 // convex_overlap is the hottest function of the simulator: it runs for every
 // candidate pair of every step. It is allocation-free (fixed stack buffers), has
-// no library calls on the rejection path and only one division per crossing.
+// no library calls before the final normal, and one division per crossing point.
 //
 // Stages:
 //  1. Separating-axis rejection, one axis per polygon: the edge of i whose unit
 //     outward normal points most towards c_j, and the same for j. Vertices on the
 //     edge line count as separated (>= 0), so polygons that share an edge exactly
 //     are rejected here whenever the shared edge is the one chosen.
-//  2. Sutherland-Hodgman clipping of i by the half-planes of j's edges. A clip
-//     line that leaves every vertex inside is skipped without copying; one that
-//     leaves none strictly inside ends the computation (zero area).
+//  2. Sutherland-Hodgman clipping of i by the half-planes of j's edges, starting
+//     with the edge the SAT chose for j (it faces i, so for a slight overlap it
+//     cuts i to a sliver at once; the SAT has already computed its sides). Lines
+//     that cannot reach i's circumscribed disc are skipped unseen, lines that
+//     leave every vertex inside are skipped without copying, and a line that
+//     leaves nothing strictly inside ends the computation (zero area).
+//     Neighbours touching up to round-off stop after the first line (bound on
+//     the area of the strip it leaves).
 //  3. Area and centroid of the clip polygon (shoelace, relative to its first
 //     vertex to keep the round-off independent of the distance to the origin).
+//     Overlaps of at most kRelTiny times the smaller polygon's area are touching
+//     neighbours, not contacts.
 //  4. Crossing points: every edge of the clip polygon carries the polygon it
 //     lies on (i or j). A vertex whose incoming and outgoing edges come from
 //     different polygons is a point where the two boundaries cross; vertices of
 //     i inside j and of j inside i have both edges from the same polygon.
 //     Collinear overlapping edges (squares side by side) are handled too: the
 //     shared part keeps the tag of i, so its ends are the crossings.
+//
+// Measured choices (bench/bench_overlap.cpp): branches are kept where the
+// hardware predicts them better than a select costs (the crossing test in the
+// clip loop; a branch-free version with a division per vertex was slower), and
+// made branch-free where they are coin flips (the SAT edge choice, edge tags).
 #include "dynamics/overlap.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace fragsim {
@@ -32,16 +45,19 @@ namespace fragsim {
 namespace {
 
 // Clipping a convex polygon by one half-plane adds at most one vertex, so the
-// clip polygon has at most ni + nj vertices.
-constexpr int kBuf = 2 * kMaxPolyVerts + 4;
+// clip polygon has at most ni + nj <= 2 kMaxPolyVerts vertices. If round-off
+// broke convexity a step could add up to n / 2; the buffers hold twice the
+// convex bound and a guard in the clipping loop keeps that case in bounds.
+constexpr int kMaxClipVerts = 2 * kMaxPolyVerts + 4;
+constexpr int kBuf = 2 * kMaxClipVerts;
 
-// Edge tags: the polygon the edge leaving a vertex of the clip polygon lies on.
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // No contact when the overlap area is at most this fraction of the smaller
 // polygon's area: touching neighbours give slivers of round-off size.
 constexpr double kRelTiny = 1e-14;
 
+// Edge tags: the polygon the edge leaving a vertex of the clip polygon lies on.
 constexpr unsigned char kEdgeOfJ = 0;
 constexpr unsigned char kEdgeOfI = 1;
 
@@ -158,7 +174,7 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   const SatAxis sj = sat_axis<true>(xj, yj, nj, -dx, -dy, xi, yi, ni, side);
   if (sj.to < 0) return false;
 
-  // 2. Clip i by j. `cur*` point at the current polygon: the input arrays until
+  // 2. Clip i by j. `c*` point at the current polygon: the input arrays until
   // the first clip line that cuts, then one of the two ping-pong buffers.
   double bufx[2][kBuf], bufy[2][kBuf];
   unsigned char buft[2][kBuf];
@@ -222,6 +238,9 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
     ay = by;
     if (lo >= 0.0) continue;     // the line does not cut: nothing to do
     if (hi <= 0.0) return false; // nothing strictly inside: zero area
+    // Never reached with convex input (n <= ni + nj); only a polygon grown by
+    // round-off could get here, and the output of this step (< 2 n) must fit.
+    if (n > kMaxClipVerts) return false;
 
     double* ox = bufx[dst];
     double* oy = bufy[dst];
