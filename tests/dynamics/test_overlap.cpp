@@ -334,6 +334,40 @@ TEST(ConvexOverlap, RoundOffTouchingGivesFalse) {
   }
 }
 
+TEST(ConvexOverlap, RoundOffTouchingOffAxisGivesFalse) {
+  // As above, but the shared edge is not the one the SAT picks for j (the
+  // quadrilateral of SharedEdgeGivesFalse, rotated so that the shared vertices
+  // differ by round-off): the clip runs on and the area threshold decides.
+  const Poly sq = rect(0.0, 0.0, 1.0, 1.0);
+  const Poly quad = make_poly({0.0, 1.0, 40.0, 0.0}, {1.0, 1.0, 2.0, 2.0});
+  int n_rot = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double phi = 0.05 + 0.157 * k;
+    const double c = std::cos(phi), s = std::sin(phi);
+    // One rigid motion, evaluated per body as the simulation does: the body's
+    // reference point moved, plus its own vertices relative to that point
+    // rotated. Different reference points round the shared vertices differently.
+    auto place = [&](const Poly& p, double ox, double oy) {
+      Poly q = p;
+      const double px = 3.0 + (c * ox - s * oy), py = -2.0 + (s * ox + c * oy);
+      for (int m = 0; m < p.n(); ++m) {
+        const double x = p.x[m] - ox, y = p.y[m] - oy;
+        q.x[m] = px + (c * x - s * y);
+        q.y[m] = py + (s * x + c * y);
+      }
+      set_centroid(q);
+      return q;
+    };
+    const Poly a = place(sq, 0.5, 0.5);
+    const Poly b = place(quad, 10.0, 1.5);
+    n_rot += (a.x[3] != b.x[0] || a.y[3] != b.y[0]);
+    Overlap ov;
+    EXPECT_FALSE(overlap(a, b, ov)) << "k " << k << " area " << ov.area;
+    EXPECT_FALSE(overlap(b, a, ov)) << "k " << k << " area " << ov.area;
+  }
+  EXPECT_GT(n_rot, 20);  // the shared vertices do differ by round-off
+}
+
 TEST(ConvexOverlap, ThinOverlapThreshold) {
   // The no-contact threshold is 1e-14 of the smaller area: a real but thin
   // overlap is kept (and exact), a round-off sized one is not.
