@@ -131,7 +131,17 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
     dt_estimate_ = std::min(dt_estimate_, std::sqrt(P.J[k] / k_rot[k]));
     r_max = std::max(r_max, P.r_bound[k]);
   }
-  broad_.init(n, r_max);
+  // Skin of the near-pair list: a tenth of the mean polygon size. Larger means fewer
+  // rebuilds but more pairs to scan each step.
+  double mean_area = 0.0;
+  for (double a : P.area) mean_area += a / static_cast<double>(n);
+  skin_ = 0.1 * std::sqrt(mean_area);
+  r_skin_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) r_skin_[k] = P.r_bound[k] + 0.5 * skin_;
+  broad_.init(n, r_max + 0.5 * skin_);
+  x_built_.assign(n, INFINITY);
+  y_built_.assign(n, INFINITY);
+  near_.reserve(8 * n);
   breaking_.reserve(beams.size());
   contacts.reserve(8 * n);
   breaks.reserve(beams.size());
@@ -233,7 +243,7 @@ void World::contact_pass() {
   double U = 0.0, P_diss = 0.0;
   bool touch = false;
   contacts.clear();
-  broad_.for_each_candidate(P.x.data(), P.y.data(), P.r_bound.data(), [&](std::uint32_t i, std::uint32_t j) {
+  for_each_near_pair([&](std::uint32_t i, std::uint32_t j) {
     const std::uint32_t bi = P.vbeg[i], bj = P.vbeg[j];
     Overlap ov;
     if (!convex_overlap(wx + bi, wy + bi, static_cast<int>(P.vbeg[i + 1] - bi), P.x[i], P.y[i], wx + bj, wy + bj,
@@ -278,7 +288,26 @@ void World::contact_pass() {
   E_diss += P_diss * dt;
 }
 
-void World::broad_phase() { broad_.build(poly.x.data(), poly.y.data(), poly.size()); }
+void World::broad_phase() {
+  const Polygons& P = poly;
+  const std::size_t n = P.size();
+  // The list holds every pair within r_i + r_j + skin at the build; it stays complete while
+  // no polygon has moved more than skin / 2 (two such moves close a gap of at most skin).
+  const double limit2 = 0.25 * skin_ * skin_;
+  bool stale = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = P.x[k] - x_built_[k], dy = P.y[k] - y_built_[k];
+    stale = stale || !(dx * dx + dy * dy <= limit2);
+  }
+  if (!stale) return;
+  broad_.build(P.x.data(), P.y.data(), n);
+  near_.clear();
+  broad_.for_each_candidate(P.x.data(), P.y.data(), r_skin_.data(),
+                            [&](std::uint32_t i, std::uint32_t j) { near_.emplace_back(i, j); });
+  x_built_ = P.x;
+  y_built_ = P.y;
+  ++near_list_builds;
+}
 
 void World::compute_forces() {
   Polygons& P = poly;

@@ -93,20 +93,34 @@ class World {
   // They add into fx, fy, tq; compute_forces zeroes those first.
   void update_vertices();      ///< world vertices from x, y, phi
   void beams_and_breaking();   ///< beam forces; beams over threshold break instead (one batch)
-  void broad_phase();          ///< bin centroids into the hashed grid
+  /// Near-pair list with a skin (Verlet list): rebuilt from the hashed grid only when some
+  /// polygon has moved more than half the skin since the last build, so most steps only
+  /// scan the list.
+  void broad_phase();
   void contact_pass();         ///< candidate pairs -> overlaps -> contact forces
 
   /// Calls f(i, j) for every pair whose bounding circles overlap in the state of the last
   /// compute_forces (the broad phase's candidates).
   template <class F>
   void for_each_near_pair(F&& f) const {
-    broad_.for_each_candidate(poly.x.data(), poly.y.data(), poly.r_bound.data(), f);
+    const double* x = poly.x.data();
+    const double* y = poly.y.data();
+    const double* r = poly.r_bound.data();
+    for (const auto& [i, j] : near_) {
+      const double dx = x[j] - x[i], dy = y[j] - y[i], rr = r[i] + r[j];
+      if (dx * dx + dy * dy < rr * rr) f(i, j);
+    }
   }
+  std::uint64_t near_list_builds = 0;  ///< how often the near-pair list was rebuilt
 
  private:
   void apply_breaks();
   double dt_estimate_ = 0.0;
   BroadPhase broad_;
+  double skin_ = 0.0;                           // extra reach of the near-pair list (unit: cm)
+  std::vector<double> r_skin_;                  // r_bound + skin / 2
+  std::vector<double> x_built_, y_built_;       // centroids at the last build
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> near_;  // pairs within r_i + r_j + skin
   std::vector<std::uint32_t> breaking_;  // scratch: positions (in beams) that break this step
 };
 
