@@ -115,12 +115,35 @@ Layout make_layout(const Snapshot& s, const PictureOptions& opt, const char* wha
   if (opt.width_px < 16 || opt.width_px > 32767)
     fail(what, path, "the width " + std::to_string(opt.width_px) + " px is not in 16 .. 32767");
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-  for (std::size_t v = 0; v < s.vx.size() && v < s.vy.size(); ++v) {
-    if (!std::isfinite(s.vx[v]) || !std::isfinite(s.vy[v])) continue;
-    xmin = std::min(xmin, s.vx[v]);
-    xmax = std::max(xmax, s.vx[v]);
-    ymin = std::min(ymin, s.vy[v]);
-    ymax = std::max(ymax, s.vy[v]);
+  // Frame the fragments of two or more polygons: single polygons flung far away would
+  // otherwise shrink the collision to a speck. Debris near the pieces stays in view
+  // through the extra margin below; with no such fragment, frame everything.
+  auto in_frame = [&](std::size_t k, bool pieces_only) {
+    if (!pieces_only) return true;
+    const auto f = s.fragment[k];
+    return f >= 0 && static_cast<std::size_t>(f) < s.fragment_size.size() && s.fragment_size[f] >= 2;
+  };
+  const bool can_frame = opt.frame_pieces && s.fragment.size() + 1 == s.vbeg.size();
+  bool pieces_only = false;
+  if (can_frame) {
+    for (std::size_t k = 0; k < s.fragment.size() && !pieces_only; ++k) pieces_only = in_frame(k, true);
+  }
+  for (std::size_t k = 0; k + 1 < s.vbeg.size(); ++k) {
+    if (can_frame && !in_frame(k, pieces_only)) continue;
+    for (std::size_t v = s.vbeg[k]; v < s.vbeg[k + 1] && v < s.vx.size() && v < s.vy.size(); ++v) {
+      if (!std::isfinite(s.vx[v]) || !std::isfinite(s.vy[v])) continue;
+      xmin = std::min(xmin, s.vx[v]);
+      xmax = std::max(xmax, s.vx[v]);
+      ymin = std::min(ymin, s.vy[v]);
+      ymax = std::max(ymax, s.vy[v]);
+    }
+  }
+  if (pieces_only && xmin <= xmax) {
+    const double grow = 0.08 * std::max(xmax - xmin, ymax - ymin);
+    xmin -= grow;
+    xmax += grow;
+    ymin -= grow;
+    ymax += grow;
   }
   if (!(xmin <= xmax)) {  // nothing to draw: a unit box
     xmin = ymin = -1;

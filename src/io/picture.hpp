@@ -13,6 +13,7 @@ struct PictureOptions {
   int width_px = 1400;          ///< PNG width (unit: px); height follows the aspect ratio
   bool draw_beams = true;       ///< intact beams as lines between centroids
   std::string title;            ///< drawn at the top when not empty
+  bool frame_pieces = true;     ///< frame the fragments of >= 2 polygons (lone far debris may fall outside)
 };
 
 /// Writes an SVG. Throws std::runtime_error naming the path when it cannot.

@@ -99,6 +99,7 @@ bool is_grey(std::array<int, 3> c) { return std::abs(c[0] - c[1]) < 4 && std::ab
 TEST(Picture, SvgIsWritten) {
   const fs::path d = test_dir();
   PictureOptions opt;
+  opt.frame_pieces = false;  // pixel_of() maps the box of all vertices
   opt.title = "3 x 3 squares, t = 1 ms";
   write_picture_svg(squares(), d / "p.svg", opt);
   ASSERT_TRUE(fs::exists(d / "p.svg"));
@@ -113,6 +114,7 @@ TEST(Picture, SvgIsWritten) {
 TEST(Picture, PngHasSignatureWidthAndAspectRatio) {
   const fs::path d = test_dir();
   PictureOptions opt;
+  opt.frame_pieces = false;  // pixel_of() maps the box of all vertices
   opt.width_px = 600;
   write_picture_png(squares(), d / "p.png", opt);
   const std::string bytes = slurp(d / "p.png");
@@ -137,6 +139,7 @@ TEST(Picture, PngHasSignatureWidthAndAspectRatio) {
 TEST(Picture, FragmentsAreFilledWithDistinctColours) {
   const fs::path d = test_dir();
   PictureOptions opt;
+  opt.frame_pieces = false;  // pixel_of() maps the box of all vertices
   opt.width_px = 500;
   write_picture_png(squares(), d / "p.png", opt);
   Png png(d / "p.png");
@@ -181,6 +184,7 @@ TEST(Picture, SmallFragmentsAreGrey) {
   s.fragment_size[12] = 1;
   s.fragment_size[13] = 2;
   PictureOptions opt;
+  opt.frame_pieces = false;  // pixel_of() maps the box of all vertices
   opt.width_px = 500;
   write_picture_png(s, d / "p.png", opt);
   Png png(d / "p.png");
@@ -219,6 +223,41 @@ TEST(Picture, EmptySnapshotStillGivesAPicture) {
   Png png(d / "e.png");
   ASSERT_TRUE(png.ok());
   EXPECT_EQ(png.width(), 1400);
+  fs::remove_all(d);
+}
+
+TEST(Picture, FarDebrisDoesNotShrinkThePieces) {
+  // The 3 x 3 squares plus one lone polygon 200 cm above them.
+  Snapshot s = squares();
+  const std::uint32_t b = static_cast<std::uint32_t>(s.vx.size());
+  const std::array<double, 8> v{0, 200, 1, 200, 1, 201, 0, 201};
+  for (int c = 0; c < 4; ++c) {
+    s.vx.push_back(v[2 * c]);
+    s.vy.push_back(v[2 * c + 1]);
+  }
+  s.vbeg.push_back(b + 4);
+  s.cx.push_back(0.5);
+  s.cy.push_back(200.5);
+  s.ux.push_back(0.0);
+  s.uy.push_back(0.0);
+  s.omega.push_back(0.0);
+  s.body.push_back(0);
+  s.fragment.push_back(2);
+  s.fragment_size.push_back(1);
+  const fs::path d = test_dir();
+  PictureOptions framed;
+  framed.width_px = 300;
+  write_picture_png(s, d / "framed.png", framed);
+  PictureOptions all = framed;
+  all.frame_pieces = false;
+  write_picture_png(s, d / "all.png", all);
+  Png pf(d / "framed.png"), pa(d / "all.png");
+  ASSERT_TRUE(pf.ok());
+  ASSERT_TRUE(pa.ok());
+  EXPECT_LT(pf.height(), 2 * pf.width());   // the pieces fill the picture
+  EXPECT_GT(pa.height(), 8 * pa.width());   // everything framed: a tall thin strip
+  // The centre of the picture lies on the heaviest fragment, not on white space.
+  EXPECT_FALSE(is_white(pf.rgb(pf.width() / 2 - pf.width() / 8, pf.height() / 2)));
   fs::remove_all(d);
 }
 
