@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:?usage: calibrate_Es.sh OUT_DIR [--set key=value ...]}"
 shift
-bin=./build/release/fragsim
+bin=${FRAGSIM_BIN:-./build/release/fragsim}
 # v0 = eta * sqrt(2 N_c E_s / M) with N_c = 7268 beams and M = 2512.5 g of the seed-1 pair.
 jobs=()
 for eta in 0.3 0.5 0.7 1.0; do

@@ -100,3 +100,49 @@ TEST(Collision, SameSeedSameSummaryBitForBit) {
 
 }  // namespace
 }  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+TEST(Collision, DiscsStartAtTheRequestedGapWithTheImpactParameter) {
+  RunConfig c = small_collision(5.0, 500.0);
+  c.collision.b = 3.0;
+  c.collision.R_B = 4.0;
+  c.collision.gap_rel = 0.2;
+  Collision col(c);
+  const World& w = col.world();
+  const Polygons& P = w.poly;
+  // Smallest horizontal distance from a vertex of A to an edge of B along +x (and back).
+  double best = INFINITY;
+  auto ray = [&](double px, double py, double dir, std::size_t k) {
+    for (std::uint32_t v = P.vbeg[k]; v < P.vbeg[k + 1]; ++v) {
+      const std::uint32_t u = v + 1 < P.vbeg[k + 1] ? v + 1 : P.vbeg[k];
+      const double y0 = P.wy[v], y1 = P.wy[u];
+      if (py < std::min(y0, y1) || py > std::max(y0, y1) || y0 == y1) continue;
+      const double xq = P.wx[v] + (py - y0) * (P.wx[u] - P.wx[v]) / (y1 - y0);
+      if ((xq - px) * dir >= 0) best = std::min(best, (xq - px) * dir);
+    }
+  };
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    for (std::size_t b = 0; b < P.size(); ++b) {
+      if (P.body[a] != 0 || P.body[b] != 1) continue;
+      for (std::uint32_t v = P.vbeg[a]; v < P.vbeg[a + 1]; ++v) ray(P.wx[v], P.wy[v], +1.0, b);
+      for (std::uint32_t v = P.vbeg[b]; v < P.vbeg[b + 1]; ++v) ray(P.wx[v], P.wy[v], -1.0, a);
+    }
+  }
+  EXPECT_NEAR(best, 0.2, 1e-9);
+  // Centres offset by b perpendicular to the motion; A moves +x, B -x.
+  double ya = 0, yb = 0, ma = 0, mb = 0;
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    (P.body[k] == 0 ? ya : yb) += P.m[k] * P.y[k];
+    (P.body[k] == 0 ? ma : mb) += P.m[k];
+    EXPECT_EQ(P.vx[k], P.body[k] == 0 ? 500.0 : -500.0);
+    EXPECT_EQ(P.vy[k], 0.0);
+  }
+  EXPECT_NEAR(yb / mb - ya / ma, 3.0, 0.5);  // centroid rule: centres of mass within a cell of b
+  EXPECT_NEAR(col.E_0(), 0.5 * (ma + mb) * 500.0 * 500.0, 1e-9 * col.E_0());
+  EXPECT_LT(mb, ma);  // R_B = 4 < R_A = 5
+}
+
+}  // namespace
+}  // namespace fragsim
