@@ -47,7 +47,7 @@ class Cli : public ::testing::Test {
     return p.string();
   }
   std::string small() {
-    return write("small.toml", "[collision]\nR_A = 4.0\nv0 = 1200.0\nseed = 3\n");
+    return write("small.toml", "[collision]\nR_A = 4.0\nv0 = 2500.0\nseed = 3\n");
   }
   fs::path dir_;
 };

@@ -13,6 +13,10 @@
 namespace fragsim {
 namespace {
 
+/// Speeds in the tests are fractions of the elastic wave speed c = sqrt(Y_b / rho), so
+/// that they keep their meaning when the default material changes.
+double wave_speed() { return std::sqrt(MaterialDef{}.Y_b / MaterialDef{}.rho); }
+
 RunConfig small_collision(double R, double v0, std::uint64_t seed = 1) {
   RunConfig c;
   c.collision.R_A = R;
@@ -22,8 +26,8 @@ RunConfig small_collision(double R, double v0, std::uint64_t seed = 1) {
 }
 
 TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
-  // R = 5 cm discs first break a beam near v0 = 150 cm/s; at 100 cm/s they bounce off intact.
-  Collision col(small_collision(5.0, 100.0));
+  // R = 5 cm discs first break a beam near v0 = 0.0027 c; at 0.0018 c they bounce off intact.
+  Collision col(small_collision(5.0, 0.0018 * wave_speed()));
   const RunResult r = col.run();
   EXPECT_TRUE(r.relaxed);
   EXPECT_GE(r.first_contact, 0.0);
@@ -39,7 +43,7 @@ TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
 }
 
 TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
-  Collision col(small_collision(5.0, 1500.0));
+  Collision col(small_collision(5.0, 0.03 * wave_speed()));
   const RunResult r = col.run();
   EXPECT_GT(r.broken_A + r.broken_B, 10u);
   EXPECT_GT(r.E_R, 0.0);
@@ -66,7 +70,7 @@ TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
 }
 
 TEST(Collision, NoFragmentMixesBodies) {
-  Collision col(small_collision(5.0, 1500.0, 4));
+  Collision col(small_collision(5.0, 0.03 * wave_speed(), 4));
   RunHooks hooks;
   bool checked = false;
   hooks.on_final = [&](const Snapshot&) { checked = true; };
@@ -89,12 +93,12 @@ TEST(Collision, NoFragmentMixesBodies) {
 }
 
 TEST(Collision, SameSeedSameSummaryBitForBit) {
-  const RunConfig cfg = small_collision(4.0, 1200.0, 9);
+  const RunConfig cfg = small_collision(4.0, 0.022 * wave_speed(), 9);
   Collision a(cfg), b(cfg);
   const std::string sa = run_summary(cfg, a.run(), false).dump();
   const std::string sb = run_summary(cfg, b.run(), false).dump();
   EXPECT_EQ(sa, sb);
-  Collision c(small_collision(4.0, 1200.0, 10));
+  Collision c(small_collision(4.0, 0.022 * wave_speed(), 10));
   EXPECT_NE(run_summary(cfg, c.run(), false).dump(), sa);
 }
 
