@@ -24,6 +24,7 @@ find_package(CGAL REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -41,7 +42,7 @@ add_library(fragsim_lib STATIC ${FRAGSIM_SOURCES} ${CMAKE_BINARY_DIR}/generated/
 target_include_directories(fragsim_lib PUBLIC include PRIVATE src)
 target_link_libraries(fragsim_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus PkgConfig::CAIRO)
+  PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus PkgConfig::CAIRO SQLite::SQLite3)
 # CGAL's default kernel needs exact predicates; keep its headers out of our warnings.
 set_source_files_properties(src/geometry/voronoi.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")
 

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libcairo2-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libcairo2-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()
