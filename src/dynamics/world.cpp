@@ -18,6 +18,17 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// Adds a pair interaction: force (fx_i, fy_i) on i and its opposite on j, and the torques.
+inline void add_pair(double* fx, double* fy, double* tq, std::uint32_t i, std::uint32_t j, double fx_i, double fy_i,
+                     double tq_i, double tq_j) {
+  fx[i] += fx_i;
+  fy[i] += fy_i;
+  fx[j] -= fx_i;
+  fy[j] -= fy_i;
+  tq[i] += tq_i;
+  tq[j] += tq_j;
+}
+
 }  // namespace
 
 World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
@@ -193,12 +204,7 @@ void World::beams_and_breaking() {
       continue;
     }
     U += e.U;
-    fx[i] += e.fx_i;
-    fy[i] += e.fy_i;
-    fx[j] -= e.fx_i;
-    fy[j] -= e.fy_i;
-    tq[i] += e.T_i;
-    tq[j] += e.T_j;
+    add_pair(fx, fy, tq, i, j, e.fx_i, e.fy_i, e.T_i, e.T_j);
   }
   U_beams = U;
   if (!breaking_.empty()) apply_breaks();
@@ -276,12 +282,7 @@ void World::contact_pass() {
       f.tq_i -= rix * ey - riy * ex;
       P_diss -= fd * vn + ft * vt;
     }
-    fx[j] += f.fx;
-    fy[j] += f.fy;
-    fx[i] -= f.fx;
-    fy[i] -= f.fy;
-    tq[i] += f.tq_i;
-    tq[j] += f.tq_j;
+    add_pair(fx, fy, tq, i, j, -f.fx, -f.fy, f.tq_i, f.tq_j);  // f is the force on j
   });
   U_contacts = U;
   bodies_touch = touch;
