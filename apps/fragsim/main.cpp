@@ -58,14 +58,15 @@ void prepare_output_dir(const fs::path& dir, bool force) {
 }
 
 std::string human_seconds(double s) {
-  char buf[64];
   if (!std::isfinite(s) || s < 0) return "?";
-  if (s < 60) {
-    std::snprintf(buf, sizeof buf, "%.0f s", s);
-  } else if (s < 3600) {
-    std::snprintf(buf, sizeof buf, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
+  const long t = std::lround(s);  // whole seconds first, so 119.7 s reads "2 min 00 s"
+  char buf[64];
+  if (t < 60) {
+    std::snprintf(buf, sizeof buf, "%ld s", t);
+  } else if (t < 3600) {
+    std::snprintf(buf, sizeof buf, "%ld min %02ld s", t / 60, t % 60);
   } else {
-    std::snprintf(buf, sizeof buf, "%.0f h %02.0f min", std::floor(s / 3600), std::fmod(s / 60, 60));
+    std::snprintf(buf, sizeof buf, "%ld h %02ld min", t / 3600, (t / 60) % 60);
   }
   return buf;
 }
