@@ -1,0 +1,806 @@
+// The results store: SQLite through its C API, wrapped in small RAII types.
+// The design rule throughout: refuse rather than repair. Nothing here deletes,
+// truncates or rewrites a file that already holds data; an unusable file is
+// reported with its path and what the user can do, and left as it was.
+#include "study/store.hpp"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+#include <variant>
+
+#include "fragsim/version.hpp"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// PRAGMA application_id of a fragsim results store ("FRGS"): tells our files from
+/// other applications' SQLite databases, which must never be written to.
+constexpr std::int32_t kApplicationId = 0x46524753;
+
+std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// ------------------------------------------------------------------ RAII wrappers
+
+struct DbCloser {
+  // close_v2 defers the close until every statement is finalized, so an
+  // exception unwinding in any order cannot leak the connection.
+  void operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+};
+using DbHandle = std::unique_ptr<sqlite3, DbCloser>;
+
+struct StmtFinalizer {
+  void operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
+};
+using StmtHandle = std::unique_ptr<sqlite3_stmt, StmtFinalizer>;
+
+// ------------------------------------------------------------------ the event columns
+
+// One table of the scalar fields of EventRecord (besides the key) drives the
+// schema, the INSERT and the SELECT, so a field cannot be written under one
+// column and read from another. Changing it changes the schema: bump
+// ResultsStore::schema_version.
+using Member = std::variant<double EventRecord::*, std::uint32_t EventRecord::*,
+                            std::uint64_t EventRecord::*, bool EventRecord::*,
+                            std::string EventRecord::*>;
+struct Field {
+  const char* column;
+  Member member;
+};
+const Field kEventFields[] = {
+    {"eta_nominal", &EventRecord::eta_nominal},
+    {"v0", &EventRecord::v0},
+    {"code_version", &EventRecord::code_version},
+    {"N_c", &EventRecord::N_c},
+    {"M_A", &EventRecord::M_A},
+    {"M_B", &EventRecord::M_B},
+    {"M_tot", &EventRecord::M_tot},
+    {"E_0", &EventRecord::E_0},
+    {"E_R", &EventRecord::E_R},
+    {"broken", &EventRecord::broken},
+    {"K", &EventRecord::K},
+    {"U_beams", &EventRecord::U_beams},
+    {"U_contacts", &EventRecord::U_contacts},
+    {"E_diss", &EventRecord::E_diss},
+    {"ledger_error", &EventRecord::ledger_error},
+    {"max_rel_error", &EventRecord::max_rel_error},
+    {"t_sim", &EventRecord::t_sim},
+    {"steps", &EventRecord::steps},
+    {"wall", &EventRecord::wall},
+    {"relaxed", &EventRecord::relaxed},
+};
+
+// Doubles get no declared type: REAL or NUMERIC affinity would store an
+// integral double as an integer and read -0.0 back as +0.0. The CHECK keeps the
+// column honest; NULL stands for NaN, which SQLite cannot hold.
+std::string double_column(const std::string& c) {
+  return c + " CHECK (typeof(" + c + ") IN ('real', 'null'))";
+}
+
+std::string column_ddl(const Field& f) {
+  const std::string c = f.column;
+  switch (f.member.index()) {
+    case 0: return double_column(c);
+    case 1: return c + " INTEGER NOT NULL CHECK (" + c + " BETWEEN 0 AND 4294967295)";
+    case 2: return c + " INTEGER NOT NULL";  // uint64 as the int64 with the same bits
+    case 3: return c + " INTEGER NOT NULL CHECK (" + c + " IN (0, 1))";
+    default: return c + " TEXT NOT NULL";
+  }
+}
+
+std::string schema_sql() {
+  std::string events =
+      "CREATE TABLE events (\n"
+      "  id INTEGER PRIMARY KEY,\n"
+      "  config_hash TEXT NOT NULL REFERENCES study(config_hash),\n"
+      "  R NOT NULL CHECK (typeof(R) = 'real'),\n"
+      "  eta_index INTEGER NOT NULL,\n"
+      "  seed INTEGER NOT NULL,\n";
+  for (const Field& f : kEventFields) events += "  " + column_ddl(f) + ",\n";
+  events +=
+      "  n_fragments INTEGER NOT NULL CHECK (n_fragments >= 0),\n"
+      "  stored_utc TEXT NOT NULL,\n"
+      "  UNIQUE (config_hash, R, eta_index, seed)\n"
+      ");\n";
+  return "CREATE TABLE study (\n"
+         "  id INTEGER PRIMARY KEY CHECK (id = 1),\n"
+         "  config_hash TEXT NOT NULL UNIQUE,\n"
+         "  config_text TEXT NOT NULL,\n"
+         "  code_version TEXT NOT NULL,\n"
+         "  created_utc TEXT NOT NULL,\n"
+         "  schema_version INTEGER NOT NULL\n"
+         ");\n" +
+         events +
+         "CREATE TABLE fragments (\n"
+         "  event_id INTEGER NOT NULL REFERENCES events(id) ON DELETE CASCADE,\n"
+         "  rank INTEGER NOT NULL CHECK (rank >= 0),\n"
+         "  body INTEGER NOT NULL,\n"
+         "  " + double_column("mass") + ",\n"
+         "  polygons INTEGER NOT NULL CHECK (polygons BETWEEN 0 AND 4294967295),\n"
+         "  " + double_column("vx") + ",\n"
+         "  " + double_column("vy") + ",\n"
+         "  PRIMARY KEY (event_id, rank)\n"
+         ") WITHOUT ROWID;\n"
+         "CREATE TABLE meta (\n"
+         "  key TEXT PRIMARY KEY,\n"
+         "  value TEXT NOT NULL,\n"
+         "  updated_utc TEXT NOT NULL\n"
+         ");\n";
+}
+
+std::string event_columns() {
+  std::string s = "config_hash, R, eta_index, seed";
+  for (const Field& f : kEventFields) s += std::string(", ") + f.column;
+  return s;
+}
+
+// Seeds are int64 in SQL; ordering by (seed < 0, seed) is the uint64 order.
+constexpr const char* kEventOrder = " ORDER BY R, eta_index, seed < 0, seed";
+
+// ------------------------------------------------------------------ the configuration diff
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+/// The lines that differ between `a` (stored) and `b` (given), "-" and "+" in
+/// file order, from a longest common subsequence of lines so that one inserted
+/// line does not make every later line "differ".
+std::vector<std::string> line_diff(const std::string& a_text, const std::string& b_text) {
+  const auto a = split_lines(a_text), b = split_lines(b_text);
+  std::size_t lo = 0;
+  while (lo < a.size() && lo < b.size() && a[lo] == b[lo]) ++lo;
+  std::size_t ea = a.size(), eb = b.size();
+  while (ea > lo && eb > lo && a[ea - 1] == b[eb - 1]) --ea, --eb;
+  const std::size_t n = ea - lo, m = eb - lo;
+  std::vector<std::string> out;
+  // Configurations are short; past this size a positional listing is good enough
+  // and keeps the table small.
+  if (n * m > 4'000'000) {
+    for (std::size_t i = lo; i < ea; ++i) out.push_back("-" + a[i]);
+    for (std::size_t j = lo; j < eb; ++j) out.push_back("+" + b[j]);
+    return out;
+  }
+  // L[i][j]: length of the LCS of a[lo+i..ea) and b[lo+j..eb).
+  std::vector<std::uint32_t> L((n + 1) * (m + 1), 0);
+  auto at = [&](std::size_t i, std::size_t j) -> std::uint32_t& { return L[i * (m + 1) + j]; };
+  for (std::size_t i = n; i-- > 0;)
+    for (std::size_t j = m; j-- > 0;)
+      at(i, j) = a[lo + i] == b[lo + j] ? at(i + 1, j + 1) + 1 : std::max(at(i + 1, j), at(i, j + 1));
+  // Within each run of changes, removals come before additions, as in diff -u.
+  std::vector<std::string> minus, plus;
+  auto flush = [&] {
+    for (auto& l : minus) out.push_back("-" + std::move(l));
+    for (auto& l : plus) out.push_back("+" + std::move(l));
+    minus.clear();
+    plus.clear();
+  };
+  std::size_t i = 0, j = 0;
+  while (i < n || j < m) {
+    if (i < n && j < m && a[lo + i] == b[lo + j]) {
+      flush();
+      ++i, ++j;
+    } else if (j < m && (i == n || at(i, j + 1) >= at(i + 1, j))) {
+      plus.push_back(b[lo + j++]);
+    } else {
+      minus.push_back(a[lo + i++]);
+    }
+  }
+  flush();
+  return out;
+}
+
+std::string format_diff(const std::vector<std::string>& lines) {
+  constexpr std::size_t kMax = 60;  // enough to see the change, short enough to read
+  std::string s;
+  for (std::size_t k = 0; k < lines.size() && k < kMax; ++k) s += "  " + lines[k] + "\n";
+  if (lines.size() > kMax)
+    s += "  ... and " + std::to_string(lines.size() - kMax) + " more differing lines\n";
+  return s;
+}
+
+// ------------------------------------------------------------------ the connection
+
+/// The connection and what every error message needs: the path and the timeout.
+struct Conn {
+  fs::path path;
+  std::chrono::milliseconds timeout{0};
+  DbHandle db;
+
+  std::string locked_message() const {
+    return "results store " + quoted(path) +
+           " is locked by another process: another fragsim may be writing to it (waited " +
+           std::to_string(timeout.count()) +
+           " ms for its lock). Wait until that process finishes or stop it, or pass another "
+           "--db path. Nothing was written.";
+  }
+
+  /// Throws the StoreError for a failed SQLite call, with a hint chosen by the error.
+  [[noreturn]] void fail(int rc, std::string_view doing) const {
+    const int primary = rc & 0xff;
+    if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) throw StoreError(locked_message());
+    std::string msg = "results store " + quoted(path) + ": " + std::string(doing) + " failed: ";
+    msg += db ? sqlite3_errmsg(db.get()) : sqlite3_errstr(rc);
+    msg += " (" + std::string(sqlite3_errstr(rc)) + "). ";
+    switch (primary) {
+      case SQLITE_CORRUPT:
+      case SQLITE_NOTADB:
+        msg += "The file is damaged: restore it from a backup, salvage what is readable with "
+               "`sqlite3 " + path.string() + " .recover`, or pass another --db path.";
+        break;
+      case SQLITE_FULL:
+        msg += "The disk is full: free space and run the study again; it resumes from the "
+               "events stored so far.";
+        break;
+      case SQLITE_READONLY:
+      case SQLITE_PERM:
+      case SQLITE_CANTOPEN:
+      case SQLITE_AUTH:
+        msg += "Check that the file and its directory exist and are writable, or pass "
+               "another --db path.";
+        break;
+      case SQLITE_IOERR:
+        msg += "The disk reported an I/O error: check the file system, then run the study "
+               "again; it resumes from the events stored so far.";
+        break;
+      default:
+        msg += "If the file is a fragsim results store this is a fragsim bug: please report "
+               "it with this message.";
+    }
+    throw StoreError(msg);
+  }
+
+  void exec(const char* sql, std::string_view doing) const {
+    const int rc = sqlite3_exec(db.get(), sql, nullptr, nullptr, nullptr);
+    if (rc != SQLITE_OK) fail(rc, doing);
+  }
+
+  StmtHandle prepare(const std::string& sql, bool persistent = false) const {
+    sqlite3_stmt* s = nullptr;
+    const int rc = sqlite3_prepare_v3(db.get(), sql.c_str(), static_cast<int>(sql.size()),
+                                      persistent ? SQLITE_PREPARE_PERSISTENT : 0, &s, nullptr);
+    StmtHandle h(s);
+    if (rc != SQLITE_OK) fail(rc, "preparing a query");
+    return h;
+  }
+
+  /// Runs `fn` inside a transaction; rolls back when it throws so a failed
+  /// operation leaves nothing behind.
+  template <class Fn>
+  auto transaction(const char* begin, std::string_view doing, Fn&& fn) const {
+    exec(begin, doing);
+    try {
+      if constexpr (std::is_void_v<decltype(fn())>) {
+        fn();
+        exec("COMMIT", doing);
+      } else {
+        auto r = fn();
+        exec("COMMIT", doing);
+        return r;
+      }
+    } catch (...) {
+      // The rollback's own error, if any, would hide the one that matters.
+      sqlite3_exec(db.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
+  }
+};
+
+/// One use of a prepared statement: binds, steps, and resets on scope exit so
+/// that no read transaction stays open (it would pin the WAL and block
+/// checkpoints) and no binding leaks into the next use.
+class Use {
+ public:
+  Use(const Conn& impl, const StmtHandle& s, std::string doing)
+      : impl_(impl), s_(s.get()), doing_(std::move(doing)) {}
+  ~Use() {
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  Use(const Use&) = delete;
+  Use& operator=(const Use&) = delete;
+
+  void bind(int i, double v) {
+    // sqlite3_bind_double would bind NaN as NULL anyway; doing it here says so.
+    check(std::isnan(v) ? sqlite3_bind_null(s_, i) : sqlite3_bind_double(s_, i, v));
+  }
+  void bind(int i, std::int64_t v) { check(sqlite3_bind_int64(s_, i, static_cast<sqlite3_int64>(v))); }
+  void bind(int i, std::uint64_t v) { bind(i, std::bit_cast<std::int64_t>(v)); }
+  void bind(int i, const std::string& v) {
+    check(sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+  }
+  /// True for a row, false when done; any error throws.
+  bool step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    if ((rc & 0xff) == SQLITE_CONSTRAINT && on_constraint_) on_constraint_(rc);
+    impl_.fail(rc, doing_);
+  }
+  /// Called (and expected to throw) on a constraint violation, for a message
+  /// that says which event clashed.
+  void on_constraint(std::function<void(int)> f) { on_constraint_ = std::move(f); }
+
+  double real(int c) const {
+    return sqlite3_column_type(s_, c) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
+                                                     : sqlite3_column_double(s_, c);
+  }
+  std::int64_t i64(int c) const { return static_cast<std::int64_t>(sqlite3_column_int64(s_, c)); }
+  std::uint64_t u64(int c) const { return std::bit_cast<std::uint64_t>(i64(c)); }
+  std::string text(int c) const {
+    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(s_, c));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c))) : std::string();
+  }
+
+ private:
+  void check(int rc) const {
+    if (rc != SQLITE_OK) impl_.fail(rc, doing_);
+  }
+  const Conn& impl_;
+  sqlite3_stmt* s_;
+  std::string doing_;
+  std::function<void(int)> on_constraint_;
+};
+
+/// "1 event", "2 events".
+std::string count_of(std::int64_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string describe(const EventKey& k) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(R=" << k.R << ", eta_index=" << k.eta_index << ", seed=" << k.seed << ")";
+  return s.str();
+}
+
+std::string read_prefix(const fs::path& p, std::size_t n) {
+  std::ifstream in(p, std::ios::binary);
+  std::string s(n, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(n));
+  s.resize(static_cast<std::size_t>(in.gcount()));
+  return s;
+}
+
+std::int64_t pragma_int(const Conn& impl, const char* pragma) {
+  auto s = impl.prepare(std::string("PRAGMA ") + pragma);
+  Use u(impl, s, "reading the file header");
+  return u.step() ? u.i64(0) : 0;
+}
+
+const char* const kLeftUnchanged = " The file was left unchanged.";
+
+}  // namespace
+
+// The base holds the connection, so the statements below are finalized before it closes.
+struct ResultsStore::Impl : Conn {
+  StoreInfo info;
+  std::mutex mutex;
+  StmtHandle has_stmt, insert_event, insert_fragment, put_meta_stmt, get_meta_stmt;
+};
+
+// ------------------------------------------------------------------ open
+
+ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ResultsStore::ResultsStore(ResultsStore&&) noexcept = default;
+ResultsStore& ResultsStore::operator=(ResultsStore&&) noexcept = default;
+ResultsStore::~ResultsStore() = default;
+
+const fs::path& ResultsStore::path() const { return impl_->path; }
+const StoreInfo& ResultsStore::info() const { return impl_->info; }
+
+ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_hash,
+                                const std::string& config_text, bool new_study,
+                                std::chrono::milliseconds busy_timeout) {
+  auto impl = std::make_unique<Impl>();
+  Impl& I = *impl;
+  I.path = db;
+  I.timeout = busy_timeout;
+  const std::string where = "results store " + quoted(db);
+
+  // What is on disk decides everything else; look before SQLite touches it.
+  std::error_code ec;
+  const auto st = fs::status(db, ec);
+  const bool exists = fs::exists(st);
+  if (exists && !fs::is_regular_file(st))
+    throw StoreError(where + " is not a regular file (a directory?). Pass the path of a "
+                     "results file (e.g. study.sqlite) with --db.");
+  if (!exists) {
+    const fs::path dir = db.parent_path();
+    if (!dir.empty() && !fs::is_directory(dir, ec))
+      throw StoreError("cannot create " + where + ": directory " + quoted(dir) +
+                       " does not exist. Create it, or pass another --db path.");
+  }
+  const bool has_bytes = exists && fs::file_size(db, ec) > 0;
+  if (has_bytes) {
+    // A SQLite file starts with this 16-byte string; anything else is not ours to open
+    // (SQLite itself would only notice at the first query).
+    static constexpr char kMagic[] = "SQLite format 3";  // + its terminating NUL
+    if (read_prefix(db, sizeof kMagic) != std::string(kMagic, sizeof kMagic))
+      throw StoreError(where + " is not a SQLite database (it does not start with the SQLite "
+                       "header), so it is not a fragsim results store." + kLeftUnchanged +
+                       " Pass another --db path, or move that file away.");
+  }
+
+  sqlite3* raw = nullptr;
+  const int flags = SQLITE_OPEN_READWRITE | (exists ? 0 : SQLITE_OPEN_CREATE);
+  const int orc = sqlite3_open_v2(db.c_str(), &raw, flags, nullptr);
+  I.db.reset(raw);  // even a failed open returns a handle that must be closed
+  if (orc != SQLITE_OK) I.fail(orc, "opening");
+  sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, static_cast<int>(std::min<std::chrono::milliseconds::rep>(
+                                busy_timeout.count(), std::numeric_limits<int>::max())));
+  I.exec("PRAGMA foreign_keys = ON", "enabling foreign keys");
+
+  if (has_bytes) {
+    // Only reads until the file is known to be a sound store of this study.
+    std::string problems;
+    int qrc = SQLITE_OK;
+    {
+      sqlite3_stmt* s = nullptr;
+      qrc = sqlite3_prepare_v2(raw, "PRAGMA quick_check(10)", -1, &s, nullptr);
+      StmtHandle h(s);
+      while (qrc == SQLITE_OK) {
+        const int r = sqlite3_step(s);
+        if (r == SQLITE_DONE) break;
+        if (r != SQLITE_ROW) {
+          qrc = r;
+          break;
+        }
+        const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+        const std::string line = t ? t : "";
+        if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
+      }
+    }
+    const int p = qrc & 0xff;
+    if (p == SQLITE_BUSY || p == SQLITE_LOCKED) throw StoreError(I.locked_message());
+    if (qrc != SQLITE_OK && p != SQLITE_CORRUPT && p != SQLITE_NOTADB) I.fail(qrc, "checking the file");
+    if (qrc != SQLITE_OK) problems = sqlite3_errmsg(raw);
+    if (!problems.empty())
+      throw StoreError(where + " is corrupt (PRAGMA quick_check: " + problems + ")." +
+                       kLeftUnchanged +
+                       " Restore it from a backup, salvage what is readable with `sqlite3 " +
+                       db.string() + " .recover`, or pass another --db path to start the study "
+                       "afresh.");
+  }
+
+  auto schema_objects = [&] {
+    auto s = I.prepare("SELECT count(*) FROM sqlite_schema");
+    Use u(I, s, "reading the schema");
+    return u.step() ? u.i64(0) : 0;
+  };
+  auto user_version = [&] { return pragma_int(I, "user_version"); };
+
+  // An empty database (a new file, a 0-byte file, or a SQLite file without tables)
+  // holds nothing to lose: make it a store of this study. The check is repeated
+  // under the write lock in case another process is creating the same file.
+  if (schema_objects() == 0 && user_version() == 0) {
+    I.transaction("BEGIN IMMEDIATE", "creating the store", [&] {
+      if (schema_objects() != 0) return;
+      I.exec(schema_sql().c_str(), "creating the tables");
+      I.exec(("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
+             "writing the application id");
+      I.exec(("PRAGMA user_version = " + std::to_string(schema_version)).c_str(),
+             "writing the schema version");
+      auto s = I.prepare(
+          "INSERT INTO study (id, config_hash, config_text, code_version, created_utc, "
+          "schema_version) VALUES (1, ?, ?, ?, ?, ?)");
+      Use u(I, s, "recording the study");
+      u.bind(1, config_hash);
+      u.bind(2, config_text);
+      u.bind(3, std::string(code_version()));
+      u.bind(4, now_utc());
+      u.bind(5, std::int64_t{schema_version});
+      u.step();
+    });
+  }
+
+  // A file with data: accept it only if it is a store of this schema and study.
+  if (pragma_int(I, "application_id") != kApplicationId)
+    throw StoreError(where + " is a SQLite database of another application, not a fragsim "
+                     "results store." + kLeftUnchanged + " Pass another --db path.");
+  if (const auto v = user_version(); v != schema_version) {
+    std::string writer;
+    try {
+      auto s = I.prepare("SELECT code_version FROM study WHERE id = 1");
+      Use u(I, s, "reading the study");
+      if (u.step()) writer = " (" + u.text(0) + ")";
+    } catch (const StoreError&) {
+      // The version hint is a courtesy; the refusal below is what matters.
+    }
+    throw StoreError(where + " has schema version " + std::to_string(v) + ", but this fragsim (" +
+                     std::string(code_version()) + ") reads schema version " +
+                     std::to_string(schema_version) + "." + kLeftUnchanged +
+                     " Use the fragsim version that wrote it" + writer +
+                     ", or pass another --db path.");
+  }
+  {
+    auto s = I.prepare(
+        "SELECT config_hash, config_text, code_version, created_utc FROM study WHERE id = 1");
+    Use u(I, s, "reading the study");
+    if (!u.step())
+      throw StoreError(where + " has no study record, so it is damaged." + kLeftUnchanged +
+                       " Restore it from a backup, or pass another --db path.");
+    I.info = {u.text(0), u.text(1), u.text(2), u.text(3)};
+  }
+  auto count = [&](const char* table) {
+    auto s = I.prepare(std::string("SELECT count(*) FROM ") + table);
+    Use u(I, s, "counting the stored results");
+    return u.step() ? u.i64(0) : 0;
+  };
+  const std::int64_t n_events = count("events");
+  if (I.info.config_hash != config_hash) {
+    const auto diff = line_diff(I.info.config_text, config_text);
+    std::string msg = where + " holds another study: configuration hash " + I.info.config_hash +
+                      " (" + count_of(n_events, "event") + ", created " + I.info.created_utc +
+                      " by fragsim " + I.info.code_version +
+                      "), while the given configuration has hash " + config_hash + ".\n";
+    if (diff.empty())
+      msg += "The two configuration texts are identical line by line, so the hashes differ "
+             "for another reason (e.g. another code version or preset).\n";
+    else
+      msg += "Configuration lines that differ (- stored, + given):\n" + format_diff(diff);
+    if (new_study)
+      msg += "--new-study never reuses an existing results store: pass another --db path (or "
+             "delete that file yourself if its results are not needed).";
+    else
+      msg += "To resume the stored study, run it with its own configuration; to run the given "
+             "configuration as a new study, pass --new-study with another --db path.";
+    msg += kLeftUnchanged;
+    throw StoreError(msg);
+  }
+  if (new_study) {
+    const std::int64_t n_meta = count("meta");
+    if (n_events > 0 || n_meta > 0)
+      throw StoreError(where + " already holds " + count_of(n_events, "event") + " and " +
+                       count_of(n_meta, "study result") + " of this configuration, and "
+                       "--new-study refuses to reuse a store so that no result is overwritten." +
+                       kLeftUnchanged +
+                       " Pass another --db path, drop --new-study to resume this study, or delete "
+                       "that file yourself if its results are not needed.");
+  }
+
+  // Only now may the file be changed. WAL lets readers (a report) run beside the
+  // writer; with it, synchronous=NORMAL keeps every commit across a process crash.
+  {
+    auto s = I.prepare("PRAGMA journal_mode = WAL");
+    Use u(I, s, "switching to WAL");
+    const std::string mode = u.step() ? u.text(0) : "";
+    if (mode != "wal")
+      throw StoreError(where + ": the file system does not support SQLite's WAL mode (journal "
+                       "mode is '" + mode + "'); a network file system is the usual cause. "
+                       "Pass a --db path on a local disk.");
+  }
+  I.exec("PRAGMA synchronous = NORMAL", "setting synchronous");
+
+  std::string ins = "INSERT INTO events (" + event_columns() + ", n_fragments, stored_utc) VALUES (?";
+  for (std::size_t k = 1; k < 4 + std::size(kEventFields) + 2; ++k) ins += ", ?";
+  ins += ")";
+  I.insert_event = I.prepare(ins, true);
+  I.insert_fragment = I.prepare(
+      "INSERT INTO fragments (event_id, rank, body, mass, polygons, vx, vy) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?)",
+      true);
+  I.has_stmt = I.prepare(
+      "SELECT 1 FROM events WHERE config_hash = ? AND R = ? AND eta_index = ? AND seed = ?", true);
+  I.put_meta_stmt = I.prepare(
+      "INSERT INTO meta (key, value, updated_utc) VALUES (?, ?, ?) "
+      "ON CONFLICT (key) DO UPDATE SET value = excluded.value, updated_utc = excluded.updated_utc",
+      true);
+  I.get_meta_stmt = I.prepare("SELECT value FROM meta WHERE key = ?", true);
+  return ResultsStore(std::move(impl));
+}
+
+// ------------------------------------------------------------------ events
+
+bool ResultsStore::has(const EventKey& key) {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  if (std::isnan(key.R)) return false;
+  Use u(I, I.has_stmt, "looking up an event");
+  u.bind(1, key.config_hash);
+  u.bind(2, key.R);
+  u.bind(3, std::int64_t{key.eta_index});
+  u.bind(4, key.seed);
+  return u.step();
+}
+
+std::size_t ResultsStore::size() {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  auto s = I.prepare("SELECT count(*) FROM events");
+  Use u(I, s, "counting events");
+  return u.step() ? static_cast<std::size_t>(u.i64(0)) : 0;
+}
+
+std::vector<EventKey> ResultsStore::keys() {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  auto s = I.prepare(std::string("SELECT config_hash, R, eta_index, seed FROM events") + kEventOrder);
+  Use u(I, s, "listing events");
+  std::vector<EventKey> out;
+  while (u.step()) out.push_back({u.text(0), u.real(1), static_cast<int>(u.i64(2)), u.u64(3)});
+  return out;
+}
+
+void ResultsStore::put(const EventRecord& r) {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  const std::string where = "results store " + quoted(I.path);
+  if (r.key.config_hash != I.info.config_hash)
+    throw StoreError(where + ": event " + describe(r.key) + " has configuration hash " +
+                     r.key.config_hash + " but the store holds study " + I.info.config_hash +
+                     "; nothing was written. Events of another configuration belong in another "
+                     "store (another --db path).");
+  if (std::isnan(r.key.R))
+    throw StoreError(where + ": event " + describe(r.key) + " has R = NaN, which cannot be a "
+                     "key; nothing was written. Check the study grid.");
+
+  I.transaction("BEGIN IMMEDIATE", "storing an event", [&] {
+    {
+      Use u(I, I.insert_event, "storing an event");
+      u.on_constraint([&](int rc) {
+        if (rc == SQLITE_CONSTRAINT_UNIQUE || rc == SQLITE_CONSTRAINT_PRIMARYKEY)
+          throw StoreError(where + ": event " + describe(r.key) +
+                           " is already stored; the stored event was left unchanged and nothing "
+                           "was written. A study skips the events the store already has (has()), "
+                           "so this is a fragsim bug: please report it with this message.");
+        throw StoreError(where + ": event " + describe(r.key) + " was refused by the schema (" +
+                         sqlite3_errmsg(I.db.get()) + "); nothing was written. This is a fragsim "
+                         "bug: please report it with this message.");
+      });
+      int c = 1;
+      u.bind(c++, r.key.config_hash);
+      u.bind(c++, r.key.R);
+      u.bind(c++, std::int64_t{r.key.eta_index});
+      u.bind(c++, r.key.seed);
+      for (const Field& f : kEventFields) {
+        std::visit(
+            [&](auto m) {
+              using T = std::remove_cvref_t<decltype(r.*m)>;
+              if constexpr (std::is_same_v<T, bool>)
+                u.bind(c, std::int64_t{r.*m ? 1 : 0});
+              else if constexpr (std::is_same_v<T, std::uint32_t>)
+                u.bind(c, std::int64_t{r.*m});
+              else
+                u.bind(c, r.*m);
+            },
+            f.member);
+        ++c;
+      }
+      u.bind(c++, static_cast<std::int64_t>(r.fragments.size()));
+      u.bind(c++, now_utc());
+      u.step();
+    }
+    const std::int64_t id = sqlite3_last_insert_rowid(I.db.get());
+    for (std::size_t k = 0; k < r.fragments.size(); ++k) {
+      const EventFragment& f = r.fragments[k];
+      Use u(I, I.insert_fragment, "storing a fragment");
+      u.bind(1, id);
+      u.bind(2, static_cast<std::int64_t>(k));
+      u.bind(3, std::int64_t{f.body});
+      u.bind(4, f.mass);
+      u.bind(5, std::int64_t{f.polygons});
+      u.bind(6, f.vx);
+      u.bind(7, f.vy);
+      u.step();
+    }
+  });
+}
+
+std::vector<EventRecord> ResultsStore::load_all() {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  // One read transaction: a consistent snapshot even while another process writes.
+  return I.transaction("BEGIN", "reading the events", [&] {
+    std::vector<EventRecord> out;
+    std::unordered_map<std::int64_t, std::size_t> index;  // event id -> position in out
+    std::vector<std::int64_t> expected;                    // n_fragments per event
+    {
+      auto s = I.prepare("SELECT id, " + event_columns() + ", n_fragments FROM events" + kEventOrder);
+      Use u(I, s, "reading the events");
+      while (u.step()) {
+        EventRecord r;
+        r.key = {u.text(1), u.real(2), static_cast<int>(u.i64(3)), u.u64(4)};
+        int c = 5;
+        for (const Field& f : kEventFields) {
+          std::visit(
+              [&](auto m) {
+                using T = std::remove_cvref_t<decltype(r.*m)>;
+                if constexpr (std::is_same_v<T, double>) r.*m = u.real(c);
+                else if constexpr (std::is_same_v<T, bool>) r.*m = u.i64(c) != 0;
+                else if constexpr (std::is_same_v<T, std::uint32_t>) r.*m = static_cast<std::uint32_t>(u.i64(c));
+                else if constexpr (std::is_same_v<T, std::uint64_t>) r.*m = u.u64(c);
+                else r.*m = u.text(c);
+              },
+              f.member);
+          ++c;
+        }
+        expected.push_back(u.i64(c));
+        index.emplace(u.i64(0), out.size());
+        out.push_back(std::move(r));
+      }
+    }
+    {
+      auto s = I.prepare(
+          "SELECT event_id, rank, body, mass, polygons, vx, vy FROM fragments "
+          "ORDER BY event_id, rank");
+      Use u(I, s, "reading the fragments");
+      while (u.step()) {
+        const auto it = index.find(u.i64(0));
+        if (it == index.end() || u.i64(1) != static_cast<std::int64_t>(out[it->second].fragments.size()))
+          throw StoreError("results store " + quoted(I.path) + " is inconsistent: fragment " +
+                           std::to_string(u.i64(1)) + " of event id " + std::to_string(u.i64(0)) +
+                           " has no event or is out of sequence. Restore the file from a backup, "
+                           "or pass another --db path.");
+        out[it->second].fragments.push_back({static_cast<int>(u.i64(2)), u.real(3),
+                                             static_cast<std::uint32_t>(u.i64(4)), u.real(5),
+                                             u.real(6)});
+      }
+    }
+    // The fragment count written with each event guards against a partial event,
+    // which the one-transaction put() should make impossible.
+    for (std::size_t k = 0; k < out.size(); ++k)
+      if (static_cast<std::int64_t>(out[k].fragments.size()) != expected[k])
+        throw StoreError("results store " + quoted(I.path) + " is inconsistent: event " +
+                         describe(out[k].key) + " has " + std::to_string(out[k].fragments.size()) +
+                         " fragments stored but recorded " + std::to_string(expected[k]) +
+                         ". Restore the file from a backup, or pass another --db path.");
+    return out;
+  });
+}
+
+// ------------------------------------------------------------------ meta
+
+void ResultsStore::put_meta(const std::string& key, const std::string& value) {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  // A single statement is its own transaction; the busy timeout applies to it.
+  Use u(I, I.put_meta_stmt, "storing a study result");
+  u.bind(1, key);
+  u.bind(2, value);
+  u.bind(3, now_utc());
+  u.step();
+}
+
+std::optional<std::string> ResultsStore::get_meta(const std::string& key) {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  Use u(I, I.get_meta_stmt, "reading a study result");
+  u.bind(1, key);
+  if (!u.step()) return std::nullopt;
+  return u.text(0);
+}
+
+}  // namespace fragsim

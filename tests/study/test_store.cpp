@@ -1,0 +1,594 @@
+// The results store: round trips bit for bit, and refuses every file it must not
+// use (another study, corrupt, not SQLite, locked) without changing it; a process
+// killed while writing leaves only complete events.
+#include <gtest/gtest.h>
+
+#include <sqlite3.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "study/store.hpp"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+const std::string kHash = "hash-a";
+const std::string kText =
+    "[material]\n"
+    "Y = 5.9e9\n"
+    "[grid]\n"
+    "R = [10, 20]\n"
+    "eta = [0.1, 0.2, 0.3]\n"
+    "n_events = 4\n";
+
+/// A deterministic event whose every field depends on `i`, with `n_frag` fragments.
+EventRecord make_event(std::uint64_t i, std::size_t n_frag, double R = 10.0, int eta_index = 0,
+                       const std::string& hash = kHash) {
+  EventRecord r;
+  r.key = {hash, R, eta_index, i};
+  const double x = static_cast<double>(i);
+  r.eta_nominal = 0.1 + x / 7.0;
+  r.v0 = 1234.5 + x / 3.0;
+  r.code_version = "0.1.0+test" + std::to_string(i);
+  r.N_c = static_cast<std::uint32_t>(1000 + i);
+  r.M_A = 1.0 / 3.0 + x;
+  r.M_B = 2.0 / 3.0 + x;
+  r.M_tot = r.M_A + r.M_B;
+  r.E_0 = 1e7 * (x + 1.0) / 9.0;
+  r.E_R = r.E_0 * 0.123456789;
+  r.broken = static_cast<std::uint32_t>(7 * i);
+  r.K = std::sqrt(x + 2.0);
+  r.U_beams = 1e-300 * (x + 1.0);
+  r.U_contacts = -0.0;
+  r.E_diss = std::exp(x / 10.0);
+  r.ledger_error = -1e-12 / (x + 1.0);
+  r.max_rel_error = 3e-9;
+  r.t_sim = 1e-3 * (x + 0.5);
+  r.steps = 100000 + i;
+  r.wall = 0.25 * x;
+  r.relaxed = i % 2 == 0;
+  for (std::size_t k = 0; k < n_frag; ++k) {
+    const double y = static_cast<double>(k);
+    r.fragments.push_back({static_cast<int>(k % 2), 10.0 / (y + 1.0) + x,
+                           static_cast<std::uint32_t>(k + 1), std::sin(y + x) * 100.0,
+                           -std::cos(y * x) / 7.0});
+  }
+  return r;
+}
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+/// Equality that tells -0.0 from 0.0 and compares NaN by NaN-ness (SQLite keeps no payload).
+void expect_same_double(double a, double b, const char* what) {
+  if (std::isnan(a)) {
+    EXPECT_TRUE(std::isnan(b)) << what;
+  } else {
+    EXPECT_EQ(bits(a), bits(b)) << what << ": " << a << " vs " << b;
+  }
+}
+
+void expect_same(const EventRecord& a, const EventRecord& b) {
+  EXPECT_EQ(a.key.config_hash, b.key.config_hash);
+  expect_same_double(a.key.R, b.key.R, "R");
+  EXPECT_EQ(a.key.eta_index, b.key.eta_index);
+  EXPECT_EQ(a.key.seed, b.key.seed);
+  expect_same_double(a.eta_nominal, b.eta_nominal, "eta_nominal");
+  expect_same_double(a.v0, b.v0, "v0");
+  EXPECT_EQ(a.code_version, b.code_version);
+  EXPECT_EQ(a.N_c, b.N_c);
+  expect_same_double(a.M_A, b.M_A, "M_A");
+  expect_same_double(a.M_B, b.M_B, "M_B");
+  expect_same_double(a.M_tot, b.M_tot, "M_tot");
+  expect_same_double(a.E_0, b.E_0, "E_0");
+  expect_same_double(a.E_R, b.E_R, "E_R");
+  EXPECT_EQ(a.broken, b.broken);
+  expect_same_double(a.K, b.K, "K");
+  expect_same_double(a.U_beams, b.U_beams, "U_beams");
+  expect_same_double(a.U_contacts, b.U_contacts, "U_contacts");
+  expect_same_double(a.E_diss, b.E_diss, "E_diss");
+  expect_same_double(a.ledger_error, b.ledger_error, "ledger_error");
+  expect_same_double(a.max_rel_error, b.max_rel_error, "max_rel_error");
+  expect_same_double(a.t_sim, b.t_sim, "t_sim");
+  EXPECT_EQ(a.steps, b.steps);
+  expect_same_double(a.wall, b.wall, "wall");
+  EXPECT_EQ(a.relaxed, b.relaxed);
+  ASSERT_EQ(a.fragments.size(), b.fragments.size());
+  for (std::size_t k = 0; k < a.fragments.size(); ++k) {
+    const auto &fa = a.fragments[k], &fb = b.fragments[k];
+    EXPECT_EQ(fa.body, fb.body) << "fragment " << k;
+    expect_same_double(fa.mass, fb.mass, "mass");
+    EXPECT_EQ(fa.polygons, fb.polygons) << "fragment " << k;
+    expect_same_double(fa.vx, fb.vx, "vx");
+    expect_same_double(fa.vy, fb.vy, "vy");
+  }
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const fs::path& p, const std::string& bytes) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// Runs `body`, expects a StoreError and returns its message.
+template <class Fn>
+std::string store_error(Fn&& body) {
+  try {
+    body();
+  } catch (const StoreError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a StoreError";
+  return {};
+}
+
+/// A raw connection, for doing to the file what another program would.
+struct RawDb {
+  sqlite3* db = nullptr;
+  explicit RawDb(const fs::path& p) { EXPECT_EQ(sqlite3_open(p.c_str(), &db), SQLITE_OK); }
+  ~RawDb() { sqlite3_close(db); }
+  int exec(const std::string& sql) { return sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr); }
+  std::int64_t scalar(const std::string& sql) {
+    sqlite3_stmt* s = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sql;
+    std::int64_t v = -1;
+    if (sqlite3_step(s) == SQLITE_ROW) v = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+    return v;
+  }
+};
+
+class StoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("fragsim_store_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_ = dir_ / "study.sqlite";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// A closed store holding `n` events of `n_frag` fragments each.
+  void fill(std::size_t n, std::size_t n_frag) {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    for (std::size_t i = 0; i < n; ++i) s.put(make_event(i, n_frag));
+  }
+
+  /// Expects opening to fail with a message naming the path, and the file untouched.
+  std::string expect_refused_unchanged(const std::string& hash, const std::string& text,
+                                       bool new_study) {
+    const std::string before = read_bytes(db_);
+    const std::string msg = store_error([&] { ResultsStore::open(db_, hash, text, new_study); });
+    EXPECT_NE(msg.find(db_.string()), std::string::npos) << msg;
+    EXPECT_EQ(read_bytes(db_), before) << "the refused file was changed";
+    return msg;
+  }
+
+  fs::path dir_, db_;
+};
+
+TEST_F(StoreTest, CreatePutReopenLoadAllEqualsWhatWasPut) {
+  std::vector<EventRecord> put;
+  put.push_back(make_event(5, 3, 20.0, 1));
+  put.push_back(make_event(2, 0, 10.0, 2));  // an event without fragments is legal
+  put.push_back(make_event(9, 7, 10.0, 0));
+  put.push_back(make_event(1, 4, 10.0, 2));
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    EXPECT_EQ(s.info().config_hash, kHash);
+    EXPECT_EQ(s.info().config_text, kText);
+    EXPECT_FALSE(s.info().code_version.empty());
+    EXPECT_EQ(s.info().created_utc.size(), 20u);  // 2024-05-01T12:00:00Z
+    EXPECT_EQ(s.size(), 0u);
+    for (const auto& r : put) {
+      EXPECT_FALSE(s.has(r.key));
+      s.put(r);
+      EXPECT_TRUE(s.has(r.key));
+    }
+    EXPECT_FALSE(s.has(make_event(3, 0, 10.0, 2).key));             // other seed
+    EXPECT_FALSE(s.has(make_event(5, 0, 20.0, 2).key));             // other eta_index
+    EXPECT_FALSE(s.has(make_event(5, 0, 20.5, 1).key));             // other R
+    EXPECT_FALSE(s.has(make_event(5, 0, 20.0, 1, "hash-b").key));   // other study
+  }
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  EXPECT_EQ(s.size(), put.size());
+  // Deterministic order: R, then eta_index, then seed.
+  std::vector<EventRecord> expected = {put[2], put[3], put[1], put[0]};
+  const auto loaded = s.load_all();
+  ASSERT_EQ(loaded.size(), expected.size());
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    SCOPED_TRACE("event " + std::to_string(k));
+    expect_same(loaded[k], expected[k]);
+  }
+  const auto keys = s.keys();
+  ASSERT_EQ(keys.size(), expected.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    EXPECT_EQ(keys[k].seed, expected[k].key.seed);
+    EXPECT_EQ(keys[k].eta_index, expected[k].key.eta_index);
+    EXPECT_EQ(bits(keys[k].R), bits(expected[k].key.R));
+    EXPECT_EQ(keys[k].config_hash, kHash);
+    EXPECT_TRUE(s.has(keys[k]));
+  }
+}
+
+TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
+  const double tricky[] = {0.1,
+                           1.0 / 3.0,
+                           1e-300,
+                           -0.0,
+                           0.0,
+                           2.0,
+                           -7.0,
+                           std::numeric_limits<double>::denorm_min(),
+                           -std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::max(),
+                           std::numeric_limits<double>::lowest(),
+                           std::numeric_limits<double>::epsilon(),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           9007199254740993.0,  // 2^53 + 1 rounds: an integral double near the int64 edge
+                           9.2233720368547758e18,
+                           std::nextafter(1.0, 2.0),
+                           3.141592653589793};
+  std::vector<EventRecord> put;
+  std::uint64_t seed = (std::uint64_t{1} << 63) + 12345;  // > 2^63: negative as int64
+  for (const double v : tricky) {
+    EventRecord r = make_event(seed++, 2, 1.0 / 3.0, 1);
+    r.eta_nominal = r.v0 = r.M_A = r.M_B = r.M_tot = r.E_0 = r.E_R = v;
+    r.K = r.U_beams = r.U_contacts = r.E_diss = r.ledger_error = r.max_rel_error = v;
+    r.t_sim = r.wall = v;
+    r.fragments[0].mass = r.fragments[0].vx = r.fragments[0].vy = v;
+    r.fragments[1].vy = -v;
+    r.steps = std::numeric_limits<std::uint64_t>::max() - seed;
+    r.N_c = r.broken = std::numeric_limits<std::uint32_t>::max();
+    r.fragments[1].polygons = std::numeric_limits<std::uint32_t>::max();
+    r.fragments[1].body = -1;
+    put.push_back(r);
+  }
+  EventRecord nan_event = make_event(3, 1);
+  nan_event.ledger_error = std::numeric_limits<double>::quiet_NaN();
+  nan_event.fragments[0].vx = std::numeric_limits<double>::quiet_NaN();
+  put.push_back(nan_event);
+  EventRecord max_seed = make_event(std::numeric_limits<std::uint64_t>::max(), 1, -0.0, -3);
+  put.push_back(max_seed);
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    for (const auto& r : put) s.put(r);
+  }
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  auto loaded = s.load_all();
+  ASSERT_EQ(loaded.size(), put.size());
+  for (const auto& r : put) {
+    const auto it = std::find_if(loaded.begin(), loaded.end(), [&](const EventRecord& l) {
+      return l.key.seed == r.key.seed && l.key.eta_index == r.key.eta_index;
+    });
+    ASSERT_NE(it, loaded.end()) << "seed " << r.key.seed;
+    SCOPED_TRACE("seed " + std::to_string(r.key.seed));
+    expect_same(*it, r);
+    EXPECT_TRUE(s.has(r.key));
+  }
+  // Raw SQL sees IEEE reals (not integers) even for integral values such as -0.0.
+  RawDb raw(db_);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE typeof(U_contacts) NOT IN ('real', 'null')"), 0);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE ledger_error IS NULL"), 1);  // the NaN
+}
+
+TEST_F(StoreTest, SeedsAboveTwoToThe63AreOrderedAsUnsigned) {
+  const std::uint64_t big = std::uint64_t{1} << 63;
+  const std::vector<std::uint64_t> seeds = {big + 1, 1, std::numeric_limits<std::uint64_t>::max(),
+                                            big - 1, 0, big};
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    for (const auto seed : seeds) s.put(make_event(seed, 1));
+  }
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  std::vector<std::uint64_t> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::uint64_t> got;
+  for (const auto& r : s.load_all()) got.push_back(r.key.seed);
+  EXPECT_EQ(got, sorted);
+  got.clear();
+  for (const auto& k : s.keys()) got.push_back(k.seed);
+  EXPECT_EQ(got, sorted);
+}
+
+TEST_F(StoreTest, DuplicateOrForeignEventIsRefusedAndNothingChanges) {
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  const EventRecord first = make_event(4, 3);
+  s.put(first);
+  EventRecord again = make_event(4, 5);  // same key, other content
+  std::string msg = store_error([&] { s.put(again); });
+  EXPECT_NE(msg.find("already stored"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(db_.string()), std::string::npos) << msg;
+  msg = store_error([&] { s.put(make_event(5, 2, 10.0, 0, "hash-b")); });
+  EXPECT_NE(msg.find("hash-b"), std::string::npos) << msg;
+  msg = store_error([&] { s.put(make_event(6, 2, std::numeric_limits<double>::quiet_NaN())); });
+  EXPECT_NE(msg.find("NaN"), std::string::npos) << msg;
+  const auto loaded = s.load_all();
+  ASSERT_EQ(loaded.size(), 1u);
+  expect_same(loaded[0], first);
+  RawDb raw(db_);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments"), 3);
+}
+
+TEST_F(StoreTest, MetaStoresReplacesAndPersists) {
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    EXPECT_FALSE(s.get_meta("E_s").has_value());
+    s.put_meta("E_s", "1.5e4");
+    s.put_meta("E_d", "17");
+    s.put_meta("E_s", "1.25e4");  // re-measured after the sweep
+  }
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  EXPECT_EQ(s.get_meta("E_s").value_or(""), "1.25e4");
+  EXPECT_EQ(s.get_meta("E_d").value_or(""), "17");
+  EXPECT_FALSE(s.get_meta("eta_c").has_value());
+}
+
+TEST_F(StoreTest, AnotherConfigurationIsRefusedWithTheDifferingLines) {
+  fill(2, 3);
+  std::string other = kText;
+  other.replace(other.find("R = [10, 20]"), 12, "R = [10, 30]");
+  other += "extra = true\n";
+  const std::string msg = expect_refused_unchanged("hash-b", other, false);
+  EXPECT_NE(msg.find("\n  -R = [10, 20]\n  +R = [10, 30]\n"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("+extra = true"), std::string::npos) << msg;
+  // Only the differing lines are listed.
+  EXPECT_EQ(msg.find("Y = 5.9e9"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("eta = [0.1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--new-study"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("hash-a"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("hash-b"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("2 events"), std::string::npos) << msg;
+
+  // The same, asking for a new study: never reuse the file.
+  const std::string msg2 = expect_refused_unchanged("hash-b", other, true);
+  EXPECT_NE(msg2.find("another --db path"), std::string::npos) << msg2;
+  EXPECT_NE(msg2.find("-R = [10, 20]"), std::string::npos) << msg2;
+
+  // Identical texts with different hashes still refuse, and say so.
+  const std::string msg3 = expect_refused_unchanged("hash-c", kText, false);
+  EXPECT_NE(msg3.find("identical"), std::string::npos) << msg3;
+
+  auto s = ResultsStore::open(db_, kHash, kText, false);  // the stored study still resumes
+  EXPECT_EQ(s.size(), 2u);
+}
+
+TEST_F(StoreTest, NewStudyRefusesAStoreWithResultsButCreatesOrReusesAnEmptyOne) {
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, true);  // missing file: created
+    EXPECT_EQ(s.size(), 0u);
+  }
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, true);  // same study, nothing stored yet
+    s.put(make_event(1, 2));
+  }
+  std::string msg = expect_refused_unchanged(kHash, kText, true);
+  EXPECT_NE(msg.find("already holds 1 event and 0 study results"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("another --db path"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("drop --new-study"), std::string::npos) << msg;
+
+  const fs::path meta_only = dir_ / "meta_only.sqlite";
+  ResultsStore::open(meta_only, kHash, kText, false).put_meta("E_s", "1");
+  msg = store_error([&] { ResultsStore::open(meta_only, kHash, kText, true); });
+  EXPECT_NE(msg.find("0 events and 1 study result "), std::string::npos) << msg;
+
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  EXPECT_EQ(s.size(), 1u);
+}
+
+TEST_F(StoreTest, EmptyFileBecomesAStore) {
+  write_bytes(db_, "");
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  s.put(make_event(1, 1));
+  EXPECT_EQ(s.size(), 1u);
+}
+
+TEST_F(StoreTest, MissingDirectoryIsAnError) {
+  const fs::path p = dir_ / "no" / "such" / "dir" / "study.sqlite";
+  const std::string msg = store_error([&] { ResultsStore::open(p, kHash, kText, false); });
+  EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(p));
+}
+
+TEST_F(StoreTest, NonDatabaseFilesAreRefusedUnchanged) {
+  write_bytes(db_, "[material]\nY = 5.9e9\n# a configuration passed as --db by mistake\n");
+  std::string msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("not a SQLite database"), std::string::npos) << msg;
+  msg = expect_refused_unchanged(kHash, kText, true);
+  EXPECT_NE(msg.find("not a SQLite database"), std::string::npos) << msg;
+
+  std::mt19937_64 rng(42);
+  std::string noise(10000, '\0');
+  for (auto& c : noise) c = static_cast<char>(rng() & 0xff);
+  write_bytes(db_, noise);
+  msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("not a SQLite database"), std::string::npos) << msg;
+}
+
+TEST_F(StoreTest, CorruptDatabasesAreRefusedUnchanged) {
+  fill(40, 100);
+  const std::string good = read_bytes(db_);
+  ASSERT_GT(good.size(), 20u * 4096u);  // many pages, so the damage below hits data
+  const std::size_t page = 4096;  // SQLite's default page size
+  std::mt19937_64 rng(7);
+
+  // Truncated in the middle of a page.
+  write_bytes(db_, good.substr(0, (good.size() / page / 2) * page + page / 2));
+  std::string msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("corrupt"), std::string::npos) << msg;
+
+  // Pages overwritten with random bytes (a disk error, a stray write).
+  std::string damaged = good;
+  for (std::size_t p = 3; p * page < good.size(); p += 4)
+    for (std::size_t k = 0; k < page; ++k) damaged[p * page + k] = static_cast<char>(rng() & 0xff);
+  write_bytes(db_, damaged);
+  msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("corrupt"), std::string::npos) << msg;
+
+  // A valid SQLite header followed by garbage.
+  std::string garbage = good.substr(0, 100);
+  for (std::size_t k = 100; k < 8 * page; ++k) garbage += static_cast<char>(rng() & 0xff);
+  write_bytes(db_, garbage);
+  msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("corrupt"), std::string::npos) << msg;
+
+  // The whole file random after its 16-byte magic.
+  std::string noise = good.substr(0, 16);
+  for (std::size_t k = 16; k < good.size(); ++k) noise += static_cast<char>(rng() & 0xff);
+  write_bytes(db_, noise);
+  expect_refused_unchanged(kHash, kText, false);
+
+  EXPECT_FALSE(fs::exists(db_.string() + "-journal"));
+}
+
+TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
+  {
+    RawDb raw(db_);
+    ASSERT_EQ(raw.exec("CREATE TABLE photos (id INTEGER PRIMARY KEY, name TEXT);"
+                       "INSERT INTO photos (name) VALUES ('holiday')"),
+              SQLITE_OK);
+  }
+  std::string msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("another application"), std::string::npos) << msg;
+
+  fs::remove(db_);
+  fill(1, 1);
+  {
+    RawDb raw(db_);
+    ASSERT_EQ(raw.exec("PRAGMA user_version = 2"), SQLITE_OK);
+  }
+  msg = expect_refused_unchanged(kHash, kText, false);
+  EXPECT_NE(msg.find("schema version 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0.1.0"), std::string::npos) << msg;  // which fragsim wrote it
+}
+
+TEST_F(StoreTest, LockedDatabaseGivesAnErrorAndLeavesTheDataUnchanged) {
+  const EventRecord first = make_event(1, 4);
+  auto s = ResultsStore::open(db_, kHash, kText, false, 150ms);
+  s.put(first);
+  s.put_meta("E_s", "1");
+  {
+    RawDb other(db_);
+    ASSERT_EQ(other.exec("BEGIN EXCLUSIVE"), SQLITE_OK);
+    ASSERT_EQ(other.exec("INSERT INTO meta (key, value, updated_utc) VALUES ('x', 'y', 'z')"), SQLITE_OK);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string msg = store_error([&] { s.put(make_event(2, 4)); });
+    const auto waited = std::chrono::steady_clock::now() - t0;
+    EXPECT_NE(msg.find("another process"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("another fragsim may be writing"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(db_.string()), std::string::npos) << msg;
+    EXPECT_GE(waited, 100ms);  // the busy timeout was honoured before giving up
+    msg = store_error([&] { s.put_meta("E_s", "2"); });
+    EXPECT_NE(msg.find("another process"), std::string::npos) << msg;
+    // Reading is not blocked by a writer (WAL).
+    EXPECT_TRUE(s.has(first.key));
+    ASSERT_EQ(other.exec("ROLLBACK"), SQLITE_OK);
+  }
+  EXPECT_FALSE(s.has(make_event(2, 4).key));
+  const auto loaded = s.load_all();
+  ASSERT_EQ(loaded.size(), 1u);
+  expect_same(loaded[0], first);
+  EXPECT_EQ(s.get_meta("E_s").value_or(""), "1");
+  s.put(make_event(2, 4));  // works again once the lock is gone
+  EXPECT_EQ(s.size(), 2u);
+}
+
+TEST_F(StoreTest, LockedWhileCreatingGivesAnError) {
+  RawDb other(db_);  // creates the (empty) file and holds its write lock
+  ASSERT_EQ(other.exec("BEGIN EXCLUSIVE"), SQLITE_OK);
+  ASSERT_EQ(other.exec("CREATE TABLE t (x)"), SQLITE_OK);
+  const std::string msg = store_error([&] { ResultsStore::open(db_, kHash, kText, false, 100ms); });
+  EXPECT_NE(msg.find("another process"), std::string::npos) << msg;
+  ASSERT_EQ(other.exec("ROLLBACK"), SQLITE_OK);
+}
+
+// A study killed with SIGKILL at an arbitrary instant: every stored event must be
+// complete, no fragment may be orphaned, and every acknowledged put must survive.
+TEST_F(StoreTest, KilledWriterLeavesOnlyCompleteEvents) {
+  auto n_frag = [](std::uint64_t i) { return static_cast<std::size_t>(200 + (i * 397) % 1500); };
+  std::uint64_t acknowledged = 0;
+  for (int round = 0; round < 6; ++round) {
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      // Child: resume the study and write events until killed; one byte per commit.
+      ::close(fds[0]);
+      try {
+        auto s = ResultsStore::open(db_, kHash, kText, false);
+        for (std::uint64_t i = s.size();; ++i) {
+          s.put(make_event(i, n_frag(i)));
+          const char c = 1;
+          if (::write(fds[1], &c, 1) != 1) ::_exit(3);
+        }
+      } catch (...) {
+        ::_exit(2);
+      }
+    }
+    ::close(fds[1]);
+    const int want = 3 + 2 * round;
+    int got = 0;
+    char c;
+    while (got < want && ::read(fds[0], &c, 1) == 1) ++got;
+    ASSERT_EQ(got, want) << "the writer died early";
+    // Vary the instant of the kill across the next transaction.
+    std::this_thread::sleep_for(std::chrono::microseconds(300 * round));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "child status " << status;
+    while (::read(fds[0], &c, 1) == 1) ++got;  // commits acknowledged before the kill
+    ::close(fds[0]);
+    acknowledged += static_cast<std::uint64_t>(got);
+
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    const auto loaded = s.load_all();
+    ASSERT_GE(loaded.size(), acknowledged) << "an acknowledged event was lost";
+    ASSERT_LE(loaded.size(), acknowledged + 1);
+    acknowledged = loaded.size();  // the one in flight may have committed unacknowledged
+    for (std::size_t k = 0; k < loaded.size(); ++k) {
+      ASSERT_EQ(loaded[k].key.seed, k) << "events are not the prefix the writer wrote";
+      ASSERT_EQ(loaded[k].fragments.size(), n_frag(k)) << "partial event " << k;
+    }
+    for (const std::size_t k : {std::size_t{0}, loaded.size() - 1}) {
+      SCOPED_TRACE("event " + std::to_string(k));
+      expect_same(loaded[k], make_event(k, n_frag(k)));
+    }
+    RawDb raw(db_);
+    EXPECT_EQ(raw.scalar("PRAGMA foreign_key_check"), -1);  // no rows: no orphan fragment
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments WHERE event_id NOT IN (SELECT id FROM events)"), 0);
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM events e WHERE n_fragments != "
+                         "(SELECT count(*) FROM fragments f WHERE f.event_id = e.id)"),
+              0);
+  }
+  EXPECT_GT(acknowledged, 20u);
+}
+
+}  // namespace
+}  // namespace fragsim
