@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <variant>
@@ -385,8 +386,10 @@ std::string describe(const EventKey& k) {
   return s.str();
 }
 
-std::string read_prefix(const fs::path& p, std::size_t n) {
+/// The first `n` bytes of the file (fewer if it is shorter); nullopt if it cannot be read.
+std::optional<std::string> read_prefix(const fs::path& p, std::size_t n) {
   std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
   std::string s(n, '\0');
   in.read(s.data(), static_cast<std::streamsize>(n));
   s.resize(static_cast<std::size_t>(in.gcount()));
@@ -447,7 +450,11 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     // A SQLite file starts with this 16-byte string; anything else is not ours to open
     // (SQLite itself would only notice at the first query).
     static constexpr char kMagic[] = "SQLite format 3";  // + its terminating NUL
-    if (read_prefix(db, sizeof kMagic) != std::string(kMagic, sizeof kMagic))
+    const auto head = read_prefix(db, sizeof kMagic);
+    if (!head)
+      throw StoreError(where + " exists but cannot be read. Check its permissions, or pass "
+                       "another --db path.");
+    if (*head != std::string(kMagic, sizeof kMagic))
       throw StoreError(where + " is not a SQLite database (it does not start with the SQLite "
                        "header), so it is not a fragsim results store." + kLeftUnchanged +
                        " Pass another --db path, or move that file away.");
