@@ -20,6 +20,9 @@
 #include "io/picture.hpp"
 #include "io/run_output.hpp"
 #include "io/vtk.hpp"
+#include "study/runner.hpp"
+#include "study/store.hpp"
+#include "study/study.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragsim;
@@ -171,6 +174,57 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   return 0;
 }
 
+
+int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
+              bool new_study, bool quiet) {
+  if (study_path.empty() == preset.empty()) {
+    throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (quick or paper)");
+  }
+  const StudyDef def = preset.empty() ? load_study(study_path) : study_preset(preset);
+  if (out_dir.empty()) out_dir = (fs::path("studies") / def.name).string();
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw ConfigError("--out " + dir.string() + " cannot be created: " + ec.message());
+  ResultsStore store = ResultsStore::open(dir / "results.db", study_hash(def), study_to_toml(def), new_study);
+  const std::size_t stored = store.size();
+  if (!quiet) {
+    std::fprintf(stderr, "fragsim %s: study '%s', %zu radii x %zu %s x %d events = %zu events; store %s holds %zu\n",
+                 std::string(code_version()).c_str(), def.name.c_str(), def.radii.size(), def.n_values(),
+                 def.in_v0() ? "speeds" : "eta values", def.n_events, def.n_grid_events(),
+                 store.path().string().c_str(), stored);
+  }
+  const bool tty = isatty(STDERR_FILENO) && !std::getenv("CI");
+  double last_line = -1e300;
+  std::string last_stage;
+  StudyOptions opt;
+  opt.jobs = jobs;
+  opt.pictures_dir = dir / "pictures";
+  opt.on_progress = [&](const StudyProgress& p) {
+    if (quiet) return;
+    const bool finished = p.done + p.failed == p.total;
+    if (!tty && !finished && p.wall - last_line < 10.0 && p.stage == last_stage) return;
+    last_line = p.wall;
+    last_stage = p.stage;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%-11s %zu/%zu done, %zu failed | %.1f per minute | ETA %s", p.stage.c_str(),
+                  p.done, p.total, p.failed, p.per_minute, human_seconds(p.eta_seconds).c_str());
+    if (tty) {
+      std::fprintf(stderr, "\r\033[K%s%s", buf, finished ? "\n" : "");
+    } else {
+      std::fprintf(stderr, "%s\n", buf);
+    }
+  };
+  const StudyOutcome o = run_study(def, store, opt);
+  if (!quiet) {
+    std::printf("E_s (calibration) = %.4e erg; events run %zu, already stored %zu, failed %zu\n", o.E_s_calibration,
+                o.events_run, o.events_skipped, o.events_failed);
+    if (!o.first_failure.empty()) std::printf("first failure: %s\n", o.first_failure.c_str());
+    std::printf("results in %s\n", store.path().string().c_str());
+  }
+  return o.events_failed > 0 ? kExitRuntime : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -194,6 +248,20 @@ int main(int argc, char** argv) {
   run->add_flag("--force", force, "write into an output folder that already holds files");
   run->add_flag("-q,--quiet", quiet, "no progress, no summary on the terminal");
 
+  auto* study = app.add_subcommand(
+      "study", "Run a damage-to-fragmentation study (STUDY.md): calibration, threshold, the grid of events.\n"
+               "Resumable: run the same command again and it continues where it stopped.");
+  std::string study_path, preset, study_out;
+  int jobs = 0;
+  bool new_study = false;
+  study->add_option("STUDY", study_path, "study file (TOML): a [study] section plus material, lattice, run");
+  study->add_option("--preset", preset, "a built-in study instead of a file: quick or paper");
+  study->add_option("-j,--jobs", jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
+  study->add_option("--out", study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
+      ->type_name("DIR");
+  study->add_flag("--new-study", new_study, "start a new store; refused if DIR/results.db already holds events");
+  study->add_flag("-q,--quiet", quiet, "no progress, no summary");
+
   auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
 
@@ -204,6 +272,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
+    if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet);
     if (*defaults) {
       std::cout << config_to_toml(RunConfig{});
       return 0;
@@ -214,6 +283,9 @@ int main(int argc, char** argv) {
     }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "fragsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "\nfragsim: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const SimulationError& e) {
     std::fprintf(stderr, "\nfragsim: error: %s\n", e.what());

@@ -85,6 +85,7 @@ struct RunHooks {
   std::function<void(const Progress&)> on_progress;       ///< called about twice a second
   std::function<void(const Snapshot&)> on_snapshot;       ///< called at snapshot times (run.snapshots)
   std::function<void(const Snapshot&)> on_final;          ///< called once with the final state
+  bool stop_at_first_break = false;  ///< end the run in the step of the first break (threshold search)
 };
 
 /// A collision set up and checked, not yet run. Construction does every check of the
@@ -103,6 +104,11 @@ class Collision {
   [[nodiscard]] double wave_time() const { return wave_time_; }
   [[nodiscard]] double t_quiet() const { return t_quiet_; }
   [[nodiscard]] double t_cap() const { return t_cap_; }
+  [[nodiscard]] std::uint32_t N_c() const;   ///< beams of both intact discs
+  [[nodiscard]] double total_mass() const;   ///< M_A + M_B (unit: g)
+
+  /// Sets the speed of each disc (A +v0, B -v0 along x) before the run, and E_0 with it.
+  void set_speed(double v0);
 
   /// Runs to relaxation or to the time cap. Throws SimulationError on a blow-up.
   RunResult run(const RunHooks& hooks = {});

@@ -114,6 +114,21 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
 
 Collision::~Collision() = default;
 
+std::uint32_t Collision::N_c() const { return world_->n_beams_initial; }
+double Collision::total_mass() const { return world_->mass_per_body[0] + world_->mass_per_body[1]; }
+
+void Collision::set_speed(double v0) {
+  if (!(v0 > 0.0) || !std::isfinite(v0)) throw ConfigError("collision.v0 = " + std::to_string(v0) + " must be > 0");
+  cfg_.collision.v0 = v0;
+  Polygons& P = world_->poly;
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    P.vx[k] = P.body[k] == 0 ? v0 : -v0;
+    P.vy[k] = 0.0;
+    P.w[k] = 0.0;
+  }
+  E_0_ = world_->kinetic_energy();
+}
+
 namespace {
 
 EnergySample sample_of(const Ledger& l, std::uint32_t broken) {
@@ -236,6 +251,7 @@ RunResult Collision::run(const RunHooks& hooks) {
     if (w.breaks.size() != n_breaks_seen) {
       n_breaks_seen = w.breaks.size();
       last_break = w.time;
+      if (hooks.stop_at_first_break) break;
     }
     if (w.bodies_touch && r.first_contact < 0.0) r.first_contact = w.time;
     if (w.steps % sample_every == 0) record();

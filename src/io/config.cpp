@@ -515,11 +515,13 @@ toml::table parse_toml(const std::string& text, const std::string& origin) {
 
 // ---------------------------------------------------------------- public functions
 
-RunConfig parse_config(const std::string& toml_text, const std::string& origin) {
+RunConfig parse_config(const std::string& toml_text, const std::string& origin,
+                       const std::vector<std::string>& other_sections) {
   const toml::table root = parse_toml(toml_text, origin);
   RunConfig cfg;
   const Fix fix{Fix::Mode::File, ""};
   for (const auto& [name, node] : in_source_order(root)) {
+    if (std::find(other_sections.begin(), other_sections.end(), name) != other_sections.end()) continue;
     if (!is_section(name)) {
       if (node->is_table())
         throw ConfigError(unknown_section_message(origin, name, "Fix the section name or remove the section."));

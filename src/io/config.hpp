@@ -21,7 +21,9 @@ class ConfigError : public std::runtime_error {
 };
 
 /// Parses TOML text; `origin` names the source in messages (a path or "<string>").
-RunConfig parse_config(const std::string& toml_text, const std::string& origin);
+/// Sections named in `other_sections` belong to the caller (e.g. [study]) and are skipped.
+RunConfig parse_config(const std::string& toml_text, const std::string& origin,
+                       const std::vector<std::string>& other_sections = {});
 /// Reads and parses a file; a missing or unreadable file is a ConfigError naming the path.
 RunConfig load_config(const std::filesystem::path& path);
 /// Applies "section.key=value" overrides in order (value in TOML syntax: 2.5, true, 7,

@@ -1,0 +1,47 @@
+#pragma once
+// Runs a study: E_s calibration, damage-threshold search, the grid of events, the
+// final-state pictures. Events run in parallel (one thread each, results identical
+// whatever the number of threads); one thread writes the store, one event per
+// transaction, as soon as it finishes, so a killed study loses only events in flight.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "study/event.hpp"
+#include "study/store.hpp"
+#include "study/study.hpp"
+
+namespace fragsim {
+
+struct StudyProgress {
+  std::string stage;          ///< "calibration", "threshold", "events", "pictures"
+  std::size_t done = 0, total = 0, failed = 0, skipped = 0;
+  double wall = 0.0;          ///< seconds in this stage
+  double per_minute = 0.0;    ///< tasks finished per minute in this stage
+  double eta_seconds = 0.0;   ///< estimated time left in this stage
+};
+
+struct StudyOptions {
+  int jobs = 0;                                   ///< worker threads; 0 means every core
+  std::filesystem::path pictures_dir;             ///< where the final-state pictures go; empty: none
+  std::function<void(const StudyProgress&)> on_progress;
+};
+
+struct StudyOutcome {
+  double E_s_calibration = 0.0;  ///< (unit: erg)
+  std::size_t events_run = 0, events_skipped = 0, events_failed = 0;
+  std::string first_failure;     ///< message of the first failed event
+};
+
+/// Runs what the store does not hold yet.
+StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt);
+
+/// One event of the study: the collision of two discs of radius R with the given seed,
+/// at speed v0 (when > 0) or at eta with v0 = eta sqrt(2 N_c E_s / M) from its own N_c, M.
+EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, double v0, double E_s);
+
+/// The study's control value of every grid index (eta, or v0 for a study given in v0).
+double grid_value(const StudyDef& def, int index);
+
+}  // namespace fragsim

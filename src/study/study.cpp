@@ -1,0 +1,245 @@
+#include "study/study.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "io/config.hpp"
+
+namespace fragsim {
+
+namespace {
+
+std::string where(const std::string& origin, const std::string& key) { return origin + ": study." + key; }
+
+std::vector<double> read_list(const toml::table& t, const std::string& key, const std::string& origin,
+                              const std::string& unit) {
+  std::vector<double> out;
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) throw ConfigError(where(origin, key) + " must be an array of numbers (unit: " + unit + "), e.g. [0.1, 0.2].");
+  for (const toml::node& e : *a) {
+    if (auto d = e.value<double>()) {
+      out.push_back(*d);
+    } else {
+      throw ConfigError(where(origin, key) + " holds a value that is not a number; write numbers like 0.5.");
+    }
+  }
+  return out;
+}
+
+void check_increasing(const std::vector<double>& v, const std::string& origin, const std::string& key,
+                      const std::string& unit) {
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!(v[k] > 0.0) || !std::isfinite(v[k])) {
+      throw ConfigError(where(origin, key) + "[" + std::to_string(k) + "] = " + std::to_string(v[k]) +
+                        " is out of range: every value must be > 0 (unit: " + unit + ").");
+    }
+    if (k > 0 && !(v[k] > v[k - 1])) {
+      throw ConfigError(where(origin, key) + " must be strictly increasing, but value " + std::to_string(k) + " (" +
+                        std::to_string(v[k]) + ") is not above value " + std::to_string(k - 1) + " (" +
+                        std::to_string(v[k - 1]) + "). Sort the list and remove repeats.");
+    }
+  }
+}
+
+long long read_int(const toml::table& t, const std::string& key, long long def, long long lo,
+                   const std::string& origin) {
+  const toml::node* n = t.get(key);
+  if (!n) return def;
+  const auto v = n->value_exact<int64_t>();
+  if (!v) throw ConfigError(where(origin, key) + " must be an integer, e.g. " + std::to_string(def) + ".");
+  if (*v < lo) {
+    throw ConfigError(where(origin, key) + " = " + std::to_string(*v) + " is out of range: must be >= " +
+                      std::to_string(lo) + ". Fix the value or remove the key to use the default " +
+                      std::to_string(def) + ".");
+  }
+  return *v;
+}
+
+double read_double(const toml::table& t, const std::string& key, double def, double lo, bool lo_open, double hi,
+                   const std::string& origin) {
+  const toml::node* n = t.get(key);
+  if (!n) return def;
+  const auto v = n->value<double>();
+  if (!v) throw ConfigError(where(origin, key) + " must be a number, e.g. " + std::to_string(def) + ".");
+  const bool ok = std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v < hi;
+  if (!ok) {
+    std::ostringstream m;
+    m << where(origin, key) << " = " << *v << " is out of range: must be " << (lo_open ? "> " : ">= ") << lo;
+    if (std::isfinite(hi)) m << " and < " << hi;
+    m << ". Fix the value or remove the key to use the default " << def << ".";
+    throw ConfigError(m.str());
+  }
+  return *v;
+}
+
+const char* kStudyKeys[] = {"name",           "radii",         "eta",         "v0",          "n_events",
+                            "seed",           "calibration_events", "calibration_eta", "threshold_events",
+                            "threshold_tol",  "picture_eta",   "picture_R"};
+
+std::string list_text(const std::vector<double>& v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[";
+  for (std::size_t k = 0; k < v.size(); ++k) s << (k ? ", " : "") << v[k];
+  s << "]";
+  return s.str();
+}
+
+}  // namespace
+
+StudyDef parse_study(const std::string& text, const std::string& origin) {
+  StudyDef s;
+  s.base = parse_config(text, origin, {"study"});
+  // The grid sets these per event; a value in the file would be silently ignored.
+  toml::table root;
+  try {
+    root = toml::parse(std::string_view(text), std::string_view(origin));
+  } catch (const toml::parse_error&) {
+    throw ConfigError(origin + ": TOML syntax error");  // parse_config reported it first
+  }
+  if (const toml::table* col = root["collision"].as_table()) {
+    for (const char* k : {"R_A", "R_B", "v0", "seed"}) {
+      if (col->contains(k)) {
+        throw ConfigError(origin + ": collision." + k +
+                          " is set by the study grid (study.radii, study.eta or study.v0, study.seed); remove it.");
+      }
+    }
+  }
+  const toml::table* st = root["study"].as_table();
+  if (!st) throw ConfigError(origin + ": a study file needs a [study] section with at least radii and eta (or v0).");
+  for (const auto& [k, v] : *st) {
+    bool known = false;
+    for (const char* name : kStudyKeys) known = known || k.str() == name;
+    if (!known) {
+      std::string m = origin + ": unknown key study." + std::string(k.str()) + ". Known keys in [study]:";
+      for (const char* name : kStudyKeys) m += std::string(" ") + name;
+      throw ConfigError(m + ".");
+    }
+  }
+  if (auto n = (*st)["name"].value<std::string>()) s.name = *n;
+  s.radii = read_list(*st, "radii", origin, "cm");
+  s.eta = read_list(*st, "eta", origin, "-");
+  s.v0 = read_list(*st, "v0", origin, "cm/s");
+  if (st->contains("picture_eta")) s.picture_eta = read_list(*st, "picture_eta", origin, "-");
+  if (s.radii.empty()) throw ConfigError(where(origin, "radii") + " is empty or missing: give at least one radius (cm), e.g. [10.0].");
+  check_increasing(s.radii, origin, "radii", "cm");
+  if (s.eta.empty() == s.v0.empty()) {
+    throw ConfigError(origin + ": give exactly one of study.eta (control values) and study.v0 (speeds in cm/s), "
+                               "as a non-empty array.");
+  }
+  check_increasing(s.eta, origin, "eta", "-");
+  check_increasing(s.v0, origin, "v0", "cm/s");
+  s.n_events = static_cast<int>(read_int(*st, "n_events", 3, 1, origin));
+  s.seed = static_cast<std::uint64_t>(read_int(*st, "seed", 1, 0, origin));
+  s.calibration_events = static_cast<int>(read_int(*st, "calibration_events", 3, 1, origin));
+  s.calibration_eta = read_double(*st, "calibration_eta", 0.0, 0.0, false, INFINITY, origin);
+  s.threshold_events = static_cast<int>(read_int(*st, "threshold_events", 3, 0, origin));
+  s.threshold_tol = read_double(*st, "threshold_tol", 0.02, 0.0, true, 1.0, origin);
+  s.picture_R = read_double(*st, "picture_R", 20.0, 0.0, true, INFINITY, origin);
+  return s;
+}
+
+StudyDef load_study(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path.string() + ": the study file does not exist or cannot be read. Check the path.");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_study(ss.str(), path.string());
+}
+
+std::vector<std::string> study_preset_names() { return {"quick", "paper"}; }
+
+StudyDef study_preset(const std::string& name) {
+  if (name == "quick") {
+    // Small discs, about 20 values of eta from below the damage threshold to well above the
+    // transition, a handful of events: minutes on two cores (STUDY.md section 8).
+    std::string text = R"([study]
+name = "quick"
+radii = [6.0, 8.0]
+eta = [0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.35, 1.5]
+n_events = 3
+seed = 1
+calibration_events = 2
+threshold_events = 2
+picture_eta = [0.09, 0.2, 0.3, 0.5]
+picture_R = 8.0
+)";
+    return parse_study(text, "preset quick");
+  }
+  if (name == "paper") {
+    std::string text = R"([study]
+name = "paper"
+radii = [10.0, 15.0, 20.0, 25.0, 30.0]
+eta = [0.1, 0.15, 0.2, 0.25, 0.3, 0.33, 0.36, 0.39, 0.42, 0.45, 0.48, 0.51, 0.54, 0.57, 0.6, 0.63, 0.66, 0.7, 0.75, 0.8, 0.85, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5]
+n_events = 10
+seed = 1
+calibration_events = 5
+threshold_events = 5
+picture_eta = [0.09, 0.2, 0.3, 0.5]
+picture_R = 20.0
+)";
+    return parse_study(text, "preset paper");
+  }
+  std::string m = "unknown preset '" + name + "'. Known presets:";
+  for (const auto& p : study_preset_names()) m += " " + p;
+  throw ConfigError(m + ".");
+}
+
+std::string study_to_toml(const StudyDef& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "[study]\n";
+  o << "name = \"" << s.name << "\"\n";
+  o << "radii = " << list_text(s.radii) << "\n";
+  if (s.in_v0()) {
+    o << "v0 = " << list_text(s.v0) << "\n";
+  } else {
+    o << "eta = " << list_text(s.eta) << "\n";
+  }
+  o << "n_events = " << s.n_events << "\n";
+  o << "seed = " << s.seed << "\n";
+  o << "calibration_events = " << s.calibration_events << "\n";
+  o << "calibration_eta = " << s.calibration_eta << "\n";
+  o << "threshold_events = " << s.threshold_events << "\n";
+  o << "threshold_tol = " << s.threshold_tol << "\n";
+  o << "picture_eta = " << list_text(s.picture_eta) << "\n";
+  o << "picture_R = " << s.picture_R << "\n\n";
+  // The run configuration without the per-event collision keys.
+  std::istringstream base(config_to_toml(s.base));
+  std::string line, section;
+  while (std::getline(base, line)) {
+    if (!line.empty() && line[0] == '[') section = line;
+    if (section == "[collision]") {
+      const auto key = line.substr(0, line.find_first_of(" ="));
+      if (key == "R_A" || key == "R_B" || key == "v0" || key == "seed") continue;
+    }
+    o << line << "\n";
+  }
+  return o.str();
+}
+
+std::string study_hash(const StudyDef& s) {
+  const std::string text = study_to_toml(s);
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+double prior_E_s(const RunConfig& cfg) {
+  const MaterialDef d{};
+  const double a = cfg.lattice.a;
+  return 1.4e6 * (cfg.material.Y_b / d.Y_b) * (cfg.material.h / d.h) * a * a;
+}
+
+}  // namespace fragsim

@@ -1,0 +1,52 @@
+#pragma once
+// A study (STUDY.md section 1): a grid of radii x control values x events with one
+// material and lattice, plus the E_s calibration and the damage-threshold search.
+// A study file is a run configuration (sections [lattice], [material], [run] and the
+// keys b and gap_rel of [collision]) plus a [study] section.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fragsim/params.hpp"
+
+namespace fragsim {
+
+struct StudyDef {
+  std::string name = "study";          ///< used for the default output folder
+  std::vector<double> radii{10.0};     ///< disc radii, both discs equal (unit: cm, each > 0)
+  std::vector<double> eta;             ///< control values, strictly increasing (unit: -, > 0)
+  std::vector<double> v0;              ///< or impact speeds instead of eta, strictly increasing (unit: cm/s, > 0)
+  int n_events = 3;                    ///< events per (R, eta) (unit: -, >= 1)
+  std::uint64_t seed = 1;              ///< event j of every grid point has seed + j (unit: -, >= 0)
+  int calibration_events = 3;          ///< events of the E_s calibration at the largest R (unit: -, >= 1)
+  double calibration_eta = 0.0;        ///< eta of the calibration (unit: -, >= 0; 0 means the geometric middle of eta)
+  int threshold_events = 3;            ///< events per R of the damage-threshold search (unit: -, >= 0; 0 means skip)
+  double threshold_tol = 0.02;         ///< relative tolerance on v0 of the bisection (unit: -, 0 < tol < 1)
+  std::vector<double> picture_eta{0.09, 0.2, 0.3, 0.5};  ///< final-state pictures at R = picture_R (unit: -)
+  double picture_R = 20.0;             ///< radius of the pictures; the nearest study radius is used (unit: cm)
+  RunConfig base;                      ///< material, lattice, run settings; collision R, v0, seed set per event
+
+  [[nodiscard]] bool in_v0() const { return !v0.empty(); }
+  [[nodiscard]] std::size_t n_values() const { return in_v0() ? v0.size() : eta.size(); }
+  [[nodiscard]] std::size_t n_grid_events() const {
+    return radii.size() * n_values() * static_cast<std::size_t>(n_events);
+  }
+};
+
+/// Parses a study file; errors are ConfigError naming the key, value and range.
+StudyDef parse_study(const std::string& toml_text, const std::string& origin);
+StudyDef load_study(const std::filesystem::path& path);
+/// The built-in presets: "quick" and "paper" (STUDY.md section 8). Unknown: ConfigError.
+StudyDef study_preset(const std::string& name);
+std::vector<std::string> study_preset_names();
+/// The study as TOML text (every key, after defaults); parse_study reads it back.
+std::string study_to_toml(const StudyDef& s);
+/// Hash of the canonical TOML text (64-bit FNV-1a, hex): identifies the study in its store.
+std::string study_hash(const StudyDef& s);
+
+/// The prior guess of E_s (unit: erg) that sets the calibration speeds: 1.4e6 erg, the
+/// measured value of the default material at a = 1 cm, h = 1 cm, scaled with Y_b h a^2.
+double prior_E_s(const RunConfig& cfg);
+
+}  // namespace fragsim

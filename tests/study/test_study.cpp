@@ -1,0 +1,195 @@
+// Studies: bad input is refused before anything runs; results do not depend on the
+// number of workers; a killed study resumes to exactly the events of an uninterrupted one.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "io/config.hpp"
+#include "study/runner.hpp"
+#include "study/store.hpp"
+#include "study/study.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace fragsim {
+namespace {
+
+const char* kTiny = R"([study]
+name = "tiny"
+radii = [3.0, 4.0]
+eta = [0.2, 0.5, 1.0]
+n_events = 2
+calibration_events = 2
+threshold_events = 1
+picture_eta = []
+)";
+
+std::string refusal(const std::string& text) {
+  try {
+    parse_study(text, "s.toml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StudyDef, BadInputIsRefusedWithTheKey) {
+  EXPECT_THAT(refusal("[study]\nradii = []\neta = [0.1]\n"), HasSubstr("study.radii"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = []\n"), HasSubstr("study.eta"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.3, 0.2]\n"), HasSubstr("strictly increasing"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2, 0.2]\n"), HasSubstr("strictly increasing"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\nn_events = 0\n"), HasSubstr("study.n_events"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\nv0 = [100.0]\n"), HasSubstr("exactly one of"));
+  EXPECT_THAT(refusal("[study]\nradii = [-5.0]\neta = [0.2]\n"), HasSubstr("study.radii"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\nevents = 3\n"), HasSubstr("unknown key study.events"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\n[collision]\nv0 = 3.0\n"), HasSubstr("collision.v0"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\n[material]\nt_eps = -1.0\n"), HasSubstr("material.t_eps"));
+  try {
+    study_preset("fast");
+    ADD_FAILURE() << "unknown preset accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("quick"));
+  }
+}
+
+TEST(StudyDef, PresetsParseAndRoundTrip) {
+  for (const std::string& name : study_preset_names()) {
+    const StudyDef s = study_preset(name);
+    const StudyDef back = parse_study(study_to_toml(s), "round trip");
+    EXPECT_EQ(study_hash(s), study_hash(back)) << name;
+    EXPECT_GE(s.n_values(), 19u);
+  }
+  const StudyDef paper = study_preset("paper");
+  EXPECT_EQ(paper.radii, (std::vector<double>{10, 15, 20, 25, 30}));
+  EXPECT_EQ(paper.n_events, 10);
+}
+
+/// Events with wall-clock fields cleared, for comparisons.
+std::vector<EventRecord> stored_events(const fs::path& db, const StudyDef& s) {
+  ResultsStore st = ResultsStore::open(db, study_hash(s), study_to_toml(s), false);
+  std::vector<EventRecord> v = st.load_all();
+  for (EventRecord& e : v) e.wall = 0.0;
+  return v;
+}
+
+void expect_same(const std::vector<EventRecord>& a, const std::vector<EventRecord>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].key.R, b[k].key.R);
+    EXPECT_EQ(a[k].key.eta_index, b[k].key.eta_index);
+    EXPECT_EQ(a[k].key.seed, b[k].key.seed);
+    EXPECT_EQ(a[k].v0, b[k].v0);
+    EXPECT_EQ(a[k].E_0, b[k].E_0);
+    EXPECT_EQ(a[k].E_R, b[k].E_R);
+    EXPECT_EQ(a[k].broken, b[k].broken);
+    EXPECT_EQ(a[k].steps, b[k].steps);
+    EXPECT_EQ(a[k].ledger_error, b[k].ledger_error);
+    ASSERT_EQ(a[k].fragments.size(), b[k].fragments.size());
+    for (std::size_t f = 0; f < a[k].fragments.size(); ++f) {
+      EXPECT_EQ(a[k].fragments[f].mass, b[k].fragments[f].mass);
+      EXPECT_EQ(a[k].fragments[f].vx, b[k].fragments[f].vx);
+    }
+  }
+}
+
+class Study : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fragsim_study_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Study, OneAndTwoWorkersStoreIdenticalResults) {
+  const StudyDef s = parse_study(kTiny, "tiny");
+  for (int jobs : {1, 2}) {
+    const fs::path db = dir_ / (jobs == 1 ? "j1.db" : "j2.db");
+    ResultsStore st = ResultsStore::open(db, study_hash(s), study_to_toml(s), true);
+    StudyOptions o;
+    o.jobs = jobs;
+    const StudyOutcome out = run_study(s, st, o);
+    EXPECT_EQ(out.events_run, 12u);
+    EXPECT_EQ(out.events_failed, 0u);
+    EXPECT_GT(out.E_s_calibration, 0.0);
+    ASSERT_TRUE(st.get_meta("threshold:R=3:seed=1").has_value());
+  }
+  expect_same(stored_events(dir_ / "j1.db", s), stored_events(dir_ / "j2.db", s));
+  // Running again runs nothing and changes nothing.
+  ResultsStore st = ResultsStore::open(dir_ / "j1.db", study_hash(s), study_to_toml(s), false);
+  const StudyOutcome again = run_study(s, st, {});
+  EXPECT_EQ(again.events_run, 0u);
+  EXPECT_EQ(again.events_skipped, 12u);
+}
+
+TEST_F(Study, KilledStudyResumesToTheSameEvents) {
+  const std::string file = (dir_ / "tiny.toml").string();
+  std::ofstream(file) << kTiny;
+  const StudyDef s = parse_study(kTiny, "tiny");
+  // Uninterrupted reference.
+  const std::string bin = FRAGSIM_BINARY;
+  ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "full").string()).c_str()), 0);
+  // The same study, killed with SIGKILL as soon as the store holds a few grid events.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(bin.c_str(), bin.c_str(), "study", file.c_str(), "-q", "-j", "1", "--out", (dir_ / "cut").c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  bool killed = false;
+  for (int k = 0; k < 4000 && !killed; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (fs::exists(dir_ / "cut" / "results.db")) {
+      try {
+        ResultsStore peek = ResultsStore::open(dir_ / "cut" / "results.db", study_hash(s), study_to_toml(s), false,
+                                               std::chrono::milliseconds(50));
+        if (peek.size() >= 5) {
+          kill(child, SIGKILL);
+          killed = true;
+        }
+      } catch (const StoreError&) {
+        // being created or locked right now: look again
+      }
+    }
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(killed) << "the study finished before it could be killed";
+  EXPECT_TRUE(WIFSIGNALED(status));
+  const std::size_t before = stored_events(dir_ / "cut" / "results.db", s).size();
+  EXPECT_LT(before, 14u);  // 2 calibration + 12 grid events when complete
+  ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "cut").string()).c_str()), 0);
+  expect_same(stored_events(dir_ / "cut" / "results.db", s), stored_events(dir_ / "full" / "results.db", s));
+}
+
+TEST_F(Study, ADifferentStudyIsRefusedOnAnExistingStore) {
+  const StudyDef s = parse_study(kTiny, "tiny");
+  {
+    ResultsStore st = ResultsStore::open(dir_ / "r.db", study_hash(s), study_to_toml(s), true);
+    st.put_meta("E_s_calibration", "1e6");
+  }
+  StudyDef other = s;
+  other.n_events = 5;
+  try {
+    ResultsStore::open(dir_ / "r.db", study_hash(other), study_to_toml(other), false);
+    ADD_FAILURE() << "a second configuration was accepted";
+  } catch (const StoreError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("n_events"));
+  }
+}
+
+}  // namespace
+}  // namespace fragsim
