@@ -126,15 +126,17 @@ PointSummary summarise(const GridPoint& g) {
 void SeriesBuilder::add(const Event& e) {
   auto it = std::find_if(acc_.begin(), acc_.end(), [&](const Acc& a) { return a.R == e.R && a.point == e.point; });
   if (it == acc_.end()) {
-    acc_.push_back(Acc{e.R, e.point, {}, {}, 0});
+    acc_.push_back(Acc{e.R, e.point, {}, {}, 0, 0});
     it = acc_.end() - 1;
   }
   it->events.push_back(event_stats(e));
-  const std::size_t before = it->masses.size();
   for (const Piece& p : e.fragments) it->masses.emplace_back(p.mass, 1);
   it->total += e.fragments.size();
   // Keep the pooled list compact: merge whenever it has doubled since the last merge.
-  if (it->masses.size() > 2 * before + 4096) compact(it->masses);
+  if (it->masses.size() > 2 * it->merged + 4096) {
+    compact(it->masses);
+    it->merged = it->masses.size();
+  }
 }
 
 std::vector<Series> SeriesBuilder::finish() const {

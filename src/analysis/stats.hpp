@@ -15,6 +15,7 @@
 // - Every window of every fit is a member of AnalysisParams, with its unit and
 //   default; the same defaults serve every study and are never tuned per result.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -142,8 +143,9 @@ class SeriesBuilder {
     double R;
     int point;
     std::vector<EventStats> events;
-    std::vector<std::pair<double, std::uint64_t>> masses;  // unsorted runs, merged in finish()
+    std::vector<std::pair<double, std::uint64_t>> masses;  // merged now and then, and in finish()
     std::uint64_t total = 0;
+    std::size_t merged = 0;  // size of masses after the last merge
   };
   double quantum_;
   std::vector<Acc> acc_;
@@ -179,7 +181,7 @@ struct LineFit {
   double intercept = kNaN, intercept_se = kNaN;
   double chi2 = kNaN;              ///< residual sum of squares (weighted: sum of squared residuals / sigma^2)
   double x_lo = kNaN, x_hi = kNaN; ///< range of the x values used
-  bool ok() const { return n >= 2 && slope == slope; }
+  bool ok() const { return n >= 2 && std::isfinite(slope); }
 };
 /// Points with a non-finite x or y are skipped.
 /// Ordinary least squares. slope_se = sqrt(RSS / (n - 2) / Sxx) (NaN for n = 2).
@@ -192,14 +194,14 @@ LineFit fit_line(std::span<const double> x, std::span<const double> y, std::span
 /// Maximum of y(x) from a parabola through the largest finite y and up to half_window
 /// neighbours on each side (clipped at the ends; least squares when more than three
 /// points). When the parabola is not concave or its vertex lies outside the window,
-/// x_max is the x of the largest y and vertex_inside is false.
+/// x_max is the x of the largest y and vertex_inside is false. half_window < 1 counts as 1.
 struct ParabolaMax {
   double x_max = kNaN;
   double y_max = kNaN;
   std::size_t i_max = 0;           ///< index of the largest y
   std::size_t lo = 0, hi = 0;      ///< window [lo, hi] of indices used
   bool vertex_inside = false;
-  bool ok() const { return x_max == x_max; }
+  bool ok() const { return std::isfinite(x_max); }
 };
 ParabolaMax parabola_max(std::span<const double> x, std::span<const double> y, int half_window = 2);
 
@@ -276,7 +278,7 @@ struct ExponentFit {
   double value = kNaN, se = kNaN;
   double boot_mean = kNaN, boot_sd = kNaN;
   std::size_t n() const { return line.n; }
-  bool ok() const { return value == value; }
+  bool ok() const { return std::isfinite(value); }
 };
 
 struct CriticalPoint {
