@@ -12,6 +12,7 @@ endif()
 option(FRAGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FRAGSIM_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(FRAGSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(FRAGSIM_MPI "Distribute studies over MPI ranks when an MPI library is found" ON)
 
 # Reproducible floating point: no fused multiply-add contraction anywhere.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -ffp-contract=off)
@@ -28,6 +29,15 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+if(FRAGSIM_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "fragsim: MPI found (${MPI_CXX_LIBRARY_VERSION_STRING}): studies run under mpirun")
+else()
+  message(STATUS "fragsim: built WITHOUT MPI: studies use the threads of one machine (install libopenmpi-dev for MPI)")
+endif()
+
 # Code version recorded in every output: project version plus git commit when available.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FRAGSIM_GIT
@@ -43,6 +53,10 @@ target_include_directories(fragsim_lib PUBLIC include PRIVATE src)
 target_link_libraries(fragsim_lib
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus PkgConfig::CAIRO SQLite::SQLite3)
+if(MPI_CXX_FOUND)
+  target_link_libraries(fragsim_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(fragsim_lib PUBLIC FRAGSIM_HAVE_MPI=1)
+endif()
 # CGAL's default kernel needs exact predicates; keep its headers out of our warnings.
 set_source_files_properties(src/geometry/voronoi.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")
 

@@ -5,6 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libcairo2-dev libsqlite3-dev
+  libopenmpi-dev openmpi-bin gnuplot-nox
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

@@ -20,6 +20,7 @@
 #include "io/picture.hpp"
 #include "io/run_output.hpp"
 #include "io/vtk.hpp"
+#include "study/parallel.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
@@ -176,11 +177,15 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 
 
 int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
-              bool new_study, bool quiet) {
+              bool new_study, bool quiet, int rank) {
   if (study_path.empty() == preset.empty()) {
     throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (quick or paper)");
   }
   const StudyDef def = preset.empty() ? load_study(study_path) : study_preset(preset);
+  if (rank > 0) {  // an MPI worker: compute what rank 0 hands out
+    mpi_serve([&def](const std::string& task) { return execute_study_task(def, task); });
+    return 0;
+  }
   if (out_dir.empty()) out_dir = (fs::path("studies") / def.name).string();
   const fs::path dir(out_dir);
   std::error_code ec;
@@ -193,6 +198,11 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
                  std::string(code_version()).c_str(), def.name.c_str(), def.radii.size(), def.n_values(),
                  def.in_v0() ? "speeds" : "eta values", def.n_events, def.n_grid_events(),
                  store.path().string().c_str(), stored);
+    if (mpi_size() > 1) {
+      std::fprintf(stderr, "MPI: %d ranks, rank 0 writes the store and %d compute\n", mpi_size(), mpi_size() - 1);
+    } else if (!mpi_built()) {
+      std::fprintf(stderr, "(built without MPI: this study uses the threads of this machine only)\n");
+    }
   }
   const bool tty = isatty(STDERR_FILENO) && !std::getenv("CI");
   double last_line = -1e300;
@@ -227,7 +237,15 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
 
 }  // namespace
 
+/// Every rank leaves MPI the same way, whatever path main takes.
+struct MpiSession {
+  int rank;
+  MpiSession(int* argc, char*** argv) : rank(mpi_init(argc, argv)) {}
+  ~MpiSession() { mpi_finish(); }
+};
+
 int main(int argc, char** argv) {
+  MpiSession mpi(&argc, &argv);
   CLI::App app{
       "fragsim: impact fracture and fragmentation of brittle discs (the 2-d discrete element model of Kun and "
       "Herrmann).\n\nStart with:\n  fragsim run examples/reference.toml --out runs/reference\n  fragsim defaults   "
@@ -272,7 +290,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
-    if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet);
+    if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank);
+    if (mpi.rank > 0) return 0;  // only studies use the other ranks
     if (*defaults) {
       std::cout << config_to_toml(RunConfig{});
       return 0;

@@ -16,6 +16,7 @@
 #include "fragsim/version.hpp"
 #include "io/picture.hpp"
 #include "io/snapshot.hpp"
+#include "study/parallel.hpp"
 
 namespace fragsim {
 
@@ -59,80 +60,6 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r) {
   e.relaxed = r.relaxed;
   for (const FragmentInfo& f : r.fragments) e.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy});
   return e;
-}
-
-/// Runs work(task) for every task on `jobs` threads; consume(task, result) runs on the
-/// calling thread, in completion order, so that one thread alone writes the store.
-template <class Task, class Result>
-void run_parallel(const std::vector<Task>& tasks, int jobs, const std::string& stage,
-                  const std::function<Result(const Task&)>& work,
-                  const std::function<void(const Task&, Result&)>& consume,
-                  const std::function<void(const StudyProgress&)>& on_progress, StudyOutcome& out) {
-  if (tasks.empty()) return;
-  struct Done {
-    std::size_t index;
-    std::optional<Result> result;
-    std::string error;
-  };
-  std::mutex mu;
-  std::condition_variable cv;
-  std::deque<Done> finished;
-  std::atomic<std::size_t> next{0};
-  const auto t0 = Clock::now();
-  auto worker = [&]() {
-    while (true) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size()) return;
-      Done d{i, std::nullopt, {}};
-      try {
-        d.result = work(tasks[i]);
-      } catch (const std::exception& e) {
-        d.error = e.what();
-      }
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        finished.push_back(std::move(d));
-      }
-      cv.notify_one();
-    }
-  };
-  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(tasks.size())));
-  std::vector<std::thread> threads;
-  for (int k = 0; k < n; ++k) threads.emplace_back(worker);
-  StudyProgress p;
-  p.stage = stage;
-  p.total = tasks.size();
-  std::exception_ptr consume_error;
-  for (std::size_t got = 0; got < tasks.size(); ++got) {
-    Done d;
-    {
-      std::unique_lock<std::mutex> lock(mu);
-      cv.wait(lock, [&] { return !finished.empty(); });
-      d = std::move(finished.front());
-      finished.pop_front();
-    }
-    if (d.result) {
-      if (!consume_error) {
-        try {
-          consume(tasks[d.index], *d.result);
-        } catch (...) {
-          consume_error = std::current_exception();  // e.g. the store failed: stop after the threads
-          next = tasks.size();
-        }
-      }
-      ++p.done;
-    } else {
-      ++p.failed;
-      if (out.first_failure.empty()) out.first_failure = d.error;
-    }
-    p.wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double finished_n = static_cast<double>(p.done + p.failed);
-    p.per_minute = finished_n / std::max(p.wall, 1e-9) * 60.0;
-    p.eta_seconds = (static_cast<double>(p.total) - finished_n) * p.wall / std::max(finished_n, 1.0);
-    if (on_progress) on_progress(p);
-  }
-  for (auto& t : threads) t.join();
-  if (consume_error) std::rethrow_exception(consume_error);
 }
 
 double geometric_middle(const std::vector<double>& v) { return std::sqrt(v.front() * v.back()); }
@@ -199,30 +126,164 @@ Threshold damage_threshold(const StudyDef& def, double R, std::uint64_t seed, do
 
 }  // namespace
 
+namespace {
+
+nlohmann::json to_json(const EventRecord& e) {
+  nlohmann::json f = nlohmann::json::array();
+  for (const EventFragment& g : e.fragments) f.push_back({g.body, g.mass, g.polygons, g.vx, g.vy});
+  return {{"hash", e.key.config_hash}, {"R", e.key.R}, {"eta_index", e.key.eta_index}, {"seed", e.key.seed},
+          {"eta", e.eta_nominal}, {"v0", e.v0}, {"version", e.code_version}, {"N_c", e.N_c}, {"M_A", e.M_A},
+          {"M_B", e.M_B}, {"M_tot", e.M_tot}, {"E_0", e.E_0}, {"E_R", e.E_R}, {"broken", e.broken}, {"K", e.K},
+          {"U_beams", e.U_beams}, {"U_contacts", e.U_contacts}, {"E_diss", e.E_diss}, {"error", e.ledger_error},
+          {"max_rel_error", e.max_rel_error}, {"t_sim", e.t_sim}, {"steps", e.steps}, {"wall", e.wall},
+          {"relaxed", e.relaxed}, {"fragments", f}};
+}
+
+EventRecord event_from_json(const nlohmann::json& j) {
+  EventRecord e;
+  e.key = {j.at("hash"), j.at("R"), j.at("eta_index"), j.at("seed")};
+  e.eta_nominal = j.at("eta");
+  e.v0 = j.at("v0");
+  e.code_version = j.at("version");
+  e.N_c = j.at("N_c");
+  e.M_A = j.at("M_A");
+  e.M_B = j.at("M_B");
+  e.M_tot = j.at("M_tot");
+  e.E_0 = j.at("E_0");
+  e.E_R = j.at("E_R");
+  e.broken = j.at("broken");
+  e.K = j.at("K");
+  e.U_beams = j.at("U_beams");
+  e.U_contacts = j.at("U_contacts");
+  e.E_diss = j.at("E_diss");
+  e.ledger_error = j.at("error");
+  e.max_rel_error = j.at("max_rel_error");
+  e.t_sim = j.at("t_sim");
+  e.steps = j.at("steps");
+  e.wall = j.at("wall");
+  e.relaxed = j.at("relaxed");
+  for (const auto& g : j.at("fragments")) e.fragments.push_back({g[0], g[1], g[2], g[3], g[4]});
+  return e;
+}
+
+std::string event_task(const EventKey& k, double eta, double v0, double E_s) {
+  return nlohmann::json{{"kind", "event"}, {"hash", k.config_hash}, {"R", k.R}, {"eta_index", k.eta_index},
+                        {"seed", k.seed}, {"eta", eta}, {"v0", v0}, {"E_s", E_s}}
+      .dump();
+}
+
+std::string threshold_meta_key(double R, std::uint64_t seed) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "threshold:R=" << R << ":seed=" << seed;
+  return s.str();
+}
+
+/// Runs tasks and keeps count; `store_result` takes each successful result.
+void run_stage(const std::string& stage, const std::vector<std::string>& tasks, int jobs, const StudyDef& def,
+               const StudyOptions& opt, StudyOutcome& out, const std::function<void(const std::string&)>& store_result,
+               bool here = false) {
+  StudyProgress p;
+  p.stage = stage;
+  p.total = tasks.size();
+  const auto t0 = Clock::now();
+  const TaskFn work = [&def](const std::string& t) { return execute_study_task(def, t); };
+  const ConsumeFn consume = [&](std::size_t, const std::string& result, const std::string& error) {
+    if (error.empty()) {
+      store_result(result);
+      ++p.done;
+    } else {
+      ++p.failed;
+      if (out.first_failure.empty()) out.first_failure = stage + ": " + error;
+    }
+    p.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double n = static_cast<double>(p.done + p.failed);
+    p.per_minute = n / std::max(p.wall, 1e-9) * 60.0;
+    p.eta_seconds = (static_cast<double>(p.total) - n) * p.wall / std::max(n, 1.0);
+    if (opt.on_progress) opt.on_progress(p);
+  };
+  if (here) {
+    run_tasks_here(tasks, jobs, work, consume);
+  } else {
+    run_tasks(tasks, jobs, work, consume);
+  }
+}
+
+double picture_radius(const StudyDef& def) {
+  double R_pic = def.radii.front();
+  for (double R : def.radii) {
+    if (std::fabs(R - def.picture_R) < std::fabs(R_pic - def.picture_R)) R_pic = R;
+  }
+  return R_pic;
+}
+
+std::filesystem::path picture_path(const std::filesystem::path& dir, double R, double eta) {
+  std::ostringstream s;
+  s << "final_R" << R << "_eta" << eta << ".png";
+  return dir / s.str();
+}
+
+}  // namespace
+
+std::string execute_study_task(const StudyDef& def, const std::string& task) {
+  const nlohmann::json t = nlohmann::json::parse(task);
+  const std::string kind = t.at("kind");
+  if (kind == "event") {
+    const EventKey k{t.at("hash"), t.at("R"), t.at("eta_index"), t.at("seed")};
+    return to_json(run_event(def, k, t.at("eta"), t.at("v0"), t.at("E_s"))).dump();
+  }
+  if (kind == "threshold") {
+    const double R = t.at("R");
+    const std::uint64_t seed = t.at("seed");
+    const Threshold th = damage_threshold(def, R, seed, t.at("E_s"));
+    return nlohmann::json{{"R", R}, {"seed", seed}, {"v0", th.v0}, {"E_0", th.E_0}, {"N_c", th.N_c}, {"M", th.M},
+                          {"tol", def.threshold_tol}}
+        .dump();
+  }
+  if (kind == "picture") {
+    const double R = t.at("R"), eta = t.at("eta"), E_s = t.at("E_s");
+    const std::filesystem::path png = t.at("png").get<std::string>();
+    Collision col(event_config(def, R, def.seed));
+    col.set_speed(speed_for(col, eta, E_s));
+    RunHooks h;
+    h.on_final = [&](const Snapshot& s) {
+      PictureOptions po;
+      po.width_px = 900;
+      std::ostringstream title;
+      title << "R = " << R << " cm, eta = " << eta;
+      po.title = title.str();
+      write_picture_svg(s, std::filesystem::path(png).replace_extension(".svg"), po);
+      write_picture_png(s, png, po);
+    };
+    col.run(h);
+    return "{}";
+  }
+  throw std::runtime_error("unknown study task '" + kind + "'");
+}
+
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt) {
   StudyOutcome out;
   const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string hash = store.info().config_hash;
   const double R_max = def.radii.back();
+  auto put_event = [&](const std::string& r) { store.put(event_from_json(nlohmann::json::parse(r))); };
 
-  // 1. Calibration of E_s at the largest radius (STUDY.md section 1).
+  // 1. Calibration of E_s at the largest radius (STUDY.md section 1), at the prior E_s.
   double E_s = 0.0;
   if (auto m = store.get_meta("E_s_calibration")) {
     E_s = std::stod(*m);
   } else {
     const double prior = prior_E_s(def.base);
-    std::vector<EventKey> tasks;
-    for (int j = 0; j < def.calibration_events; ++j) {
-      EventKey k{hash, R_max, -1, def.seed + static_cast<std::uint64_t>(j)};
-      if (!store.has(k)) tasks.push_back(k);
-    }
     const double eta_cal = def.calibration_eta > 0 ? def.calibration_eta
                            : def.in_v0()           ? 0.0
                                                    : geometric_middle(def.eta);
     const double v_cal = def.in_v0() ? geometric_middle(def.v0) : 0.0;
-    run_parallel<EventKey, EventRecord>(
-        tasks, jobs, "calibration", [&](const EventKey& k) { return run_event(def, k, eta_cal, v_cal, prior); },
-        [&](const EventKey&, EventRecord& e) { store.put(e); }, opt.on_progress, out);
+    std::vector<std::string> tasks;
+    for (int j = 0; j < def.calibration_events; ++j) {
+      const EventKey k{hash, R_max, -1, def.seed + static_cast<std::uint64_t>(j)};
+      if (!store.has(k)) tasks.push_back(event_task(k, eta_cal, v_cal, prior));
+    }
+    run_stage("calibration", tasks, jobs, def, opt, out, put_event);
     double ER = 0.0, NB = 0.0;
     for (const EventRecord& e : store.load_all()) {
       if (e.key.eta_index != -1) continue;
@@ -241,100 +302,57 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   }
   out.E_s_calibration = E_s;
 
-  // 2. Damage threshold per radius: bisection on v0 per event.
+  // 2. Damage threshold per radius and seed: bisection on v0.
   if (def.threshold_events > 0) {
-    struct T {
-      double R;
-      std::uint64_t seed;
-    };
-    std::vector<T> tasks;
-    auto meta_key = [](double R, std::uint64_t seed) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "threshold:R=" << R << ":seed=" << seed;
-      return s.str();
-    };
+    std::vector<std::string> tasks;
     for (double R : def.radii) {
       for (int j = 0; j < def.threshold_events; ++j) {
         const std::uint64_t seed = def.seed + static_cast<std::uint64_t>(j);
-        if (!store.get_meta(meta_key(R, seed))) tasks.push_back({R, seed});
-      }
-    }
-    run_parallel<T, Threshold>(
-        tasks, jobs, "threshold", [&](const T& t) { return damage_threshold(def, t.R, t.seed, E_s); },
-        [&](const T& t, Threshold& th) {
-          nlohmann::json j = {{"R", t.R}, {"seed", t.seed}, {"v0", th.v0}, {"E_0", th.E_0}, {"N_c", th.N_c}, {"M", th.M},
-                              {"tol", def.threshold_tol}};
-          store.put_meta(meta_key(t.R, t.seed), j.dump());
-        },
-        opt.on_progress, out);
-  }
-
-  // 3. The grid.
-  std::vector<EventKey> tasks;
-  for (double R : def.radii) {
-    for (int i = 0; i < static_cast<int>(def.n_values()); ++i) {
-      for (int j = 0; j < def.n_events; ++j) {
-        EventKey k{hash, R, i, def.seed + static_cast<std::uint64_t>(j)};
-        if (store.has(k)) {
-          ++out.events_skipped;
-        } else {
-          tasks.push_back(k);
+        if (!store.get_meta(threshold_meta_key(R, seed))) {
+          tasks.push_back(nlohmann::json{{"kind", "threshold"}, {"R", R}, {"seed", seed}, {"E_s", E_s}}.dump());
         }
       }
     }
+    run_stage("threshold", tasks, jobs, def, opt, out, [&](const std::string& r) {
+      const nlohmann::json j = nlohmann::json::parse(r);
+      store.put_meta(threshold_meta_key(j.at("R"), j.at("seed")), r);
+    });
   }
-  run_parallel<EventKey, EventRecord>(
-      tasks, jobs, "events",
-      [&](const EventKey& k) {
-        const double x = grid_value(def, k.eta_index);
-        return def.in_v0() ? run_event(def, k, 0.0, x, E_s) : run_event(def, k, x, 0.0, E_s);
-      },
-      [&](const EventKey&, EventRecord& e) {
-        store.put(e);
-        ++out.events_run;
-      },
-      opt.on_progress, out);
+
+  // 3. The grid.
+  std::vector<std::string> tasks;
+  for (double R : def.radii) {
+    for (int i = 0; i < static_cast<int>(def.n_values()); ++i) {
+      for (int j = 0; j < def.n_events; ++j) {
+        const EventKey k{hash, R, i, def.seed + static_cast<std::uint64_t>(j)};
+        if (store.has(k)) {
+          ++out.events_skipped;
+          continue;
+        }
+        const double x = grid_value(def, i);
+        tasks.push_back(def.in_v0() ? event_task(k, 0.0, x, E_s) : event_task(k, x, 0.0, E_s));
+      }
+    }
+  }
+  run_stage("events", tasks, jobs, def, opt, out, [&](const std::string& r) {
+    put_event(r);
+    ++out.events_run;
+  });
   out.events_failed = tasks.size() - out.events_run;
 
-  // 4. Final-state pictures (report figure 1) at the radius nearest picture_R.
+  // 4. Final-state pictures (report figure 1), here: they write files of this machine.
   if (!opt.pictures_dir.empty() && !def.picture_eta.empty()) {
-    double R_pic = def.radii.front();
-    for (double R : def.radii) {
-      if (std::fabs(R - def.picture_R) < std::fabs(R_pic - def.picture_R)) R_pic = R;
-    }
+    const double R_pic = picture_radius(def);
     std::filesystem::create_directories(opt.pictures_dir);
-    std::vector<double> todo;
-    auto png_of = [&](double eta) {
-      std::ostringstream s;
-      s << "final_R" << R_pic << "_eta" << eta << ".png";
-      return opt.pictures_dir / s.str();
-    };
+    std::vector<std::string> pics;
     for (double eta : def.picture_eta) {
-      if (!std::filesystem::exists(png_of(eta))) todo.push_back(eta);
+      const auto png = picture_path(opt.pictures_dir, R_pic, eta);
+      if (!std::filesystem::exists(png)) {
+        pics.push_back(
+            nlohmann::json{{"kind", "picture"}, {"R", R_pic}, {"eta", eta}, {"E_s", E_s}, {"png", png.string()}}.dump());
+      }
     }
-    run_parallel<double, Snapshot>(
-        todo, jobs, "pictures",
-        [&](const double& eta) {
-          Collision col(event_config(def, R_pic, def.seed));
-          col.set_speed(speed_for(col, eta, E_s));
-          Snapshot snap;
-          RunHooks h;
-          h.on_final = [&](const Snapshot& s) { snap = s; };
-          col.run(h);
-          return snap;
-        },
-        [&](const double& eta, Snapshot& s) {
-          PictureOptions po;
-          po.width_px = 900;
-          std::ostringstream t;
-          t << "R = " << R_pic << " cm, eta = " << eta;
-          po.title = t.str();
-          const auto png = png_of(eta);
-          write_picture_svg(s, std::filesystem::path(png).replace_extension(".svg"), po);
-          write_picture_png(s, png, po);
-        },
-        opt.on_progress, out);
+    run_stage("pictures", pics, jobs, def, opt, out, [](const std::string&) {}, true);
   }
   return out;
 }

@@ -41,6 +41,10 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
 /// at speed v0 (when > 0) or at eta with v0 = eta sqrt(2 N_c E_s / M) from its own N_c, M.
 EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, double v0, double E_s);
 
+/// Computes one task of a study (JSON text; an event, a threshold search, a picture) into
+/// its result (JSON text). Every MPI rank runs tasks through this function.
+std::string execute_study_task(const StudyDef& def, const std::string& task);
+
 /// The study's control value of every grid index (eta, or v0 for a study given in v0).
 double grid_value(const StudyDef& def, int index);
 

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "io/config.hpp"
+#include "study/parallel.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
@@ -173,6 +174,27 @@ TEST_F(Study, KilledStudyResumesToTheSameEvents) {
   EXPECT_LT(before, 14u);  // 2 calibration + 12 grid events when complete
   ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "cut").string()).c_str()), 0);
   expect_same(stored_events(dir_ / "cut" / "results.db", s), stored_events(dir_ / "full" / "results.db", s));
+}
+
+TEST_F(Study, MpiRanksStoreTheSameResultsAsThreads) {
+  if (!mpi_built()) GTEST_SKIP() << "built without MPI (install libopenmpi-dev and openmpi-bin)";
+  const std::string file = (dir_ / "tiny.toml").string();
+  std::ofstream(file) << kTiny;
+  const StudyDef s = parse_study(kTiny, "tiny");
+  const std::string bin = FRAGSIM_BINARY;
+  ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "threads").string()).c_str()), 0);
+  const std::string mpi = "mpirun --allow-run-as-root --oversubscribe -np 2 " + bin + " study " + file +
+                          " -q --out " + (dir_ / "mpi").string();
+  ASSERT_EQ(std::system(mpi.c_str()), 0) << mpi;
+  const auto a = stored_events(dir_ / "threads" / "results.db", s);
+  EXPECT_EQ(a.size(), 14u);
+  expect_same(stored_events(dir_ / "mpi" / "results.db", s), a);
+  ResultsStore ta = ResultsStore::open(dir_ / "threads" / "results.db", study_hash(s), study_to_toml(s), false);
+  ResultsStore tb = ResultsStore::open(dir_ / "mpi" / "results.db", study_hash(s), study_to_toml(s), false);
+  for (const char* k : {"E_s_calibration", "threshold:R=3:seed=1", "threshold:R=4:seed=1"}) {
+    ASSERT_TRUE(ta.get_meta(k).has_value()) << k;
+    EXPECT_EQ(ta.get_meta(k), tb.get_meta(k)) << k;
+  }
 }
 
 TEST_F(Study, ADifferentStudyIsRefusedOnAnExistingStore) {

@@ -1,0 +1,38 @@
+#pragma once
+// Where the tasks of a study run: on threads of this process, or on the ranks of an MPI
+// job (rank 0 hands out tasks and writes the store; the other ranks compute). A task and
+// its result are JSON text, so both paths run the same code and store identical results.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fragsim {
+
+struct StudyProgress;
+
+/// Computes one task (JSON text) into its result (JSON text); the same on every rank.
+using TaskFn = std::function<std::string(const std::string& task)>;
+/// Receives each result on the calling thread (rank 0), in completion order. An empty
+/// `error` means success.
+using ConsumeFn = std::function<void(std::size_t index, const std::string& result, const std::string& error)>;
+
+/// Runs every task on `jobs` threads, or on the MPI workers when this process is rank 0
+/// of an MPI job with more than one rank.
+void run_tasks(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume);
+/// Runs every task on `jobs` threads of this process, MPI or not.
+void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume);
+
+// --- MPI (all no-ops in a build without MPI) ---
+/// True when fragsim was built with MPI support.
+bool mpi_built();
+/// Initialises MPI when the process was started by mpirun; returns the rank (0 otherwise).
+int mpi_init(int* argc, char*** argv);
+/// Number of ranks (1 without MPI).
+int mpi_size();
+/// On ranks > 0: serves tasks from rank 0 until it says stop.
+void mpi_serve(const TaskFn& work);
+/// On rank 0: tells every worker to stop. Then finalises MPI (every rank calls mpi_finish).
+void mpi_finish();
+
+}  // namespace fragsim
