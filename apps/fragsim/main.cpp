@@ -20,6 +20,7 @@
 #include "io/picture.hpp"
 #include "io/run_output.hpp"
 #include "io/vtk.hpp"
+#include "study/analyze.hpp"
 #include "study/parallel.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
@@ -176,6 +177,37 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 }
 
 
+/// Prints the study's main results from an analysis.json.
+void print_analysis(const nlohmann::json& a) {
+  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+  auto ve = [&](const nlohmann::json& v) {
+    if (v.is_null()) return std::string("not measurable");
+    char b[96];
+    std::snprintf(b, sizeof b, "%.4g +- %.2g", num(v.value("value", nlohmann::json())),
+                  num(v.value("error", nlohmann::json())));
+    return std::string(b);
+  };
+  std::printf("E_s: calibration %.4e erg, re-measured %.4e erg (%+.1f %%)\n", num(a["E_s_calibration"]),
+              num(a["E_s"]), 100.0 * num(a["E_s_relative_change"]));
+  for (const auto& t : a["threshold"]) {
+    std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%d events)\n", num(t["R"]), num(t["E_d"]), num(t["eta_0"]),
+                t["n"].get<int>());
+  }
+  std::printf("eta_c from <eps_R>: %s; from <M2/M1>: %s\n", ve(a["eta_c_epsR"]).c_str(), ve(a["eta_c_M2M1"]).c_str());
+  std::printf("beta = %s, gamma = %s, tau = %s\n", ve(a["beta"]).c_str(), ve(a["gamma"]).c_str(), ve(a["tau"]).c_str());
+}
+
+int cmd_analyze(const std::string& db, std::string out_dir, bool quiet) {
+  ResultsStore store = ResultsStore::open_existing(db);
+  if (out_dir.empty()) out_dir = (fs::path(db).parent_path() / "report").string();
+  const nlohmann::json a = analyze_study(store, out_dir);
+  if (!quiet) {
+    print_analysis(a);
+    std::printf("analysis in %s/data (analysis.json and the CSV of every figure)\n", out_dir.c_str());
+  }
+  return 0;
+}
+
 int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
               bool new_study, bool quiet, int rank) {
   if (study_path.empty() == preset.empty()) {
@@ -232,6 +264,8 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
     if (!o.first_failure.empty()) std::printf("first failure: %s\n", o.first_failure.c_str());
     std::printf("results in %s\n", store.path().string().c_str());
   }
+  const nlohmann::json a = analyze_study(store, dir / "report");
+  if (!quiet) print_analysis(a);
   return o.events_failed > 0 ? kExitRuntime : 0;
 }
 
@@ -280,6 +314,13 @@ int main(int argc, char** argv) {
   study->add_flag("--new-study", new_study, "start a new store; refused if DIR/results.db already holds events");
   study->add_flag("-q,--quiet", quiet, "no progress, no summary");
 
+  auto* analyze = app.add_subcommand("analyze", "Analyse a study's results store (STUDY.md sections 2-5) into CSV and JSON.");
+  std::string db_path, analyze_out;
+  analyze->add_option("DB", db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
+  analyze->add_option("--out", analyze_out, "report folder (default: report/ beside DB); data/ goes inside")
+      ->type_name("DIR");
+  analyze->add_flag("-q,--quiet", quiet, "print nothing");
+
   auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
 
@@ -292,6 +333,7 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
     if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank);
     if (mpi.rank > 0) return 0;  // only studies use the other ranks
+    if (*analyze) return cmd_analyze(db_path, analyze_out, quiet);
     if (*defaults) {
       std::cout << config_to_toml(RunConfig{});
       return 0;

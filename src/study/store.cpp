@@ -423,6 +423,37 @@ ResultsStore::~ResultsStore() = default;
 const fs::path& ResultsStore::path() const { return impl_->path; }
 const StoreInfo& ResultsStore::info() const { return impl_->info; }
 
+ResultsStore ResultsStore::open_existing(const fs::path& db, std::chrono::milliseconds busy_timeout) {
+  std::error_code ec;
+  if (!fs::is_regular_file(db, ec)) {
+    throw StoreError("results store " + quoted(db) + " does not exist. Give the results.db of a study " +
+                     "(fragsim study writes it to its --out folder).");
+  }
+  // Read the study's own hash and text first (read-only), then open as that study, so
+  // that every check of open() applies.
+  std::string hash, text;
+  sqlite3* raw = nullptr;
+  if (sqlite3_open_v2(db.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_busy_timeout(raw, static_cast<int>(busy_timeout.count()));
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(raw, "SELECT config_hash, config_text FROM study WHERE id = 1", -1, &st, nullptr) ==
+            SQLITE_OK &&
+        sqlite3_step(st) == SQLITE_ROW) {
+      const auto* h = sqlite3_column_text(st, 0);
+      const auto* t = sqlite3_column_text(st, 1);
+      if (h) hash = reinterpret_cast<const char*>(h);
+      if (t) text = reinterpret_cast<const char*>(t);
+    }
+    sqlite3_finalize(st);
+  }
+  sqlite3_close(raw);
+  if (hash.empty()) {
+    throw StoreError("results store " + quoted(db) + " holds no fragsim study (not a results store, or damaged)." +
+                     kLeftUnchanged + " Give the results.db of a study.");
+  }
+  return open(db, hash, text, false, busy_timeout);
+}
+
 ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_hash,
                                 const std::string& config_text, bool new_study,
                                 std::chrono::milliseconds busy_timeout) {

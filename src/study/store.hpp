@@ -80,6 +80,11 @@ class ResultsStore {
                            const std::string& config_text, bool new_study,
                            std::chrono::milliseconds busy_timeout = std::chrono::milliseconds{2000});
 
+  /// Opens an existing store for reading and further writing, whatever its study (for
+  /// `fragsim analyze` and `report`): the same checks as open(); a missing file is an error.
+  static ResultsStore open_existing(const std::filesystem::path& db,
+                                    std::chrono::milliseconds busy_timeout = std::chrono::milliseconds{2000});
+
   ResultsStore(ResultsStore&&) noexcept;
   ResultsStore& operator=(ResultsStore&&) noexcept;
   ResultsStore(const ResultsStore&) = delete;
