@@ -320,9 +320,12 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   }
 
   // 3. The grid.
+  // Largest radii and values first: the longest events start early, so the last minutes
+  // of a study are not one long event on one core. The order changes no result.
   std::vector<std::string> tasks;
-  for (double R : def.radii) {
-    for (int i = 0; i < static_cast<int>(def.n_values()); ++i) {
+  for (auto Rit = def.radii.rbegin(); Rit != def.radii.rend(); ++Rit) {
+    const double R = *Rit;
+    for (int i = static_cast<int>(def.n_values()) - 1; i >= 0; --i) {
       for (int j = 0; j < def.n_events; ++j) {
         const EventKey k{hash, R, i, def.seed + static_cast<std::uint64_t>(j)};
         if (store.has(k)) {

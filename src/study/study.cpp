@@ -161,14 +161,14 @@ StudyDef study_preset(const std::string& name) {
     // transition, a handful of events: minutes on two cores (STUDY.md section 8).
     std::string text = R"([study]
 name = "quick"
-radii = [6.0, 8.0]
+radii = [6.0, 8.0, 10.0]
 eta = [0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.35, 1.5]
-n_events = 3
+n_events = 4
 seed = 1
 calibration_events = 2
 threshold_events = 2
 picture_eta = [0.09, 0.2, 0.3, 0.5]
-picture_R = 8.0
+picture_R = 10.0
 )";
     return parse_study(text, "preset quick");
   }
