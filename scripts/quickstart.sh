@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
-# The README's main command: install, build and run the main job, one collision of the
-# reference set-up, ending with where its results and picture are.
+# The README's main command: install, build and run the main job, the quick
+# damage-to-fragmentation study, ending with where its report is.
+# Run it again and it resumes (or, when done, only redraws the report).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-out="${1:-runs/reference}"
-./build/release/fragsim run examples/reference.toml --out "$out" ${FRAGSIM_FORCE:+--force}
-echo "results in $out: summary.json, energy.csv, breaks.csv, final.png (open it), final.svg"
+./build/release/fragsim study --preset quick --out "${1:-studies/quick}"
