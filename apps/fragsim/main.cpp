@@ -20,6 +20,8 @@
 #include "io/picture.hpp"
 #include "io/run_output.hpp"
 #include "io/vtk.hpp"
+#include "analysis/percolation.hpp"
+#include "analysis/scaling.hpp"
 #include "study/analyze.hpp"
 #include "study/parallel.hpp"
 #include "study/runner.hpp"
@@ -208,6 +210,41 @@ int cmd_analyze(const std::string& db, std::string out_dir, bool quiet) {
   return 0;
 }
 
+/// STUDY.md section 7: bond percolation through the same analysis, next to the exact values.
+int cmd_percolation(int L, int realisations, std::uint64_t seed) {
+  namespace an = analysis;
+  an::PercolationStudy st;
+  st.L = L;
+  st.realisations = realisations;
+  st.seed = seed;
+  for (double d : {0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.055, 0.075, 0.1, 0.13, 0.17}) {
+    st.p.push_back(0.5 + d);
+    if (d > 0.0) st.p.push_back(0.5 - d);
+  }
+  std::fprintf(stderr, "bond percolation: L = %d, %zu values of p, %d realisations each...\n", L, st.p.size(),
+               realisations);
+  const an::SeriesAnalysis a = an::analyse(an::percolation_series(st));
+  using X = an::PercolationExact;
+  auto row = [](const char* name, double v, double e, double exact) {
+    std::printf("%-10s %10.4f +- %-8.4f exact %8.4f   (%+.1f sigma)\n", name, v, e, exact, (v - exact) / e);
+  };
+  auto err = [](const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; };
+  std::printf("quantity        measured            exact\n");
+  row("p_c", 1.0 - a.eta_c, a.eta_c_size.boot_sd, X::p_c);
+  row("tau", a.tau.value, a.tau.se, X::tau);
+  row("beta", a.beta.value, err(a.beta), X::beta);
+  row("gamma", a.gamma.value, err(a.gamma), X::gamma);
+  const an::ScalingTable t = an::scaling_table({a.tau.value, a.tau.se}, {a.beta.value, err(a.beta)},
+                                               {a.gamma.value, err(a.gamma)});
+  row("sigma", t.rows[2].sigma.value, t.rows[2].sigma.se, X::sigma);
+  std::printf("mu3/mu2    %10.4f +- %-8.4f gap scaling %.4f\n", a.scatter3.fit.value, err(a.scatter3.fit),
+              (4.0 - X::tau) / (3.0 - X::tau));
+  std::printf("mu5/mu2    %10.4f +- %-8.4f gap scaling %.4f\n", a.scatter5.fit.value, err(a.scatter5.fit),
+              (6.0 - X::tau) / (3.0 - X::tau));
+  std::printf("Finite L biases beta, gamma and the moment slopes low; see tests/analysis/test_percolation.cpp.\n");
+  return 0;
+}
+
 int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
               bool new_study, bool quiet, int rank) {
   if (study_path.empty() == preset.empty()) {
@@ -321,6 +358,15 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
   analyze->add_flag("-q,--quiet", quiet, "print nothing");
 
+  auto* perc = app.add_subcommand("percolation",
+                                   "Bond percolation on L x L lattices through the study's analysis (STUDY.md 7):\n"
+                                   "the exponents it recovers next to the exact 2-d values.");
+  int perc_L = 128, perc_n = 100;
+  std::uint64_t perc_seed = 1;
+  perc->add_option("-L,--size", perc_L, "lattice side (sites)")->check(CLI::Range(8, 4096));
+  perc->add_option("-n,--realisations", perc_n, "realisations per value of p")->check(CLI::Range(2, 100000));
+  perc->add_option("--seed", perc_seed, "seed");
+
   auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
 
@@ -334,6 +380,7 @@ int main(int argc, char** argv) {
     if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank);
     if (mpi.rank > 0) return 0;  // only studies use the other ranks
     if (*analyze) return cmd_analyze(db_path, analyze_out, quiet);
+    if (*perc) return cmd_percolation(perc_L, perc_n, perc_seed);
     if (*defaults) {
       std::cout << config_to_toml(RunConfig{});
       return 0;
