@@ -1,0 +1,531 @@
+// The report: a synthetic data set (CSV files, analysis.json, pictures) made here,
+// turned into figures and index.html by write_report, then checked file by file.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/report.hpp"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+/// A fresh folder per test (tests may run in parallel processes); kept afterwards
+/// so that scripts/check_report.sh can render it.
+fs::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_report_") + info->name());
+  fs::remove_all(d);
+  fs::create_directories(d / "report" / "data");
+  fs::create_directories(d / "pictures");
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << p;
+}
+
+std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (auto pos = s.find(what); pos != std::string::npos; pos = s.find(what, pos + 1)) ++n;
+  return n;
+}
+
+// ---- a minimal PNG encoder (stored deflate blocks), for the pictures of figure 1
+
+std::uint32_t crc32(const std::vector<unsigned char>& d, std::size_t from) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = from; i < d.size(); ++i) c = table[(c ^ d[i]) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+void put32(std::vector<unsigned char>& d, std::uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) d.push_back(static_cast<unsigned char>((v >> s) & 0xFFu));
+}
+
+void chunk(std::vector<unsigned char>& out, const char* type, const std::vector<unsigned char>& data) {
+  put32(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data.begin(), data.end());
+  put32(out, crc32(out, start));
+}
+
+struct Rgb {
+  unsigned char r, g, b;
+};
+
+std::vector<unsigned char> png(int w, int h, const std::function<Rgb(int, int)>& pixel) {
+  std::vector<unsigned char> raw;
+  for (int y = 0; y < h; ++y) {
+    raw.push_back(0);  // filter: none
+    for (int x = 0; x < w; ++x) {
+      const Rgb c = pixel(x, y);
+      raw.insert(raw.end(), {c.r, c.g, c.b});
+    }
+  }
+  std::vector<unsigned char> z{0x78, 0x01};
+  for (std::size_t pos = 0; pos < raw.size();) {
+    const std::size_t n = std::min<std::size_t>(65535, raw.size() - pos);
+    z.push_back(pos + n == raw.size() ? 1 : 0);
+    const auto len = static_cast<std::uint16_t>(n);
+    const auto nlen = static_cast<std::uint16_t>(~len);
+    z.insert(z.end(), {static_cast<unsigned char>(len & 0xFFu), static_cast<unsigned char>(len >> 8),
+                       static_cast<unsigned char>(nlen & 0xFFu), static_cast<unsigned char>(nlen >> 8)});
+    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos), raw.begin() + static_cast<std::ptrdiff_t>(pos + n));
+    pos += n;
+  }
+  std::uint32_t a = 1, b = 0;
+  for (const unsigned char c : raw) a = (a + c) % 65521u, b = (b + a) % 65521u;
+  put32(z, (b << 16) | a);
+  std::vector<unsigned char> out{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  std::vector<unsigned char> ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(w));
+  put32(ihdr, static_cast<std::uint32_t>(h));
+  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});
+  chunk(out, "IHDR", ihdr);
+  chunk(out, "IDAT", z);
+  chunk(out, "IEND", {});
+  return out;
+}
+
+/// Two discs cut into `pieces` coloured sectors each.
+void write_picture(const fs::path& dir, const std::string& R, const std::string& eta, int pieces) {
+  constexpr double pi = 3.14159265358979323846;
+  const auto bytes = png(480, 240, [&](int x, int y) -> Rgb {
+    for (int disc = 0; disc < 2; ++disc) {
+      const double dx = x - (120.0 + 240.0 * disc), dy = y - 120.0;
+      if (dx * dx + dy * dy < 100.0 * 100.0) {
+        const double t = (std::atan2(dy, dx) + pi) / (2.0 * pi);
+        const int k = static_cast<int>(t * pieces) + disc * 7;
+        return {static_cast<unsigned char>(60 + (k * 53) % 180), static_cast<unsigned char>(90 + (k * 97) % 150),
+                static_cast<unsigned char>(120 + (k * 31) % 130)};
+      }
+    }
+    return {255, 255, 255};
+  });
+  std::ofstream out(dir / ("final_R" + R + "_eta" + eta + ".png"), std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  spit(dir / ("final_R" + R + "_eta" + eta + ".svg"),
+       "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"480\" height=\"240\">"
+       "<circle cx=\"120\" cy=\"120\" r=\"100\" fill=\"#4e79a7\"/><circle cx=\"360\" cy=\"120\" r=\"100\" "
+       "fill=\"#f28e2b\"/></svg>\n");
+}
+
+// ---- the synthetic study: smooth made-up curves with a transition near eta = 0.35
+
+struct Synthetic {
+  bool fig08 = true;        ///< write fig08_M2M1_by_R.csv
+  bool gamma_fit = true;    ///< "gamma" a fit, or null
+  bool several_R = true;    ///< three radii, or one (then the by-R CSVs have no rows)
+  bool pictures = true;
+};
+
+constexpr double kEtaC = 0.352;
+
+double eps_R(double eta, double R) {
+  const double l = std::log(eta / (kEtaC * (1.0 + 0.01 * (R - 10.0))));
+  return 0.05 + (0.30 + 0.004 * R) * std::exp(-l * l / 0.35);
+}
+
+double order(double eta) {
+  return eta < kEtaC ? 0.92 * std::pow(1.0 - eta / kEtaC + 0.02, 0.14) : 0.05 * kEtaC / eta;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(8);
+  s << v;
+  return s.str();
+}
+
+void write_synthetic(const fs::path& root, const Synthetic& opt) {
+  const fs::path data = root / "report" / "data";
+  const std::vector<double> radii = opt.several_R ? std::vector<double>{6, 8, 10} : std::vector<double>{10};
+  std::vector<double> etas;
+  for (int i = 0; i < 20; ++i) etas.push_back(0.05 + 0.06 * i);
+  const double Rmax = radii.back();
+  const double E_s = 2.1e4, E_b = 5.3e4, Nc = 320.0;
+
+  std::ostringstream f2, f3, f4;
+  f2 << "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean\n";
+  f3 << "eta,mean,se\n";
+  f4 << "eta,mean,se\n";
+  for (const double eta : etas) {
+    const double E0 = eta * eta * Nc * E_s * 4.0, ER = eps_R(eta, Rmax) * E0;
+    f2 << num(eta) << "," << num(ER) << "," << num(0.05 * ER) << "," << num(E0 - ER) << "," << num(0.03 * (E0 - ER))
+       << "," << num(E0) << "\n";
+    f3 << num(eta) << "," << num(eps_R(eta, Rmax)) << "," << num(0.012) << "\n";
+    f4 << num(eta) << "," << num(order(eta)) << "," << num(0.02) << "\n";
+  }
+  spit(data / "fig02_energy.csv", f2.str());
+  spit(data / "fig03_epsR.csv", f3.str());
+  spit(data / "fig04_order.csv", f4.str());
+
+  // By R, rows interleaved (eta outer, R inner) on purpose: curves must still be
+  // picked by R.
+  std::ostringstream f5, f8;
+  f5 << "R,eta,mean,se\n";
+  f8 << "R,eta,mean,se\n";
+  if (radii.size() > 1) {
+    for (const double eta : etas) {
+      for (const double R : radii) {
+        f5 << num(R) << "," << num(eta) << "," << num(eps_R(eta, R)) << ",0.015\n";
+        const double l = (eta - kEtaC * (1.0 + 0.01 * (R - 10.0))) / 0.08;
+        f8 << num(R) << "," << num(eta) << "," << num(1.0 + 0.8 * R * std::exp(-l * l)) << "," << num(0.1 * R) << "\n";
+      }
+    }
+  }
+  spit(data / "fig05_epsR_by_R.csv", f5.str());
+  if (opt.fig08) spit(data / "fig08_M2M1_by_R.csv", f8.str());
+
+  std::ostringstream f6, f7;
+  f6 << "eta,m,F\n";
+  for (const double eta : {0.17, 0.29, 0.35, 0.47, 0.83}) {
+    const double mc = 40.0 * std::exp(-std::abs(eta - kEtaC) * 8.0) + 0.5;
+    for (int b = 0; b < 24; ++b) {
+      const double m = 0.02 * std::pow(10.0, b * 0.15);
+      const double F = 0.3 * std::pow(m, -2.05) * std::exp(-m / mc);
+      if (F > 1e-9) f6 << num(eta) << "," << num(m) << "," << num(F) << "\n";
+    }
+  }
+  f7 << "R,m,F\n";
+  if (radii.size() > 1) {
+    for (const double R : radii) {
+      for (int b = 0; b < 24; ++b) {
+        const double m = 0.02 * std::pow(10.0, b * 0.15);
+        const double F = 0.3 * std::pow(m, -2.05) * std::exp(-m / (0.4 * R * R));
+        if (F > 1e-9) f7 << num(R) << "," << num(m) << "," << num(F) << "\n";
+      }
+    }
+  }
+  spit(data / "fig06_F_eta.csv", f6.str());
+  spit(data / "fig07_F_etac_by_R.csv", f7.str());
+
+  std::ostringstream f9;
+  f9 << "k,x,y\n";
+  std::uint32_t seed = 12345;
+  auto uniform = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<double>(seed >> 8) / 16777216.0;
+  };
+  for (int e = 0; e < 120; ++e) {
+    const double x = std::pow(10.0, 2.2 * uniform());
+    f9 << "3," << num(x) << "," << num(0.8 * std::pow(x, 1.9) * (0.8 + 0.4 * uniform())) << "\n";
+    f9 << "5," << num(x) << "," << num(0.5 * std::pow(x, 5.6) * (0.6 + 0.8 * uniform())) << "\n";
+  }
+  spit(data / "fig09_moments.csv", f9.str());
+
+  std::ostringstream f10, f11;
+  f10 << "d,y,used\n";
+  f11 << "d,y,used\n";
+  for (int i = 0; i < 12; ++i) {
+    const double d = 0.006 * std::pow(1.45, i);
+    const int used = (d >= 0.01 && d <= 0.2) ? 1 : 0;
+    f10 << num(d) << "," << num(0.9 * std::pow(d, 0.142) * (1.0 + 0.03 * std::sin(i))) << "," << used << "\n";
+    f11 << num(d) << "," << num(0.4 * std::pow(d, -1.8) * (1.0 + 0.05 * std::cos(i))) << "," << used << "\n";
+  }
+  spit(data / "fig10_beta.csv", f10.str());
+  spit(data / "fig11_gamma.csv", f11.str());
+
+  json a;
+  a["study"] = "synthetic & test";
+  a["code_version"] = "0.1.0-test-0123456789ab";
+  a["configuration"] =
+      "# a synthetic study: eta < eta_c is sampled densely\nname = \"synthetic\"\npreset = \"quick\"\n"
+      "[grid]\nradii_cm = [6, 8, 10]\neta = [0.05, 0.11, 0.17]\nn_events = 10\n";
+  a["events"] = 600;
+  a["cpu_seconds"] = 7345.6;
+  a["radii"] = radii;
+  a["material"] = {{"E (dyn/cm^2)", 1.0e10}, {"rho (g/cm^3)", 2.7}, {"eps_max", 0.003}, {"h (cm)", 1.0}};
+  a["lattice"] = {{"a (cm)", 1.0}, {"kind", "random Voronoi"}, {"seed", 7}};
+  a["E_s_calibration"] = 2.03e4;
+  a["E_s"] = E_s;
+  a["E_s_relative_change"] = (E_s - 2.03e4) / 2.03e4;
+  a["E_b"] = E_b;
+  a["threshold"] = json::array();
+  for (const double R : radii) {
+    const double Ed = 1.234e5 * (R / 10.0);
+    a["threshold"].push_back({{"R", R}, {"E_d", Ed}, {"E_d_error", 5.6e3}, {"eta_0", std::sqrt(Ed / E_b)}, {"n", 10}});
+  }
+  a["v0_range"] = {120.5, 2480.0};
+  a["eta_c_epsR"] = {{"value", kEtaC}, {"error", 0.0123}};
+  a["eta_c_M2M1"] = {{"value", 0.361}, {"error", 0.0151}};
+  a["tau"] = {{"value", 2.0512}, {"error", 0.0344}, {"window", {0.1, 20.0}}, {"n", 11}, {"intercept", std::log(0.3)}};
+  a["beta"] = {{"value", 0.142}, {"error", 0.021}, {"window", {0.01, 0.2}}, {"n", 8}, {"intercept", std::log(0.9)}};
+  if (opt.gamma_fit) {
+    a["gamma"] = {{"value", 1.80}, {"error", 0.15}, {"window", {0.01, 0.2}}, {"n", 8}, {"intercept", std::log(0.4)}};
+  } else {
+    a["gamma"] = nullptr;
+  }
+  a["moments"] = {{"3", {{"slope", 1.9}, {"error", 0.05}, {"intercept", std::log(0.8)}, {"threshold", 3.0}, {"n", 90}}},
+                  {"5", {{"slope", 5.6}, {"error", 0.2}, {"intercept", std::log(0.5)}, {"threshold", 3.0}, {"n", 90}}}};
+  a["scaling"] = json::array(
+      {{{"from", "tau,beta"}, {"sigma", {0.361, 0.25}}, {"tau", {2.0512, 0.0344}}, {"beta", {0.142, 0.021}},
+        {"gamma", {2.63, 1.9}}, {"alpha", {-0.91, 0.8}}},
+       {{"from", "tau,gamma"}, {"sigma", {0.527, 0.06}}, {"tau", {2.0512, 0.0344}}, {"beta", {0.097, 0.07}},
+        {"gamma", {1.80, 0.15}}, {"alpha", {0.006, 0.2}}},
+       {{"from", "beta,gamma"}, {"sigma", {0.515, 0.04}}, {"tau", {2.073, 0.011}}, {"beta", {0.142, 0.021}},
+        {"gamma", {1.80, 0.15}}, {"alpha", {-0.084, 0.15}}}});
+  a["exact_percolation"] = {{"sigma", 36.0 / 91.0}, {"tau", 187.0 / 91.0}, {"beta", 5.0 / 36.0},
+                            {"gamma", 43.0 / 18.0}, {"alpha", -2.0 / 3.0}};
+  a["windows"] = {{"tau_m_range", {0.1, 20.0}},
+                  {"beta_d_range", {0.01, 0.2}},
+                  {"gamma_d_range", {0.01, 0.2}},
+                  {"moments_threshold_M2M1", 3.0},
+                  {"eta_c_parabola_points", 5},
+                  {"bootstrap_resamples", 200}};
+  if (!opt.several_R) {
+    for (const char* k : {"tau", "beta", "gamma", "moments", "scaling", "eta_c_M2M1"}) a[k] = nullptr;
+  }
+  spit(data / "analysis.json", a.dump(2));
+
+  if (opt.pictures) {
+    const fs::path pics = root / "pictures";
+    // Out of order on purpose (the page sorts by eta), plus one picture of another R.
+    write_picture(pics, "10", "0.3", 9);
+    write_picture(pics, "10", "0.09", 2);
+    write_picture(pics, "10", "0.5", 16);
+    write_picture(pics, "10", "0.2", 4);
+    write_picture(pics, "6", "0.2", 4);
+  }
+}
+
+bool is_png(const fs::path& p, std::uint32_t* w = nullptr, std::uint32_t* h = nullptr) {
+  const std::string s = slurp(p);
+  if (s.size() < 24 || s.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
+  auto be32 = [&](std::size_t i) {
+    return (static_cast<std::uint32_t>(static_cast<unsigned char>(s[i])) << 24) |
+           (static_cast<std::uint32_t>(static_cast<unsigned char>(s[i + 1])) << 16) |
+           (static_cast<std::uint32_t>(static_cast<unsigned char>(s[i + 2])) << 8) |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(s[i + 3]));
+  };
+  if (w) *w = be32(16);
+  if (h) *h = be32(20);
+  return true;
+}
+
+const std::vector<std::string> kPlotted = {"fig02_energy",      "fig03_epsR",    "fig04_order",
+                                           "fig05_epsR_by_R",   "fig06_F_eta",   "fig07_F_etac_by_R",
+                                           "fig09_moments",     "fig10_beta",    "fig11_gamma"};
+
+TEST(Report, SyntheticStudyWithMissingCsvAndNullFit) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {.fig08 = false, .gamma_fit = false});
+  const fs::path rep = root / "report";
+  write_report(rep, root / "pictures");
+
+  ASSERT_TRUE(fs::exists(rep / "index.html"));
+  const std::string html = slurp(rep / "index.html");
+  EXPECT_NE(html.find("<title>fragsim report: synthetic &amp; test</title>"), std::string::npos);
+
+  // Every figure with data: script, SVG, PNG, shown on the page and linked to its CSV.
+  for (const auto& name : kPlotted) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(fs::exists(rep / (name + ".gp")));
+    std::uint32_t w = 0, h = 0;
+    ASSERT_TRUE(is_png(rep / (name + ".png"), &w, &h));
+    EXPECT_EQ(w, 900u);
+    EXPECT_EQ(h, 600u);
+    EXPECT_GT(fs::file_size(rep / (name + ".svg")), 1000u);
+    EXPECT_NE(html.find("src=\"" + name + ".png\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"" + name + ".svg\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"data/" + name + ".csv\""), std::string::npos);
+    EXPECT_NE(html.find("id=\"fig" + name.substr(3, 2) + "\" class=\"fig\""), std::string::npos);
+    EXPECT_NE(slurp(rep / (name + ".gp")).find("\"data/" + name + ".csv\""), std::string::npos);
+    EXPECT_FALSE(fs::exists(rep / (name + ".log"))) << "gnuplot log left behind: " << slurp(rep / (name + ".log"));
+  }
+  // Every PNG and SVG in the folder is real.
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(rep)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("fig", 0) != 0) continue;
+    if (e.path().extension() == ".png") {
+      ++pngs;
+      EXPECT_GT(fs::file_size(e.path()), 0u) << n;
+      EXPECT_TRUE(is_png(e.path())) << n;
+    } else if (e.path().extension() == ".svg") {
+      const std::string s = slurp(e.path());
+      EXPECT_TRUE(s.rfind("<?xml", 0) == 0 || s.find("<svg") != std::string::npos) << n;
+    }
+  }
+  EXPECT_EQ(pngs, 9 + 4);
+
+  // Figure 1: the four pictures of R = 10 (the R with most pictures), sorted by eta.
+  const std::vector<std::string> etas{"0.09", "0.2", "0.3", "0.5"};
+  std::size_t last = 0;
+  for (const auto& eta : etas) {
+    SCOPED_TRACE(eta);
+    EXPECT_TRUE(is_png(rep / ("fig01_final_eta" + eta + ".png")));
+    EXPECT_TRUE(fs::exists(rep / ("fig01_final_eta" + eta + ".svg")));
+    const auto pos = html.find("src=\"fig01_final_eta" + eta + ".png\"");
+    ASSERT_NE(pos, std::string::npos);
+    EXPECT_GT(pos, last);
+    last = pos;
+  }
+  EXPECT_NE(html.find("R = 10 cm for η = 0.09, 0.2, 0.3, 0.5"), std::string::npos);
+
+  // The missing CSV: figure 8 skipped with a note, nothing drawn.
+  EXPECT_FALSE(fs::exists(rep / "fig08_M2M1_by_R.png"));
+  EXPECT_NE(html.find("id=\"fig08\" class=\"fig skipped\""), std::string::npos);
+  EXPECT_NE(html.find("<code>data/fig08_M2M1_by_R.csv</code> is missing"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"#fig08\">Figure 8</a> skipped"), std::string::npos);
+
+  // The null fit: figure 11 is drawn without a line and says so; the table too.
+  EXPECT_NE(html.find("No γ fit could be made"), std::string::npos);
+  const std::string gp11 = slurp(rep / "fig11_gamma.gp");
+  EXPECT_EQ(gp11.find("fexp(x)"), std::string::npos);
+  EXPECT_NE(gp11.find("no γ fit could be made"), std::string::npos);
+  EXPECT_NE(slurp(rep / "fig10_beta.gp").find("fexp(x) with lines"), std::string::npos);
+
+  // Curves picked per R from interleaved rows: one datablock per R.
+  const std::string gp5 = slurp(rep / "fig05_epsR_by_R.gp");
+  EXPECT_EQ(count(gp5, "set table $d"), 3u);
+  EXPECT_NE(gp5.find("title \"R = 8 cm\""), std::string::npos);
+  // Figure 6 labels each eta below or above eta_c.
+  const std::string gp6 = slurp(rep / "fig06_F_eta.gp");
+  EXPECT_NE(gp6.find("η = 0.29 (< η_c)"), std::string::npos);
+  EXPECT_NE(gp6.find("η = 0.47 (> η_c)"), std::string::npos);
+
+  // Tables: the numbers given, as value ± error.
+  EXPECT_NE(html.find("2.051 ± 0.034"), std::string::npos);                          // tau
+  EXPECT_NE(html.find("0.142 ± 0.021"), std::string::npos);                          // beta
+  EXPECT_NE(html.find("0.352 ± 0.012"), std::string::npos);                          // eta_c (eps_R)
+  EXPECT_NE(html.find("0.361 ± 0.015"), std::string::npos);                          // eta_c (M2/M1)
+  EXPECT_NE(html.find("(1.234 ± 0.056) × 10<sup>5</sup>"), std::string::npos);     // E_d at R = 10
+  EXPECT_NE(html.find("3.45 %"), std::string::npos);                                 // E_s relative change
+  EXPECT_NE(html.find(">20300</td>"), std::string::npos);                             // E_s calibration
+  EXPECT_NE(html.find("120.5 … 2480"), std::string::npos);                           // v0 range
+  EXPECT_NE(html.find("random Voronoi"), std::string::npos);                         // lattice
+  EXPECT_NE(html.find("rho (g/cm^3)"), std::string::npos);                           // material
+  EXPECT_NE(html.find("<th>tau,gamma</th>"), std::string::npos);                     // scaling rows
+  EXPECT_NE(html.find("2.073 ± 0.011"), std::string::npos);
+  EXPECT_NE(html.find("exact, 2D percolation"), std::string::npos);
+  EXPECT_NE(html.find("moments_threshold_M2M1"), std::string::npos);                 // windows
+  EXPECT_NE(html.find("1.900 ± 0.050"), std::string::npos);                          // mu3/mu2
+
+  // Provenance, and the configuration HTML-escaped.
+  EXPECT_NE(html.find("0.1.0-test-0123456789ab"), std::string::npos);
+  EXPECT_NE(html.find("<dd>600</dd>"), std::string::npos);
+  EXPECT_NE(html.find("7346 s (2.04 h)"), std::string::npos);
+  EXPECT_NE(html.find("# a synthetic study: eta &lt; eta_c is sampled densely"), std::string::npos);
+  EXPECT_EQ(html.find("eta < eta_c"), std::string::npos);
+  EXPECT_NE(html.find("name = &quot;synthetic&quot;"), std::string::npos);
+
+  // Self-contained: no external resources.
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_NE(html.find("<style>"), std::string::npos);
+}
+
+TEST(Report, CompleteSyntheticStudy) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {});
+  const fs::path rep = root / "report";
+  write_report(rep, root / "pictures");
+  const std::string html = slurp(rep / "index.html");
+  EXPECT_TRUE(is_png(rep / "fig08_M2M1_by_R.png"));
+  EXPECT_EQ(html.find(" skipped\">"), std::string::npos);
+  EXPECT_EQ(html.find("Not drawn"), std::string::npos);
+  EXPECT_EQ(html.find("gnuplot failed"), std::string::npos);
+  EXPECT_NE(html.find("1.80 ± 0.15"), std::string::npos);  // gamma
+  EXPECT_NE(slurp(rep / "fig11_gamma.gp").find("fexp(x) with lines"), std::string::npos);
+}
+
+TEST(Report, OneRadiusNoFitsNoPictures) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {.several_R = false, .pictures = false});
+  const fs::path rep = root / "report";
+  fs::remove_all(root / "pictures");
+  ASSERT_NO_THROW(write_report(rep, root / "pictures"));
+  const std::string html = slurp(rep / "index.html");
+  for (const char* name : {"fig05_epsR_by_R", "fig07_F_etac_by_R", "fig08_M2M1_by_R"}) {
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(fs::exists(rep / (std::string(name) + ".png")));
+    EXPECT_NE(html.find("<code>data/" + std::string(name) + ".csv</code> has no rows"), std::string::npos);
+  }
+  EXPECT_NE(html.find("id=\"fig01\" class=\"fig wide skipped\""), std::string::npos);
+  EXPECT_NE(html.find("no pictures folder"), std::string::npos);
+  // The fits are null: figures still drawn, without lines, and the tables say so.
+  EXPECT_TRUE(is_png(rep / "fig10_beta.png"));
+  EXPECT_NE(html.find("No β fit could be made"), std::string::npos);
+  EXPECT_NE(html.find("— (the fit could not be made)"), std::string::npos);
+  EXPECT_EQ(html.find("<th>tau,beta</th>"), std::string::npos);
+  EXPECT_NE(html.find("exact, 2D percolation"), std::string::npos);
+  EXPECT_TRUE(is_png(rep / "fig03_epsR.png"));
+}
+
+TEST(Report, EmptyDataFolderStillWritesAPage) {
+  const fs::path root = test_dir();
+  const fs::path rep = root / "report";
+  spit(rep / "data" / "analysis.json", R"({"study": "empty", "tau": null, "radii": []})");
+  ASSERT_NO_THROW(write_report(rep, root / "pictures"));
+  const std::string html = slurp(rep / "index.html");
+  for (int n = 1; n <= 11; ++n) {
+    char id[32];
+    std::snprintf(id, sizeof id, "id=\"fig%02d\"", n);
+    EXPECT_NE(html.find(id), std::string::npos) << id;
+  }
+  EXPECT_EQ(count(html, " skipped\">"), 11u);
+}
+
+TEST(Report, MissingAnalysisJsonThrows) {
+  const fs::path root = test_dir();
+  try {
+    write_report(root / "report", root / "pictures");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("analysis.json"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Report, WithoutGnuplotTellsWhatToInstall) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {});
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("PATH", (root / "nothing-here").c_str(), 1);
+  std::string message;
+  try {
+    write_report(root / "report", root / "pictures");
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_NE(message.find("install gnuplot-nox"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(root / "report" / "index.html"));
+}
+
+}  // namespace
+}  // namespace fragsim
