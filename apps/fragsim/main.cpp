@@ -18,6 +18,7 @@
 #include "fragsim/version.hpp"
 #include "io/config.hpp"
 #include "io/picture.hpp"
+#include "io/report.hpp"
 #include "io/run_output.hpp"
 #include "io/vtk.hpp"
 #include "analysis/percolation.hpp"
@@ -199,12 +200,15 @@ void print_analysis(const nlohmann::json& a) {
   std::printf("beta = %s, gamma = %s, tau = %s\n", ve(a["beta"]).c_str(), ve(a["gamma"]).c_str(), ve(a["tau"]).c_str());
 }
 
-int cmd_analyze(const std::string& db, std::string out_dir, bool quiet) {
+int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw) {
   ResultsStore store = ResultsStore::open_existing(db);
   if (out_dir.empty()) out_dir = (fs::path(db).parent_path() / "report").string();
   const nlohmann::json a = analyze_study(store, out_dir);
-  if (!quiet) {
-    print_analysis(a);
+  if (!quiet) print_analysis(a);
+  if (draw) {
+    write_report(out_dir, fs::path(db).parent_path() / "pictures");
+    if (!quiet) std::printf("report: %s\n", (fs::absolute(out_dir) / "index.html").string().c_str());
+  } else if (!quiet) {
     std::printf("analysis in %s/data (analysis.json and the CSV of every figure)\n", out_dir.c_str());
   }
   return 0;
@@ -303,6 +307,8 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
   }
   const nlohmann::json a = analyze_study(store, dir / "report");
   if (!quiet) print_analysis(a);
+  write_report(dir / "report", dir / "pictures");
+  std::printf("report: %s\n", (fs::absolute(dir) / "report" / "index.html").string().c_str());
   return o.events_failed > 0 ? kExitRuntime : 0;
 }
 
@@ -367,6 +373,11 @@ int main(int argc, char** argv) {
   perc->add_option("-n,--realisations", perc_n, "realisations per value of p")->check(CLI::Range(2, 100000));
   perc->add_option("--seed", perc_seed, "seed");
 
+  auto* report = app.add_subcommand("report", "Analyse a study's results store and draw its report (figures, index.html).");
+  report->add_option("DB", db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
+  report->add_option("--out", analyze_out, "report folder (default: report/ beside DB)")->type_name("DIR");
+  report->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
   auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
 
@@ -379,7 +390,8 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
     if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank);
     if (mpi.rank > 0) return 0;  // only studies use the other ranks
-    if (*analyze) return cmd_analyze(db_path, analyze_out, quiet);
+    if (*analyze) return cmd_analyze(db_path, analyze_out, quiet, false);
+    if (*report) return cmd_analyze(db_path, analyze_out, quiet, true);
     if (*perc) return cmd_percolation(perc_L, perc_n, perc_seed);
     if (*defaults) {
       std::cout << config_to_toml(RunConfig{});

@@ -163,7 +163,7 @@ StudyDef study_preset(const std::string& name) {
 name = "quick"
 radii = [6.0, 8.0, 10.0]
 eta = [0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.35, 1.5]
-n_events = 4
+n_events = 2
 seed = 1
 calibration_events = 2
 threshold_events = 2
