@@ -313,7 +313,10 @@ struct Figure {
   bool has_csv = true;       ///< figure 1 has pictures instead
   std::string image;         ///< PNG shown on the page
   std::string vector;        ///< SVG linked from the page
-  std::vector<std::pair<std::string, std::string>> pictures;   ///< figure 1: (label, file stem)
+  struct Picture {
+    std::string label, image, link;   ///< figure 1: caption, PNG (or SVG) shown, file linked
+  };
+  std::vector<Picture> pictures;
 };
 
 std::string num_str(int n) {
@@ -649,8 +652,8 @@ Figure fig01(const Ctx& ctx, const fs::path& pictures_dir) {
     const std::string src = "final_R" + p.R_text + "_eta" + p.eta_text;
     if (p.png) fs::copy_file(pictures_dir / (src + ".png"), ctx.dir / (stem + ".png"), fs::copy_options::overwrite_existing);
     if (p.svg) fs::copy_file(pictures_dir / (src + ".svg"), ctx.dir / (stem + ".svg"), fs::copy_options::overwrite_existing);
-    f.pictures.emplace_back("η = " + html_escape(p.eta_text), stem + (p.png ? ".png" : ".svg"));
-    if (p.svg && p.png) f.pictures.back().second = stem + ".png|" + stem + ".svg";
+    f.pictures.push_back({"η = " + html_escape(p.eta_text), stem + (p.png ? ".png" : ".svg"),
+                          stem + (p.svg ? ".svg" : ".png")});
     etas += (etas.empty() ? "" : ", ") + html_escape(p.eta_text);
   }
   f.caption = "Final states of " + std::to_string(best->second.size()) + " collisions at R = " +
@@ -715,7 +718,7 @@ Figure fig02(const Ctx& ctx) {
   }
   s.settings << "set logscale y\nset format y \"10^{%L}\"\n"
              << "set xlabel \"η\"\nset ylabel \"energy (erg)\"\n"
-             << "set key top left\n"
+             << "set key outside right top\n"
              << "set title \"Energies against η\"\n";
   run_gnuplot(ctx, f, s, *c);
   return f;
@@ -735,10 +738,12 @@ Figure mean_vs_eta(const Ctx& ctx, int number, const std::string& name, const st
   if (!c) return f;
   Script s(csv_rel(f));
   s.items.push_back(mean_item(s, c->col("eta"), c->col("mean"), c->col("se"), "", 0,
-                              "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"", "R = " + fmt_num(ctx.R_max, 4, Style::gnuplot) + " cm"));
+                              "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"",
+                              std::isfinite(ctx.R_max) ? "R = " + fmt_num(ctx.R_max, 4, Style::gnuplot) + " cm" : "largest R"));
   mark_etac(s, ctx.etac, "η_c", 1);
   s.settings << "set xlabel \"η\"\nset ylabel " << gp_quote(ylabel) << "\nset key top right\n"
-             << "set offsets 0, 0, graph 0.25, 0   # headroom for the key\n"
+             << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, graph 0.25, 0   # margins; headroom for the key\n"
+             << "set yrange [0:*]   # a non-negative quantity\n"
              << "set title " << gp_quote(ylabel + " against η") << "\n";
   run_gnuplot(ctx, f, s, *c);
   return f;
@@ -773,7 +778,8 @@ Figure mean_vs_eta_by_R(const Ctx& ctx, int number, const std::string& name, con
   }
   mark_etac(s, etac, "η_c", 1);
   s.settings << "set xlabel \"η\"\nset ylabel " << gp_quote(ylabel) << "\nset key top right\n"
-             << "set offsets 0, 0, graph 0.3, 0   # headroom for the key\n"
+             << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, graph 0.3, 0   # margins; headroom for the key\n"
+             << "set yrange [0:*]   # a non-negative quantity\n"
              << "set title " << gp_quote(ylabel + " against η for every R") << "\n";
   run_gnuplot(ctx, f, s, *c);
   return f;
@@ -1223,12 +1229,9 @@ std::string figure_html(const Figure& f) {
   const std::string head = "<b>Figure " + std::to_string(f.number) + ". " + f.title + ".</b> ";
   if (f.status == Figure::Status::drawn && f.number == 1) {
     s += "<div class=\"pics\">\n";
-    for (const auto& [label, files] : f.pictures) {
-      const auto bar = files.find('|');
-      const std::string img = files.substr(0, bar);
-      const std::string link = bar == std::string::npos ? img : files.substr(bar + 1);
-      s += "<figure><a href=\"" + link + "\"><img src=\"" + img + "\" alt=\"final state, " + label +
-           "\"></a><figcaption>" + label + "</figcaption></figure>\n";
+    for (const auto& p : f.pictures) {
+      s += "<figure><a href=\"" + html_escape(p.link) + "\"><img src=\"" + html_escape(p.image) +
+           "\" alt=\"final state, " + p.label + "\"></a><figcaption>" + p.label + "</figcaption></figure>\n";
     }
     s += "</div>\n<figcaption>" + head + f.caption + "</figcaption>\n";
   } else if (f.status == Figure::Status::drawn) {

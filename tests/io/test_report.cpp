@@ -500,6 +500,37 @@ TEST(Report, EmptyDataFolderStillWritesAPage) {
   EXPECT_EQ(count(html, " skipped\">"), 11u);
 }
 
+TEST(Report, GapsNanAndAwkwardFolderName) {
+  const fs::path base = test_dir();
+  const fs::path root = base / "a folder's name";
+  fs::create_directories(root / "report" / "data");
+  fs::create_directories(root / "pictures");
+  write_synthetic(root, {});
+  const fs::path data = root / "report" / "data";
+  // Empty and non-numeric fields; a curve (R = 8) with no finite value at all;
+  // columns in another order than the contract's.
+  spit(data / "fig03_epsR.csv", "eta,mean,se\n0.1,0.2,0.01\n0.2,,0.01\n0.3,nan,\n0.4,0.35,0.02\n0.5,0.3,0.02\n");
+  spit(data / "fig05_epsR_by_R.csv",
+       "eta,R,se,mean\n0.1,6,0.01,0.2\n0.1,8,0.01,nan\n0.2,6,0.01,0.3\n0.2,8,0.01,\n0.3,6,0.01,0.25\n");
+  // No point in the fit window.
+  spit(data / "fig10_beta.csv", "d,y,used\n0.01,0.5,0\n0.02,0.55,0\n0.04,0.6,0\n");
+  // Non-positive values on log axes only.
+  spit(data / "fig11_gamma.csv", "d,y,used\n0.01,0,1\n0.02,-1,1\n");
+  const fs::path rep = root / "report";
+  ASSERT_NO_THROW(write_report(rep, root / "pictures"));
+  const std::string html = slurp(rep / "index.html");
+  EXPECT_EQ(html.find("gnuplot failed"), std::string::npos) << html.substr(html.find("gnuplot failed") == std::string::npos ? 0 : html.find("gnuplot failed"), 800);
+  for (const char* name : {"fig03_epsR", "fig05_epsR_by_R", "fig10_beta"}) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(is_png(rep / (std::string(name) + ".png")));
+  }
+  const std::string gp5 = slurp(rep / "fig05_epsR_by_R.gp");
+  EXPECT_EQ(count(gp5, "set table $d"), 1u);   // only R = 6 has values
+  EXPECT_EQ(gp5.find("R = 8 cm"), std::string::npos);
+  EXPECT_FALSE(fs::exists(rep / "fig11_gamma.png"));
+  EXPECT_NE(html.find("no positive (d, y) pairs"), std::string::npos);
+}
+
 TEST(Report, MissingAnalysisJsonThrows) {
   const fs::path root = test_dir();
   try {
