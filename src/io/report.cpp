@@ -368,7 +368,10 @@ class Script {
   std::string block(const std::vector<int>& cols, const std::string& filter = {}) {
     const std::string name = "$d" + std::to_string(++blocks_);
     tables_ += "set table " + name + "\nplot " + gp_quote(csv_) + " using ";
-    for (std::size_t i = 0; i < cols.size(); ++i) tables_ += (i ? ":" : "") + std::to_string(cols[i]);
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      if (i) tables_ += ':';
+      tables_ += std::to_string(cols[i]);
+    }
     tables_ += " with table";
     if (!filter.empty()) tables_ += " if (" + filter + ")";
     tables_ += "\n";

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -82,13 +83,19 @@ const char* kStudyKeys[] = {"name",           "radii",         "eta",         "v
                             "seed",           "calibration_events", "calibration_eta", "threshold_events",
                             "threshold_tol",  "picture_eta",   "picture_R"};
 
+/// The shortest text that reads back to the same double ("0.15", not "0.14999999999999999").
+std::string num(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  std::string t(buf, r.ptr);
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // keep it a TOML float
+  return t;
+}
+
 std::string list_text(const std::vector<double>& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "[";
-  for (std::size_t k = 0; k < v.size(); ++k) s << (k ? ", " : "") << v[k];
-  s << "]";
-  return s.str();
+  std::string s = "[";
+  for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + num(v[k]);
+  return s + "]";
 }
 
 }  // namespace
@@ -163,7 +170,7 @@ StudyDef study_preset(const std::string& name) {
 name = "quick"
 radii = [6.0, 8.0, 10.0]
 eta = [0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.35, 1.5]
-n_events = 2
+n_events = 3
 seed = 1
 calibration_events = 2
 threshold_events = 2
@@ -193,7 +200,6 @@ picture_R = 20.0
 
 std::string study_to_toml(const StudyDef& s) {
   std::ostringstream o;
-  o.precision(17);
   o << "[study]\n";
   o << "name = \"" << s.name << "\"\n";
   o << "radii = " << list_text(s.radii) << "\n";
@@ -205,11 +211,11 @@ std::string study_to_toml(const StudyDef& s) {
   o << "n_events = " << s.n_events << "\n";
   o << "seed = " << s.seed << "\n";
   o << "calibration_events = " << s.calibration_events << "\n";
-  o << "calibration_eta = " << s.calibration_eta << "\n";
+  o << "calibration_eta = " << num(s.calibration_eta) << "\n";
   o << "threshold_events = " << s.threshold_events << "\n";
-  o << "threshold_tol = " << s.threshold_tol << "\n";
+  o << "threshold_tol = " << num(s.threshold_tol) << "\n";
   o << "picture_eta = " << list_text(s.picture_eta) << "\n";
-  o << "picture_R = " << s.picture_R << "\n\n";
+  o << "picture_R = " << num(s.picture_R) << "\n\n";
   // The run configuration without the per-event collision keys.
   std::istringstream base(config_to_toml(s.base));
   std::string line, section;
