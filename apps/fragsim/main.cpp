@@ -264,7 +264,21 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError("--out " + dir.string() + " cannot be created: " + ec.message());
-  ResultsStore store = ResultsStore::open(dir / "results.db", study_hash(def), study_to_toml(def), new_study);
+  const fs::path db = dir / "results.db";
+  if (new_study && fs::exists(db)) {
+    // A new study was asked for: keep the old results beside it, never delete them.
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+    const fs::path kept = dir / ("results-" + std::string(stamp) + ".db");
+    fs::rename(db, kept);
+    for (const char* ext : {"-wal", "-shm"}) {
+      if (fs::exists(db.string() + ext)) fs::rename(db.string() + ext, kept.string() + ext);
+    }
+    if (fs::exists(dir / "pictures")) fs::rename(dir / "pictures", dir / ("pictures-" + std::string(stamp)));
+    if (!quiet) std::fprintf(stderr, "--new-study: the previous results are kept as %s\n", kept.string().c_str());
+  }
+  ResultsStore store = ResultsStore::open(db, study_hash(def), study_to_toml(def), new_study);
   const std::size_t stored = store.size();
   if (!quiet) {
     std::fprintf(stderr, "fragsim %s: study '%s', %zu radii x %zu %s x %d events = %zu events; store %s holds %zu\n",
@@ -354,7 +368,8 @@ int main(int argc, char** argv) {
   study->add_option("-j,--jobs", jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
   study->add_option("--out", study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
       ->type_name("DIR");
-  study->add_flag("--new-study", new_study, "start a new store; refused if DIR/results.db already holds events");
+  study->add_flag("--new-study", new_study,
+                  "start a new store in DIR; an existing DIR/results.db is kept, renamed results-<time>.db");
   study->add_flag("-q,--quiet", quiet, "no progress, no summary");
 
   auto* analyze = app.add_subcommand("analyze", "Analyse a study's results store (STUDY.md sections 2-5) into CSV and JSON.");

@@ -197,6 +197,27 @@ TEST_F(Study, MpiRanksStoreTheSameResultsAsThreads) {
   }
 }
 
+TEST_F(Study, CliRefusesAnotherStudyAndNewStudyKeepsTheOldResults) {
+  const std::string a = (dir_ / "a.toml").string(), b = (dir_ / "b.toml").string();
+  std::ofstream(a) << "[study]\nradii = [3.0]\neta = [0.5]\nn_events = 1\ncalibration_events = 1\n"
+                      "threshold_events = 0\npicture_eta = []\n";
+  std::ofstream(b) << "[study]\nradii = [3.0]\neta = [0.5]\nn_events = 2\ncalibration_events = 1\n"
+                      "threshold_events = 0\npicture_eta = []\n";
+  const std::string bin = FRAGSIM_BINARY, out = " -q --out " + (dir_ / "s").string();
+  ASSERT_EQ(std::system((bin + " study " + a + out).c_str()), 0);
+  const int refused = std::system((bin + " study " + b + out + " 2> " + (dir_ / "err.txt").string()).c_str());
+  EXPECT_EQ(WEXITSTATUS(refused), 2);
+  std::ifstream err(dir_ / "err.txt");
+  const std::string msg((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(msg, HasSubstr("n_events"));
+  ASSERT_EQ(std::system((bin + " study " + b + out + " --new-study").c_str()), 0);
+  int kept = 0;
+  for (const auto& f : fs::directory_iterator(dir_ / "s")) {
+    kept += f.path().filename().string().rfind("results-", 0) == 0 && f.path().extension() == ".db";
+  }
+  EXPECT_EQ(kept, 1);  // the first study's store, renamed, not deleted
+}
+
 TEST_F(Study, ADifferentStudyIsRefusedOnAnExistingStore) {
   const StudyDef s = parse_study(kTiny, "tiny");
   {
