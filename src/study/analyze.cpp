@@ -9,6 +9,7 @@
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
 #include "io/config.hpp"
+#include "study/runner.hpp"
 #include "study/study.hpp"
 
 namespace fragsim {
@@ -191,10 +192,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   for (double R : def.radii) {
     std::vector<double> Ed, eta0;
     for (int j = 0; j < def.threshold_events; ++j) {
-      std::ostringstream k;
-      k.precision(17);
-      k << "threshold:R=" << R << ":seed=" << def.seed + static_cast<std::uint64_t>(j);
-      if (auto m = store.get_meta(k.str())) {
+      if (auto m = store.get_meta(threshold_meta_key(R, def.seed + static_cast<std::uint64_t>(j)))) {
         const json t = json::parse(*m);
         const double E = t.at("E_0");
         Ed.push_back(E);

@@ -168,7 +168,8 @@ void mpi_serve(const TaskFn& work) {
     const std::string task = recv_string(0, kTagTask, &st);
     std::string reply;
     try {
-      reply = "0" + work(task);
+      reply = '0';  // (appending, not "0" + ..., sidesteps a false -Wrestrict of GCC 12)
+      reply += work(task);
     } catch (const std::exception& e) {
       reply = std::string("1") + e.what();
     }

@@ -66,6 +66,13 @@ double geometric_middle(const std::vector<double>& v) { return std::sqrt(v.front
 
 }  // namespace
 
+std::string threshold_meta_key(double R, std::uint64_t seed) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "threshold:R=" << R << ":seed=" << seed;
+  return s.str();
+}
+
 double grid_value(const StudyDef& def, int index) {
   return def.in_v0() ? def.v0.at(static_cast<std::size_t>(index)) : def.eta.at(static_cast<std::size_t>(index));
 }
@@ -170,13 +177,6 @@ std::string event_task(const EventKey& k, double eta, double v0, double E_s) {
   return nlohmann::json{{"kind", "event"}, {"hash", k.config_hash}, {"R", k.R}, {"eta_index", k.eta_index},
                         {"seed", k.seed}, {"eta", eta}, {"v0", v0}, {"E_s", E_s}}
       .dump();
-}
-
-std::string threshold_meta_key(double R, std::uint64_t seed) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "threshold:R=" << R << ":seed=" << seed;
-  return s.str();
 }
 
 /// Runs tasks and keeps count; `store_result` takes each successful result.

@@ -45,6 +45,9 @@ EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, doub
 /// its result (JSON text). Every MPI rank runs tasks through this function.
 std::string execute_study_task(const StudyDef& def, const std::string& task);
 
+/// Key of the stored damage threshold of one (R, seed) in the store's meta table.
+std::string threshold_meta_key(double R, std::uint64_t seed);
+
 /// The study's control value of every grid index (eta, or v0 for a study given in v0).
 double grid_value(const StudyDef& def, int index);
 

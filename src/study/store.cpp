@@ -202,8 +202,9 @@ std::vector<std::string> line_diff(const std::string& a_text, const std::string&
   // Within each run of changes, removals come before additions, as in diff -u.
   std::vector<std::string> minus, plus;
   auto flush = [&] {
-    for (auto& l : minus) out.push_back("-" + std::move(l));
-    for (auto& l : plus) out.push_back("+" + std::move(l));
+    // Appending, not "-" + l, sidesteps a false -Wrestrict of GCC 12.
+    for (auto& l : minus) out.push_back(std::string(1, '-').append(l));
+    for (auto& l : plus) out.push_back(std::string(1, '+').append(l));
     minus.clear();
     plus.clear();
   };
