@@ -1,6 +1,8 @@
 // fragsim: the command line. A thin layer over the library: parse, check, run, write.
 #include <unistd.h>
 
+#include <csignal>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -249,6 +251,16 @@ int cmd_percolation(int L, int realisations, std::uint64_t seed) {
   return 0;
 }
 
+/// Ctrl-C during a study: every stored event is complete (one transaction each), so
+/// stopping at once loses only the events in flight. Say so, and how to go on.
+extern "C" void on_study_interrupt(int) {
+  static const char msg[] =
+      "\nfragsim: interrupted. Every event already stored is kept; run the same command again to resume.\n";
+  const ssize_t ignored = write(STDERR_FILENO, msg, sizeof msg - 1);
+  (void)ignored;
+  _exit(130);
+}
+
 int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
               bool new_study, bool quiet, int rank) {
   if (study_path.empty() == preset.empty()) {
@@ -279,6 +291,8 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
     if (!quiet) std::fprintf(stderr, "--new-study: the previous results are kept as %s\n", kept.string().c_str());
   }
   ResultsStore store = ResultsStore::open(db, study_hash(def), study_to_toml(def), new_study);
+  std::signal(SIGINT, on_study_interrupt);
+  std::signal(SIGTERM, on_study_interrupt);
   const std::size_t stored = store.size();
   if (!quiet) {
     std::fprintf(stderr, "fragsim %s: study '%s', %zu radii x %zu %s x %d events = %zu events; store %s holds %zu\n",
