@@ -187,8 +187,19 @@ void run_stage(const std::string& stage, const std::vector<std::string>& tasks, 
   p.stage = stage;
   p.total = tasks.size();
   const auto t0 = Clock::now();
+  // ETA from a cost model: an event of radius R costs about c R^3 CPU seconds (polygons
+  // as R^2, steps as R), c fitted to the events done so far, at the throughput seen so
+  // far. Events of different R and eta differ tenfold, so a plain count would mislead.
+  std::vector<double> weight(tasks.size(), 1.0);
+  double weight_left = 0.0;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const nlohmann::json t = nlohmann::json::parse(tasks[i]);
+    if (t.contains("R")) weight[i] = std::pow(static_cast<double>(t.at("R")), 3);
+    weight_left += weight[i];
+  }
+  double weight_done = 0.0;
   const TaskFn work = [&def](const std::string& t) { return execute_study_task(def, t); };
-  const ConsumeFn consume = [&](std::size_t, const std::string& result, const std::string& error) {
+  const ConsumeFn consume = [&](std::size_t index, const std::string& result, const std::string& error) {
     if (error.empty()) {
       store_result(result);
       ++p.done;
@@ -196,10 +207,12 @@ void run_stage(const std::string& stage, const std::vector<std::string>& tasks, 
       ++p.failed;
       if (out.first_failure.empty()) out.first_failure = stage + ": " + error;
     }
+    weight_done += weight[index];
+    weight_left -= weight[index];
     p.wall = std::chrono::duration<double>(Clock::now() - t0).count();
     const double n = static_cast<double>(p.done + p.failed);
     p.per_minute = n / std::max(p.wall, 1e-9) * 60.0;
-    p.eta_seconds = (static_cast<double>(p.total) - n) * p.wall / std::max(n, 1.0);
+    p.eta_seconds = std::max(0.0, weight_left) * p.wall / std::max(weight_done, 1e-300);
     if (opt.on_progress) opt.on_progress(p);
   };
   if (here) {
