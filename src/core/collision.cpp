@@ -33,14 +33,16 @@ double ray_to_polygon(double px, double py, double dir, const Polygons& P, std::
 }
 
 /// Smallest gap along x between the polygons of body 0 (left, centre cA, radius RA) and
-/// body 1 (right, centre cB, radius RB). Only polygons near the facing surfaces can matter.
+/// body 1 (right, centre cB, radius RB). Only polygons near the surfaces can matter.
 double gap_along_x(const World& w, Vec2 cA, Vec2 cB, double RA, double RB, double a) {
   const Polygons& P = w.poly;
   std::vector<std::size_t> front_A, front_B;
   for (std::size_t k = 0; k < P.size(); ++k) {
     const Vec2 c{P.x[k], P.y[k]};
-    if (P.body[k] == 0 && c.x > cA.x && norm(c - cA) > RA - 3.0 * a) front_A.push_back(k);
-    if (P.body[k] == 1 && c.x < cB.x && norm(c - cB) > RB - 3.0 * a) front_B.push_back(k);
+    // The whole surface ring, not only the facing half: a glancing impact (large b)
+    // meets near the top or bottom of the discs.
+    if (P.body[k] == 0 && norm(c - cA) > RA - 3.0 * a) front_A.push_back(k);
+    if (P.body[k] == 1 && norm(c - cB) > RB - 3.0 * a) front_B.push_back(k);
   }
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t ka : front_A) {

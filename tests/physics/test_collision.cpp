@@ -150,3 +150,21 @@ TEST(Collision, DiscsStartAtTheRequestedGapWithTheImpactParameter) {
 
 }  // namespace
 }  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+TEST(Collision, GlancingImpactStartsApartAndTouches) {
+  // b close to R_A + R_B: the discs meet near their tops; they must start without overlap.
+  RunConfig c = small_collision(4.0, 0.02 * wave_speed());
+  c.collision.b = 6.5;
+  Collision col(c);
+  col.world().compute_forces();
+  EXPECT_FALSE(col.world().bodies_touch);
+  RunHooks h;
+  const RunResult r = col.run(h);
+  EXPECT_GE(r.first_contact, 0.0);  // they do meet
+}
+
+}  // namespace
+}  // namespace fragsim
