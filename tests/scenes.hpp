@@ -59,7 +59,7 @@ inline void randomise_velocities(World& w, double v, double omega, std::uint64_t
 
 /// Total energy of the mechanical state: kinetic + beams + contacts (+ released + dissipated).
 inline double total_energy(const World& w) {
-  return w.kinetic_energy() + w.U_beams + w.U_contacts + w.E_R + w.E_diss;
+  return w.kinetic_energy() + w.U_beams + w.U_contacts + w.E_R + w.E_diss();
 }
 
 struct Momenta {

@@ -96,8 +96,8 @@ class ProgressPrinter {
     const double eta_cap = std::max(0.0, p.t_cap - p.time) * per_sim_s;
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "t = %.3e s (cap %.3e s) | step %llu | broken %u | %.2e polygon-steps/s | ETA >= %s (cap %s)",
-                  p.time, p.t_cap, static_cast<unsigned long long>(p.steps), p.broken,
+                  "t = %.3e s (cap %.3e s) | %s | step %llu | broken %u | %.2e polygon-steps/s | ETA >= %s (cap %s)",
+                  p.time, p.t_cap, p.phase == 1 ? "collision" : "relaxation", static_cast<unsigned long long>(p.steps), p.broken,
                   p.steps_per_second * static_cast<double>(polygons_), human_seconds(eta_min).c_str(),
                   human_seconds(eta_cap).c_str());
     if (tty_) {
@@ -168,8 +168,15 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   if (!vtk_files.empty()) write_pvd(vtk_files, dir / "states.pvd");
   if (!quiet) {
     const double broken = r.broken_A + r.broken_B;
-    std::printf("%s after %.4e s simulated, %llu steps, %.1f s wall\n", r.relaxed ? "relaxed" : "time cap reached",
-                r.t_sim, static_cast<unsigned long long>(r.steps), r.wall);
+    std::printf("ended by %s after %.4e s simulated (%.1f wave crossings 2R/c), %llu steps, %.1f s wall\n",
+                r.end.rule == "relaxed"  ? "relaxation (quiet, stored energy small)"
+                : r.end.rule == "quiet" ? "the quiet rule"
+                                        : "the time cap",
+                r.t_sim, r.t_sim / r.wave_time, static_cast<unsigned long long>(r.steps), r.wall);
+    if (r.relax == "damped")
+      std::printf("collision phase ended at %.4e s by %s: E_R = %.4e erg, %u broken, %u fragments; %u breaks after\n",
+                  r.phase1.time, r.phase1.rule.c_str(), r.phase1.E_R, r.phase1.broken, r.phase1.fragments,
+                  r.breaks_phase2);
     std::printf("E_0 = %.4e erg, E_R = %.4e erg (eps_R = %.4f), broken beams %g of %u, E_R per break = %.4e erg\n",
                 r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_A + r.N_c_B, broken > 0 ? r.E_R / broken : 0.0);
     std::printf("fragments %zu, largest %.1f g of %.1f g; ledger error %.2e of E_0 (max %.2e)\n", r.fragments.size(),

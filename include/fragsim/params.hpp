@@ -28,6 +28,11 @@ struct MaterialDef {
   double gamma_n = 0.0;    ///< normal viscous damping of contacts (unit: 1/s, >= 0)
   double mu = 0.0;         ///< Coulomb friction coefficient of contacts (unit: -, >= 0)
   double v_slip = 1.0;     ///< slip speed below which friction is viscous (unit: cm/s, > 0)
+  /// Contact law (MODEL.md section 4): "potential" (default) derives the force from
+  /// U_c = Y_p h A^2 / (2 L_c l_ij); "kh" is the first version's law, kept for comparison.
+  std::string contact = "potential";
+
+  [[nodiscard]] bool potential_contact() const { return contact != "kh"; }
 
   [[nodiscard]] double polygon_modulus() const { return Y_p > 0.0 ? Y_p : Y_b; }
   [[nodiscard]] double shear_modulus() const { return Y_b / (2.0 * (1.0 + nu_b)); }
@@ -49,7 +54,14 @@ struct CollisionDef {
 struct RunDef {
   double c_dt = 0.1;       ///< safety factor of the automatic time step (unit: -, 0 < c_dt <= 1)
   double dt = 0.0;         ///< time step (unit: s, >= 0; 0 means automatic); above the estimate is refused
-  double t_quiet = 0.0;    ///< quiet time that ends a run (unit: s, >= 0; 0 means max(500 dt, 3 * 2R/c))
+  /// End of a run (MODEL.md section 7): "damped" (default) = collision phase, then the
+  /// relaxation phase that damps each fragment's internal motion; "none" = undamped to the
+  /// quiet rule or the cap.
+  std::string relax = "damped";
+  double t_quiet = 0.0;    ///< no break during this long ends a phase (unit: s, >= 0; 0 means max(500 dt, 2R/c))
+  double t_1 = 0.0;        ///< latest end of the collision phase (unit: s, >= 0; 0 means 20 * 2R/c)
+  double gamma = 0.0;      ///< relaxation damping rate (unit: 1/s, >= 0; 0 means 2 c / R)
+  double E_stored_rel = 1e-3; ///< stored elastic energy over E_0 below which a damped run may end (unit: -, > 0)
   double t_cap = 0.0;      ///< cap on simulated time (unit: s, >= 0; 0 means 40 * 2R/c)
   double ledger_tol = 0.2; ///< growth of the total energy above E_0, over E_0, that counts as a blow-up (unit: -, > 0)
   int sample_every = 0;    ///< steps between energy samples (unit: steps, >= 0; 0 means 50 samples per 2R/c)

@@ -24,6 +24,7 @@ class SimulationError : public std::runtime_error {
 struct EnergySample {
   double time = 0.0;
   double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_R = 0.0, E_diss = 0.0;
+  double E_diss_contact = 0.0, E_diss_relax = 0.0;  ///< the parts of E_diss: contact damping and friction, relaxation
   double error = 0.0;       ///< E_0 - (sum of the terms)
   std::uint32_t broken = 0; ///< beams broken so far
 };
@@ -52,8 +53,18 @@ struct Progress {
   double earliest_end = 0.0;          ///< last break + t_quiet: the run cannot end before (unit: s)
   std::uint64_t steps = 0;
   std::uint32_t broken = 0;
+  int phase = 1;                      ///< 1 = collision, 2 = relaxation (MODEL.md section 7)
   double wall = 0.0;                  ///< wall time so far (unit: s)
   double steps_per_second = 0.0;
+};
+
+/// The state of a run at one moment of its end rule (MODEL.md section 7).
+struct PhaseEnd {
+  double time = -1.0;           ///< (unit: s); -1 if the phase did not end
+  std::string rule;             ///< what ended it: "quiet", "t_1", "relaxed", "time cap"
+  double E_R = 0.0;             ///< released energy so far (unit: erg)
+  std::uint32_t broken = 0;     ///< beams broken so far
+  std::uint32_t fragments = 0;  ///< fragments at that moment
 };
 
 struct RunResult {
@@ -69,6 +80,12 @@ struct RunResult {
   double t_sim = 0.0;                   ///< simulated time (unit: s)
   double wall = 0.0;                    ///< wall time (unit: s)
   bool relaxed = false;                 ///< false: the time cap ended the run
+  std::string relax;                    ///< run.relax of the run: "damped" or "none"
+  double t_1 = 0.0, gamma = 0.0;        ///< phase-1 limit (unit: s) and relaxation damping rate (unit: 1/s)
+  PhaseEnd phase1;                      ///< the end of the collision phase ("quiet" or "t_1"; the run's end for relax = none)
+  PhaseEnd end;                         ///< the end of the run ("relaxed", "quiet" or "time cap")
+  std::uint32_t breaks_phase2 = 0;      ///< beams broken in the relaxation phase
+  std::uint64_t contained_contacts = 0; ///< contact evaluations that used the containment fallback
   double first_contact = -1.0;          ///< time the discs first touched (unit: s), -1 if never
   // Outcome.
   double E_R = 0.0;                     ///< released energy (unit: erg)
@@ -104,6 +121,8 @@ class Collision {
   [[nodiscard]] double wave_time() const { return wave_time_; }
   [[nodiscard]] double t_quiet() const { return t_quiet_; }
   [[nodiscard]] double t_cap() const { return t_cap_; }
+  [[nodiscard]] double t_1() const { return t_1_; }
+  [[nodiscard]] double gamma() const { return gamma_; }
   [[nodiscard]] std::uint32_t N_c() const;   ///< beams of both intact discs
   [[nodiscard]] double total_mass() const;   ///< M_A + M_B (unit: g)
 
@@ -116,7 +135,7 @@ class Collision {
  private:
   RunConfig cfg_;
   std::unique_ptr<World> world_;
-  double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0;
+  double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0, t_1_ = 0.0, gamma_ = 0.0;
 };
 
 }  // namespace fragsim

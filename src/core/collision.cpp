@@ -109,8 +109,11 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
   } else {
     w.set_dt(cfg_.run.c_dt * dt_est);
   }
-  t_quiet_ = cfg_.run.t_quiet > 0.0 ? cfg_.run.t_quiet : std::max(500.0 * w.dt, 3.0 * wave_time_);
+  t_quiet_ = cfg_.run.t_quiet > 0.0 ? cfg_.run.t_quiet : std::max(500.0 * w.dt, wave_time_);
+  t_1_ = cfg_.run.t_1 > 0.0 ? cfg_.run.t_1 : 20.0 * wave_time_;
   t_cap_ = cfg_.run.t_cap > 0.0 ? cfg_.run.t_cap : 40.0 * wave_time_;
+  // gamma = 2 c / R with R the larger radius: 2 c / R = 4 / (2 R / c).
+  gamma_ = cfg_.run.gamma > 0.0 ? cfg_.run.gamma : 4.0 / wave_time_;
   E_0_ = w.kinetic_energy();
 }
 
@@ -141,47 +144,11 @@ EnergySample sample_of(const Ledger& l, std::uint32_t broken) {
   s.U_contacts = l.U_contacts;
   s.E_R = l.E_R;
   s.E_diss = l.E_diss;
+  s.E_diss_contact = l.E_diss_contact;
+  s.E_diss_relax = l.E_diss_relax;
   s.error = l.error();
   s.broken = broken;
   return s;
-}
-
-/// True when some contact joins polygons of different fragments.
-bool fragments_touch(const World& w, const Components& comp) {
-  for (const auto& [i, j] : w.contacts) {
-    if (comp.label[i] != comp.label[j]) return true;
-  }
-  return false;
-}
-
-/// True when two different fragments that have polygons near each other (bounding
-/// circles overlapping) close on each other: their centres of mass approach. Fragment
-/// velocities, not polygon velocities, so that vibrations of a fragment do not count.
-bool fragments_closing(const World& w, const Components& comp) {
-  const Polygons& P = w.poly;
-  std::vector<double> m(comp.count, 0.0), x(comp.count, 0.0), y(comp.count, 0.0), vx(comp.count, 0.0),
-      vy(comp.count, 0.0);
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    const auto f = comp.label[k];
-    m[f] += P.m[k];
-    x[f] += P.m[k] * P.x[k];
-    y[f] += P.m[k] * P.y[k];
-    vx[f] += P.m[k] * P.vx[k];
-    vy[f] += P.m[k] * P.vy[k];
-  }
-  for (std::size_t f = 0; f < comp.count; ++f) {
-    x[f] /= m[f];
-    y[f] /= m[f];
-    vx[f] /= m[f];
-    vy[f] /= m[f];
-  }
-  bool closing = false;
-  w.for_each_near_pair([&](std::uint32_t i, std::uint32_t j) {
-    const auto f = comp.label[i], g = comp.label[j];
-    if (f == g) return;
-    closing = closing || (vx[g] - vx[f]) * (x[g] - x[f]) + (vy[g] - vy[f]) * (y[g] - y[f]) < 0.0;
-  });
-  return closing;
 }
 
 }  // namespace
@@ -191,6 +158,7 @@ RunResult Collision::run(const RunHooks& hooks) {
   const auto wall0 = Clock::now();
   World& w = *world_;
   const RunDef& rd = cfg_.run;
+  const bool damped = rd.relax != "none";
   RunResult r;
   r.polygons_A = w.polys_per_body[0];
   r.polygons_B = w.polys_per_body[1];
@@ -204,28 +172,43 @@ RunResult Collision::run(const RunHooks& hooks) {
   r.wave_time = wave_time_;
   r.t_quiet = t_quiet_;
   r.t_cap = t_cap_;
+  r.relax = damped ? "damped" : "none";
+  r.t_1 = t_1_;
+  r.gamma = gamma_;
 
   const auto sample_every = static_cast<std::uint64_t>(
       rd.sample_every > 0 ? rd.sample_every : std::max(1.0, std::round(wave_time_ / 50.0 / w.dt)));
   const double snapshot_interval = rd.snapshots > 0 ? wave_time_ / rd.snapshots : 0.0;
   double next_snapshot = 0.0;
-  // The end-of-run test (fragments and contacts) costs a union-find: do it a few times
-  // per quiet time, never on every step.
-  const auto check_every = static_cast<std::uint64_t>(std::max(1.0, std::floor(0.02 * t_quiet_ / w.dt)));
+  const double decay = std::exp(-gamma_ * w.dt);  // relaxation: relative motion per step
+  const double stored_limit = rd.E_stored_rel * E_0_;
 
   w.compute_forces();
   std::size_t n_breaks_seen = w.breaks.size();
   double last_break = 0.0;
-  double last_touch = 0.0;  // last check at which two fragments touched
+  int phase = 1;
+  Components comp;                // fragments, in phase 2 (recomputed after every break)
+  bool comp_stale = true;
+  auto phase_end = [&](const char* rule) {
+    PhaseEnd e;
+    e.time = w.time;
+    e.rule = rule;
+    e.E_R = w.E_R;
+    e.broken = static_cast<std::uint32_t>(w.breaks.size());
+    if (comp_stale) {
+      comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+      comp_stale = false;
+    }
+    e.fragments = static_cast<std::uint32_t>(comp.count);
+    return e;
+  };
   auto record = [&]() {
     const Ledger l = w.ledger(E_0_);
     const EnergySample s = sample_of(l, static_cast<std::uint32_t>(w.breaks.size()));
     r.energy.push_back(s);
     const double rel = l.rel_error();
     r.max_rel_error = std::max(r.max_rel_error, rel);
-    // Runaway energy: the terms add up to more than E_0 by more than the tolerance. (The
-    // contact term U_c of MODEL.md section 4 is an estimate that runs low while bodies
-    // are pressed together, so a deficit is expected and is not a blow-up.)
+    // Runaway energy: the terms add up to more than E_0 by more than the tolerance.
     const double excess = E_0_ > 0 ? (l.total() - E_0_) / E_0_ : 0.0;
     if (!std::isfinite(l.K) || !std::isfinite(l.total()) || excess > rd.ledger_tol) {
       std::ostringstream m;
@@ -247,12 +230,20 @@ RunResult Collision::run(const RunHooks& hooks) {
     next_snapshot = snapshot_interval;
   }
   auto last_progress = Clock::now();
-  bool relaxed = false;
   while (true) {
     w.step();
+    if (phase == 2) {
+      if (comp_stale) {
+        comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+        comp_stale = false;
+      }
+      w.damp_internal(comp.label, comp.count, decay);
+    }
     if (w.breaks.size() != n_breaks_seen) {
+      if (phase == 2) r.breaks_phase2 += static_cast<std::uint32_t>(w.breaks.size() - n_breaks_seen);
       n_breaks_seen = w.breaks.size();
       last_break = w.time;
+      comp_stale = true;
       if (hooks.stop_at_first_break) break;
     }
     if (w.bodies_touch && r.first_contact < 0.0) r.first_contact = w.time;
@@ -261,19 +252,24 @@ RunResult Collision::run(const RunHooks& hooks) {
       hooks.on_snapshot(take_snapshot(w));
       next_snapshot += snapshot_interval;
     }
-    if (w.steps % check_every == 0 && r.first_contact >= 0.0) {
-      // Relaxed: no break and no contact between different fragments during the last
-      // t_quiet, and no two nearby fragments closing on each other. The last two keep a
-      // run from ending while two vibrating bodies are apart for a moment but still
-      // approaching (MODEL.md section 7 asks only that no fragments touch).
-      const Components comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
-      if (w.bodies_touch || fragments_touch(w, comp)) last_touch = w.time;
-      if (w.time - last_break >= t_quiet_ && w.time - last_touch >= t_quiet_ && !fragments_closing(w, comp)) {
-        relaxed = true;
+    // MODEL.md section 7 (revision 2). Quiet: no break during t_quiet after first contact.
+    const bool quiet = r.first_contact >= 0.0 && w.time - std::max(last_break, r.first_contact) >= t_quiet_;
+    if (phase == 1 && (quiet || (damped && r.first_contact >= 0.0 && w.time >= t_1_))) {
+      r.phase1 = phase_end(quiet ? "quiet" : "t_1");
+      if (!damped) {
+        r.end = r.phase1;
         break;
       }
+      phase = 2;
+    } else if (phase == 2 && quiet && w.U_beams + w.U_contacts < stored_limit) {
+      r.end = phase_end("relaxed");
+      break;
     }
-    if (w.time >= t_cap_) break;
+    if (w.time >= t_cap_) {
+      r.end = phase_end("time cap");
+      if (phase == 1) r.phase1 = r.end;
+      break;
+    }
     if (hooks.on_progress && (w.steps & 255u) == 0) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_progress).count() >= 0.5) {
@@ -281,9 +277,10 @@ RunResult Collision::run(const RunHooks& hooks) {
         Progress p;
         p.time = w.time;
         p.t_cap = t_cap_;
-        p.earliest_end = std::max({last_break, last_touch, r.first_contact}) + t_quiet_;
+        p.earliest_end = std::max(last_break, std::max(r.first_contact, 0.0)) + t_quiet_;
         p.steps = w.steps;
         p.broken = static_cast<std::uint32_t>(w.breaks.size());
+        p.phase = phase;
         p.wall = std::chrono::duration<double>(now - wall0).count();
         p.steps_per_second = static_cast<double>(w.steps) / std::max(p.wall, 1e-9);
         hooks.on_progress(p);
@@ -291,7 +288,8 @@ RunResult Collision::run(const RunHooks& hooks) {
     }
   }
   if (w.steps % sample_every != 0) record();
-  r.relaxed = relaxed;
+  r.relaxed = r.end.rule == "relaxed" || r.end.rule == "quiet";
+  r.contained_contacts = w.contained_contacts;
   r.steps = w.steps;
   r.t_sim = w.time;
   r.E_R = w.E_R;

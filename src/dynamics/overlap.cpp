@@ -307,10 +307,15 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   out.cx = rx + sx * inv3a2;
   out.cy = ry + sy * inv3a2;
 
-  // 4. Crossing points: vertices where the edge tag changes.
+  // 4. Crossing points: vertices where the edge tag changes. The edges tagged j are the
+  // arcs of j's boundary inside i, walked counter-clockwise; each edge e = q - p adds its
+  // outward normal times its length, (e_y, -e_x), to dA/dx_j, and (M - c_j) x that, with M
+  // its midpoint, to dA/dphi_j. Over an arc both sums telescope to the arc's chord X_a X_b
+  // (the second because (r x (dy, -dx)) = -d(|r|^2 / 2)), which is MODEL.md's formula.
   int n_cross = 0;
   int cross_idx[2] = {0, 0};
   unsigned char tp = ct[n - 1];
+  double gx = 0.0, gy = 0.0, gq = 0.0;
   for (int m = 0; m < n; ++m) {
     const unsigned char tc = ct[m];
     if (tc != tp) {
@@ -318,7 +323,20 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
       ++n_cross;
     }
     tp = tc;
+    if (tc == kEdgeOfJ) {
+      const int q = m + 1 == n ? 0 : m + 1;
+      const double px = cx[m] - cjx, py = cy[m] - cjy;
+      const double qx = cx[q] - cjx, qy = cy[q] - cjy;
+      const double ex = qx - px, ey = qy - py;
+      gx += ey;
+      gy -= ex;
+      gq -= 0.5 * ((px + qx) * ex + (py + qy) * ey);  // (M - c_j) x (e_y, -e_x) = -(M - c_j) . e
+    }
   }
+  out.gx = gx;
+  out.gy = gy;
+  out.gq = gq;
+  out.crossings = n_cross;
   if (n_cross == 2) {
     const double qx = cx[cross_idx[1]] - cx[cross_idx[0]];
     const double qy = cy[cross_idx[1]] - cy[cross_idx[0]];
@@ -363,6 +381,36 @@ ContactForce elastic_contact(const Overlap& ov, double cix, double ciy, double c
   f.tq_i = -(rix * f.fy - riy * f.fx);
   f.tq_j = rjx * f.fy - rjy * f.fx;
   f.energy = 0.5 * f.fn * ov.delta;
+  return f;
+}
+
+}  // namespace fragsim
+
+namespace fragsim {
+
+ContactForce potential_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy, double yh,
+                               double inv_Lc, double inv_l, bool& contained) {
+  ContactForce f;
+  const double dU = yh * ov.area * inv_Lc * inv_l;  // U_c' = dU_c/dA
+  f.energy = 0.5 * dU * ov.area;
+  contained = ov.crossings == 0;
+  if (!contained) {
+    // F_j = -U_c' dA/dx_j, T_j = -U_c' dA/dphi_j; i gets -F_j at the same points.
+    f.fx = -dU * ov.gx;
+    f.fy = -dU * ov.gy;
+    f.tq_j = -dU * ov.gq;
+    const double dx = cjx - cix, dy = cjy - ciy;
+    f.tq_i = dU * (ov.gq + dx * ov.gy - dy * ov.gx);
+    f.fn = std::hypot(f.fx, f.fy);
+    return f;
+  }
+  // Containment: no gradient. Push apart along the centre line, through the centroids.
+  const double dx = cjx - cix, dy = cjy - ciy;
+  const double d = std::hypot(dx, dy);
+  const double ux = d > 0.0 ? dx / d : 1.0, uy = d > 0.0 ? dy / d : 0.0;
+  f.fn = dU * std::sqrt(ov.area);
+  f.fx = f.fn * ux;
+  f.fy = f.fn * uy;
   return f;
 }
 

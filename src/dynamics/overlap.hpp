@@ -17,6 +17,12 @@ struct Overlap {
   double nx = 0.0, ny = 0.0;   ///< unit normal, oriented from i to j
   double chord = 0.0;          ///< |P1 P2| when the boundaries cross in exactly two points, else 0 (unit: cm)
   double delta = 0.0;          ///< penetration depth: area / chord, or sqrt(area) when degenerate (unit: cm)
+  /// Exact gradient of the area (MODEL.md section 4, revision 2): (gx, gy) = dA/dx_j =
+  /// sum over the arcs of j's boundary inside i of nu_m (the chord X_a X_b turned clockwise),
+  /// and gq = dA/dphi_j = sum (M_m - c_j) x nu_m (unit: cm, cm^2). By translation and
+  /// rotation invariance dA/dx_i = -(gx, gy) and dA/dphi_i = -gq - (c_j - c_i) x (gx, gy).
+  double gx = 0.0, gy = 0.0, gq = 0.0;
+  int crossings = 0;           ///< points where the two boundaries cross (0: one polygon contains the other)
 };
 
 /// Overlap of two convex counter-clockwise polygons given by world vertex arrays
@@ -36,8 +42,19 @@ struct ContactForce {
   double energy = 0.0;       ///< contact energy estimate U_c = F_n delta / 2 (unit: erg)
 };
 
+/// The first version's law (`contact = "kh"`): F_n = Y_p h A / L_c at the overlap centroid
+/// along the chord normal. Not the gradient of any potential; kept for comparison.
 /// `yh` = Y_p * h (unit: dyn/cm); `inv_Lc` = (1/r_i + 1/r_j) / 2 with r_k = sqrt(A_k / pi) (unit: 1/cm).
 ContactForce elastic_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy,
                              double yh, double inv_Lc);
+
+/// The potential law (`contact = "potential"`, MODEL.md section 4 revision 2):
+/// U_c = Y_p h A^2 / (2 L_c l_ij) and its exact gradient. Each partial force -U_c' nu_m acts
+/// at its chord midpoint on j and the opposite on i, so momentum and angular momentum are
+/// conserved exactly. When no boundaries cross (containment) the gradient vanishes and the
+/// pair is pushed apart along c_j - c_i with |F| = U_c' sqrt(A); `contained` says so.
+/// `inv_l` = 1 / l_ij (unit: 1/cm). `fn` is |F_j|; ov.nx, ov.ny are not used.
+ContactForce potential_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy, double yh,
+                               double inv_Lc, double inv_l, bool& contained);
 
 }  // namespace fragsim

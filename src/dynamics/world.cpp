@@ -39,6 +39,7 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   contact.gamma_n = mat.gamma_n;
   contact.mu = mat.mu;
   contact.v_slip = mat.v_slip;
+  contact.potential = mat.potential_contact();
   rule.inv_t_eps = 1.0 / mat.t_eps;
   rule.inv_t_theta = 1.0 / (mat.t_theta_deg * std::numbers::pi / 180.0);
   rule.compression = mat.break_in_compression;
@@ -59,6 +60,10 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   // Stiffness per polygon for the time-step estimate: beams plus contact stiffness of edges.
   std::vector<double> k_lin(n, 0.0), k_rot(n, 0.0);
 
+  // Tessellation neighbours (pairs that share an edge with w >= w_min), for l_ij.
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> nbrs(n);
+  double w_sum = 0.0;
+  std::size_t w_count = 0;
   std::uint32_t base = 0;
   std::uint32_t beam_id = 0;
   for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
@@ -109,6 +114,10 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
       beams.k_a.push_back(bc.k_a);
       beams.k_s.push_back(bc.k_s);
       beams.k_q.push_back(bc.k_q);
+      nbrs[i].emplace_back(j, e.w);
+      nbrs[j].emplace_back(i, e.w);
+      w_sum += e.w;
+      ++w_count;
       const double k_rot_beam = 0.5 * (bc.k_s + bc.k_q);  // dM_i/dtheta_i
       k_lin[i] += bc.k_a;
       k_lin[j] += bc.k_a;
@@ -122,6 +131,18 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   }
   n_beams_initial = beam_id;
   (void)nb;
+  // l_0, the mean shared-edge length, is l_ij of every pair that is not a neighbour; a
+  // neighbour pair uses its own edge length w, floored at l_0 / 4 (MODEL.md section 4).
+  contact.l_0 = w_count > 0 ? w_sum / static_cast<double>(w_count) : 1.0;
+  nb_beg_.assign(1, 0);
+  for (auto& v : nbrs) {
+    std::sort(v.begin(), v.end());
+    for (const auto& [j, w] : v) {
+      nb_j_.push_back(j);
+      nb_inv_l_.push_back(1.0 / std::max(w, 0.25 * contact.l_0));
+    }
+    nb_beg_.push_back(static_cast<std::uint32_t>(nb_j_.size()));
+  }
   P.wx.assign(P.lx.size(), 0.0);
   P.wy.assign(P.ly.size(), 0.0);
 
@@ -153,6 +174,7 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   x_built_.assign(n, INFINITY);
   y_built_.assign(n, INFINITY);
   near_.reserve(8 * n);
+  near_inv_l_.reserve(8 * n);
   breaking_.reserve(beams.size());
   contacts.reserve(8 * n);
   breaks.reserve(beams.size());
@@ -249,7 +271,7 @@ void World::contact_pass() {
   double U = 0.0, P_diss = 0.0;
   bool touch = false;
   contacts.clear();
-  for_each_near_pair([&](std::uint32_t i, std::uint32_t j) {
+  for_each_near_pair([&](std::uint32_t i, std::uint32_t j, double inv_l) {
     const std::uint32_t bi = P.vbeg[i], bj = P.vbeg[j];
     Overlap ov;
     if (!convex_overlap(wx + bi, wy + bi, static_cast<int>(P.vbeg[i + 1] - bi), P.x[i], P.y[i], wx + bj, wy + bj,
@@ -259,7 +281,20 @@ void World::contact_pass() {
     contacts.emplace_back(i, j);
     touch = touch || (P.body[i] != P.body[j]);
     const double inv_Lc = 0.5 * (P.inv_r[i] + P.inv_r[j]);
-    ContactForce f = elastic_contact(ov, P.x[i], P.y[i], P.x[j], P.y[j], contact.yh, inv_Lc);
+    ContactForce f;
+    if (contact.potential) {
+      bool contained = false;
+      f = potential_contact(ov, P.x[i], P.y[i], P.x[j], P.y[j], contact.yh, inv_Lc, inv_l, contained);
+      contained_contacts += contained;
+      if (dissipative) {
+        // The damping and friction act along the gradient's direction (from i to j).
+        const double inv_f = f.fn > 0.0 ? 1.0 / f.fn : 0.0;
+        ov.nx = f.fn > 0.0 ? f.fx * inv_f : 1.0;
+        ov.ny = f.fn > 0.0 ? f.fy * inv_f : 0.0;
+      }
+    } else {
+      f = elastic_contact(ov, P.x[i], P.y[i], P.x[j], P.y[j], contact.yh, inv_Lc);
+    }
     U += f.energy;
     if (dissipative) {
       // Relative velocity of j with respect to i at the overlap centroid.
@@ -286,7 +321,7 @@ void World::contact_pass() {
   });
   U_contacts = U;
   bodies_touch = touch;
-  E_diss += P_diss * dt;
+  E_diss_contact += P_diss * dt;
 }
 
 void World::broad_phase() {
@@ -303,11 +338,70 @@ void World::broad_phase() {
   if (!stale) return;
   broad_.build(P.x.data(), P.y.data(), n);
   near_.clear();
-  broad_.for_each_candidate(P.x.data(), P.y.data(), r_skin_.data(),
-                            [&](std::uint32_t i, std::uint32_t j) { near_.emplace_back(i, j); });
+  near_inv_l_.clear();
+  broad_.for_each_candidate(P.x.data(), P.y.data(), r_skin_.data(), [&](std::uint32_t i, std::uint32_t j) {
+    near_.emplace_back(i, j);
+    near_inv_l_.push_back(inv_l_of(i, j));
+  });
   x_built_ = P.x;
   y_built_ = P.y;
   ++near_list_builds;
+}
+
+double World::inv_l_of(std::uint32_t i, std::uint32_t j) const {
+  const auto* b = nb_j_.data() + nb_beg_[i];
+  const auto* e = nb_j_.data() + nb_beg_[i + 1];
+  const auto* it = std::lower_bound(b, e, j);
+  if (it != e && *it == j) return nb_inv_l_[static_cast<std::size_t>(it - nb_j_.data())];
+  return 1.0 / contact.l_0;
+}
+
+void World::damp_internal(std::span<const std::int32_t> label, std::size_t count, double factor) {
+  Polygons& P = poly;
+  const std::size_t n = P.size();
+  for (auto* v : {&g_m_, &g_x_, &g_y_, &g_vx_, &g_vy_, &g_L_, &g_I_}) v->assign(count, 0.0);
+  // Centre of mass and momentum of every group.
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto g = static_cast<std::size_t>(label[k]);
+    const double m = P.m[k];
+    g_m_[g] += m;
+    g_x_[g] += m * P.x[k];
+    g_y_[g] += m * P.y[k];
+    g_vx_[g] += m * P.vx[k];
+    g_vy_[g] += m * P.vy[k];
+  }
+  for (std::size_t g = 0; g < count; ++g) {
+    const double inv = 1.0 / g_m_[g];
+    g_x_[g] *= inv;
+    g_y_[g] *= inv;
+    g_vx_[g] *= inv;
+    g_vy_[g] *= inv;
+  }
+  // Angular momentum and moment of inertia about the centre of mass (J_k included).
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto g = static_cast<std::size_t>(label[k]);
+    const double rx = P.x[k] - g_x_[g], ry = P.y[k] - g_y_[g];
+    const double ux = P.vx[k] - g_vx_[g], uy = P.vy[k] - g_vy_[g];
+    g_L_[g] += P.m[k] * (rx * uy - ry * ux) + P.J[k] * P.w[k];
+    g_I_[g] += P.m[k] * (rx * rx + ry * ry) + P.J[k];
+  }
+  // Relative motion decays; the energy it carried goes to E_diss_relax. Every group keeps
+  // its centre-of-mass velocity and its angular momentum.
+  double dK = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto g = static_cast<std::size_t>(label[k]);
+    const double Omega = g_L_[g] / g_I_[g];
+    const double rx = P.x[k] - g_x_[g], ry = P.y[k] - g_y_[g];
+    const double vrx = g_vx_[g] - Omega * ry, vry = g_vy_[g] + Omega * rx;  // rigid velocity at x_k
+    const double dvx = P.vx[k] - vrx, dvy = P.vy[k] - vry, dw = P.w[k] - Omega;
+    const double K0 = P.m[k] * (P.vx[k] * P.vx[k] + P.vy[k] * P.vy[k]) + P.J[k] * P.w[k] * P.w[k];
+    P.vx[k] = vrx + factor * dvx;
+    P.vy[k] = vry + factor * dvy;
+    P.w[k] = Omega + factor * dw;
+    const double K1 = P.m[k] * (P.vx[k] * P.vx[k] + P.vy[k] * P.vy[k]) + P.J[k] * P.w[k] * P.w[k];
+    dK += 0.5 * (K0 - K1);
+  }
+  E_diss_relax += dK;
 }
 
 void World::compute_forces() {
@@ -375,7 +469,9 @@ Ledger World::ledger(double E_0) const {
   l.U_beams = U_beams;
   l.U_contacts = U_contacts;
   l.E_R = E_R;
-  l.E_diss = E_diss;
+  l.E_diss = E_diss();
+  l.E_diss_contact = E_diss_contact;
+  l.E_diss_relax = E_diss_relax;
   l.E_0 = E_0;
   return l;
 }

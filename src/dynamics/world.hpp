@@ -5,6 +5,7 @@
 //   -> contacts -> kick_half
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,12 +32,15 @@ struct ContactParams {
   double gamma_n = 0.0;   ///< normal damping (unit: 1/s)
   double mu = 0.0;        ///< Coulomb friction coefficient
   double v_slip = 1.0;    ///< regularisation speed of friction (unit: cm/s)
+  bool potential = true;  ///< true: the potential law; false: the first version's law ("kh")
+  double l_0 = 1.0;       ///< mean shared-edge length of the lattice, l_ij of non-neighbours (unit: cm)
 };
 
 /// Energy ledger terms at one instant (MODEL.md section 9), all in erg.
 struct Ledger {
   double time = 0.0;
   double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_R = 0.0, E_diss = 0.0;
+  double E_diss_contact = 0.0, E_diss_relax = 0.0;  ///< the two parts of E_diss
   double E_0 = 0.0;
   [[nodiscard]] double total() const { return K + U_beams + U_contacts + E_R + E_diss; }
   [[nodiscard]] double error() const { return E_0 - total(); }
@@ -64,7 +68,9 @@ class World {
   std::uint64_t steps = 0;
   double dt = 0.0;             ///< (unit: s); set by set_dt
   double E_R = 0.0;            ///< released energy (unit: erg)
-  double E_diss = 0.0;         ///< dissipated by damping and friction (unit: erg)
+  double E_diss_contact = 0.0; ///< dissipated by contact damping and friction (unit: erg)
+  double E_diss_relax = 0.0;   ///< taken by the relaxation damping of section 7 (unit: erg)
+  std::uint64_t contained_contacts = 0;  ///< contact evaluations with no crossing point (containment fallback)
   double U_beams = 0.0;        ///< of the current state (unit: erg)
   double U_contacts = 0.0;     ///< of the current state (unit: erg)
   std::vector<BreakRecord> breaks;
@@ -87,6 +93,15 @@ class World {
   /// One velocity-Verlet step. compute_forces() must have been called once before the first.
   void step();
   [[nodiscard]] double kinetic_energy() const;
+  [[nodiscard]] double E_diss() const { return E_diss_contact + E_diss_relax; }
+
+  /// The relaxation damping of MODEL.md section 7 as an exact step: in every group of
+  /// polygons (fragment `label[k]` < `count`), each polygon's velocity and spin relative to
+  /// the group's rigid motion (V, Omega = L / I about the centre of mass) are multiplied by
+  /// `factor` = exp(-gamma dt). Each group's momentum and angular momentum are unchanged;
+  /// the kinetic energy removed goes to E_diss_relax. Groups of one polygon are skipped.
+  /// Allocation-free after the first call with a given count.
+  void damp_internal(std::span<const std::int32_t> label, std::size_t count, double factor);
   [[nodiscard]] Ledger ledger(double E_0) const;
 
   // The named stages of compute_forces, public so that benchmarks can time each one.
@@ -100,17 +115,26 @@ class World {
   void contact_pass();         ///< candidate pairs -> overlaps -> contact forces
 
   /// Calls f(i, j) for every pair whose bounding circles overlap in the state of the last
-  /// compute_forces (the broad phase's candidates).
+  /// compute_forces (the broad phase's candidates); f(i, j, inv_l) also receives 1 / l_ij.
   template <class F>
   void for_each_near_pair(F&& f) const {
     const double* x = poly.x.data();
     const double* y = poly.y.data();
     const double* r = poly.r_bound.data();
-    for (const auto& [i, j] : near_) {
+    const std::size_t np = near_.size();
+    for (std::size_t p = 0; p < np; ++p) {
+      const auto [i, j] = near_[p];
       const double dx = x[j] - x[i], dy = y[j] - y[i], rr = r[i] + r[j];
-      if (dx * dx + dy * dy < rr * rr) f(i, j);
+      if (dx * dx + dy * dy < rr * rr) {
+        if constexpr (std::is_invocable_v<F, std::uint32_t, std::uint32_t, double>)
+          f(i, j, near_inv_l_[p]);
+        else
+          f(i, j);
+      }
     }
   }
+  /// 1 / l_ij of a pair (MODEL.md section 4): its shared edge floored at l_0 / 4, or l_0.
+  [[nodiscard]] double inv_l(std::uint32_t i, std::uint32_t j) const { return inv_l_of(i, j); }
   std::uint64_t near_list_builds = 0;  ///< how often the near-pair list was rebuilt
 
  private:
@@ -121,6 +145,11 @@ class World {
   std::vector<double> r_skin_;                  // r_bound + skin / 2
   std::vector<double> x_built_, y_built_;       // centroids at the last build
   std::vector<std::pair<std::uint32_t, std::uint32_t>> near_;  // pairs within r_i + r_j + skin
+  std::vector<double> near_inv_l_;              // 1 / l_ij of each near pair (unit: 1/cm)
+  std::vector<std::uint32_t> nb_beg_, nb_j_;    // tessellation neighbours (CSR, sorted), shared edge w >= w_min
+  std::vector<double> nb_inv_l_;                // 1 / max(w, l_0 / 4) of each neighbour pair
+  std::vector<double> g_m_, g_x_, g_y_, g_vx_, g_vy_, g_L_, g_I_;  // scratch of damp_internal, per group
+  [[nodiscard]] double inv_l_of(std::uint32_t i, std::uint32_t j) const;
   std::vector<std::uint32_t> breaking_;  // scratch: positions (in beams) that break this step
 };
 

@@ -24,8 +24,8 @@ namespace {
 // ---------------------------------------------------------------- the key table
 
 /// Where a key's value lives in a RunConfig; the alternative is the key's type.
-using Ref = std::variant<double*, int*, bool*, std::uint64_t*>;
-enum class Kind { Float = 0, Int = 1, Bool = 2, Seed = 3 };  // same order as Ref
+using Ref = std::variant<double*, int*, bool*, std::uint64_t*, std::string*>;
+enum class Kind { Float = 0, Int = 1, Bool = 2, Seed = 3, Choice = 4 };  // same order as Ref
 
 struct Bound {
   double v = 0.0;
@@ -46,6 +46,7 @@ struct KeyDesc {
   const char* unit;
   const char* doc;   ///< short noun phrase ("failure elongation")
   const char* note;  ///< special values ("0 means equal to Y_b"); may be empty
+  std::vector<std::string_view> choices{};  ///< the allowed values of a Choice key, the default first
 };
 
 // The key name is the field name: FIELD(material, t_eps) reads cfg.material.t_eps.
@@ -80,6 +81,10 @@ const std::array kKeys{
             "Coulomb friction coefficient of contacts", "0 means none (reference model)"},
     KeyDesc{FRAGSIM_FIELD(material, v_slip), gt(0), kNone, "", "cm/s",
             "slip speed below which friction is viscous", ""},
+    KeyDesc{FRAGSIM_FIELD(material, contact), kNone, kNone, "", "-", "contact law",
+            "potential: force = -grad of U_c = Y_p h A^2 / (2 L_c l_ij), conservative; kh: the first "
+            "version's law (force Y_p h A / L_c at the overlap centroid), not conservative, for comparison",
+            {"potential", "kh"}},
     // [collision]
     KeyDesc{FRAGSIM_FIELD(collision, R_A), gt(0), kNone, "", "cm", "radius of disc A", ""},
     KeyDesc{FRAGSIM_FIELD(collision, R_B), ge(0), kNone, "", "cm", "radius of disc B",
@@ -97,8 +102,18 @@ const std::array kKeys{
             "safety factor of the automatic time step", ""},
     KeyDesc{FRAGSIM_FIELD(run, dt), ge(0), kNone, "", "s", "time step",
             "0 means automatic; a value above the stability estimate is refused"},
-    KeyDesc{FRAGSIM_FIELD(run, t_quiet), ge(0), kNone, "", "s", "quiet time that ends a run",
-            "0 means max(500 dt, 3 * 2R/c)"},
+    KeyDesc{FRAGSIM_FIELD(run, relax), kNone, kNone, "", "-", "end of a run",
+            "damped: collision phase, then the internal motion of each fragment is damped until the "
+            "stored elastic energy is small; none: undamped to the quiet rule or the cap",
+            {"damped", "none"}},
+    KeyDesc{FRAGSIM_FIELD(run, t_quiet), ge(0), kNone, "", "s", "no break during this long ends a phase",
+            "0 means max(500 dt, 2R/c), R the larger radius, c = sqrt(Y_b / rho)"},
+    KeyDesc{FRAGSIM_FIELD(run, t_1), ge(0), kNone, "", "s", "latest end of the collision phase (relax = damped)",
+            "0 means 20 * 2R/c"},
+    KeyDesc{FRAGSIM_FIELD(run, gamma), ge(0), kNone, "", "1/s",
+            "damping rate of the fragments' internal motion in the relaxation phase", "0 means 2 c / R"},
+    KeyDesc{FRAGSIM_FIELD(run, E_stored_rel), gt(0), kNone, "", "-",
+            "stored elastic energy U_beams + U_c over E_0 below which a damped run ends", ""},
     KeyDesc{FRAGSIM_FIELD(run, t_cap), ge(0), kNone, "", "s", "cap on simulated time",
             "0 means 40 * 2R/c"},
     KeyDesc{FRAGSIM_FIELD(run, ledger_tol), gt(0), kNone, "", "-",
@@ -167,6 +182,8 @@ std::string fmt_value(const RunConfig& cfg, const KeyDesc& d) {
           return fmt_float(*p);
         else if constexpr (std::is_same_v<T, bool>)
           return *p ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>)
+          return "\"" + *p + "\"";
         else
           return std::to_string(*p);
       },
@@ -224,6 +241,7 @@ std::string type_name(Kind k) {
     case Kind::Int: return "integer";
     case Kind::Bool: return "boolean";
     case Kind::Seed: return "integer";
+    case Kind::Choice: return "string";
   }
   return "?";
 }
@@ -234,6 +252,7 @@ std::string expected_type(Kind k) {
     case Kind::Int: return "an integer (such as 7; a float such as 7.0 is not accepted)";
     case Kind::Bool: return "a boolean (true or false, without quotes)";
     case Kind::Seed: return "a non-negative integer (such as 42)";
+    case Kind::Choice: return "a string in double quotes (such as \"potential\")";
   }
   return "?";
 }
@@ -254,6 +273,11 @@ std::string range_text(const KeyDesc& d) {
   if (*d.range_note) return d.range_note;
   if (k == Kind::Bool) return "true or false";
   std::string r;
+  if (k == Kind::Choice) {
+    for (std::size_t c = 0; c < d.choices.size(); ++c)
+      r += std::string(c == 0 ? "" : c + 1 == d.choices.size() ? " or " : ", ") + "\"" + std::string(d.choices[c]) + "\"";
+    return r;
+  }
   if (d.lo.on && d.hi.on) {
     r = fmt_bound(d.lo.v, k) + (d.lo.closed ? " <= " : " < ") + d.key +
         (d.hi.closed ? " <= " : " < ") + fmt_bound(d.hi.v, k);
@@ -271,6 +295,7 @@ std::string range_text(const KeyDesc& d) {
 std::string must_text(const KeyDesc& d) {
   const Kind k = kind_of(d);
   const std::string r = range_text(d);
+  if (k == Kind::Choice) return "must be one of " + r;
   if (*d.range_note || (d.lo.on && d.hi.on)) return "must satisfy " + r;
   if (k == Kind::Int || k == Kind::Seed) return "must be an integer " + r;
   return "must be " + r;
@@ -399,6 +424,7 @@ std::string fix_text(const KeyDesc& d, const Fix& fix) {
   if (k == Kind::Int && n.is_floating_point()) m += " Write the number without a decimal point.";
   if (k == Kind::Bool && n.is_string()) m += " Write true or false without quotes.";
   if (k == Kind::Bool && n.is_integer()) m += " Use true or false, not 1 or 0.";
+  if (k == Kind::Choice) m += " Allowed: " + range_text(d) + ".";
   throw ConfigError(m + " " + fix_text(d, fix));
 }
 
@@ -426,6 +452,12 @@ void check_integer(const std::string& where, const KeyDesc& d, long double v, co
                                     : std::to_string(std::numeric_limits<std::int64_t>::max())));
 }
 
+void check_choice(const std::string& where, const KeyDesc& d, const std::string& v, const std::string& text,
+                  const Fix& fix) {
+  if (std::find(d.choices.begin(), d.choices.end(), v) == d.choices.end())
+    range_error(where, d, text, fix, must_text(d));
+}
+
 /// Checks one key of a config already in memory.
 void check_key(const RunConfig& cfg, const KeyDesc& d, const std::string& where, const Fix& fix) {
   const std::string text = fmt_value(cfg, d);
@@ -436,6 +468,8 @@ void check_key(const RunConfig& cfg, const KeyDesc& d, const std::string& where,
           check_float(where, d, *p, text, fix);
         else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>)
           check_integer(where, d, static_cast<long double>(*p), text, fix);
+        else if constexpr (std::is_same_v<T, std::string>)
+          check_choice(where, d, *p, text, fix);
       },
       ref_of(d, cfg));
 }
@@ -460,6 +494,11 @@ void set_key(RunConfig& cfg, const KeyDesc& d, const toml::node& n, const std::s
           const auto* b = n.as_boolean();
           if (!b) type_error(where, d, n, fix);
           *p = b->get();
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          const auto* str = n.as_string();
+          if (!str) type_error(where, d, n, fix);
+          check_choice(where, d, str->get(), text, fix);
+          *p = str->get();
         } else {  // int or uint64 (the seed)
           const auto* i = n.as_integer();
           if (!i) type_error(where, d, n, fix);

@@ -40,12 +40,24 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
       {"E_0_erg", r.E_0},             {"dt_s", r.dt},
       {"dt_estimate_s", r.dt_estimate}, {"wave_time_s", r.wave_time},
       {"t_quiet_s", r.t_quiet},       {"t_cap_s", r.t_cap},
+      {"t_1_s", r.t_1},               {"gamma_per_s", r.gamma},
+  };
+  const auto phase_json = [](const PhaseEnd& p) {
+    return json{{"time_s", p.time}, {"rule", p.rule}, {"E_R_erg", p.E_R}, {"broken", p.broken},
+                {"fragments", p.fragments}};
   };
   json run = {{"steps", r.steps},
               {"t_sim_s", r.t_sim},
+              {"relax", r.relax},
               {"relaxed", r.relaxed},
-              {"end", r.relaxed ? "relaxed" : "time cap"},
-              {"first_contact_s", r.first_contact}};
+              {"end", r.end.rule},
+              {"end_s", r.end.time},
+              {"wave_crossings", r.wave_time > 0 ? r.t_sim / r.wave_time : 0.0},
+              {"first_contact_s", r.first_contact},
+              {"phase1", phase_json(r.phase1)},
+              {"at_end", phase_json(r.end)},
+              {"breaks_phase2", r.breaks_phase2},
+              {"contained_contacts", r.contained_contacts}};
   if (include_wall_time) {
     run["wall_s"] = r.wall;
     run["polygon_steps_per_s"] = r.wall > 0 ? static_cast<double>(r.steps) * (r.polygons_A + r.polygons_B) / r.wall : 0.0;
@@ -59,6 +71,8 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
                  {"U_contacts_erg", e.U_contacts},
                  {"E_R_erg", e.E_R},
                  {"E_diss_erg", e.E_diss},
+                 {"E_diss_contact_erg", e.E_diss_contact},
+                 {"E_diss_relax_erg", e.E_diss_relax},
                  {"error_erg", e.error},
                  {"K_rel", rel(e.K)},
                  {"U_beams_rel", rel(e.U_beams)},
@@ -103,11 +117,12 @@ void write_summary(const std::filesystem::path& path, const nlohmann::json& summ
 
 void write_energy_csv(const std::filesystem::path& path, const RunResult& r) {
   std::ofstream out = open_for_writing(path);
-  out << "time_s,K_erg,U_beams_erg,U_contacts_erg,E_R_erg,E_diss_erg,total_erg,error_erg,rel_error,broken\n";
+  out << "time_s,K_erg,U_beams_erg,U_contacts_erg,E_R_erg,E_diss_erg,E_diss_relax_erg,total_erg,error_erg,rel_error,"
+         "broken\n";
   for (const EnergySample& e : r.energy) {
     const double total = e.K + e.U_beams + e.U_contacts + e.E_R + e.E_diss;
     out << e.time << ',' << e.K << ',' << e.U_beams << ',' << e.U_contacts << ',' << e.E_R << ',' << e.E_diss << ','
-        << total << ',' << e.error << ',' << (r.E_0 > 0 ? std::fabs(e.error) / r.E_0 : 0.0) << ',' << e.broken
+        << e.E_diss_relax << ',' << total << ',' << e.error << ',' << (r.E_0 > 0 ? std::fabs(e.error) / r.E_0 : 0.0) << ',' << e.broken
         << '\n';
   }
   check_written(out, path);

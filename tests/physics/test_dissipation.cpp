@@ -37,11 +37,11 @@ PairResult square_pair(double gamma_n, double mu, double v = 100.0, double slip 
     } else if (touched) {
       break;
     }
-    const double err = std::fabs(r.K0 - (w.kinetic_energy() + w.U_contacts + w.E_diss)) / r.K0;
+    const double err = std::fabs(r.K0 - (w.kinetic_energy() + w.U_contacts + w.E_diss())) / r.K0;
     r.max_rel_error = std::max(r.max_rel_error, err);
   }
   r.K1 = w.kinetic_energy();
-  r.E_diss = w.E_diss;
+  r.E_diss = w.E_diss();
   return r;
 }
 
