@@ -176,6 +176,7 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   near_.reserve(8 * n);
   near_inv_l_.reserve(8 * n);
   breaking_.reserve(beams.size());
+  released_.reserve(beams.size());
   contacts.reserve(8 * n);
   breaks.reserve(beams.size());
   update_vertices();
@@ -203,12 +204,16 @@ void World::beams_and_breaking() {
   const std::size_t nb = B.size();
   double U = 0.0;
   breaking_.clear();
+  released_.clear();
   for (std::size_t b = 0; b < nb; ++b) {
     const std::uint32_t i = B.i[b], j = B.j[b];
     const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
     const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
-    // Every beam is tested against the same state; a breaking beam exerts no force.
+    // Every beam is tested against the same state. A breaking beam's force is kept apart
+    // (released_): it acts in the closing half-kick only (see World::step).
     if (rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0) {
+      released_.push_back({i, j, e.fx_i, e.fy_i, e.T_i, e.T_j});
+      add_pair(fx, fy, tq, i, j, e.fx_i, e.fy_i, e.T_i, e.T_j);
       breaking_.push_back(static_cast<std::uint32_t>(b));
       BreakRecord r;
       r.time = time;
@@ -405,6 +410,23 @@ void World::damp_internal(std::span<const std::int32_t> label, std::size_t count
 }
 
 void World::compute_forces() {
+  compute_forces_keep_released();
+  drop_released_forces();
+}
+
+void World::drop_released_forces() {
+  for (const Released& r : released_) {
+    poly.fx[r.i] -= r.fx_i;
+    poly.fy[r.i] -= r.fy_i;
+    poly.fx[r.j] += r.fx_i;
+    poly.fy[r.j] += r.fy_i;
+    poly.tq[r.i] -= r.T_i;
+    poly.tq[r.j] -= r.T_j;
+  }
+  released_.clear();
+}
+
+void World::compute_forces_keep_released() {
   Polygons& P = poly;
   std::fill(P.fx.begin(), P.fx.end(), 0.0);
   std::fill(P.fy.begin(), P.fy.end(), 0.0);
@@ -443,13 +465,14 @@ void World::step() {
   time += dt;
   ++steps;
   if (profiling) profile.integrate += seconds_since(t0);
-  compute_forces();
+  compute_forces_keep_released();
   const auto t1 = profiling ? Clock::now() : Clock::time_point{};
   for (std::size_t k = 0; k < n; ++k) {
     P.vx[k] += h * P.fx[k] * P.inv_m[k];
     P.vy[k] += h * P.fy[k] * P.inv_m[k];
     P.w[k] += h * P.tq[k] * P.inv_J[k];
   }
+  drop_released_forces();
   if (profiling) profile.integrate += seconds_since(t1);
 }
 

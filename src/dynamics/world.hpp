@@ -91,6 +91,10 @@ class World {
   /// its threshold). Call it after changing positions by hand.
   void compute_forces();
   /// One velocity-Verlet step. compute_forces() must have been called once before the first.
+  /// A beam found over its threshold at the new positions x_{n+1} breaks at t_{n+1}: its
+  /// energy there goes to E_R, its force still acts in the closing half-kick of this step
+  /// and no longer in the opening half-kick of the next. Each step is then an exact
+  /// velocity-Verlet step of one potential, so the ledger error stays second order in dt.
   void step();
   [[nodiscard]] double kinetic_energy() const;
   [[nodiscard]] double E_diss() const { return E_diss_contact + E_diss_relax; }
@@ -139,6 +143,13 @@ class World {
 
  private:
   void apply_breaks();
+  void compute_forces_keep_released();  // forces of the state, breaking beams' included
+  void drop_released_forces();          // removes the forces of the beams that broke
+  struct Released {
+    std::uint32_t i, j;
+    double fx_i, fy_i, T_i, T_j;
+  };
+  std::vector<Released> released_;       // forces of the beams that broke in this evaluation
   double dt_estimate_ = 0.0;
   BroadPhase broad_;
   double skin_ = 0.0;                           // extra reach of the near-pair list (unit: cm)
