@@ -401,12 +401,12 @@ ContactForce potential_contact(const Overlap& ov, double cix, double ciy, double
     f.tq_j = -dU * ov.gq;
     const double dx = cjx - cix, dy = cjy - ciy;
     f.tq_i = dU * (ov.gq + dx * ov.gy - dy * ov.gx);
-    f.fn = std::hypot(f.fx, f.fy);
+    f.fn = dU * std::sqrt(ov.gx * ov.gx + ov.gy * ov.gy);
     return f;
   }
   // Containment: no gradient. Push apart along the centre line, through the centroids.
   const double dx = cjx - cix, dy = cjy - ciy;
-  const double d = std::hypot(dx, dy);
+  const double d = std::sqrt(dx * dx + dy * dy);
   const double ux = d > 0.0 ? dx / d : 1.0, uy = d > 0.0 ? dy / d : 0.0;
   f.fn = dU * std::sqrt(ov.area);
   f.fx = f.fn * ux;

@@ -9,6 +9,7 @@
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "io/run_output.hpp"
+#include "scenes.hpp"
 
 namespace fragsim {
 namespace {
@@ -27,9 +28,18 @@ RunConfig small_collision(double R, double v0, std::uint64_t seed = 1) {
 
 TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
   // R = 5 cm discs first break a beam near v0 = 0.0027 c; at 0.0018 c they bounce off intact.
-  Collision col(small_collision(5.0, 0.0018 * wave_speed()));
+  // Undamped (relax = "none"), so that the rebound is the elastic one.
+  // The quiet time is long enough for the rebound to finish: at this speed the rough
+  // surfaces meet corner on edge and the soft contact lasts about 25 wave crossings (the
+  // default quiet time, one crossing, ends the undamped run while they are pressed together).
+  RunConfig cfg = small_collision(5.0, 0.0018 * wave_speed());
+  cfg.run.relax = "none";
+  cfg.run.t_quiet = 45.0 * 2.0 * 5.0 / wave_speed();
+  cfg.run.t_cap = 60.0 * 2.0 * 5.0 / wave_speed();
+  Collision col(cfg);
   const RunResult r = col.run();
   EXPECT_TRUE(r.relaxed);
+  EXPECT_EQ(r.end.rule, "quiet");
   EXPECT_GE(r.first_contact, 0.0);
   EXPECT_EQ(r.broken_A + r.broken_B, 0u);
   EXPECT_EQ(r.E_R, 0.0);
@@ -39,7 +49,116 @@ TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
   const FragmentInfo& b = r.fragments[0].body == 0 ? r.fragments[1] : r.fragments[0];
   EXPECT_GT((b.vx - a.vx) * (b.cx - a.cx) + (b.vy - a.vy) * (b.cy - a.cy), 0.0);
   // Without breaking nothing leaves the mechanical energy: the ledger closes tightly.
-  EXPECT_LT(std::fabs(r.final_energy.error), 0.01 * r.E_0);
+  EXPECT_LT(r.max_rel_error, 1e-4);
+}
+
+TEST(Collision, DampedGentleCollisionEndsWhileTheDiscsStillTouch) {
+  // The default end of a run: the same gentle impact ends by the relaxation rule long before
+  // the cap, and no contact between the pieces keeps it going (MODEL.md section 7).
+  Collision col(small_collision(5.0, 0.0018 * wave_speed()));
+  const RunResult r = col.run();
+  EXPECT_EQ(r.relax, "damped");
+  EXPECT_EQ(r.phase1.rule, "quiet");
+  EXPECT_EQ(r.end.rule, "relaxed");
+  EXPECT_LT(r.t_sim, 0.25 * r.t_cap);
+  EXPECT_GT(r.final_energy.E_diss_relax, 0.0);
+  EXPECT_TRUE(col.world().bodies_touch);  // the discs are pressed together at the end
+  EXPECT_LT(col.world().U_beams + col.world().U_contacts, 1e-3 * r.E_0);
+  EXPECT_LT(r.max_rel_error, 1e-4);
+}
+
+/// A collision of unbreakable discs, undamped, for a fixed number of wave crossings.
+RunResult elastic_collision(double R_A, double R_B, double b, double v0_over_c, double c_dt, double crossings) {
+  RunConfig cfg = small_collision(R_A, v0_over_c * wave_speed());
+  cfg.collision.R_B = R_B;
+  cfg.collision.b = b;
+  cfg.material.t_eps = 1e9;
+  cfg.material.t_theta_deg = 1e9;
+  cfg.run.relax = "none";
+  cfg.run.c_dt = c_dt;
+  cfg.run.t_quiet = 1.0;  // longer than the cap: only the cap ends the run
+  cfg.run.t_cap = crossings * 2.0 * std::max(R_A, R_B) / wave_speed();
+  cfg.run.sample_every = 1;
+  Collision col(cfg);
+  return col.run();
+}
+
+struct ElasticCase {
+  const char* name;
+  double R_A, R_B, b, v0_over_c;
+};
+
+TEST(Collision, ElasticCollisionsConserveEnergyAndConvergeInDt) {
+  // Hard and gentle, head-on, off-centre with unequal discs, grazing: without breaking the
+  // total energy stays within 1e-3 E_0 at every step at the default time step, and the
+  // largest error falls about fourfold each time dt is halved (second order, no floor).
+  for (const ElasticCase& k : {ElasticCase{"hard head-on", 5.0, 5.0, 0.0, 0.03},
+                               ElasticCase{"gentle head-on", 5.0, 5.0, 0.0, 0.002},
+                               ElasticCase{"off-centre, R_B = 3", 5.0, 3.0, 3.0, 0.03},
+                               ElasticCase{"grazing", 4.0, 4.0, 7.0, 0.03}}) {
+    double e[3];
+    for (int h = 0; h < 3; ++h) {
+      const RunResult r = elastic_collision(k.R_A, k.R_B, k.b, k.v0_over_c, 0.1 / (1 << h), 4.0);
+      ASSERT_GE(r.first_contact, 0.0) << k.name;
+      EXPECT_EQ(r.E_R, 0.0) << k.name;
+      e[h] = r.max_rel_error;
+    }
+    std::printf("[elastic %s] largest ledger error at c_dt 0.1, 0.05, 0.025: %.3e %.3e %.3e\n", k.name, e[0], e[1],
+                e[2]);
+    EXPECT_LT(e[0], 1e-3) << k.name;
+    EXPECT_GT(e[0] / e[1], 2.5) << k.name;
+    EXPECT_GT(e[1] / e[2], 2.5) << k.name;
+    EXPECT_GT(e[0] / e[2], 10.0) << k.name;
+  }
+}
+
+TEST(Collision, FragmentingLedgerClosesAndConvergesInDt) {
+  // R = 10 cm discs at v0 = 1423 cm/s (eta about 0.5): the ledger closes to 2e-3 E_0, at the
+  // end and at its worst, by default, and the worst error falls when dt is halved.
+  RunConfig cfg = small_collision(10.0, 1423.0);
+  cfg.run.sample_every = 1;
+  Collision col(cfg);
+  const RunResult r = col.run();
+  EXPECT_GT(r.broken_A + r.broken_B, 50u);
+  EXPECT_LT(std::fabs(r.final_energy.error), 2e-3 * r.E_0);
+  EXPECT_LT(r.max_rel_error, 2e-3);
+  EXPECT_EQ(r.contained_contacts, 0u);
+  // The same event undamped over 8 wave crossings, at dt and dt / 2.
+  double e[2];
+  for (int h = 0; h < 2; ++h) {
+    RunConfig c = cfg;
+    c.run.relax = "none";
+    c.run.t_quiet = 1.0;
+    c.run.t_cap = 8.0 * r.wave_time;
+    c.run.c_dt = 0.1 / (1 << h);
+    Collision run(c);
+    const RunResult q = run.run();
+    EXPECT_GT(q.broken_A + q.broken_B, 50u);
+    e[h] = q.max_rel_error;
+  }
+  std::printf("[fragmenting R = 10] largest ledger error at c_dt 0.1, 0.05: %.3e %.3e\n", e[0], e[1]);
+  EXPECT_LT(e[0], 2e-3);
+  EXPECT_GT(e[0] / e[1], 2.5);
+}
+
+TEST(Collision, MomentaOfOffCentreUnequalBreakingCollisions) {
+  // b != 0, R_B != R_A, breaking, and the relaxation damping: the total momentum and the
+  // angular momentum about the origin stay what they were at the start.
+  for (const double b : {0.0, 2.5, 5.5}) {
+    RunConfig cfg = small_collision(5.0, 0.03 * wave_speed(), 3);
+    cfg.collision.R_B = 3.5;
+    cfg.collision.b = b;
+    Collision col(cfg);
+    const scenes::Momenta m0 = scenes::momenta(col.world());
+    const RunResult r = col.run();
+    const scenes::Momenta m1 = scenes::momenta(col.world());
+    EXPECT_GT(r.broken_A + r.broken_B, 0u) << b;
+    EXPECT_GT(r.final_energy.E_diss_relax, 0.0) << b;
+    EXPECT_NEAR(m1.px, m0.px, 1e-10 * m0.scale_p) << b;
+    EXPECT_NEAR(m1.py, m0.py, 1e-10 * m0.scale_p) << b;
+    EXPECT_NEAR(m1.L, m0.L, 1e-10 * m0.scale_L) << b;
+    EXPECT_LT(r.max_rel_error, 2e-3) << b;
+  }
 }
 
 TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
@@ -47,9 +166,9 @@ TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
   const RunResult r = col.run();
   EXPECT_GT(r.broken_A + r.broken_B, 10u);
   EXPECT_GT(r.E_R, 0.0);
-  // Once relaxed the ledger closes to 1 % of E_0. (While bodies are pressed together the
-  // contact estimate U_c of MODEL.md section 4 runs low, so the error is larger then.)
-  EXPECT_LT(std::fabs(r.final_energy.error), 0.01 * r.E_0);
+  // The ledger closes to 2e-3 of E_0, at the end and at its worst.
+  EXPECT_LT(std::fabs(r.final_energy.error), 2e-3 * r.E_0);
+  EXPECT_LT(r.max_rel_error, 2e-3);
   EXPECT_TRUE(r.relaxed);
   // E_R equals the sum of the recorded breaks.
   double sum = 0.0;

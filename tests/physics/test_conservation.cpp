@@ -49,54 +49,35 @@ TEST(Conservation, BeamNetworkEnergyErrorBelow1e4Over10kSteps) {
   EXPECT_GT(w.U_beams, 1e-2 * E0);  // the disc did deform
 }
 
-TEST(Conservation, WithContactsNoEnergyDriftOver10kSteps) {
-  // With contacts the ledger term U_c = F_n delta / 2 of MODEL.md section 4 is an estimate,
-  // not the exact potential of the contact force (for a triangular overlap it is 3/4 of the
-  // work), so K + U_beams + U_c fluctuates with U_c. Fitting the error as
-  //   E(t) - E(0) = a + b t + c U_c(t)
-  // separates that estimate error (c) from a drift of the dynamics (b); the drift over
-  // 10^4 steps must stay below 1e-4 of E, and the estimate must not be far off.
+TEST(Conservation, WithContactsEnergyErrorBelow1e4Over10kSteps) {
+  // With the potential contact law (MODEL.md section 4, revision 2) beams and contacts
+  // together derive from one potential: the total energy stays within 1e-4 of its start at
+  // every step, as with beams alone, and the contacts carry energy of their own.
   World w = shaken_disc(0.1, true);
   const double E0 = scenes::total_energy(w);
-  const int steps = 10000;
-  // Normal equations of the three-parameter least-squares fit, skipping the first 500
-  // steps in which the contacts of the initially unstressed disc form.
-  double S[3][3] = {}, r[3] = {};
-  double uc_mean = 0.0;
-  int n = 0;
-  for (int s = 0; s < steps; ++s) {
+  double worst = 0.0, uc_max = 0.0;
+  for (int s = 0; s < 10000; ++s) {
     w.step();
-    if (s < 500) continue;
-    const double t = static_cast<double>(s) / steps, uc = w.U_contacts / E0;
-    const double e = scenes::total_energy(w) / E0 - 1.0;
-    const double x[3] = {1.0, t, uc};
-    for (int i = 0; i < 3; ++i) {
-      r[i] += x[i] * e;
-      for (int j = 0; j < 3; ++j) S[i][j] += x[i] * x[j];
-    }
-    uc_mean += uc;
-    ++n;
+    worst = std::max(worst, std::fabs(scenes::total_energy(w) - E0) / E0);
+    uc_max = std::max(uc_max, w.U_contacts / E0);
   }
-  // Solve the 3x3 system by Cramer's rule.
-  auto det = [](double M[3][3]) {
-    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-  };
-  double coef[3];
-  const double D = det(S);
-  for (int k = 0; k < 3; ++k) {
-    double M[3][3];
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) M[i][j] = (j == k) ? r[i] : S[i][j];
-    }
-    coef[k] = det(M) / D;
-  }
-  std::printf("[conservation] drift over 1e4 steps b = %.2e E, U_c estimate bias c = %.3f, <U_c> = %.2e E\n",
-              coef[1], coef[2], uc_mean / n);
-  EXPECT_LT(std::fabs(coef[1]), 1e-4);
-  EXPECT_GT(uc_mean / n, 1e-3);           // contacts did carry energy
-  EXPECT_LT(std::fabs(coef[2]), 0.35);   // the estimate is within 35 % of the contacts' energy
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(uc_max, 1e-3);  // contacts did carry energy
+  EXPECT_EQ(w.contained_contacts, 0u);
   EXPECT_TRUE(w.breaks.empty());
+}
+
+TEST(Conservation, WithContactsHalvingDtReducesEnergyErrorFourfold) {
+  // The contact law adds no floor to the integrator's error: beams and contacts together,
+  // dt and dt / 2 over the same simulated time.
+  const int steps = 2000;
+  World a = shaken_disc(0.2, true);
+  World b = shaken_disc(0.1, true);
+  const double ea = max_energy_error(a, steps);
+  const double eb = max_energy_error(b, 2 * steps);
+  ASSERT_GT(eb, 0.0);
+  EXPECT_GT(ea / eb, 3.0) << ea << " " << eb;
+  EXPECT_LT(ea / eb, 5.3) << ea << " " << eb;
 }
 
 TEST(Conservation, LinearAndAngularMomentumExactly) {
