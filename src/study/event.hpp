@@ -33,12 +33,27 @@ struct EventRecord {
   double E_0 = 0.0, E_R = 0.0; ///< (unit: erg)
   std::uint32_t broken = 0;
   double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_diss = 0.0, ledger_error = 0.0;  ///< final ledger (unit: erg)
-  double max_rel_error = 0.0;
-  double t_sim = 0.0;          ///< (unit: s)
+  double E_diss_relax = 0.0;   ///< the relaxation part of E_diss; the rest is contact damping and friction (unit: erg)
+  double max_rel_error = 0.0;  ///< largest |ledger error| / E_0 over the run (unit: -)
+  double t_sim = 0.0;          ///< simulated time, the end of the run (unit: s)
+  double wave_time = 0.0;      ///< 2 R / c with c = sqrt(Y_b / rho): t_sim / wave_time is the run in wave crossings (unit: s)
   std::uint64_t steps = 0;
   double wall = 0.0;           ///< (unit: s)
-  bool relaxed = false;
+  bool relaxed = false;        ///< false: the time cap ended the run (see capped())
+  // The two-phase end of the run (MODEL.md section 7).
+  std::string end_rule;        ///< what ended the run: "relaxed", "quiet" (relax = none) or "time cap"
+  double phase1_time = -1.0;   ///< end of the collision phase (unit: s)
+  std::string phase1_rule;     ///< what ended it: "quiet", "t_1" or "time cap"
+  double phase1_E_R = 0.0;     ///< released energy at the end of phase 1 (unit: erg)
+  std::uint32_t phase1_broken = 0;     ///< beams broken by the end of phase 1
+  std::uint32_t phase1_fragments = 0;  ///< fragments at the end of phase 1
+  std::uint32_t breaks_phase2 = 0;     ///< beams broken in the relaxation phase
+  std::uint64_t contained_contacts = 0;  ///< contact evaluations that used the non-conservative containment fallback
   std::vector<EventFragment> fragments;  ///< heaviest first
+
+  /// The time cap ended the run: such an event is kept in the averages but always flagged.
+  [[nodiscard]] bool capped() const { return end_rule == kTimeCapRule; }
+  static constexpr const char* kTimeCapRule = "time cap";  ///< PhaseEnd::rule of a capped run
 };
 
 }  // namespace fragsim

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <type_traits>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +19,7 @@
 #include "fragsim/version.hpp"
 #include "io/picture.hpp"
 #include "io/snapshot.hpp"
+#include "study/event_fields.hpp"
 #include "study/parallel.hpp"
 
 namespace fragsim {
@@ -52,12 +56,22 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r) {
   e.U_beams = r.final_energy.U_beams;
   e.U_contacts = r.final_energy.U_contacts;
   e.E_diss = r.final_energy.E_diss;
+  e.E_diss_relax = r.final_energy.E_diss_relax;
   e.ledger_error = r.final_energy.error;
   e.max_rel_error = r.max_rel_error;
   e.t_sim = r.t_sim;
+  e.wave_time = r.wave_time;
   e.steps = r.steps;
   e.wall = r.wall;
   e.relaxed = r.relaxed;
+  e.end_rule = r.end.rule;
+  e.phase1_time = r.phase1.time;
+  e.phase1_rule = r.phase1.rule;
+  e.phase1_E_R = r.phase1.E_R;
+  e.phase1_broken = r.phase1.broken;
+  e.phase1_fragments = r.phase1.fragments;
+  e.breaks_phase2 = r.breaks_phase2;
+  e.contained_contacts = r.contained_contacts;
   for (const FragmentInfo& f : r.fragments) e.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy});
   return e;
 }
@@ -135,43 +149,66 @@ Threshold damage_threshold(const StudyDef& def, double R, std::uint64_t seed, do
 
 namespace {
 
-nlohmann::json to_json(const EventRecord& e) {
-  nlohmann::json f = nlohmann::json::array();
-  for (const EventFragment& g : e.fragments) f.push_back({g.body, g.mass, g.polygons, g.vx, g.vy});
-  return {{"hash", e.key.config_hash}, {"R", e.key.R}, {"eta_index", e.key.eta_index}, {"seed", e.key.seed},
-          {"eta", e.eta_nominal}, {"v0", e.v0}, {"version", e.code_version}, {"N_c", e.N_c}, {"M_A", e.M_A},
-          {"M_B", e.M_B}, {"M_tot", e.M_tot}, {"E_0", e.E_0}, {"E_R", e.E_R}, {"broken", e.broken}, {"K", e.K},
-          {"U_beams", e.U_beams}, {"U_contacts", e.U_contacts}, {"E_diss", e.E_diss}, {"error", e.ledger_error},
-          {"max_rel_error", e.max_rel_error}, {"t_sim", e.t_sim}, {"steps", e.steps}, {"wall", e.wall},
-          {"relaxed", e.relaxed}, {"fragments", f}};
+// JSON has no NaN or infinity (nlohmann writes null): such doubles travel as text.
+nlohmann::json double_json(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
 }
 
-EventRecord event_from_json(const nlohmann::json& j) {
+double double_of(const nlohmann::json& j) {
+  if (!j.is_string()) return j.get<double>();
+  const std::string t = j.get<std::string>();
+  if (t == "nan") return std::numeric_limits<double>::quiet_NaN();
+  if (t == "inf") return std::numeric_limits<double>::infinity();
+  if (t == "-inf") return -std::numeric_limits<double>::infinity();
+  throw std::runtime_error("event JSON: '" + t + "' is not a number");
+}
+
+}  // namespace
+
+std::string event_to_json(const EventRecord& e) {
+  nlohmann::json j = {{"hash", e.key.config_hash}, {"R", double_json(e.key.R)}, {"eta_index", e.key.eta_index},
+                      {"seed", e.key.seed}};
+  for (const EventField& f : kEventFields) {
+    std::visit(
+        [&](auto m) {
+          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(e.*m)>, double>) {
+            j[f.column] = double_json(e.*m);
+          } else {
+            j[f.column] = e.*m;
+          }
+        },
+        f.member);
+  }
+  nlohmann::json& frags = j["fragments"] = nlohmann::json::array();
+  for (const EventFragment& g : e.fragments) {
+    frags.push_back({g.body, double_json(g.mass), g.polygons, double_json(g.vx), double_json(g.vy)});
+  }
+  return j.dump();
+}
+
+EventRecord event_from_json(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
   EventRecord e;
-  e.key = {j.at("hash"), j.at("R"), j.at("eta_index"), j.at("seed")};
-  e.eta_nominal = j.at("eta");
-  e.v0 = j.at("v0");
-  e.code_version = j.at("version");
-  e.N_c = j.at("N_c");
-  e.M_A = j.at("M_A");
-  e.M_B = j.at("M_B");
-  e.M_tot = j.at("M_tot");
-  e.E_0 = j.at("E_0");
-  e.E_R = j.at("E_R");
-  e.broken = j.at("broken");
-  e.K = j.at("K");
-  e.U_beams = j.at("U_beams");
-  e.U_contacts = j.at("U_contacts");
-  e.E_diss = j.at("E_diss");
-  e.ledger_error = j.at("error");
-  e.max_rel_error = j.at("max_rel_error");
-  e.t_sim = j.at("t_sim");
-  e.steps = j.at("steps");
-  e.wall = j.at("wall");
-  e.relaxed = j.at("relaxed");
-  for (const auto& g : j.at("fragments")) e.fragments.push_back({g[0], g[1], g[2], g[3], g[4]});
+  e.key = {j.at("hash"), double_of(j.at("R")), j.at("eta_index"), j.at("seed")};
+  for (const EventField& f : kEventFields) {
+    std::visit(
+        [&](auto m) {
+          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(e.*m)>, double>) {
+            e.*m = double_of(j.at(f.column));
+          } else {
+            j.at(f.column).get_to(e.*m);
+          }
+        },
+        f.member);
+  }
+  for (const auto& g : j.at("fragments")) {
+    e.fragments.push_back({g.at(0), double_of(g.at(1)), g.at(2), double_of(g.at(3)), double_of(g.at(4))});
+  }
   return e;
 }
+
+namespace {
 
 std::string event_task(const EventKey& k, double eta, double v0, double E_s) {
   return nlohmann::json{{"kind", "event"}, {"hash", k.config_hash}, {"R", k.R}, {"eta_index", k.eta_index},
@@ -243,7 +280,7 @@ std::string execute_study_task(const StudyDef& def, const std::string& task) {
   const std::string kind = t.at("kind");
   if (kind == "event") {
     const EventKey k{t.at("hash"), t.at("R"), t.at("eta_index"), t.at("seed")};
-    return to_json(run_event(def, k, t.at("eta"), t.at("v0"), t.at("E_s"))).dump();
+    return event_to_json(run_event(def, k, t.at("eta"), t.at("v0"), t.at("E_s")));
   }
   if (kind == "threshold") {
     const double R = t.at("R");
@@ -279,7 +316,7 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string hash = store.info().config_hash;
   const double R_max = def.radii.back();
-  auto put_event = [&](const std::string& r) { store.put(event_from_json(nlohmann::json::parse(r))); };
+  auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
 
   // 1. Calibration of E_s at the largest radius (STUDY.md section 1), at the prior E_s.
   double E_s = 0.0;

@@ -41,6 +41,11 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
 /// at speed v0 (when > 0) or at eta with v0 = eta sqrt(2 N_c E_s / M) from its own N_c, M.
 EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, double v0, double E_s);
 
+/// An event as the JSON text that carries it between threads and MPI ranks, and back:
+/// event_from_json(event_to_json(e)) equals e field by field (finite doubles bit for bit).
+std::string event_to_json(const EventRecord& e);
+EventRecord event_from_json(const std::string& text);
+
 /// Computes one task of a study (JSON text; an event, a threshold search, a picture) into
 /// its result (JSON text). Every MPI rank runs tasks through this function.
 std::string execute_study_task(const StudyDef& def, const std::string& task);

@@ -25,6 +25,7 @@
 #include <variant>
 
 #include "fragsim/version.hpp"
+#include "study/event_fields.hpp"
 
 namespace fragsim {
 namespace {
@@ -62,39 +63,8 @@ using StmtHandle = std::unique_ptr<sqlite3_stmt, StmtFinalizer>;
 
 // ------------------------------------------------------------------ the event columns
 
-// One table of the scalar fields of EventRecord (besides the key) drives the
-// schema, the INSERT and the SELECT, so a field cannot be written under one
-// column and read from another. Changing it changes the schema: bump
-// ResultsStore::schema_version.
-using Member = std::variant<double EventRecord::*, std::uint32_t EventRecord::*,
-                            std::uint64_t EventRecord::*, bool EventRecord::*,
-                            std::string EventRecord::*>;
-struct Field {
-  const char* column;
-  Member member;
-};
-const Field kEventFields[] = {
-    {"eta_nominal", &EventRecord::eta_nominal},
-    {"v0", &EventRecord::v0},
-    {"code_version", &EventRecord::code_version},
-    {"N_c", &EventRecord::N_c},
-    {"M_A", &EventRecord::M_A},
-    {"M_B", &EventRecord::M_B},
-    {"M_tot", &EventRecord::M_tot},
-    {"E_0", &EventRecord::E_0},
-    {"E_R", &EventRecord::E_R},
-    {"broken", &EventRecord::broken},
-    {"K", &EventRecord::K},
-    {"U_beams", &EventRecord::U_beams},
-    {"U_contacts", &EventRecord::U_contacts},
-    {"E_diss", &EventRecord::E_diss},
-    {"ledger_error", &EventRecord::ledger_error},
-    {"max_rel_error", &EventRecord::max_rel_error},
-    {"t_sim", &EventRecord::t_sim},
-    {"steps", &EventRecord::steps},
-    {"wall", &EventRecord::wall},
-    {"relaxed", &EventRecord::relaxed},
-};
+// The columns of the events table besides the key come from kEventFields
+// (event_fields.hpp), which drives the schema, the INSERT and the SELECT.
 
 // Doubles get no declared type: REAL or NUMERIC affinity would store an
 // integral double as an integer and read -0.0 back as +0.0. The CHECK keeps the
@@ -103,7 +73,7 @@ std::string double_column(const std::string& c) {
   return c + " CHECK (typeof(" + c + ") IN ('real', 'null'))";
 }
 
-std::string column_ddl(const Field& f) {
+std::string column_ddl(const EventField& f) {
   const std::string c = f.column;
   switch (f.member.index()) {
     case 0: return double_column(c);
@@ -122,7 +92,7 @@ std::string schema_sql() {
       "  R NOT NULL CHECK (typeof(R) = 'real'),\n"
       "  eta_index INTEGER NOT NULL,\n"
       "  seed INTEGER NOT NULL,\n";
-  for (const Field& f : kEventFields) events += "  " + column_ddl(f) + ",\n";
+  for (const EventField& f : kEventFields) events += "  " + column_ddl(f) + ",\n";
   events +=
       "  n_fragments INTEGER NOT NULL CHECK (n_fragments >= 0),\n"
       "  stored_utc TEXT NOT NULL,\n"
@@ -156,7 +126,7 @@ std::string schema_sql() {
 
 std::string event_columns() {
   std::string s = "config_hash, R, eta_index, seed";
-  for (const Field& f : kEventFields) s += std::string(", ") + f.column;
+  for (const EventField& f : kEventFields) s += std::string(", ") + f.column;
   return s;
 }
 
@@ -578,11 +548,20 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     } catch (const StoreError&) {
       // The version hint is a courtesy; the refusal below is what matters.
     }
+    // An older store lacks columns that cannot be filled in afterwards (they need the
+    // events re-run), so there is no migration; a newer one may hold what this code drops.
+    const std::string why =
+        v < schema_version
+            ? " Its events lack fields this fragsim stores (schema 2 added the two-phase end of a run: "
+              "end rule, phase-1 state, breaks in phase 2, E_diss_relax, contained contacts), which only "
+              "re-running them can give."
+            : " It was written by a newer fragsim.";
     throw StoreError(where + " has schema version " + std::to_string(v) + ", but this fragsim (" +
                      std::string(code_version()) + ") reads schema version " +
-                     std::to_string(schema_version) + "." + kLeftUnchanged +
+                     std::to_string(schema_version) + "." + why + kLeftUnchanged +
                      " Use the fragsim version that wrote it" + writer +
-                     ", or pass another --db path.");
+                     " to analyse or resume it, or pass another --db path to run the study afresh "
+                     "(fragsim study --new-study keeps the old results.db beside the new one).");
   }
   {
     auto s = I.prepare(
@@ -724,7 +703,7 @@ void ResultsStore::put(const EventRecord& r) {
       u.bind(c++, r.key.R);
       u.bind(c++, std::int64_t{r.key.eta_index});
       u.bind(c++, r.key.seed);
-      for (const Field& f : kEventFields) {
+      for (const EventField& f : kEventFields) {
         std::visit(
             [&](auto m) {
               using T = std::remove_cvref_t<decltype(r.*m)>;
@@ -773,7 +752,7 @@ std::vector<EventRecord> ResultsStore::load_all() {
         EventRecord r;
         r.key = {u.text(1), u.real(2), static_cast<int>(u.i64(3)), u.u64(4)};
         int c = 5;
-        for (const Field& f : kEventFields) {
+        for (const EventField& f : kEventFields) {
           std::visit(
               [&](auto m) {
                 using T = std::remove_cvref_t<decltype(r.*m)>;

@@ -20,7 +20,8 @@
 //          with new_study true it says to pass another --db path.
 //   not SQLite, corrupt (PRAGMA quick_check), another application's database,
 //   another schema version, locked beyond the busy timeout
-//       -> refused; the message names the path and what to do.
+//       -> refused; the message names the path and what to do (for an older
+//          schema: read it with the fragsim that wrote it, or start a new store).
 //
 // Durability: journal_mode=WAL, synchronous=NORMAL. Every put() is one
 // transaction, so a process killed at any instant leaves each event either
@@ -70,8 +71,12 @@ struct StoreInfo {
 
 class ResultsStore {
  public:
-  /// Schema version written to PRAGMA user_version; a file of another version is refused.
-  static constexpr int schema_version = 1;
+  /// Schema version written to PRAGMA user_version; a file of another version is refused
+  /// (there is no migration: the fields added by a version cannot be filled in afterwards).
+  ///   1: the first store.
+  ///   2: the two-phase end of a run (MODEL.md section 7, revision 2): end_rule, phase1_*,
+  ///      breaks_phase2, E_diss_relax, contained_contacts; and wave_time.
+  static constexpr int schema_version = 2;
 
   /// Opens or creates the store at `db` for the study identified by `config_hash`
   /// (see the table at the top of this file). `busy_timeout` bounds how long any

@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "study/event_fixtures.hpp"
 #include "study/store.hpp"
 
 namespace fragsim {
@@ -29,7 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-const std::string kHash = "hash-a";
+using namespace testing_events;
+
+const std::string kHash = kFixtureHash;
 const std::string kText =
     "[material]\n"
     "Y = 5.9e9\n"
@@ -37,88 +40,6 @@ const std::string kText =
     "R = [10, 20]\n"
     "eta = [0.1, 0.2, 0.3]\n"
     "n_events = 4\n";
-
-/// A deterministic event whose every field depends on `i`, with `n_frag` fragments.
-EventRecord make_event(std::uint64_t i, std::size_t n_frag, double R = 10.0, int eta_index = 0,
-                       const std::string& hash = kHash) {
-  EventRecord r;
-  r.key = {hash, R, eta_index, i};
-  const double x = static_cast<double>(i);
-  r.eta_nominal = 0.1 + x / 7.0;
-  r.v0 = 1234.5 + x / 3.0;
-  r.code_version = "0.1.0+test" + std::to_string(i);
-  r.N_c = static_cast<std::uint32_t>(1000 + i);
-  r.M_A = 1.0 / 3.0 + x;
-  r.M_B = 2.0 / 3.0 + x;
-  r.M_tot = r.M_A + r.M_B;
-  r.E_0 = 1e7 * (x + 1.0) / 9.0;
-  r.E_R = r.E_0 * 0.123456789;
-  r.broken = static_cast<std::uint32_t>(7 * i);
-  r.K = std::sqrt(x + 2.0);
-  r.U_beams = 1e-300 * (x + 1.0);
-  r.U_contacts = -0.0;
-  r.E_diss = std::exp(x / 10.0);
-  r.ledger_error = -1e-12 / (x + 1.0);
-  r.max_rel_error = 3e-9;
-  r.t_sim = 1e-3 * (x + 0.5);
-  r.steps = 100000 + i;
-  r.wall = 0.25 * x;
-  r.relaxed = i % 2 == 0;
-  for (std::size_t k = 0; k < n_frag; ++k) {
-    const double y = static_cast<double>(k);
-    r.fragments.push_back({static_cast<int>(k % 2), 10.0 / (y + 1.0) + x,
-                           static_cast<std::uint32_t>(k + 1), std::sin(y + x) * 100.0,
-                           -std::cos(y * x) / 7.0});
-  }
-  return r;
-}
-
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-/// Equality that tells -0.0 from 0.0 and compares NaN by NaN-ness (SQLite keeps no payload).
-void expect_same_double(double a, double b, const char* what) {
-  if (std::isnan(a)) {
-    EXPECT_TRUE(std::isnan(b)) << what;
-  } else {
-    EXPECT_EQ(bits(a), bits(b)) << what << ": " << a << " vs " << b;
-  }
-}
-
-void expect_same(const EventRecord& a, const EventRecord& b) {
-  EXPECT_EQ(a.key.config_hash, b.key.config_hash);
-  expect_same_double(a.key.R, b.key.R, "R");
-  EXPECT_EQ(a.key.eta_index, b.key.eta_index);
-  EXPECT_EQ(a.key.seed, b.key.seed);
-  expect_same_double(a.eta_nominal, b.eta_nominal, "eta_nominal");
-  expect_same_double(a.v0, b.v0, "v0");
-  EXPECT_EQ(a.code_version, b.code_version);
-  EXPECT_EQ(a.N_c, b.N_c);
-  expect_same_double(a.M_A, b.M_A, "M_A");
-  expect_same_double(a.M_B, b.M_B, "M_B");
-  expect_same_double(a.M_tot, b.M_tot, "M_tot");
-  expect_same_double(a.E_0, b.E_0, "E_0");
-  expect_same_double(a.E_R, b.E_R, "E_R");
-  EXPECT_EQ(a.broken, b.broken);
-  expect_same_double(a.K, b.K, "K");
-  expect_same_double(a.U_beams, b.U_beams, "U_beams");
-  expect_same_double(a.U_contacts, b.U_contacts, "U_contacts");
-  expect_same_double(a.E_diss, b.E_diss, "E_diss");
-  expect_same_double(a.ledger_error, b.ledger_error, "ledger_error");
-  expect_same_double(a.max_rel_error, b.max_rel_error, "max_rel_error");
-  expect_same_double(a.t_sim, b.t_sim, "t_sim");
-  EXPECT_EQ(a.steps, b.steps);
-  expect_same_double(a.wall, b.wall, "wall");
-  EXPECT_EQ(a.relaxed, b.relaxed);
-  ASSERT_EQ(a.fragments.size(), b.fragments.size());
-  for (std::size_t k = 0; k < a.fragments.size(); ++k) {
-    const auto &fa = a.fragments[k], &fb = b.fragments[k];
-    EXPECT_EQ(fa.body, fb.body) << "fragment " << k;
-    expect_same_double(fa.mass, fb.mass, "mass");
-    EXPECT_EQ(fa.polygons, fb.polygons) << "fragment " << k;
-    expect_same_double(fa.vx, fb.vx, "vx");
-    expect_same_double(fa.vy, fb.vy, "vy");
-  }
-}
 
 std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -231,6 +152,15 @@ TEST_F(StoreTest, CreatePutReopenLoadAllEqualsWhatWasPut) {
     EXPECT_EQ(keys[k].config_hash, kHash);
     EXPECT_TRUE(s.has(keys[k]));
   }
+  // The columns by name, as a reader using SQL sees them (make_event: odd seeds are capped).
+  RawDb raw(db_);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE end_rule = 'time cap' AND relaxed = 0"), 3);
+  EXPECT_EQ(raw.scalar("SELECT phase1_broken + phase1_fragments + breaks_phase2 FROM events WHERE seed = 9"),
+            145 + 227 + 318);
+  EXPECT_EQ(raw.scalar("SELECT contained_contacts FROM events WHERE seed = 2"), 1'000'000'000'026);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE phase1_rule = 'quiet'"), 1);  // seed 9
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE E_diss_relax > 0 AND wave_time > 0 AND "
+                       "phase1_time > 0 AND phase1_E_R > 0"), 4);
 }
 
 TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
@@ -258,18 +188,22 @@ TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
   for (const double v : tricky) {
     EventRecord r = make_event(seed++, 2, 1.0 / 3.0, 1);
     r.eta_nominal = r.v0 = r.M_A = r.M_B = r.M_tot = r.E_0 = r.E_R = v;
-    r.K = r.U_beams = r.U_contacts = r.E_diss = r.ledger_error = r.max_rel_error = v;
-    r.t_sim = r.wall = v;
+    r.K = r.U_beams = r.U_contacts = r.E_diss = r.E_diss_relax = r.ledger_error = r.max_rel_error = v;
+    r.t_sim = r.wave_time = r.wall = r.phase1_time = r.phase1_E_R = v;
     r.fragments[0].mass = r.fragments[0].vx = r.fragments[0].vy = v;
     r.fragments[1].vy = -v;
     r.steps = std::numeric_limits<std::uint64_t>::max() - seed;
     r.N_c = r.broken = std::numeric_limits<std::uint32_t>::max();
+    r.phase1_broken = r.phase1_fragments = r.breaks_phase2 = std::numeric_limits<std::uint32_t>::max();
+    r.contained_contacts = std::numeric_limits<std::uint64_t>::max() - 2 * seed;  // >= 2^63 for some
+    r.phase1_rule = seed % 2 ? "" : "t_1 \"quoted\" ü";  // empty and awkward text
     r.fragments[1].polygons = std::numeric_limits<std::uint32_t>::max();
     r.fragments[1].body = -1;
     put.push_back(r);
   }
   EventRecord nan_event = make_event(3, 1);
   nan_event.ledger_error = std::numeric_limits<double>::quiet_NaN();
+  nan_event.phase1_E_R = std::numeric_limits<double>::quiet_NaN();
   nan_event.fragments[0].vx = std::numeric_limits<double>::quiet_NaN();
   put.push_back(nan_event);
   EventRecord max_seed = make_event(std::numeric_limits<std::uint64_t>::max(), 1, -0.0, -3);
@@ -294,6 +228,8 @@ TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
   RawDb raw(db_);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE typeof(U_contacts) NOT IN ('real', 'null')"), 0);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE ledger_error IS NULL"), 1);  // the NaN
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE phase1_E_R IS NULL"), 1);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE typeof(phase1_time) NOT IN ('real', 'null')"), 0);
 }
 
 TEST_F(StoreTest, SeedsAboveTwoToThe63AreOrderedAsUnsigned) {
@@ -476,15 +412,28 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
   std::string msg = expect_refused_unchanged(kHash, kText, false);
   EXPECT_NE(msg.find("another application"), std::string::npos) << msg;
 
-  fs::remove(db_);
-  fill(1, 1);
-  {
-    RawDb raw(db_);
-    ASSERT_EQ(raw.exec("PRAGMA user_version = 2"), SQLITE_OK);
+  // A store of the previous schema (version 1, before the two-phase end of a run) and
+  // one of a newer fragsim: refused, unchanged, saying what to do.
+  static_assert(ResultsStore::schema_version == 2);
+  for (const int v : {1, 3}) {
+    SCOPED_TRACE("user_version " + std::to_string(v));
+    fs::remove(db_);
+    fill(1, 1);
+    {
+      RawDb raw(db_);
+      ASSERT_EQ(raw.exec("PRAGMA user_version = " + std::to_string(v)), SQLITE_OK);
+    }
+    msg = expect_refused_unchanged(kHash, kText, false);
+    EXPECT_NE(msg.find("has schema version " + std::to_string(v)), std::string::npos) << msg;
+    EXPECT_NE(msg.find("reads schema version 2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("0.1.0"), std::string::npos) << msg;  // which fragsim wrote it
+    EXPECT_NE(msg.find("pass another --db path"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("--new-study"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("two-phase end") != std::string::npos, v == 1) << msg;
+    // open_existing (fragsim analyze, report) refuses it the same way.
+    const std::string again = store_error([&] { ResultsStore::open_existing(db_); });
+    EXPECT_NE(again.find("has schema version " + std::to_string(v)), std::string::npos) << again;
   }
-  msg = expect_refused_unchanged(kHash, kText, false);
-  EXPECT_NE(msg.find("schema version 2"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("0.1.0"), std::string::npos) << msg;  // which fragsim wrote it
 }
 
 TEST_F(StoreTest, LockedDatabaseGivesAnErrorAndLeavesTheDataUnchanged) {

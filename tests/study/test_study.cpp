@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "io/config.hpp"
+#include "study/event_fixtures.hpp"
 #include "study/parallel.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
@@ -85,20 +86,8 @@ std::vector<EventRecord> stored_events(const fs::path& db, const StudyDef& s) {
 void expect_same(const std::vector<EventRecord>& a, const std::vector<EventRecord>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].key.R, b[k].key.R);
-    EXPECT_EQ(a[k].key.eta_index, b[k].key.eta_index);
-    EXPECT_EQ(a[k].key.seed, b[k].key.seed);
-    EXPECT_EQ(a[k].v0, b[k].v0);
-    EXPECT_EQ(a[k].E_0, b[k].E_0);
-    EXPECT_EQ(a[k].E_R, b[k].E_R);
-    EXPECT_EQ(a[k].broken, b[k].broken);
-    EXPECT_EQ(a[k].steps, b[k].steps);
-    EXPECT_EQ(a[k].ledger_error, b[k].ledger_error);
-    ASSERT_EQ(a[k].fragments.size(), b[k].fragments.size());
-    for (std::size_t f = 0; f < a[k].fragments.size(); ++f) {
-      EXPECT_EQ(a[k].fragments[f].mass, b[k].fragments[f].mass);
-      EXPECT_EQ(a[k].fragments[f].vx, b[k].fragments[f].vx);
-    }
+    SCOPED_TRACE("event " + std::to_string(k));
+    testing_events::expect_same(a[k], b[k]);
   }
 }
 
@@ -128,6 +117,22 @@ TEST_F(Study, OneAndTwoWorkersStoreIdenticalResults) {
     ASSERT_TRUE(st.get_meta("threshold:R=3:seed=1").has_value());
   }
   expect_same(stored_events(dir_ / "j1.db", s), stored_events(dir_ / "j2.db", s));
+  // The end of each run is stored as the engine reported it (MODEL.md section 7).
+  for (const EventRecord& e : stored_events(dir_ / "j1.db", s)) {
+    SCOPED_TRACE("R " + std::to_string(e.key.R) + " eta_index " + std::to_string(e.key.eta_index));
+    EXPECT_THAT(e.end_rule, ::testing::AnyOf("relaxed", "quiet", "time cap"));
+    EXPECT_EQ(e.capped(), !e.relaxed);
+    EXPECT_THAT(e.phase1_rule, ::testing::AnyOf("quiet", "t_1", "time cap"));
+    EXPECT_GT(e.phase1_time, 0.0);
+    EXPECT_LE(e.phase1_time, e.t_sim);
+    EXPECT_EQ(e.phase1_broken + e.breaks_phase2, e.broken);
+    EXPECT_LE(e.phase1_E_R, e.E_R);
+    EXPECT_GE(e.phase1_fragments, 2u);  // two discs at least
+    EXPECT_GE(e.E_diss_relax, 0.0);
+    EXPECT_LE(e.E_diss_relax, e.E_diss);
+    EXPECT_GT(e.wave_time, 0.0);
+    EXPECT_GT(e.t_sim / e.wave_time, 1.0);
+  }
   // Running again runs nothing and changes nothing.
   ResultsStore st = ResultsStore::open(dir_ / "j1.db", study_hash(s), study_to_toml(s), false);
   const StudyOutcome again = run_study(s, st, {});

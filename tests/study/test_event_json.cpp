@@ -1,0 +1,62 @@
+// An event travels between threads and MPI ranks as JSON text: every field arrives
+// as it left, bit for bit, non-finite doubles included.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "study/event_fields.hpp"
+#include "study/event_fixtures.hpp"
+#include "study/runner.hpp"
+
+namespace fragsim {
+namespace {
+
+using namespace testing_events;
+
+TEST(StudyEventJson, EveryFieldRoundTrips) {
+  for (const std::uint64_t i : {0u, 1u, 6u, 7u}) {
+    SCOPED_TRACE("event " + std::to_string(i));
+    const EventRecord e = make_event(i, i % 4, 10.0 + static_cast<double>(i), static_cast<int>(i) - 1);
+    const EventRecord back = event_from_json(event_to_json(e));
+    expect_same(back, e);
+  }
+}
+
+TEST(StudyEventJson, NonFiniteAndExtremeValuesRoundTrip) {
+  EventRecord e = make_event(3, 2, 1.0 / 3.0, 2);
+  e.key.seed = std::numeric_limits<std::uint64_t>::max();
+  e.ledger_error = std::numeric_limits<double>::quiet_NaN();
+  e.max_rel_error = std::numeric_limits<double>::infinity();
+  e.phase1_E_R = -std::numeric_limits<double>::infinity();
+  e.E_diss_relax = -0.0;
+  e.wave_time = std::numeric_limits<double>::denorm_min();
+  e.phase1_time = -1.0;  // the phase did not end
+  e.fragments[1].vx = std::numeric_limits<double>::quiet_NaN();
+  e.contained_contacts = std::numeric_limits<std::uint64_t>::max();
+  e.breaks_phase2 = std::numeric_limits<std::uint32_t>::max();
+  e.end_rule = EventRecord::kTimeCapRule;
+  e.relaxed = false;
+  const EventRecord back = event_from_json(event_to_json(e));
+  expect_same(back, e);
+  EXPECT_TRUE(back.capped());
+}
+
+TEST(StudyEventJson, CarriesEveryStoredColumnByItsName) {
+  const nlohmann::json j = nlohmann::json::parse(event_to_json(make_event(5, 1)));
+  for (const EventField& f : kEventFields) EXPECT_TRUE(j.contains(f.column)) << f.column;
+  EXPECT_EQ(j.at("end_rule"), "time cap");
+  EXPECT_EQ(j.at("phase1_broken"), 125);
+  EXPECT_EQ(j.at("contained_contacts"), 1'000'000'000'065u);
+}
+
+TEST(StudyEventJson, AMissingFieldIsAnError) {
+  nlohmann::json j = nlohmann::json::parse(event_to_json(make_event(5, 1)));
+  j.erase("phase1_rule");
+  EXPECT_THROW(event_from_json(j.dump()), nlohmann::json::exception);
+}
+
+}  // namespace
+}  // namespace fragsim
