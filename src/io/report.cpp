@@ -1170,6 +1170,94 @@ std::string table13(const Ctx& ctx) {
   return s;
 }
 
+// ---------------------------------------------------------------- run checks
+
+/// A count as a plain integer (rounded), "—" when not finite.
+std::string whole(double v) { return std::isfinite(v) ? fixed(std::round(v), 0) : missing_text(Style::html); }
+
+/// "R = 10 cm, η = 0.3" of one entry of analysis.json grid_points.
+std::string point_label(const json& g) {
+  return "R = " + fmt_num(num(g, "R"), 4, Style::html) + " cm, η = " + fmt_num(num(g, "eta"), 3, Style::html);
+}
+
+/// The grid points with capped events, from analysis.json grid_points.
+std::vector<const json*> capped_points(const json& a) {
+  std::vector<const json*> out;
+  if (const json* gp = member(a, "grid_points"); gp && gp->is_array()) {
+    for (const auto& g : *gp) {
+      if (num(g, "capped") > 0) out.push_back(&g);
+    }
+  }
+  return out;
+}
+
+/// The warning at the top of the page when any event reached the time cap; empty otherwise.
+std::string capped_warning(const json& a) {
+  const auto points = capped_points(a);
+  const double calibration = num(a, "capped_calibration_events");
+  const bool cal = std::isfinite(calibration) && calibration > 0;
+  if (points.empty() && !cal) return "";
+  double total = 0.0;
+  std::string where;
+  for (const json* g : points) {
+    total += num(*g, "capped");
+    where += std::string(where.empty() ? "" : "; ") + point_label(*g) + " (" + whole(num(*g, "capped")) +
+             " of " + whole(num(*g, "events")) + ")";
+  }
+  std::string s = "<div class=\"warning\" id=\"capped-warning\"><b>Warning:</b> ";
+  if (!points.empty()) {
+    s += whole(total) + (total == 1 ? " event" : " events") +
+         " reached the time cap before relaxing, and " + (total == 1 ? "is" : "are") +
+         " kept in the averages: " + where + ".";
+  }
+  if (cal) {
+    s += std::string(points.empty() ? "" : " ") + whole(calibration) +
+         " calibration event" + (calibration == 1 ? "" : "s") + " reached the time cap (E<sub>s</sub> from the "
+         "calibration includes " + (calibration == 1 ? "it" : "them") + ").";
+  }
+  return s + " See <a href=\"#run-checks\">Run checks</a>.</div>\n";
+}
+
+std::string run_checks(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s = "<section id=\"run-checks\" class=\"table\">\n<h2>Run checks</h2>\n"
+                  "<p class=\"sub\">Per grid point: the events, how many of them reached the time cap (MODEL.md "
+                  "section 7; they are kept in every average and flagged here), and the largest ledger error, "
+                  "max |E<sub>0</sub> − ledger terms| / E<sub>0</sub> over each run.</p>\n";
+  const json* gp = member(a, "grid_points");
+  if (gp == nullptr || !gp->is_array() || gp->empty()) {
+    return s + "<p class=\"note\">Not given in analysis.json (an analysis of an older fragsim): run fragsim analyze "
+               "again.</p>\n</section>\n";
+  }
+  const double total = num(a, "capped_events");
+  if (capped_points(a).empty()) s += "<p>No grid event reached the time cap.</p>\n";
+  else s += "<p class=\"note\">" + whole(total) + (total == 1 ? " grid event" : " grid events") +
+            " reached the time cap (rows marked).</p>\n";
+  s += "<div class=\"tables\">\n<div><h3>Events per grid point</h3>\n<table>\n" +
+       row({"R (cm)", "η", "events", "capped", "largest ledger error"}, true);
+  for (const auto& g : *gp) {
+    std::string r = row({fmt_num(num(g, "R"), 4, Style::html), fmt_num(num(g, "eta"), 3, Style::html),
+                         whole(num(g, "events")), whole(num(g, "capped")),
+                         fmt_num(num(g, "max_rel_error"), 2, Style::html)});
+    if (num(g, "capped") > 0) r.insert(3, " class=\"capped\"");
+    s += r;
+  }
+  s += "</table>\n</div>\n<div><h3>Run length per R</h3>\n";
+  const json* rl = member(a, "run_length");
+  if (rl != nullptr && rl->is_array() && !rl->empty()) {
+    s += "<table>\n" + row({"R (cm)", "events", "capped", "median run length (wave crossings, t<sub>sim</sub> c / 2R)", "median steps"}, true);
+    for (const auto& r : *rl) {
+      s += row({fmt_num(num(r, "R"), 4, Style::html), whole(num(r, "events")),
+                whole(num(r, "capped")), fmt_num(num(r, "median_wave_crossings"), 3, Style::html),
+                whole(num(r, "median_steps"))});
+    }
+    s += "</table>\n";
+  } else {
+    s += "<p class=\"note\">Not given in analysis.json.</p>\n";
+  }
+  return s + "</div>\n</div>\n</section>\n";
+}
+
 // ---------------------------------------------------------------- the page
 
 const char* kCss = R"(
@@ -1215,6 +1303,9 @@ figcaption { font-size: 0.95rem; margin-top: 0.6rem; }
 .placeholder pre { max-height: 14rem; }
 .notice { background: #fff9ea; border: 1px solid #e5c98c; border-radius: 6px; padding: 0.6rem 1rem; }
 .notice ul { margin: 0.3rem 0; }
+.warning { background: #fdecea; border: 1px solid #d9928a; border-left: 6px solid #b3261e; border-radius: 6px;
+  padding: 0.6rem 1rem; margin: 1rem 0; color: #5f1410; }
+tbody tr.capped th, tbody tr.capped td { background: #fdecea; }
 table { border-collapse: collapse; background: #fff; font-size: 0.95rem; width: 100%; }
 th, td { border: 1px solid #d5d5d5; padding: 0.3rem 0.65rem; text-align: left; vertical-align: top; }
 tr:first-child th { background: #ecece6; }
@@ -1268,7 +1359,8 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
     << "<title>fragsim report: " << html_escape(name) << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<main>\n"
     << "<header>\n<h1>fragsim report: " << html_escape(name) << "</h1>\n"
     << "<p>From damage to fragmentation: collisions of two brittle discs at many impact energies, sizes and "
-       "disorder realisations (STUDY.md).</p>\n</header>\n";
+       "disorder realisations (STUDY.md).</p>\n</header>\n"
+    << capped_warning(a);
 
   // Provenance.
   s << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"kv\">\n";
@@ -1320,7 +1412,7 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
   for (const auto& f : figs) s << figure_html(f);
   s << "</div>\n</section>\n";
 
-  s << table12(ctx) << table13(ctx);
+  s << table12(ctx) << table13(ctx) << run_checks(ctx);
   s << "<footer>Written by fragsim's report generator from <code>data/analysis.json</code> and the CSV files in "
        "<code>data/</code>.</footer>\n</main>\n</body>\n</html>\n";
   return s.str();

@@ -1,5 +1,6 @@
 #include "study/analyze.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -72,6 +73,59 @@ double se_of(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
 }
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+json or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// The run checks of every grid point (events, capped events, largest ledger error) and
+/// the run length per R, into data/grid_points.csv and the analysis.json members
+/// "grid_points", "capped_events" and "run_length". Capped events stay in every
+/// average; these counts are how the report flags them.
+void run_checks(const std::vector<an::SeriesAnalysis>& res,
+                std::map<std::pair<double, int>, std::vector<const EventRecord*>>& by_point, const fs::path& data,
+                json& out) {
+  json points = json::array(), lengths = json::array();
+  std::size_t capped_total = 0;
+  Csv c(data / "grid_points.csv", "R,eta_index,eta,events,capped,max_rel_error");
+  for (const an::SeriesAnalysis& a : res) {
+    std::vector<double> crossings, steps;
+    std::size_t capped_R = 0;
+    for (const an::PointSummary& p : a.points) {
+      const std::vector<const EventRecord*>& evs = by_point[{a.R, p.index}];
+      std::size_t capped = 0;
+      double worst = 0.0;  // NaN once any event's is NaN
+      for (const EventRecord* e : evs) {
+        capped += e->capped() ? 1 : 0;
+        if (e->wave_time > 0.0) crossings.push_back(e->t_sim / e->wave_time);
+        steps.push_back(static_cast<double>(e->steps));
+        if (!std::isnan(worst) && !(e->max_rel_error <= worst)) worst = e->max_rel_error;
+      }
+      capped_R += capped;
+      c.row(a.R, p.index, p.eta, evs.size(), capped, worst);
+      points.push_back({{"R", a.R},
+                        {"eta_index", p.index},
+                        {"eta", or_null(p.eta)},
+                        {"events", evs.size()},
+                        {"capped", capped},
+                        {"max_rel_error", or_null(worst)}});
+    }
+    capped_total += capped_R;
+    lengths.push_back({{"R", a.R},
+                       {"events", steps.size()},
+                       {"capped", capped_R},
+                       {"median_wave_crossings", or_null(median_of(crossings))},
+                       {"median_steps", or_null(median_of(steps))}});
+  }
+  out["grid_points"] = points;
+  out["capped_events"] = capped_total;
+  out["run_length"] = lengths;
+}
+
 }  // namespace
 
 json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
@@ -81,9 +135,14 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   const std::vector<EventRecord> all = store.load_all();
   std::vector<EventRecord> grid;
   double cpu = 0.0;
+  std::size_t capped_calibration = 0;
   for (const EventRecord& e : all) {
     cpu += e.wall;
-    if (e.key.eta_index >= 0) grid.push_back(e);
+    if (e.key.eta_index >= 0) {
+      grid.push_back(e);
+    } else if (e.capped()) {
+      ++capped_calibration;
+    }
   }
   if (grid.empty()) throw std::runtime_error("the store " + store.path().string() + " holds no grid events yet: run fragsim study first");
 
@@ -288,6 +347,8 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
         {"scatter_min_size (x smallest piece mass)", params.scatter_min_size},
         {"min_fit_points", params.min_fit_points}}},
   };
+  run_checks(res, by_point, data, out);
+  out["capped_calibration_events"] = capped_calibration;
   std::ofstream(data / "analysis.json") << out.dump(2) << '\n';
   return out;
 }

@@ -309,6 +309,19 @@ void write_synthetic(const fs::path& root, const Synthetic& opt) {
   if (!opt.several_R) {
     for (const char* k : {"tau", "beta", "gamma", "moments", "scaling", "eta_c_M2M1"}) a[k] = nullptr;
   }
+  // Run checks: 10 events per grid point, none capped.
+  a["grid_points"] = json::array();
+  a["run_length"] = json::array();
+  for (const double R : radii) {
+    for (std::size_t i = 0; i < etas.size(); ++i) {
+      a["grid_points"].push_back({{"R", R}, {"eta_index", i}, {"eta", etas[i]}, {"events", 10}, {"capped", 0},
+                                  {"max_rel_error", 2.5e-7 * R}});
+    }
+    a["run_length"].push_back(
+        {{"R", R}, {"events", 200}, {"capped", 0}, {"median_wave_crossings", 41.3}, {"median_steps", 123456}});
+  }
+  a["capped_events"] = 0;
+  a["capped_calibration_events"] = 0;
   spit(data / "analysis.json", a.dump(2));
 
   if (opt.pictures) {
@@ -461,6 +474,14 @@ TEST(Report, CompleteSyntheticStudy) {
   EXPECT_EQ(html.find("gnuplot failed"), std::string::npos);
   EXPECT_NE(html.find("1.80 ± 0.15"), std::string::npos);  // gamma
   EXPECT_NE(slurp(rep / "fig11_gamma.gp").find("fexp(x) with lines"), std::string::npos);
+  // Run checks: a row per grid point, no capped event, so no warning.
+  EXPECT_EQ(html.find("capped-warning"), std::string::npos);
+  EXPECT_NE(html.find("<p>No grid event reached the time cap.</p>"), std::string::npos);
+  EXPECT_EQ(count(html, "<tr class=\"capped\">"), 0u);
+  EXPECT_NE(html.find("<tr><th>10</th><td class=\"num\">0.11</td><td class=\"num\">10</td><td class=\"num\">0</td>"
+                      "<td class=\"num\">2.5 × 10<sup>-6</sup></td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td class=\"num\">41.3</td><td class=\"num\">123456</td>"), std::string::npos);
 }
 
 TEST(Report, OneRadiusNoFitsNoPictures) {
@@ -498,6 +519,9 @@ TEST(Report, EmptyDataFolderStillWritesAPage) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
   EXPECT_EQ(count(html, " skipped\">"), 11u);
+  // An analysis.json without run checks (an older fragsim's) says so, and warns of nothing.
+  EXPECT_NE(html.find("Not given in analysis.json (an analysis of an older fragsim)"), std::string::npos);
+  EXPECT_EQ(html.find("capped-warning"), std::string::npos);
 }
 
 TEST(Report, GapsNanAndAwkwardFolderName) {

@@ -2,11 +2,15 @@
 // calibration events stay out of the averages, every figure gets its data file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
+#include "io/report.hpp"
 #include "study/analyze.hpp"
+#include "study/event_fixtures.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
@@ -24,20 +28,26 @@ std::size_t rows(const fs::path& csv) {
   return n == 0 ? 0 : n - 1;  // without the header
 }
 
-TEST(Analyze, FromTheStoreAlone) {
-  const fs::path dir = fs::temp_directory_path() / "fragsim_analyze_test";
+/// An empty folder of this name in the temporary directory.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const StudyDef s = parse_study(R"([study]
-name = "tiny"
-radii = [3.0, 4.0]
-eta = [0.3, 0.6, 1.0, 1.4]
-n_events = 2
-calibration_events = 2
-threshold_events = 1
-picture_eta = []
-)",
-                                 "tiny");
+  return dir;
+}
+
+/// A small study: radii 3 and 4 cm, four eta, two events per grid point.
+StudyDef small_study(const std::string& name, int calibration_events, int threshold_events) {
+  return parse_study("[study]\nname = \"" + name +
+                         "\"\nradii = [3.0, 4.0]\neta = [0.3, 0.6, 1.0, 1.4]\nn_events = 2\n"
+                         "calibration_events = " + std::to_string(calibration_events) +
+                         "\nthreshold_events = " + std::to_string(threshold_events) + "\npicture_eta = []\n",
+                     name);
+}
+
+TEST(Analyze, FromTheStoreAlone) {
+  const fs::path dir = fresh_dir("fragsim_analyze_test");
+  const StudyDef s = small_study("tiny", 2, 1);
   {
     ResultsStore st = ResultsStore::open(dir / "results.db", study_hash(s), study_to_toml(s), true);
     run_study(s, st, {});
@@ -77,6 +87,122 @@ picture_eta = []
   }
   ASSERT_EQ(n, 2);
   EXPECT_NEAR(std::stod(first.substr(first.find(',') + 1)), mean_first / n, 1e-9 * (1 + mean_first));
+  fs::remove_all(dir);
+}
+
+std::size_t occurrences(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (auto pos = s.find(what); pos != std::string::npos; pos = s.find(what, pos + 1)) ++n;
+  return n;
+}
+
+/// A plausible stored event of a synthetic study: equal discs of 1 g, the larger eta
+/// the more pieces; t_sim = (10 + 5 seed + eta_index) wave crossings.
+EventRecord synthetic_event(const std::string& hash, double R, int eta_index, std::uint64_t seed) {
+  EventRecord e = testing_events::make_event(seed, 0, R, eta_index, hash);
+  const double i = std::max(eta_index, 0);
+  e.N_c = 1000;
+  e.M_A = e.M_B = 1.0;
+  e.M_tot = 2.0;
+  e.v0 = 100.0 * (i + 1.0);
+  e.E_0 = e.v0 * e.v0;
+  e.E_R = 0.1 * e.E_0 * (i + 1.0) / 4.0;
+  e.broken = static_cast<std::uint32_t>(10 * (i + 1) + static_cast<double>(seed));
+  e.max_rel_error = 1e-6 * (1.0 + static_cast<double>(seed) + 10.0 * i) * R;
+  e.wave_time = 2.0 * R / 1e5;
+  e.t_sim = e.wave_time * (10.0 + 5.0 * static_cast<double>(seed) + i);
+  e.relaxed = true;
+  e.end_rule = "relaxed";
+  for (int body = 0; body < 2; ++body) {
+    e.fragments.push_back({body, 0.9 - 0.2 * i, 40, 1.0, 0.0});
+    for (int k = 0; k <= eta_index; ++k) e.fragments.push_back({body, (0.1 + 0.2 * i) / (i + 1.0), 5, 2.0, 1.0});
+  }
+  std::stable_sort(e.fragments.begin(), e.fragments.end(),
+                   [](const EventFragment& a, const EventFragment& b) { return a.mass > b.mass; });
+  return e;
+}
+
+TEST(Analyze, CappedEventsAreCountedPerGridPointAndWarnedInTheReport) {
+  const fs::path dir = fresh_dir("fragsim_analyze_capped_test");
+  const StudyDef s = small_study("capped", 1, 0);
+  const std::string hash = study_hash(s);
+  ResultsStore st = ResultsStore::open(dir / "results.db", hash, study_to_toml(s), true);
+  EventRecord cal = synthetic_event(hash, 4.0, -1, 1);
+  st.put(cal);
+  st.put_meta("E_s_calibration", "100");
+  double worst_capped_point = 0.0;
+  for (double R : s.radii) {
+    for (int i = 0; i < 4; ++i) {
+      for (std::uint64_t seed : {1u, 2u}) {
+        EventRecord e = synthetic_event(hash, R, i, seed);
+        if (R == 4.0 && i == 2) {
+          worst_capped_point = std::max(worst_capped_point, e.max_rel_error);
+          if (seed == 1) {  // the capped event is not the one with the largest error
+            e.end_rule = EventRecord::kTimeCapRule;
+            e.relaxed = false;
+          }
+        }
+        st.put(e);
+      }
+    }
+  }
+  const nlohmann::json a = analyze_study(st, dir / "report");
+
+  // Every grid point is listed; only (R = 4, eta_index 2) has a capped event.
+  ASSERT_EQ(a.at("grid_points").size(), 8u);
+  EXPECT_EQ(a.at("capped_events"), 1);
+  EXPECT_EQ(a.at("capped_calibration_events"), 0);
+  double eta_capped = 0.0;
+  for (const auto& g : a.at("grid_points")) {
+    const double R = g.at("R");
+    const int i = g.at("eta_index");
+    SCOPED_TRACE("R " + std::to_string(R) + " eta_index " + std::to_string(i));
+    EXPECT_EQ(g.at("events"), 2);
+    EXPECT_EQ(g.at("capped"), R == 4.0 && i == 2 ? 1 : 0);
+    // The larger of the two events' max_rel_error (seed 2), whether capped or not.
+    EXPECT_DOUBLE_EQ(g.at("max_rel_error").get<double>(), 1e-6 * (3.0 + 10.0 * i) * R);
+    if (R == 4.0 && i == 2) eta_capped = g.at("eta");
+  }
+  EXPECT_DOUBLE_EQ(worst_capped_point, 1e-6 * 23.0 * 4.0);
+  // The capped event stays in the averages: fig03 at eta_index 2 is the mean of both.
+  EXPECT_EQ(a.at("grid_events"), 16);
+  ASSERT_EQ(a.at("run_length").size(), 2u);
+  for (const auto& r : a.at("run_length")) {
+    EXPECT_EQ(r.at("events"), 8);
+    EXPECT_EQ(r.at("capped"), r.at("R") == 4.0 ? 1 : 0);
+    // Crossings 10 + 5 seed + eta_index: 15..18 and 20..23, median (18 + 20) / 2.
+    EXPECT_DOUBLE_EQ(r.at("median_wave_crossings").get<double>(), 19.0);
+    EXPECT_DOUBLE_EQ(r.at("median_steps").get<double>(), 100001.5);
+  }
+  {
+    std::ifstream in(dir / "report" / "data" / "grid_points.csv");
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str().rfind("R,eta_index,eta,events,capped,max_rel_error\n", 0), 0u) << text.str();
+    EXPECT_NE(text.str().find("\n4,2,"), std::string::npos) << text.str();
+    EXPECT_EQ(rows(dir / "report" / "data" / "grid_points.csv"), 8u);
+  }
+
+  // The report: the warning names the grid point, the table marks its row.
+  write_report(dir / "report", dir / "pictures");
+  std::ifstream in(dir / "report" / "index.html");
+  std::stringstream page;
+  page << in.rdbuf();
+  const std::string html = page.str();
+  const auto w = html.find("<div class=\"warning\" id=\"capped-warning\">");
+  ASSERT_NE(w, std::string::npos);
+  EXPECT_LT(w, html.find("id=\"provenance\""));  // at the top of the page
+  const std::string warning = html.substr(w, html.find("</div>", w) - w);
+  EXPECT_NE(warning.find("1 event reached the time cap"), std::string::npos) << warning;
+  std::ostringstream eta;
+  eta.precision(3);
+  eta << eta_capped;
+  EXPECT_NE(warning.find("R = 4 cm, η = " + eta.str() + " (1 of 2)"), std::string::npos) << warning << " / " << eta.str();
+  EXPECT_EQ(warning.find("R = 3 cm"), std::string::npos) << warning;
+  EXPECT_NE(html.find("<h3>Events per grid point</h3>"), std::string::npos);
+  EXPECT_NE(html.find("<th>largest ledger error</th>"), std::string::npos);
+  EXPECT_EQ(occurrences(html, "<tr class=\"capped\">"), 1u);
+  EXPECT_NE(html.find("<td class=\"num\">19</td>"), std::string::npos);  // median wave crossings
   fs::remove_all(dir);
 }
 
