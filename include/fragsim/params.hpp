@@ -18,7 +18,7 @@ struct LatticeDef {
 struct MaterialDef {
   double rho = 1.0;        ///< density (unit: g/cm^3, > 0)
   double h = 1.0;          ///< out-of-plane thickness (unit: cm, > 0)
-  double Y_b = 5.9e9;      ///< beam Young's modulus (unit: dyn/cm^2, > 0); calibrated, see docs/MATERIAL.md
+  double Y_b = 6.0e9;      ///< beam Young's modulus (unit: dyn/cm^2, > 0); calibrated, see docs/MATERIAL.md
   double nu_b = 0.2;       ///< beam Poisson ratio, sets G_b = Y_b / (2 (1 + nu_b)) (unit: -, -1 < nu_b < 0.5)
   bool euler_bernoulli = false; ///< true: Phi = 0 (no shear correction)
   double Y_p = 0.0;        ///< polygon (contact) modulus (unit: dyn/cm^2, >= 0; 0 means "equal to Y_b")

@@ -77,49 +77,4 @@ inline BeamEval eval_beam(double dx, double dy, double phi_i, double phi_j, cons
   return r;
 }
 
-/// atan2(s, c) for the angle between two unit vectors, fast when it is small: intact beams
-/// have end rotations below the failure bending (4 degrees by default), so the odd Taylor
-/// series of atan to x^19 gives the angle to round-off for |s| <= c / 8 (the first term
-/// left out is below x^21 / 21 < 1e-20 x); anything else goes to std::atan2.
-inline double small_angle(double s, double c) {
-  if (c > 0.0 && 8.0 * std::fabs(s) <= c) {
-    const double x = s / c, x2 = x * x;
-    double p = 1.0 / 19.0;
-    for (const double k : {17.0, 15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0}) p = 1.0 / k - x2 * p;
-    return x * (1.0 - x2 * p);
-  }
-  return std::atan2(s, c);
-}
-
-/// The beam law of eval_beam without atan2: the end rotations are the angles from the chord
-/// direction e to each polygon's rest chord direction turned with the polygon,
-/// u_i = R(phi_i - phi_i0) (cos alpha0, sin alpha0), which is
-/// wrap(phi_i - phi_i0 - (alpha - alpha0)) up to round-off. (cphi_k, sphi_k) = (cos phi_k,
-/// sin phi_k); (ui0x, ui0y) = R(-phi_i0) (cos alpha0, sin alpha0), likewise for j.
-inline BeamEval eval_beam_rotated(double dx, double dy, double cphi_i, double sphi_i, double cphi_j, double sphi_j,
-                                  double ui0x, double ui0y, double uj0x, double uj0y, const BeamConst& c) {
-  BeamEval r;
-  r.L = std::sqrt(dx * dx + dy * dy);
-  const double inv_L = 1.0 / r.L;
-  const double ex = dx * inv_L, ey = dy * inv_L;
-  const double uix = cphi_i * ui0x - sphi_i * ui0y, uiy = sphi_i * ui0x + cphi_i * ui0y;
-  const double ujx = cphi_j * uj0x - sphi_j * uj0y, ujy = sphi_j * uj0x + cphi_j * uj0y;
-  r.theta_i = small_angle(ex * uiy - ey * uix, ex * uix + ey * uiy);
-  r.theta_j = small_angle(ex * ujy - ey * ujx, ex * ujx + ey * ujy);
-  const double stretch = r.L - c.L0;
-  r.eps = stretch / c.L0;
-  const double s = 0.5 * (r.theta_i + r.theta_j);
-  const double q = 0.5 * (r.theta_i - r.theta_j);
-  r.U = 0.5 * c.k_a * stretch * stretch + c.k_s * s * s + c.k_q * q * q;
-  const double M_i = c.k_s * s + c.k_q * q;
-  const double M_j = c.k_s * s - c.k_q * q;
-  const double N = c.k_a * stretch;
-  const double V = (M_i + M_j) * inv_L;
-  r.fx_i = N * ex + V * ey;
-  r.fy_i = N * ey - V * ex;
-  r.T_i = -M_i;
-  r.T_j = -M_j;
-  return r;
-}
-
 }  // namespace fragsim

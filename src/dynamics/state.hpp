@@ -12,7 +12,6 @@ struct Polygons {
   std::vector<double> x, y, phi;     ///< centroid (unit: cm) and orientation (unit: rad)
   std::vector<double> vx, vy, w;     ///< velocity (unit: cm/s) and angular velocity (unit: rad/s)
   std::vector<double> fx, fy, tq;    ///< force (unit: dyn) and torque (unit: dyn cm) of the current state
-  std::vector<double> cphi, sphi;    ///< cos phi, sin phi of the current state (set with the world vertices)
   // Constants.
   std::vector<double> m, J;          ///< mass (unit: g), moment of inertia about the centroid (unit: g cm^2)
   std::vector<double> inv_m, inv_J;  ///< their inverses
@@ -36,8 +35,6 @@ struct Beams {
   std::vector<double> L0;            ///< rest length (unit: cm)
   std::vector<double> alpha0;        ///< rest angle of c_j - c_i (unit: rad)
   std::vector<double> phi_i0, phi_j0;///< rest orientations of the polygons (unit: rad)
-  std::vector<double> ui0x, ui0y;    ///< R(-phi_i0) (cos alpha0, sin alpha0): i's rest chord direction at phi_i = 0
-  std::vector<double> uj0x, uj0y;    ///< the same for j
   std::vector<double> k_a;           ///< axial stiffness Y_b S / L0 (unit: dyn/cm)
   std::vector<double> k_s;           ///< 6 Y_b I / (L0 (1 + Phi)) (unit: dyn cm)
   std::vector<double> k_q;           ///< 2 Y_b I / L0 (unit: dyn cm)

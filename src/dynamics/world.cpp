@@ -50,8 +50,8 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
     nb += b.geometry->edges.size();
   }
   Polygons& P = poly;
-  for (auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq, &P.cphi, &P.sphi, &P.m, &P.J,
-                  &P.inv_m, &P.inv_J, &P.area, &P.inv_r, &P.r_bound}) {
+  for (auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq, &P.m, &P.J, &P.inv_m, &P.inv_J,
+                  &P.area, &P.inv_r, &P.r_bound}) {
     v->reserve(n);
   }
   P.vbeg.reserve(n + 1);
@@ -82,8 +82,6 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
       P.fx.push_back(0.0);
       P.fy.push_back(0.0);
       P.tq.push_back(0.0);
-      P.cphi.push_back(1.0);
-      P.sphi.push_back(0.0);
       P.m.push_back(m);
       P.J.push_back(J);
       P.inv_m.push_back(1.0 / m);
@@ -113,10 +111,6 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
       beams.alpha0.push_back(std::atan2(dy, dx));
       beams.phi_i0.push_back(0.0);
       beams.phi_j0.push_back(0.0);
-      beams.ui0x.push_back(dx / L0);  // phi_i0 = phi_j0 = 0: the rest chord direction itself
-      beams.ui0y.push_back(dy / L0);
-      beams.uj0x.push_back(dx / L0);
-      beams.uj0y.push_back(dy / L0);
       beams.k_a.push_back(bc.k_a);
       beams.k_s.push_back(bc.k_s);
       beams.k_q.push_back(bc.k_q);
@@ -193,8 +187,6 @@ void World::update_vertices() {
   const std::size_t n = P.size();
   for (std::size_t k = 0; k < n; ++k) {
     const double c = std::cos(P.phi[k]), s = std::sin(P.phi[k]);
-    P.cphi[k] = c;
-    P.sphi[k] = s;
     const double x = P.x[k], y = P.y[k];
     for (std::uint32_t v = P.vbeg[k]; v < P.vbeg[k + 1]; ++v) {
       P.wx[v] = x + c * P.lx[v] - s * P.ly[v];
@@ -216,8 +208,7 @@ void World::beams_and_breaking() {
   for (std::size_t b = 0; b < nb; ++b) {
     const std::uint32_t i = B.i[b], j = B.j[b];
     const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
-    const BeamEval e = eval_beam_rotated(P.x[j] - P.x[i], P.y[j] - P.y[i], P.cphi[i], P.sphi[i], P.cphi[j],
-                                         P.sphi[j], B.ui0x[b], B.ui0y[b], B.uj0x[b], B.uj0y[b], c);
+    const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
     // Every beam is tested against the same state. A breaking beam's force is kept apart
     // (released_): it acts in the closing half-kick only (see World::step).
     if (rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0) {
@@ -264,10 +255,6 @@ void World::apply_breaks() {
       B.alpha0[w] = B.alpha0[r];
       B.phi_i0[w] = B.phi_i0[r];
       B.phi_j0[w] = B.phi_j0[r];
-      B.ui0x[w] = B.ui0x[r];
-      B.ui0y[w] = B.ui0y[r];
-      B.uj0x[w] = B.uj0x[r];
-      B.uj0y[w] = B.uj0y[r];
       B.k_a[w] = B.k_a[r];
       B.k_s[w] = B.k_s[r];
       B.k_q[w] = B.k_q[r];
@@ -275,8 +262,7 @@ void World::apply_breaks() {
     ++w;
   }
   for (auto* v : {&B.id, &B.i, &B.j}) v->resize(w);
-  for (auto* v : {&B.L0, &B.alpha0, &B.phi_i0, &B.phi_j0, &B.ui0x, &B.ui0y, &B.uj0x, &B.uj0y, &B.k_a, &B.k_s, &B.k_q})
-    v->resize(w);
+  for (auto* v : {&B.L0, &B.alpha0, &B.phi_i0, &B.phi_j0, &B.k_a, &B.k_s, &B.k_q}) v->resize(w);
 }
 
 void World::contact_pass() {

@@ -147,45 +147,5 @@ TEST(BeamLaw, RotationsAreWrappedAndRigidMotionIsFree) {
   EXPECT_NEAR(wrap_angle(3 * std::numbers::pi / 2), -std::numbers::pi / 2, 1e-15);
 }
 
-TEST(BeamLaw, RotatedFormMatchesTheAngleForm) {
-  // The hot loop's atan2-free evaluator agrees with eval_beam to round-off, for small end
-  // rotations (the polynomial branch), large ones (the atan2 fallback), whole turns of the
-  // pair and rest orientations phi_0 != 0.
-  Rng rng(5, Stream::test_velocities);
-  for (int t = 0; t < 2000; ++t) {
-    BeamConst c = golden_beam(t % 2 == 1);
-    c.alpha0 = rng.uniform(-3.1, 3.1);
-    c.phi_i0 = t % 3 == 0 ? rng.uniform(-1.0, 1.0) : 0.0;
-    c.phi_j0 = t % 3 == 0 ? rng.uniform(-1.0, 1.0) : 0.0;
-    const double turn = rng.uniform(-20.0, 20.0);           // rigid rotation of the pair
-    const double spread = t % 4 == 0 ? 2.5 : 0.1;           // end rotations: large or small
-    const double L = 1.0 + rng.uniform(-0.05, 0.05);
-    const double dx = L * std::cos(c.alpha0 + turn), dy = L * std::sin(c.alpha0 + turn);
-    const double pi = c.phi_i0 + turn + rng.uniform(-spread, spread);
-    const double pj = c.phi_j0 + turn + rng.uniform(-spread, spread);
-    const BeamEval a = eval_beam(dx, dy, pi, pj, c);
-    const double ux_i = std::cos(c.alpha0 - c.phi_i0), uy_i = std::sin(c.alpha0 - c.phi_i0);
-    const double ux_j = std::cos(c.alpha0 - c.phi_j0), uy_j = std::sin(c.alpha0 - c.phi_j0);
-    const BeamEval b = eval_beam_rotated(dx, dy, std::cos(pi), std::sin(pi), std::cos(pj), std::sin(pj), ux_i, uy_i,
-                                         ux_j, uy_j, c);
-    // Wrapped angles near +-pi may land on either side; compare them modulo 2 pi.
-    EXPECT_NEAR(std::remainder(a.theta_i - b.theta_i, 2.0 * std::numbers::pi), 0.0, 1e-12) << t;
-    EXPECT_NEAR(std::remainder(a.theta_j - b.theta_j, 2.0 * std::numbers::pi), 0.0, 1e-12) << t;
-    if (std::fabs(a.theta_i) < 3.0 && std::fabs(a.theta_j) < 3.0) {
-      const double F = std::hypot(a.fx_i, a.fy_i) + std::fabs(a.T_i) + std::fabs(a.T_j) + 1.0;
-      EXPECT_NEAR(a.U, b.U, 1e-11 * (a.U + 1.0)) << t;
-      EXPECT_NEAR(a.fx_i, b.fx_i, 1e-11 * F) << t;
-      EXPECT_NEAR(a.fy_i, b.fy_i, 1e-11 * F) << t;
-      EXPECT_NEAR(a.T_i, b.T_i, 1e-11 * F) << t;
-      EXPECT_NEAR(a.T_j, b.T_j, 1e-11 * F) << t;
-    }
-  }
-  // The polynomial branch itself against std::atan2 over its whole range.
-  for (double x = -0.125; x <= 0.125; x += 1e-4) {
-    EXPECT_NEAR(small_angle(x, 1.0), std::atan2(x, 1.0), 2e-17) << x;
-    EXPECT_NEAR(small_angle(3.0 * x, 3.0), std::atan2(x, 1.0), 4e-17) << x;
-  }
-}
-
 }  // namespace
 }  // namespace fragsim

@@ -83,7 +83,7 @@ TEST(Config, EmptyFileGivesDefaults) {
   EXPECT_EQ(c.lattice.xi, 1.0);
   EXPECT_EQ(c.lattice.w_min_rel, 1e-3);
   EXPECT_EQ(c.material.rho, 1.0);
-  EXPECT_EQ(c.material.Y_b, 5.9e9);  // the calibrated default of docs/MATERIAL.md
+  EXPECT_EQ(c.material.Y_b, 6.0e9);  // the calibrated default of docs/MATERIAL.md
   EXPECT_EQ(c.material.t_eps, 0.03);
   EXPECT_EQ(c.material.t_theta_deg, 4.0);
   EXPECT_FALSE(c.material.euler_bernoulli);
