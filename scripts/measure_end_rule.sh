@@ -26,7 +26,7 @@ for R in 20 10; do
       v0=$(python3 -c "print(round($eta * (2 * $Nc * 1.4e6 / $M) ** 0.5, 3))")
       base="--set collision.R_A=$R --set collision.seed=$seed --set collision.v0=$v0"
       echo "R${R}_eta${eta}_s${seed}_damped_c0.1 $base" >> "$list"
-      echo "R${R}_eta${eta}_s${seed}_none_c0.1 $base --set run.relax=\"none\" --set run.t_quiet=1e9" >> "$list"
+      echo "R${R}_eta${eta}_s${seed}_none_c0.1 $base --set run.relax=none --set run.t_quiet=1e9" >> "$list"
       if [ "$R" = 10 ]; then cdts="0.05 0.2 0.3 0.5"; else cdts="0.3"; fi
       for c in $cdts; do echo "R${R}_eta${eta}_s${seed}_damped_c$c $base --set run.c_dt=$c" >> "$list"; done
     done

@@ -630,10 +630,15 @@ void apply_overrides(RunConfig& cfg, const std::vector<std::string>& overrides) 
     const KeyDesc* d = find_key(section, key);
     if (!d) throw ConfigError(unknown_key_message(where, section, key, rhs, form));
 
-    // The value is TOML: parse "x = <value>" and insist on exactly one key.
+    // The value is TOML: parse "x = <value>" and insist on exactly one key. A string key
+    // also takes its value as a bare word (run.relax=none), which shells make easy to type.
     toml::table t;
     try {
-      const std::string doc = "x = " + rhs + "\n";
+      const bool bare_word = kind_of(*d) == Kind::Choice && !rhs.empty() && rhs.front() != '"' &&
+                             rhs.front() != '\'' &&
+                             rhs.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                                 std::string::npos;
+      const std::string doc = "x = " + (bare_word ? "\"" + rhs + "\"" : rhs) + "\n";
       t = toml::parse(std::string_view(doc), std::string_view("override"));
     } catch (const toml::parse_error& e) {
       throw ConfigError(where + ": " + lhs + " = " + rhs + " is not a TOML value (" + std::string(e.description()) +

@@ -57,6 +57,7 @@ break_in_compression = true
 gamma_n = 12.5
 mu = 0.3
 v_slip = 0.2
+contact = "kh"
 
 [collision]
 R_A = 15.0
@@ -69,7 +70,11 @@ seed = 123456789012
 [run]
 c_dt = 0.2
 dt = 1e-7
+relax = "none"
 t_quiet = 0.001
+t_1 = 0.004
+gamma = 2500.0
+E_stored_rel = 2e-3
 t_cap = 0.01
 ledger_tol = 0.02
 sample_every = 50
@@ -129,6 +134,11 @@ TEST(Config, EveryKeyIsRead) {
   EXPECT_EQ(c.run.dt, 1e-7);
   EXPECT_EQ(c.run.t_quiet, 0.001);
   EXPECT_EQ(c.run.t_cap, 0.01);
+  EXPECT_EQ(c.material.contact, "kh");
+  EXPECT_EQ(c.run.relax, "none");
+  EXPECT_EQ(c.run.t_1, 0.004);
+  EXPECT_EQ(c.run.gamma, 2500.0);
+  EXPECT_EQ(c.run.E_stored_rel, 2e-3);
   EXPECT_EQ(c.run.ledger_tol, 0.02);
   EXPECT_EQ(c.run.sample_every, 50);
   EXPECT_EQ(c.run.snapshots, 7);
@@ -209,6 +219,11 @@ TEST(ConfigErrors, OutOfRangeForEveryBoundedKind) {
       {"[run]\ndt = -1e-6\n", "run.dt", "= -1", ">= 0"},
       {"[run]\nt_quiet = -1\n", "run.t_quiet", "= -1", ">= 0"},
       {"[run]\nt_cap = -1\n", "run.t_cap", "= -1", ">= 0"},
+      {"[run]\nt_1 = -1\n", "run.t_1", "= -1", ">= 0"},
+      {"[run]\ngamma = -5\n", "run.gamma", "= -5", ">= 0"},
+      {"[run]\nE_stored_rel = 0\n", "run.E_stored_rel", "= 0", "> 0"},
+      {"[run]\nrelax = \"dampd\"\n", "run.relax", "= \"dampd\"", "must be one of \"damped\" or \"none\""},
+      {"[material]\ncontact = \"hertz\"\n", "material.contact", "= \"hertz\"", "\"potential\" or \"kh\""},
       {"[run]\nledger_tol = 0\n", "run.ledger_tol", "= 0", "> 0"},
       {"[run]\nsample_every = -1\n", "run.sample_every", "= -1", "must be an integer >= 0"},
       {"[run]\nsnapshots = -2\n", "run.snapshots", "= -2", "must be an integer >= 0"},
@@ -419,9 +434,10 @@ TEST(Output, JsonHasEveryKey) {
       {"lattice", {"a", "xi", "w_min_rel"}},
       {"material",
        {"rho", "h", "Y_b", "nu_b", "euler_bernoulli", "Y_p", "t_eps", "t_theta_deg", "break_in_compression",
-        "gamma_n", "mu", "v_slip"}},
+        "gamma_n", "mu", "v_slip", "contact"}},
       {"collision", {"R_A", "R_B", "v0", "b", "gap_rel", "seed"}},
-      {"run", {"c_dt", "dt", "t_quiet", "t_cap", "ledger_tol", "sample_every", "snapshots"}},
+      {"run", {"c_dt", "dt", "relax", "t_quiet", "t_1", "gamma", "E_stored_rel", "t_cap", "ledger_tol", "sample_every",
+               "snapshots"}},
   };
   ASSERT_EQ(j.size(), 4u);
   std::size_t n = 0;
@@ -431,7 +447,7 @@ TEST(Output, JsonHasEveryKey) {
     for (const auto& k : ks) EXPECT_TRUE(j[sec].contains(k)) << sec << "." << k;
     n += ks.size();
   }
-  EXPECT_EQ(n, 28u);
+  EXPECT_EQ(n, 33u);
   EXPECT_EQ(j["material"]["t_eps"].get<double>(), 0.05);
   EXPECT_TRUE(j["material"]["euler_bernoulli"].is_boolean());
   EXPECT_TRUE(j["run"]["snapshots"].is_number_integer());
@@ -471,7 +487,33 @@ TEST(Output, MarkdownReferenceListsEveryKey) {
   EXPECT_CONTAINS(md, "\\|b\\| < R_A + R_B");  // pipes escaped inside the table
   std::size_t rows = 0;
   for (std::size_t p = md.find("\n| `"); p != std::string::npos; p = md.find("\n| `", p + 1)) ++rows;
-  EXPECT_EQ(rows, 28u);
+  EXPECT_EQ(rows, 33u);
+}
+
+TEST(Config, StringKeysTakeQuotedOrBareWordsAndNameTheChoices) {
+  RunConfig c;
+  apply_overrides(c, {"run.relax=none", "material.contact=\"kh\""});
+  EXPECT_EQ(c.run.relax, "none");
+  EXPECT_EQ(c.material.contact, "kh");
+  try {
+    apply_overrides(c, {"run.relax=dampd"});
+    FAIL() << "accepted run.relax=dampd";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run.relax"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"damped\" or \"none\""), std::string::npos) << m;
+    EXPECT_NE(m.find("keep the current value \"none\""), std::string::npos) << m;
+  }
+  try {
+    (void)parse_config("[run]\nrelax = 1\n", "<string>");
+    FAIL() << "accepted relax = 1";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("wrong type"), std::string::npos) << m;
+    EXPECT_NE(m.find("Allowed: \"damped\" or \"none\""), std::string::npos) << m;
+  }
+  // The TOML written back reads to the same values.
+  EXPECT_EQ(parse_config(config_to_toml(c), "<string>").run.relax, "none");
 }
 
 }  // namespace
