@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <vector>
 
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
@@ -79,6 +80,20 @@ void BM_WholeStep(benchmark::State& state) {
 }
 BENCHMARK(BM_WholeStep)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond);
 
+void BM_DampInternal(benchmark::State& state) {
+  // The relaxation phase's extra stage: one exact damping step of the whole world as one
+  // fragment (the cost does not depend on how many fragments there are).
+  auto col = discs_in_contact(static_cast<double>(state.range(0)));
+  World& w = col->world();
+  const std::vector<std::int32_t> label(w.poly.size(), 0);
+  for (auto _ : state) {
+    w.damp_internal(label, 1, 0.999);
+    benchmark::ClobberMemory();
+  }
+  report(state, w);
+}
+BENCHMARK(BM_DampInternal)->Arg(20)->Unit(benchmark::kMicrosecond);
+
 void BM_CollisionToRelaxation(benchmark::State& state) {
   std::uint64_t steps = 0;
   std::size_t polygons = 0;
@@ -86,18 +101,27 @@ void BM_CollisionToRelaxation(benchmark::State& state) {
     RunConfig c;
     c.collision.R_A = static_cast<double>(state.range(0));
     c.collision.v0 = static_cast<double>(state.range(1));
+    c.run.c_dt = static_cast<double>(state.range(2)) / 100.0;
     Collision col(c);
     const RunResult r = col.run();
     steps += r.steps;
     polygons = r.polygons_A + r.polygons_B;
     state.counters["broken"] = r.broken_A + r.broken_B;
     state.counters["relaxed"] = r.relaxed;
+    state.counters["wave_crossings"] = r.t_sim / r.wave_time;
   }
   state.counters["steps_per_run"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
   state.counters["polygon_steps_per_s"] =
       benchmark::Counter(static_cast<double>(steps * polygons), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CollisionToRelaxation)->Args({10, 1000})->Unit(benchmark::kSecond)->Iterations(1);
+// One whole event with the default end of a run (relax = "damped"): R = 10 cm and R = 20 cm
+// at v0 = 1423 cm/s (eta about 0.5), at c_dt = 0.1 and 0.3 (the third argument, in 1/100).
+BENCHMARK(BM_CollisionToRelaxation)
+    ->Args({10, 1423, 10})
+    ->Args({20, 1423, 10})
+    ->Args({20, 1423, 30})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace fragsim
