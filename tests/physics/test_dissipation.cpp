@@ -28,12 +28,15 @@ PairResult square_pair(double gamma_n, double mu, double v = 100.0, double slip 
   PairResult r;
   r.K0 = w.kinetic_energy();
   bool touched = false;
+  double fx_max = 0.0;
   for (int s = 0; s < 2000000; ++s) {
     w.step();
     if (!w.contacts.empty()) {
       touched = true;
-      // The force on j along the normal must push j away from i (x > 0 here).
-      if (w.poly.fx[1] < -1e-9 * std::fabs(w.poly.fy[1])) r.attractive = true;
+      // The force on j along the normal must push j away from i (x > 0 here), up to the
+      // round-off of the clamp (damping force = -elastic force when it would attract).
+      fx_max = std::max(fx_max, std::fabs(w.poly.fx[1]));
+      if (w.poly.fx[1] < -1e-9 * fx_max) r.attractive = true;
     } else if (touched) {
       break;
     }
