@@ -66,10 +66,13 @@ struct Momenta {
   double px = 0.0, py = 0.0, L = 0.0;  ///< linear (g cm/s) and angular about the origin (g cm^2/s)
   double scale_p = 0.0, scale_L = 0.0; ///< sums of magnitudes, for relative comparisons
 };
-inline Momenta momenta(const World& w) {
+/// Momenta of the polygons k for which keep(k) holds (all of them by default).
+template <class Keep>
+inline Momenta momenta(const World& w, Keep keep) {
   const Polygons& P = w.poly;
   Momenta m;
   for (std::size_t k = 0; k < P.size(); ++k) {
+    if (!keep(k)) continue;
     m.px += P.m[k] * P.vx[k];
     m.py += P.m[k] * P.vy[k];
     const double l = P.m[k] * (P.x[k] * P.vy[k] - P.y[k] * P.vx[k]) + P.J[k] * P.w[k];
@@ -78,6 +81,9 @@ inline Momenta momenta(const World& w) {
     m.scale_L += std::fabs(P.m[k] * (P.x[k] * P.vy[k] - P.y[k] * P.vx[k])) + std::fabs(P.J[k] * P.w[k]);
   }
   return m;
+}
+inline Momenta momenta(const World& w) {
+  return momenta(w, [](std::size_t) { return true; });
 }
 
 }  // namespace fragsim::scenes

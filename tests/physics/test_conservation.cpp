@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/random.hpp"
 #include "dynamics/world.hpp"
@@ -35,6 +36,16 @@ double max_energy_error(World& w, int steps) {
     worst = std::max(worst, std::fabs(scenes::total_energy(w) - E0));
   }
   return worst / E0;
+}
+
+/// Largest energy error of the shaken disc over 2000 steps at c_dt = 0.2 and over 4000 at 0.1.
+std::pair<double, double> errors_at_dt_and_half_dt(bool contacts) {
+  World a = shaken_disc(0.2, contacts);
+  World b = shaken_disc(0.1, contacts);
+  const double ea = max_energy_error(a, 2000);
+  const double eb = max_energy_error(b, 4000);
+  EXPECT_GT(eb, 0.0);
+  return {ea, eb};
 }
 
 TEST(Conservation, BeamNetworkEnergyErrorBelow1e4Over10kSteps) {
@@ -70,12 +81,7 @@ TEST(Conservation, WithContactsEnergyErrorBelow1e4Over10kSteps) {
 TEST(Conservation, WithContactsHalvingDtReducesEnergyErrorFourfold) {
   // The contact law adds no floor to the integrator's error: beams and contacts together,
   // dt and dt / 2 over the same simulated time.
-  const int steps = 2000;
-  World a = shaken_disc(0.2, true);
-  World b = shaken_disc(0.1, true);
-  const double ea = max_energy_error(a, steps);
-  const double eb = max_energy_error(b, 2 * steps);
-  ASSERT_GT(eb, 0.0);
+  const auto [ea, eb] = errors_at_dt_and_half_dt(true);
   EXPECT_GT(ea / eb, 3.0) << ea << " " << eb;
   EXPECT_LT(ea / eb, 5.3) << ea << " " << eb;
 }
@@ -93,15 +99,9 @@ TEST(Conservation, LinearAndAngularMomentumExactly) {
 TEST(Conservation, HalvingDtReducesEnergyErrorFourfold) {
   // Same simulated time with dt and dt / 2; velocity Verlet is second order. The beam
   // network alone, whose energy is exact, so that only the integrator's error is measured.
-  const int steps = 2000;
-  World a = shaken_disc(0.2, false);
-  World b = shaken_disc(0.1, false);
-  const double ea = max_energy_error(a, steps);
-  const double eb = max_energy_error(b, 2 * steps);
-  ASSERT_GT(eb, 0.0);
-  const double ratio = ea / eb;
-  EXPECT_GT(ratio, 3.0) << ea << " " << eb;
-  EXPECT_LT(ratio, 5.3) << ea << " " << eb;
+  const auto [ea, eb] = errors_at_dt_and_half_dt(false);
+  EXPECT_GT(ea / eb, 3.0) << ea << " " << eb;
+  EXPECT_LT(ea / eb, 5.3) << ea << " " << eb;
 }
 
 TEST(Stability, DtEstimateIsPositiveAndBelowTheSmallestPeriod) {

@@ -45,18 +45,7 @@ struct TwoBodies {
 
 /// Momentum and angular momentum (about the origin) of the polygons of group g.
 scenes::Momenta group_momenta(const World& w, const std::vector<std::int32_t>& label, std::int32_t g) {
-  scenes::Momenta m;
-  const Polygons& P = w.poly;
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    if (label[k] != g) continue;
-    m.px += P.m[k] * P.vx[k];
-    m.py += P.m[k] * P.vy[k];
-    const double l = P.m[k] * (P.x[k] * P.vy[k] - P.y[k] * P.vx[k]) + P.J[k] * P.w[k];
-    m.L += l;
-    m.scale_p += P.m[k] * std::hypot(P.vx[k], P.vy[k]);
-    m.scale_L += std::fabs(P.m[k] * (P.x[k] * P.vy[k] - P.y[k] * P.vx[k])) + std::fabs(P.J[k] * P.w[k]);
-  }
-  return m;
+  return scenes::momenta(w, [&](std::size_t k) { return label[k] == g; });
 }
 
 TEST(Relaxation, DampingKeepsEveryFragmentsMomentumAndAngularMomentum) {
