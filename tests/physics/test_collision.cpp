@@ -161,6 +161,40 @@ TEST(Collision, MomentaOfOffCentreUnequalBreakingCollisions) {
   }
 }
 
+TEST(Collision, EachEndRuleEndsTheRunItNames) {
+  // The collision phase ends at t_1 when breaks keep coming; the relaxation phase then ends
+  // the run; with relax = "none" and no quiet end only the cap does. The summary records
+  // each phase's end, and phase-2 breaks add up.
+  RunConfig cfg = small_collision(5.0, 0.03 * wave_speed(), 2);
+  const double wave = 2.0 * 5.0 / wave_speed();
+  cfg.run.t_quiet = 0.5 * wave;
+  cfg.run.t_1 = 1.5 * wave;  // during the impact: breaks are still coming
+  Collision col(cfg);
+  const RunResult r = col.run();
+  EXPECT_EQ(r.phase1.rule, "t_1");
+  EXPECT_NEAR(r.phase1.time, cfg.run.t_1, 2.0 * r.dt);
+  EXPECT_EQ(r.end.rule, "relaxed");
+  EXPECT_GT(r.end.time, r.phase1.time);
+  EXPECT_EQ(r.phase1.broken + r.breaks_phase2, r.broken_A + r.broken_B);
+  EXPECT_EQ(r.end.broken, r.broken_A + r.broken_B);
+  EXPECT_EQ(r.end.fragments, r.fragments.size());
+  EXPECT_NEAR(r.end.E_R, r.E_R, 1e-12 * r.E_R);
+  EXPECT_LE(r.phase1.E_R, r.end.E_R);
+
+  RunConfig none = cfg;
+  none.run.relax = "none";
+  none.run.t_quiet = 1.0;
+  none.run.t_cap = 3.0 * wave;
+  Collision capped(none);
+  const RunResult c = capped.run();
+  EXPECT_EQ(c.end.rule, "time cap");
+  EXPECT_FALSE(c.relaxed);
+  EXPECT_EQ(c.phase1.rule, "time cap");
+  EXPECT_EQ(c.breaks_phase2, 0u);
+  EXPECT_EQ(c.final_energy.E_diss_relax, 0.0);
+  EXPECT_NEAR(c.t_sim, none.run.t_cap, 2.0 * c.dt);
+}
+
 TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
   Collision col(small_collision(5.0, 0.03 * wave_speed()));
   const RunResult r = col.run();
