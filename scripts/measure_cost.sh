@@ -23,7 +23,7 @@ for R in 30 25 20 15 10; do
     read -r Nc M < <(python3 -c "import json; d=json.load(open('$probe/summary.json'))['derived']; print(d['N_c'], d['M_tot_g'])")
     for eta in 1.5 0.7 0.3; do
       v0=$(python3 -c "print(round($eta * (2 * $Nc * 1.4e6 / $M) ** 0.5, 3))")
-      echo "R${R}_eta${eta}_s${seed} --set collision.R_A=$R --set collision.seed=$seed --set collision.v0=$v0 $extra" >> "$list"
+      echo "R${R}_eta${eta}_s${seed} --set collision.R_A=$R --set collision.seed=$seed --set collision.v0=$v0${extra:+ $extra}" >> "$list"
     done
   done
 done

@@ -52,7 +52,7 @@ struct CollisionDef {
 
 /// Time stepping and the end of a run (MODEL.md sections 5 and 7).
 struct RunDef {
-  double c_dt = 0.1;       ///< safety factor of the automatic time step (unit: -, 0 < c_dt <= 1)
+  double c_dt = 0.3;       ///< safety factor of the automatic time step (unit: -, 0 < c_dt <= 1); measured, see docs/MATERIAL.md
   double dt = 0.0;         ///< time step (unit: s, >= 0; 0 means automatic); above the estimate is refused
   /// End of a run (MODEL.md section 7): "damped" (default) = collision phase, then the
   /// relaxation phase that damps each fragment's internal motion; "none" = undamped to the

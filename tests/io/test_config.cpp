@@ -96,7 +96,7 @@ TEST(Config, EmptyFileGivesDefaults) {
   EXPECT_EQ(c.collision.R_A, 20.0);
   EXPECT_EQ(c.collision.v0, 1000.0);
   EXPECT_EQ(c.collision.seed, 1u);
-  EXPECT_EQ(c.run.c_dt, 0.1);
+  EXPECT_EQ(c.run.c_dt, 0.3);  // measured, docs/MATERIAL.md "The time step"
   EXPECT_EQ(c.run.sample_every, 0);
   EXPECT_EQ(c.run.snapshots, 0);
   EXPECT_EQ(config_to_json(c), config_to_json(d));
