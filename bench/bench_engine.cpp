@@ -19,6 +19,7 @@ std::unique_ptr<Collision> discs_in_contact(double R) {
   c.collision.v0 = 1000.0;
   c.material.t_eps = 1e9;
   c.material.t_theta_deg = 1e9;
+  c.run.c_dt = 0.1;  // the same simulated time (300 steps) as before the default became 0.3
   auto col = std::make_unique<Collision>(c);
   World& w = col->world();
   w.compute_forces();
