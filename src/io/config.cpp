@@ -99,7 +99,7 @@ const std::array kKeys{
             "seed of every random stream of the run", ""},
     // [run]
     KeyDesc{FRAGSIM_FIELD(run, c_dt), gt(0), Bound{1.0, true, true}, "", "-",
-            "safety factor of the automatic time step", ""},
+            "safety factor of the automatic time step", "chosen by measurement, see docs/MATERIAL.md"},
     KeyDesc{FRAGSIM_FIELD(run, dt), ge(0), kNone, "", "s", "time step",
             "0 means automatic; a value above the stability estimate is refused"},
     KeyDesc{FRAGSIM_FIELD(run, relax), kNone, kNone, "", "-", "end of a run",
