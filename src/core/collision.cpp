@@ -187,19 +187,22 @@ RunResult Collision::run(const RunHooks& hooks) {
   std::size_t n_breaks_seen = w.breaks.size();
   double last_break = 0.0;
   int phase = 1;
-  Components comp;                // fragments, in phase 2 (recomputed after every break)
+  Components comp;                // fragments of the current beams (recomputed only after a break)
   bool comp_stale = true;
+  auto fragments = [&]() -> const Components& {
+    if (comp_stale) {
+      comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+      comp_stale = false;
+    }
+    return comp;
+  };
   auto phase_end = [&](const char* rule) {
     PhaseEnd e;
     e.time = w.time;
     e.rule = rule;
     e.E_R = w.E_R;
     e.broken = static_cast<std::uint32_t>(w.breaks.size());
-    if (comp_stale) {
-      comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
-      comp_stale = false;
-    }
-    e.fragments = static_cast<std::uint32_t>(comp.count);
+    e.fragments = static_cast<std::uint32_t>(fragments().count);
     return e;
   };
   auto record = [&]() {
@@ -233,11 +236,8 @@ RunResult Collision::run(const RunHooks& hooks) {
   while (true) {
     w.step();
     if (phase == 2) {
-      if (comp_stale) {
-        comp = connected_components(w.poly.size(), w.beams.i, w.beams.j);
-        comp_stale = false;
-      }
-      w.damp_internal(comp.label, comp.count, decay);
+      const Components& f = fragments();
+      w.damp_internal(f.label, f.count, decay);
     }
     if (w.breaks.size() != n_breaks_seen) {
       if (phase == 2) r.breaks_phase2 += static_cast<std::uint32_t>(w.breaks.size() - n_breaks_seen);
