@@ -302,10 +302,11 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
   std::signal(SIGTERM, on_study_interrupt);
   const std::size_t stored = store.size();
   if (!quiet) {
-    std::fprintf(stderr, "fragsim %s: study '%s', %zu radii x %zu %s x %d events = %zu events; store %s holds %zu\n",
-                 std::string(code_version()).c_str(), def.name.c_str(), def.radii.size(), def.n_values(),
-                 def.in_v0() ? "speeds" : "eta values", def.n_events, def.n_grid_events(),
-                 store.path().string().c_str(), stored);
+    std::fprintf(stderr, "fragsim %s: study '%s', %zu variant%s x %zu radii x %zu %s x %s%d events = %zu events; store %s holds %zu\n",
+                 std::string(code_version()).c_str(), def.name.c_str(), def.variants.size(),
+                 def.variants.size() == 1 ? "" : "s", def.radii.size(), def.n_values(),
+                 def.in_v0() ? "speeds" : "eta values", def.n_events_at.empty() ? "" : "up to ", def.n_events,
+                 def.n_grid_events(), store.path().string().c_str(), stored);
     if (mpi_size() > 1) {
       std::fprintf(stderr, "MPI: %d ranks, rank 0 writes the store and %d compute\n", mpi_size(), mpi_size() - 1);
     } else if (!mpi_built()) {

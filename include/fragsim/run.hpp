@@ -35,7 +35,9 @@ struct FragmentInfo {
   std::uint32_t polygons = 0;
   double vx = 0.0, vy = 0.0;    ///< centre-of-mass velocity (unit: cm/s)
   double cx = 0.0, cy = 0.0;    ///< centre of mass (unit: cm)
-  double kinetic = 0.0;         ///< (unit: erg)
+  double kinetic = 0.0;         ///< kinetic energy of its polygons (unit: erg)
+  double spin = 0.0;            ///< rigid angular velocity about its centre of mass (unit: rad/s)
+  double K_rot = 0.0;           ///< rigid rotation energy about its centre of mass (unit: erg)
 };
 
 struct BreakInfo {

@@ -43,6 +43,20 @@ FragmentSet find_fragments(const World& w) {
     g.vx /= g.mass;
     g.vy /= g.mass;
   }
+  // Angular momentum and moment of inertia about each centre of mass: the rigid part
+  // of the rotation.
+  std::vector<double> L(comp.count, 0.0), I(comp.count, 0.0);
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const std::int32_t c = comp.label[k];
+    const Fragment& g = f[c];
+    const double m = P.m[k], rx = P.x[k] - g.cx, ry = P.y[k] - g.cy;
+    L[c] += m * (rx * (P.vy[k] - g.vy) - ry * (P.vx[k] - g.vx)) + P.J[k] * P.w[k];
+    I[c] += m * (rx * rx + ry * ry) + P.J[k];
+  }
+  for (std::uint32_t c = 0; c < comp.count; ++c) {
+    f[c].spin = I[c] > 0.0 ? L[c] / I[c] : 0.0;
+    f[c].K_rot = I[c] > 0.0 ? 0.5 * L[c] * L[c] / I[c] : 0.0;
+  }
   // Labels follow the smallest polygon index, so a stable sort by mass breaks ties by it.
   std::vector<std::int32_t> order(comp.count);
   std::iota(order.begin(), order.end(), 0);

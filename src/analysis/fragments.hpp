@@ -50,6 +50,13 @@ struct Fragment {
   double cx = 0.0, cy = 0.0;    ///< centre of mass (unit: cm)
   double vx = 0.0, vy = 0.0;    ///< velocity of the centre of mass (unit: cm/s)
   double kinetic = 0.0;         ///< kinetic energy of its polygons, translation and rotation (unit: erg)
+  double spin = 0.0;            ///< rigid angular velocity L / I about the centre of mass (unit: rad/s)
+  double K_rot = 0.0;           ///< rigid rotation energy L^2 / (2 I) about the centre of mass (unit: erg)
+  /// Translation energy M v^2 / 2 of the centre of mass (unit: erg).
+  [[nodiscard]] double K_trans() const { return 0.5 * mass * (vx * vx + vy * vy); }
+  /// The rest of its kinetic energy: motion of its polygons relative to its rigid motion,
+  /// its internal vibration (unit: erg, >= 0 up to rounding).
+  [[nodiscard]] double K_internal() const { return kinetic - K_trans() - K_rot; }
 };
 
 /// Fragments of the world's current state, ranked by mass (heaviest first; ties by

@@ -300,7 +300,7 @@ RunResult Collision::run(const RunHooks& hooks) {
   }
   const FragmentSet fs = find_fragments(w);
   for (const Fragment& f : fs.fragments) {
-    r.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy, f.cx, f.cy, f.kinetic});
+    r.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy, f.cx, f.cy, f.kinetic, f.spin, f.K_rot});
   }
   r.profile_beams = w.profile.beams;
   r.profile_contacts = w.profile.contacts;

@@ -97,7 +97,9 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
                      {"vy_cm_s", f.vy},
                      {"cx_cm", f.cx},
                      {"cy_cm", f.cy},
-                     {"kinetic_erg", f.kinetic}});
+                     {"kinetic_erg", f.kinetic},
+                     {"spin_rad_s", f.spin},
+                     {"K_rot_erg", f.K_rot}});
   }
   s["fragments"] = frags;
   if (include_wall_time) {

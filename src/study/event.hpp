@@ -9,6 +9,7 @@ namespace fragsim {
 /// The key of an event in the results store.
 struct EventKey {
   std::string config_hash;     ///< hash of the study configuration (material, lattice, grid)
+  int variant = 0;             ///< index into the study's variants (0 = the base configuration)
   double R = 0.0;              ///< disc radius (unit: cm)
   int eta_index = 0;           ///< index into the study's eta (or v0) list
   std::uint64_t seed = 0;      ///< seed of the event
@@ -49,11 +50,27 @@ struct EventRecord {
   std::uint32_t phase1_fragments = 0;  ///< fragments at the end of phase 1
   std::uint32_t breaks_phase2 = 0;     ///< beams broken in the relaxation phase
   std::uint64_t contained_contacts = 0;  ///< contact evaluations that used the non-conservative containment fallback
+  // Where E_0 went (STUDY.md section 2): at the end of the run
+  //   E_0 = E_R + K_trans + K_rot + K_internal + U_beams + U_contacts + E_diss + ledger_error,
+  // with K = K_trans + K_rot + K_internal split over the final fragments.
+  double K_trans = 0.0;        ///< translation of the fragments' centres of mass, sum of M v^2 / 2 (unit: erg)
+  double K_rot = 0.0;          ///< rigid rotation of the fragments about their centres of mass (unit: erg)
+  double K_internal = 0.0;     ///< the rest of K: motion of polygons relative to their fragment (unit: erg)
+  // Jets: fragments whose centre-of-mass speed, relative to the centre of mass of the
+  // system, exceeds kJetSpeed v0 (v0 the speed of each disc, so 2 v0 is the impact speed).
+  std::uint32_t jet_fragments = 0;
+  double jet_mass = 0.0;       ///< (unit: g)
+  double jet_K = 0.0;          ///< their kinetic energy, all of it (unit: erg)
+  // The breaking modes (MODEL.md section 3): a break is dominated by bending when the
+  // bending term of its load exceeds the stretching term; it is under compression when eps < 0.
+  std::uint32_t breaks_bending = 0;
+  std::uint32_t breaks_compression = 0;
   std::vector<EventFragment> fragments;  ///< heaviest first
 
   /// The time cap ended the run: such an event is kept in the averages but always flagged.
   [[nodiscard]] bool capped() const { return end_rule == kTimeCapRule; }
   static constexpr const char* kTimeCapRule = "time cap";  ///< PhaseEnd::rule of a capped run
+  static constexpr double kJetSpeed = 2.0;  ///< jet threshold in units of v0 (unit: -)
 };
 
 }  // namespace fragsim

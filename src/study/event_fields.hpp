@@ -52,6 +52,14 @@ inline const EventField kEventFields[] = {
     {"phase1_fragments", &EventRecord::phase1_fragments},
     {"breaks_phase2", &EventRecord::breaks_phase2},
     {"contained_contacts", &EventRecord::contained_contacts},
+    {"K_trans", &EventRecord::K_trans},
+    {"K_rot", &EventRecord::K_rot},
+    {"K_internal", &EventRecord::K_internal},
+    {"jet_fragments", &EventRecord::jet_fragments},
+    {"jet_mass", &EventRecord::jet_mass},
+    {"jet_K", &EventRecord::jet_K},
+    {"breaks_bending", &EventRecord::breaks_bending},
+    {"breaks_compression", &EventRecord::breaks_compression},
 };
 
 }  // namespace fragsim

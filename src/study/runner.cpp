@@ -28,8 +28,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-RunConfig event_config(const StudyDef& def, double R, std::uint64_t seed) {
-  RunConfig c = def.base;
+RunConfig event_config(const StudyDef& def, int variant, double R, std::uint64_t seed) {
+  RunConfig c = def.variant_config(variant);
   c.collision.R_A = R;
   c.collision.R_B = 0.0;
   c.collision.seed = seed;
@@ -37,10 +37,17 @@ RunConfig event_config(const StudyDef& def, double R, std::uint64_t seed) {
 }
 
 double speed_for(const Collision& col, double eta, double E_s) {
-  return eta * std::sqrt(2.0 * static_cast<double>(col.N_c()) * E_s / col.total_mass());
+  return fragsim::speed_for(eta, col.N_c(), col.total_mass(), E_s);
 }
 
-EventRecord record_of(const EventKey& key, double eta, const RunResult& r) {
+
+}  // namespace
+
+double speed_for(double eta, std::uint32_t N_c, double M, double E_s) {
+  return eta * std::sqrt(2.0 * static_cast<double>(N_c) * E_s / M);
+}
+
+EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const RunConfig& cfg) {
   EventRecord e;
   e.key = key;
   e.eta_nominal = eta;
@@ -72,19 +79,52 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r) {
   e.phase1_fragments = r.phase1.fragments;
   e.breaks_phase2 = r.breaks_phase2;
   e.contained_contacts = r.contained_contacts;
-  for (const FragmentInfo& f : r.fragments) e.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy});
+  e.v0 = cfg.collision.v0;
+  // The split of K over the fragments, and the jets, in the centre-of-mass frame.
+  double P_x = 0.0, P_y = 0.0, M = 0.0;
+  for (const FragmentInfo& f : r.fragments) {
+    P_x += f.mass * f.vx;
+    P_y += f.mass * f.vy;
+    M += f.mass;
+  }
+  const double ux = M > 0.0 ? P_x / M : 0.0, uy = M > 0.0 ? P_y / M : 0.0;
+  const double v_jet = EventRecord::kJetSpeed * std::fabs(e.v0);
+  double K_frag = 0.0;
+  for (const FragmentInfo& f : r.fragments) {
+    e.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy});
+    e.K_trans += 0.5 * f.mass * (f.vx * f.vx + f.vy * f.vy);
+    e.K_rot += f.K_rot;
+    K_frag += f.kinetic;
+    if (std::hypot(f.vx - ux, f.vy - uy) > v_jet) {
+      ++e.jet_fragments;
+      e.jet_mass += f.mass;
+      e.jet_K += f.kinetic;
+    }
+  }
+  e.K_internal = K_frag - e.K_trans - e.K_rot;
+  // The breaking modes: the larger of the two terms of the load (MODEL.md section 3).
+  const double t_eps = cfg.material.t_eps, t_theta = cfg.material.t_theta_deg * (M_PI / 180.0);
+  for (const BreakInfo& b : r.breaks) {
+    const double ep = cfg.material.break_in_compression ? std::fabs(b.eps) : std::max(b.eps, 0.0);
+    const double stretch = (ep / t_eps) * (ep / t_eps);
+    const double bend = std::max(std::fabs(b.theta_i), std::fabs(b.theta_j)) / t_theta;
+    e.breaks_bending += bend > stretch ? 1 : 0;
+    e.breaks_compression += b.eps < 0.0 ? 1 : 0;
+  }
   return e;
 }
 
-double geometric_middle(const std::vector<double>& v) { return std::sqrt(v.front() * v.back()); }
-
-}  // namespace
-
-std::string threshold_meta_key(double R, std::uint64_t seed) {
+std::string threshold_meta_key(double R, std::uint64_t seed, int variant) {
   std::ostringstream s;
   s.precision(17);
-  s << "threshold:R=" << R << ":seed=" << seed;
+  s << "threshold:";
+  if (variant != 0) s << "variant=" << variant << ":";
+  s << "R=" << R << ":seed=" << seed;
   return s.str();
+}
+
+std::string calibration_meta_key(int variant) {
+  return variant == 0 ? std::string("E_s_calibration") : "E_s_calibration:variant=" + std::to_string(variant);
 }
 
 double grid_value(const StudyDef& def, int index) {
@@ -92,12 +132,10 @@ double grid_value(const StudyDef& def, int index) {
 }
 
 EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, double v0, double E_s) {
-  Collision col(event_config(def, key.R, key.seed));
+  Collision col(event_config(def, key.variant, key.R, key.seed));
   col.set_speed(v0 > 0.0 ? v0 : speed_for(col, eta, E_s));
   const RunResult r = col.run();
-  EventRecord e = record_of(key, v0 > 0.0 ? 0.0 : eta, r);
-  e.v0 = col.config().collision.v0;
-  return e;
+  return record_of(key, v0 > 0.0 ? 0.0 : eta, r, col.config());
 }
 
 namespace {
@@ -109,9 +147,9 @@ struct Threshold {
   double M = 0.0;
 };
 
-Threshold damage_threshold(const StudyDef& def, double R, std::uint64_t seed, double E_s) {
+Threshold damage_threshold(const StudyDef& def, int variant, double R, std::uint64_t seed, double E_s) {
   auto breaks_at = [&](double v0, double* E_0) {
-    Collision col(event_config(def, R, seed));
+    Collision col(event_config(def, variant, R, seed));
     col.set_speed(v0);
     *E_0 = col.E_0();
     RunHooks h;
@@ -119,7 +157,7 @@ Threshold damage_threshold(const StudyDef& def, double R, std::uint64_t seed, do
     const RunResult r = col.run(h);
     return r.broken_A + r.broken_B > 0;
   };
-  Collision probe(event_config(def, R, seed));
+  Collision probe(event_config(def, variant, R, seed));
   // Start from eta = 0.1 of the calibrated material and bracket by factors of two.
   double v = speed_for(probe, 0.1, E_s), lo = 0.0, hi = 0.0, E = 0.0, E_hi = 0.0;
   for (int k = 0; k < 40 && (lo == 0.0 || hi == 0.0); ++k) {
@@ -167,8 +205,8 @@ double double_of(const nlohmann::json& j) {
 }  // namespace
 
 std::string event_to_json(const EventRecord& e) {
-  nlohmann::json j = {{"hash", e.key.config_hash}, {"R", double_json(e.key.R)}, {"eta_index", e.key.eta_index},
-                      {"seed", e.key.seed}};
+  nlohmann::json j = {{"hash", e.key.config_hash}, {"variant", e.key.variant}, {"R", double_json(e.key.R)},
+                      {"eta_index", e.key.eta_index}, {"seed", e.key.seed}};
   for (const EventField& f : kEventFields) {
     std::visit(
         [&](auto m) {
@@ -190,7 +228,7 @@ std::string event_to_json(const EventRecord& e) {
 EventRecord event_from_json(const std::string& text) {
   const nlohmann::json j = nlohmann::json::parse(text);
   EventRecord e;
-  e.key = {j.at("hash"), double_of(j.at("R")), j.at("eta_index"), j.at("seed")};
+  e.key = {j.at("hash"), j.at("variant"), double_of(j.at("R")), j.at("eta_index"), j.at("seed")};
   for (const EventField& f : kEventFields) {
     std::visit(
         [&](auto m) {
@@ -211,8 +249,8 @@ EventRecord event_from_json(const std::string& text) {
 namespace {
 
 std::string event_task(const EventKey& k, double eta, double v0, double E_s) {
-  return nlohmann::json{{"kind", "event"}, {"hash", k.config_hash}, {"R", k.R}, {"eta_index", k.eta_index},
-                        {"seed", k.seed}, {"eta", eta}, {"v0", v0}, {"E_s", E_s}}
+  return nlohmann::json{{"kind", "event"}, {"hash", k.config_hash}, {"variant", k.variant}, {"R", k.R},
+                        {"eta_index", k.eta_index}, {"seed", k.seed}, {"eta", eta}, {"v0", v0}, {"E_s", E_s}}
       .dump();
 }
 
@@ -279,21 +317,22 @@ std::string execute_study_task(const StudyDef& def, const std::string& task) {
   const nlohmann::json t = nlohmann::json::parse(task);
   const std::string kind = t.at("kind");
   if (kind == "event") {
-    const EventKey k{t.at("hash"), t.at("R"), t.at("eta_index"), t.at("seed")};
+    const EventKey k{t.at("hash"), t.at("variant"), t.at("R"), t.at("eta_index"), t.at("seed")};
     return event_to_json(run_event(def, k, t.at("eta"), t.at("v0"), t.at("E_s")));
   }
   if (kind == "threshold") {
     const double R = t.at("R");
     const std::uint64_t seed = t.at("seed");
-    const Threshold th = damage_threshold(def, R, seed, t.at("E_s"));
-    return nlohmann::json{{"R", R}, {"seed", seed}, {"v0", th.v0}, {"E_0", th.E_0}, {"N_c", th.N_c}, {"M", th.M},
-                          {"tol", def.threshold_tol}}
+    const int variant = t.at("variant");
+    const Threshold th = damage_threshold(def, variant, R, seed, t.at("E_s"));
+    return nlohmann::json{{"variant", variant}, {"R", R},      {"seed", seed},          {"v0", th.v0},
+                          {"E_0", th.E_0},      {"N_c", th.N_c}, {"M", th.M}, {"tol", def.threshold_tol}}
         .dump();
   }
   if (kind == "picture") {
     const double R = t.at("R"), eta = t.at("eta"), E_s = t.at("E_s");
     const std::filesystem::path png = t.at("png").get<std::string>();
-    Collision col(event_config(def, R, def.seed));
+    Collision col(event_config(def, 0, R, def.seed));
     col.set_speed(speed_for(col, eta, E_s));
     RunHooks h;
     h.on_final = [&](const Snapshot& s) {
@@ -318,54 +357,67 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   const double R_max = def.radii.back();
   auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
 
-  // 1. Calibration of E_s at the largest radius (STUDY.md section 1), at the prior E_s.
-  double E_s = 0.0;
-  if (auto m = store.get_meta("E_s_calibration")) {
-    E_s = std::stod(*m);
-  } else {
-    const double prior = prior_E_s(def.base);
-    const double eta_cal = def.calibration_eta > 0 ? def.calibration_eta
-                           : def.in_v0()           ? 0.0
-                                                   : geometric_middle(def.eta);
-    const double v_cal = def.in_v0() ? geometric_middle(def.v0) : 0.0;
-    std::vector<std::string> tasks;
+  const int n_var = static_cast<int>(def.variants.size());
+  // 1. Calibration of E_s per variant at the largest radius (STUDY.md section 1), at
+  // eta = calibration_eta of the prior E_s. The calibrated E_s then fixes the variant's
+  // eta axis for the whole study.
+  std::vector<std::string> cal_tasks;
+  for (int var = 0; var < n_var; ++var) {
+    if (store.get_meta(calibration_meta_key(var))) continue;
+    const double prior = prior_E_s(def.variant_config(var));
     for (int j = 0; j < def.calibration_events; ++j) {
-      const EventKey k{hash, R_max, -1, def.seed + static_cast<std::uint64_t>(j)};
-      if (!store.has(k)) tasks.push_back(event_task(k, eta_cal, v_cal, prior));
+      const EventKey k{hash, var, R_max, -1, def.seed + static_cast<std::uint64_t>(j)};
+      if (!store.has(k)) cal_tasks.push_back(event_task(k, def.calibration_eta, 0.0, prior));
     }
-    run_stage("calibration", tasks, jobs, def, opt, out, put_event);
+  }
+  run_stage("calibration", cal_tasks, jobs, def, opt, out, put_event);
+  std::vector<double> E_s(static_cast<std::size_t>(n_var), 0.0);
+  const std::vector<EventRecord> stored = store.load_all();
+  for (int var = 0; var < n_var; ++var) {
+    if (auto m = store.get_meta(calibration_meta_key(var))) {
+      E_s[static_cast<std::size_t>(var)] = std::stod(*m);
+      continue;
+    }
     double ER = 0.0, NB = 0.0;
-    for (const EventRecord& e : store.load_all()) {
-      if (e.key.eta_index != -1) continue;
+    for (const EventRecord& e : stored) {
+      if (e.key.eta_index != -1 || e.key.variant != var) continue;
       ER += e.E_R;
       NB += e.broken;
     }
     if (NB == 0.0) {
-      throw std::runtime_error("the calibration broke no beam, so E_s cannot be measured: raise study.calibration_eta "
-                               "(or the study's eta or v0 values)");
+      throw std::runtime_error("the calibration of variant '" + def.variants[static_cast<std::size_t>(var)].name +
+                               "' broke no beam, so E_s cannot be measured: raise study.calibration_eta");
     }
-    E_s = ER / NB;
+    E_s[static_cast<std::size_t>(var)] = ER / NB;
     std::ostringstream s;
     s.precision(17);
-    s << E_s;
-    store.put_meta("E_s_calibration", s.str());
+    s << ER / NB;
+    store.put_meta(calibration_meta_key(var), s.str());
   }
-  out.E_s_calibration = E_s;
+  out.E_s_calibration = E_s.front();
+  out.E_s_variants = E_s;
 
-  // 2. Damage threshold per radius and seed: bisection on v0.
+  // 2. Damage threshold per variant, radius and seed: bisection on v0.
   if (def.threshold_events > 0) {
     std::vector<std::string> tasks;
-    for (double R : def.radii) {
-      for (int j = 0; j < def.threshold_events; ++j) {
-        const std::uint64_t seed = def.seed + static_cast<std::uint64_t>(j);
-        if (!store.get_meta(threshold_meta_key(R, seed))) {
-          tasks.push_back(nlohmann::json{{"kind", "threshold"}, {"R", R}, {"seed", seed}, {"E_s", E_s}}.dump());
+    for (int var = 0; var < n_var; ++var) {
+      for (double R : def.radii) {
+        for (int j = 0; j < def.threshold_events; ++j) {
+          const std::uint64_t seed = def.seed + static_cast<std::uint64_t>(j);
+          if (!store.get_meta(threshold_meta_key(R, seed, var))) {
+            tasks.push_back(nlohmann::json{{"kind", "threshold"},
+                                           {"variant", var},
+                                           {"R", R},
+                                           {"seed", seed},
+                                           {"E_s", E_s[static_cast<std::size_t>(var)]}}
+                                .dump());
+          }
         }
       }
     }
     run_stage("threshold", tasks, jobs, def, opt, out, [&](const std::string& r) {
       const nlohmann::json j = nlohmann::json::parse(r);
-      store.put_meta(threshold_meta_key(j.at("R"), j.at("seed")), r);
+      store.put_meta(threshold_meta_key(j.at("R"), j.at("seed"), j.at("variant")), r);
     });
   }
 
@@ -376,14 +428,16 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   for (auto Rit = def.radii.rbegin(); Rit != def.radii.rend(); ++Rit) {
     const double R = *Rit;
     for (int i = static_cast<int>(def.n_values()) - 1; i >= 0; --i) {
-      for (int j = 0; j < def.n_events; ++j) {
-        const EventKey k{hash, R, i, def.seed + static_cast<std::uint64_t>(j)};
-        if (store.has(k)) {
-          ++out.events_skipped;
-          continue;
+      for (int var = 0; var < n_var; ++var) {
+        for (int j = 0; j < def.events_at(static_cast<std::size_t>(i)); ++j) {
+          const EventKey k{hash, var, R, i, def.seed + static_cast<std::uint64_t>(j)};
+          if (store.has(k)) {
+            ++out.events_skipped;
+            continue;
+          }
+          const double x = grid_value(def, i), Es = E_s[static_cast<std::size_t>(var)];
+          tasks.push_back(def.in_v0() ? event_task(k, 0.0, x, Es) : event_task(k, x, 0.0, Es));
         }
-        const double x = grid_value(def, i);
-        tasks.push_back(def.in_v0() ? event_task(k, 0.0, x, E_s) : event_task(k, x, 0.0, E_s));
       }
     }
   }
@@ -402,7 +456,8 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
       const auto png = picture_path(opt.pictures_dir, R_pic, eta);
       if (!std::filesystem::exists(png)) {
         pics.push_back(
-            nlohmann::json{{"kind", "picture"}, {"R", R_pic}, {"eta", eta}, {"E_s", E_s}, {"png", png.string()}}.dump());
+            nlohmann::json{{"kind", "picture"}, {"R", R_pic}, {"eta", eta}, {"E_s", E_s.front()}, {"png", png.string()}}
+                .dump());
       }
     }
     run_stage("pictures", pics, jobs, def, opt, out, [](const std::string&) {}, true);

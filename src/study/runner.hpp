@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "fragsim/run.hpp"
 #include "study/event.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
@@ -29,7 +31,8 @@ struct StudyOptions {
 };
 
 struct StudyOutcome {
-  double E_s_calibration = 0.0;  ///< (unit: erg)
+  double E_s_calibration = 0.0;  ///< of the base configuration, variant 0 (unit: erg)
+  std::vector<double> E_s_variants;  ///< per variant (unit: erg)
   std::size_t events_run = 0, events_skipped = 0, events_failed = 0;
   std::string first_failure;     ///< message of the first failed event
 };
@@ -37,9 +40,17 @@ struct StudyOutcome {
 /// Runs what the store does not hold yet.
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt);
 
-/// One event of the study: the collision of two discs of radius R with the given seed,
-/// at speed v0 (when > 0) or at eta with v0 = eta sqrt(2 N_c E_s / M) from its own N_c, M.
+/// One event of the study: the collision of two discs of radius R with the given seed, in
+/// the configuration of key.variant, at speed v0 (when > 0) or at eta with
+/// v0 = eta sqrt(2 N_c E_s / M) from its own N_c, M (speed_for).
 EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, double v0, double E_s);
+
+/// v0 = eta sqrt(2 N_c E_s / M): the speed of each disc at control value eta (STUDY.md
+/// section 1), from the event's own beam count N_c and total mass M (unit: cm/s).
+double speed_for(double eta, std::uint32_t N_c, double M, double E_s);
+
+/// The per-event quantities of a run: the record that the store keeps.
+EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const RunConfig& cfg);
 
 /// An event as the JSON text that carries it between threads and MPI ranks, and back:
 /// event_from_json(event_to_json(e)) equals e field by field (finite doubles bit for bit).
@@ -50,8 +61,10 @@ EventRecord event_from_json(const std::string& text);
 /// its result (JSON text). Every MPI rank runs tasks through this function.
 std::string execute_study_task(const StudyDef& def, const std::string& task);
 
-/// Key of the stored damage threshold of one (R, seed) in the store's meta table.
-std::string threshold_meta_key(double R, std::uint64_t seed);
+/// Key of the stored damage threshold of one (variant, R, seed) in the store's meta table.
+std::string threshold_meta_key(double R, std::uint64_t seed, int variant = 0);
+/// Key of the calibrated E_s of a variant in the store's meta table.
+std::string calibration_meta_key(int variant = 0);
 
 /// The study's control value of every grid index (eta, or v0 for a study given in v0).
 double grid_value(const StudyDef& def, int index);

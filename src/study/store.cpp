@@ -89,6 +89,7 @@ std::string schema_sql() {
       "CREATE TABLE events (\n"
       "  id INTEGER PRIMARY KEY,\n"
       "  config_hash TEXT NOT NULL REFERENCES study(config_hash),\n"
+      "  variant INTEGER NOT NULL CHECK (variant >= 0),\n"
       "  R NOT NULL CHECK (typeof(R) = 'real'),\n"
       "  eta_index INTEGER NOT NULL,\n"
       "  seed INTEGER NOT NULL,\n";
@@ -96,7 +97,7 @@ std::string schema_sql() {
   events +=
       "  n_fragments INTEGER NOT NULL CHECK (n_fragments >= 0),\n"
       "  stored_utc TEXT NOT NULL,\n"
-      "  UNIQUE (config_hash, R, eta_index, seed)\n"
+      "  UNIQUE (config_hash, variant, R, eta_index, seed)\n"
       ");\n";
   return "CREATE TABLE study (\n"
          "  id INTEGER PRIMARY KEY CHECK (id = 1),\n"
@@ -125,13 +126,13 @@ std::string schema_sql() {
 }
 
 std::string event_columns() {
-  std::string s = "config_hash, R, eta_index, seed";
+  std::string s = "config_hash, variant, R, eta_index, seed";
   for (const EventField& f : kEventFields) s += std::string(", ") + f.column;
   return s;
 }
 
 // Seeds are int64 in SQL; ordering by (seed < 0, seed) is the uint64 order.
-constexpr const char* kEventOrder = " ORDER BY R, eta_index, seed < 0, seed";
+constexpr const char* kEventOrder = " ORDER BY variant, R, eta_index, seed < 0, seed";
 
 // ------------------------------------------------------------------ the configuration diff
 
@@ -353,7 +354,7 @@ std::string count_of(std::int64_t n, const std::string& noun) {
 std::string describe(const EventKey& k) {
   std::ostringstream s;
   s.precision(17);
-  s << "(R=" << k.R << ", eta_index=" << k.eta_index << ", seed=" << k.seed << ")";
+  s << "(variant=" << k.variant << ", R=" << k.R << ", eta_index=" << k.eta_index << ", seed=" << k.seed << ")";
   return s.str();
 }
 
@@ -552,9 +553,12 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     // events re-run), so there is no migration; a newer one may hold what this code drops.
     const std::string why =
         v < schema_version
-            ? " Its events lack fields this fragsim stores (schema 2 added the two-phase end of a run: "
-              "end rule, phase-1 state, breaks in phase 2, E_diss_relax, contained contacts), which only "
-              "re-running them can give."
+            ? std::string(" Its events lack fields this fragsim stores (") +
+                  (v < 2 ? "schema 2 added the two-phase end of a run: end rule, phase-1 state, breaks in "
+                           "phase 2, E_diss_relax, contained contacts; "
+                         : "") +
+                  "schema 3 added variants, the split of the final kinetic energy, the jets and the "
+                  "breaking modes), which only re-running them can give."
             : " It was written by a newer fragsim.";
     throw StoreError(where + " has schema version " + std::to_string(v) + ", but this fragsim (" +
                      std::string(code_version()) + ") reads schema version " +
@@ -623,7 +627,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
   I.exec("PRAGMA synchronous = NORMAL", "setting synchronous");
 
   std::string ins = "INSERT INTO events (" + event_columns() + ", n_fragments, stored_utc) VALUES (?";
-  for (std::size_t k = 1; k < 4 + std::size(kEventFields) + 2; ++k) ins += ", ?";
+  for (std::size_t k = 1; k < 5 + std::size(kEventFields) + 2; ++k) ins += ", ?";
   ins += ")";
   I.insert_event = I.prepare(ins, true);
   I.insert_fragment = I.prepare(
@@ -631,7 +635,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
       "VALUES (?, ?, ?, ?, ?, ?, ?)",
       true);
   I.has_stmt = I.prepare(
-      "SELECT 1 FROM events WHERE config_hash = ? AND R = ? AND eta_index = ? AND seed = ?", true);
+      "SELECT 1 FROM events WHERE config_hash = ? AND variant = ? AND R = ? AND eta_index = ? AND seed = ?", true);
   I.put_meta_stmt = I.prepare(
       "INSERT INTO meta (key, value, updated_utc) VALUES (?, ?, ?) "
       "ON CONFLICT (key) DO UPDATE SET value = excluded.value, updated_utc = excluded.updated_utc",
@@ -648,9 +652,10 @@ bool ResultsStore::has(const EventKey& key) {
   if (std::isnan(key.R)) return false;
   Use u(I, I.has_stmt, "looking up an event");
   u.bind(1, key.config_hash);
-  u.bind(2, key.R);
-  u.bind(3, std::int64_t{key.eta_index});
-  u.bind(4, key.seed);
+  u.bind(2, std::int64_t{key.variant});
+  u.bind(3, key.R);
+  u.bind(4, std::int64_t{key.eta_index});
+  u.bind(5, key.seed);
   return u.step();
 }
 
@@ -665,10 +670,10 @@ std::size_t ResultsStore::size() {
 std::vector<EventKey> ResultsStore::keys() {
   Impl& I = *impl_;
   std::lock_guard lock(I.mutex);
-  auto s = I.prepare(std::string("SELECT config_hash, R, eta_index, seed FROM events") + kEventOrder);
+  auto s = I.prepare(std::string("SELECT config_hash, variant, R, eta_index, seed FROM events") + kEventOrder);
   Use u(I, s, "listing events");
   std::vector<EventKey> out;
-  while (u.step()) out.push_back({u.text(0), u.real(1), static_cast<int>(u.i64(2)), u.u64(3)});
+  while (u.step()) out.push_back({u.text(0), static_cast<int>(u.i64(1)), u.real(2), static_cast<int>(u.i64(3)), u.u64(4)});
   return out;
 }
 
@@ -700,6 +705,7 @@ void ResultsStore::put(const EventRecord& r) {
       });
       int c = 1;
       u.bind(c++, r.key.config_hash);
+      u.bind(c++, std::int64_t{r.key.variant});
       u.bind(c++, r.key.R);
       u.bind(c++, std::int64_t{r.key.eta_index});
       u.bind(c++, r.key.seed);
@@ -750,8 +756,8 @@ std::vector<EventRecord> ResultsStore::load_all() {
       Use u(I, s, "reading the events");
       while (u.step()) {
         EventRecord r;
-        r.key = {u.text(1), u.real(2), static_cast<int>(u.i64(3)), u.u64(4)};
-        int c = 5;
+        r.key = {u.text(1), static_cast<int>(u.i64(2)), u.real(3), static_cast<int>(u.i64(4)), u.u64(5)};
+        int c = 6;
         for (const EventField& f : kEventFields) {
           std::visit(
               [&](auto m) {

@@ -76,7 +76,10 @@ class ResultsStore {
   ///   1: the first store.
   ///   2: the two-phase end of a run (MODEL.md section 7, revision 2): end_rule, phase1_*,
   ///      breaks_phase2, E_diss_relax, contained_contacts; and wave_time.
-  static constexpr int schema_version = 2;
+  ///   3: variants (the key gains `variant`); the energy split K_trans, K_rot, K_internal;
+  ///      the jets (jet_fragments, jet_mass, jet_K); the breaking modes (breaks_bending,
+  ///      breaks_compression).
+  static constexpr int schema_version = 3;
 
   /// Opens or creates the store at `db` for the study identified by `config_hash`
   /// (see the table at the top of this file). `busy_timeout` bounds how long any
@@ -101,7 +104,7 @@ class ResultsStore {
 
   /// Whether the event with this key is stored.
   bool has(const EventKey& key);
-  /// Keys of all stored events, ordered by (R, eta_index, seed) with seed as uint64.
+  /// Keys of all stored events, ordered by (variant, R, eta_index, seed) with seed as uint64.
   std::vector<EventKey> keys();
   /// Number of stored events.
   std::size_t size();
@@ -111,7 +114,7 @@ class ResultsStore {
   /// when key.config_hash is not the store's, or when key.R is NaN.
   void put(const EventRecord& record);
 
-  /// Every stored event, ordered by (R, eta_index, seed as uint64), fragments by
+  /// Every stored event, ordered by (variant, R, eta_index, seed as uint64), fragments by
   /// rank (the order given to put()).
   std::vector<EventRecord> load_all();
 

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -81,7 +82,7 @@ double read_double(const toml::table& t, const std::string& key, double def, dou
 
 const char* kStudyKeys[] = {"name",           "radii",         "eta",         "v0",          "n_events",
                             "seed",           "calibration_events", "calibration_eta", "threshold_events",
-                            "threshold_tol",  "picture_eta",   "picture_R"};
+                            "threshold_tol",  "picture_eta",   "picture_R",   "vary"};
 
 /// The shortest text that reads back to the same double ("0.15", not "0.14999999999999999").
 std::string num(double x) {
@@ -98,7 +99,53 @@ std::string list_text(const std::vector<double>& v) {
   return s + "]";
 }
 
+/// One value of a [study.vary] list as TOML text, for apply_overrides.
+std::string value_text(const toml::node& v, const std::string& what) {
+  if (auto d = v.value_exact<double>()) return num(*d);
+  if (auto i = v.value_exact<std::int64_t>()) return std::to_string(*i);
+  if (auto b = v.value_exact<bool>()) return *b ? "true" : "false";
+  if (auto t = v.value_exact<std::string>()) return "\"" + *t + "\"";
+  throw ConfigError(what + " holds a value that is not a number, boolean or string.");
+}
+
+/// Walks [study.vary] (dotted keys nest tables: material.t_eps = [...] is vary.material.t_eps)
+/// and appends one variant per listed value.
+void read_vary(const toml::table& t, const std::string& prefix, const StudyDef& s, std::vector<Variant>& out,
+               const std::string& origin) {
+  for (const auto& [k, node] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = node.as_table()) {
+      read_vary(*sub, key, s, out, origin);
+      continue;
+    }
+    const std::string what = origin + ": study.vary." + key;
+    const toml::array* a = node.as_array();
+    if (!a || a->empty())
+      throw ConfigError(what + " must be a non-empty list of values, e.g. \"material.t_theta_deg\" = [1.0, 16.0].");
+    if (key.rfind("collision.", 0) == 0 &&
+        (key == "collision.R_A" || key == "collision.R_B" || key == "collision.v0" || key == "collision.seed"))
+      throw ConfigError(what + " is set by the study grid (study.radii, study.eta or study.v0, study.seed); vary "
+                               "another key.");
+    for (const toml::node& v : *a) {
+      const std::string set = key + "=" + value_text(v, what);
+      RunConfig probe = s.base;
+      try {
+        apply_overrides(probe, {set});
+      } catch (const ConfigError& e) {
+        throw ConfigError(what + ": " + e.what());
+      }
+      out.push_back(Variant{key + " = " + value_text(v, what), {set}});
+    }
+  }
+}
+
 }  // namespace
+
+RunConfig StudyDef::variant_config(int variant) const {
+  RunConfig c = base;
+  apply_overrides(c, variants.at(static_cast<std::size_t>(variant)).overrides);
+  return c;
+}
 
 StudyDef parse_study(const std::string& text, const std::string& origin) {
   StudyDef s;
@@ -142,13 +189,33 @@ StudyDef parse_study(const std::string& text, const std::string& origin) {
   }
   check_increasing(s.eta, origin, "eta", "-");
   check_increasing(s.v0, origin, "v0", "cm/s");
-  s.n_events = static_cast<int>(read_int(*st, "n_events", 3, 1, origin));
+  if (const toml::array* ne = (*st)["n_events"].as_array()) {
+    if (ne->size() != s.n_values())
+      throw ConfigError(where(origin, "n_events") + " lists " + std::to_string(ne->size()) + " counts but the grid has " +
+                        std::to_string(s.n_values()) + " values of " + (s.in_v0() ? "v0" : "eta") +
+                        ": give one count per value, or a single integer.");
+    for (const toml::node& n : *ne) {
+      const auto v = n.value_exact<std::int64_t>();
+      if (!v || *v < 1)
+        throw ConfigError(where(origin, "n_events") + " must hold integers >= 1 (events per grid value), e.g. [3, 8, 3].");
+      s.n_events_at.push_back(static_cast<int>(*v));
+    }
+    s.n_events = *std::max_element(s.n_events_at.begin(), s.n_events_at.end());
+  } else {
+    s.n_events = static_cast<int>(read_int(*st, "n_events", 3, 1, origin));
+  }
   s.seed = static_cast<std::uint64_t>(read_int(*st, "seed", 1, 0, origin));
   s.calibration_events = static_cast<int>(read_int(*st, "calibration_events", 3, 1, origin));
-  s.calibration_eta = read_double(*st, "calibration_eta", 0.0, 0.0, false, INFINITY, origin);
+  s.calibration_eta = read_double(*st, "calibration_eta", kCalibrationEta, 0.0, true, INFINITY, origin);
   s.threshold_events = static_cast<int>(read_int(*st, "threshold_events", 3, 0, origin));
   s.threshold_tol = read_double(*st, "threshold_tol", 0.02, 0.0, true, 1.0, origin);
   s.picture_R = read_double(*st, "picture_R", 20.0, 0.0, true, INFINITY, origin);
+  if (const toml::node* v = st->get("vary")) {
+    const toml::table* vt = v->as_table();
+    if (!vt) throw ConfigError(origin + ": study.vary must be a table of key = list of values, e.g. [study.vary] "
+                                        "\"material.t_theta_deg\" = [1.0, 16.0].");
+    read_vary(*vt, "", s, s.variants, origin);
+  }
   return s;
 }
 
@@ -160,7 +227,7 @@ StudyDef load_study(const std::filesystem::path& path) {
   return parse_study(ss.str(), path.string());
 }
 
-std::vector<std::string> study_preset_names() { return {"quick", "paper"}; }
+std::vector<std::string> study_preset_names() { return {"quick", "sizes", "paper"}; }
 
 StudyDef study_preset(const std::string& name) {
   if (name == "quick") {
@@ -193,6 +260,22 @@ picture_R = 20.0
 )";
     return parse_study(text, "preset paper");
   }
+  if (name == "sizes") {
+    // The transition at R = 10, 15 and 20 cm, 8 events per value near it: about 40 minutes
+    // on two cores (docs/STUDY.md section 8; docs/results/sizes/).
+    std::string text = R"([study]
+name = "sizes"
+radii = [10.0, 15.0, 20.0]
+eta = [0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5]
+n_events = [3, 3, 3, 4, 8, 8, 8, 8, 8, 8, 8, 4, 3, 3, 3]
+seed = 1
+calibration_events = 3
+threshold_events = 3
+picture_eta = [0.09, 0.2, 0.3, 0.5]
+picture_R = 20.0
+)";
+    return parse_study(text, "preset sizes");
+  }
   std::string m = "unknown preset '" + name + "'. Known presets:";
   for (const auto& p : study_preset_names()) m += " " + p;
   throw ConfigError(m + ".");
@@ -208,7 +291,13 @@ std::string study_to_toml(const StudyDef& s) {
   } else {
     o << "eta = " << list_text(s.eta) << "\n";
   }
-  o << "n_events = " << s.n_events << "\n";
+  if (s.n_events_at.empty()) {
+    o << "n_events = " << s.n_events << "\n";
+  } else {
+    o << "n_events = [";
+    for (std::size_t k = 0; k < s.n_events_at.size(); ++k) o << (k ? ", " : "") << s.n_events_at[k];
+    o << "]\n";
+  }
   o << "seed = " << s.seed << "\n";
   o << "calibration_events = " << s.calibration_events << "\n";
   o << "calibration_eta = " << num(s.calibration_eta) << "\n";
@@ -216,6 +305,26 @@ std::string study_to_toml(const StudyDef& s) {
   o << "threshold_tol = " << num(s.threshold_tol) << "\n";
   o << "picture_eta = " << list_text(s.picture_eta) << "\n";
   o << "picture_R = " << num(s.picture_R) << "\n\n";
+  if (s.variants.size() > 1) {
+    // Variant k > 0 is one key at one value; consecutive variants of one key form its list.
+    o << "[study.vary]\n";
+    std::string key, values;
+    auto flush = [&] {
+      if (!key.empty()) o << '"' << key << "\" = [" << values << "]\n";
+    };
+    for (std::size_t k = 1; k < s.variants.size(); ++k) {
+      const std::string& set = s.variants[k].overrides.at(0);
+      const std::string kk = set.substr(0, set.find('=')), v = set.substr(set.find('=') + 1);
+      if (kk != key) {
+        flush();
+        key = kk;
+        values.clear();
+      }
+      values += (values.empty() ? "" : ", ") + v;
+    }
+    flush();
+    o << "\n";
+  }
   // The run configuration without the per-event collision keys.
   std::istringstream base(config_to_toml(s.base));
   std::string line, section;

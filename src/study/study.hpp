@@ -12,32 +12,57 @@
 
 namespace fragsim {
 
+/// One configuration of a study's [study.vary] axis: the base configuration with some
+/// keys changed. Variant 0 of every study is the base itself.
+struct Variant {
+  std::string name = "base";               ///< "base", or "section.key = value"
+  std::vector<std::string> overrides;      ///< "section.key=value" in TOML syntax (apply_overrides)
+};
+
+/// The material's calibration point (STUDY.md section 1, revision 2): E_s is measured at
+/// this eta, for every study of the material, and then fixes the eta axis.
+inline constexpr double kCalibrationEta = 1.0;
+
 struct StudyDef {
   std::string name = "study";          ///< used for the default output folder
   std::vector<double> radii{10.0};     ///< disc radii, both discs equal (unit: cm, each > 0)
   std::vector<double> eta;             ///< control values, strictly increasing (unit: -, > 0)
   std::vector<double> v0;              ///< or impact speeds instead of eta, strictly increasing (unit: cm/s, > 0)
   int n_events = 3;                    ///< events per (R, eta) (unit: -, >= 1)
+  /// Or events per grid value, parallel to eta (or v0): n_events = [3, 8, 8, 3] in the file,
+  /// for more events near the transition. Empty: n_events at every value.
+  std::vector<int> n_events_at;
   std::uint64_t seed = 1;              ///< event j of every grid point has seed + j (unit: -, >= 0)
   int calibration_events = 3;          ///< events of the E_s calibration at the largest R (unit: -, >= 1)
-  double calibration_eta = 0.0;        ///< eta of the calibration (unit: -, >= 0; 0 means the geometric middle of eta)
+  double calibration_eta = kCalibrationEta;  ///< eta of the calibration, at the prior E_s (unit: -, > 0)
   int threshold_events = 3;            ///< events per R of the damage-threshold search (unit: -, >= 0; 0 means skip)
   double threshold_tol = 0.02;         ///< relative tolerance on v0 of the bisection (unit: -, 0 < tol < 1)
   std::vector<double> picture_eta{0.09, 0.2, 0.3, 0.5};  ///< final-state pictures at R = picture_R (unit: -)
   double picture_R = 20.0;             ///< radius of the pictures; the nearest study radius is used (unit: cm)
   RunConfig base;                      ///< material, lattice, run settings; collision R, v0, seed set per event
+  /// [study.vary]: variant 0 is the base; then one variant per value of each varied key,
+  /// one key at a time, keys in alphabetical order. Each has its own calibration and eta axis.
+  std::vector<Variant> variants{Variant{}};
+
+  /// The run configuration of a variant (the base with its overrides applied).
+  [[nodiscard]] RunConfig variant_config(int variant) const;
 
   [[nodiscard]] bool in_v0() const { return !v0.empty(); }
   [[nodiscard]] std::size_t n_values() const { return in_v0() ? v0.size() : eta.size(); }
+  /// Events at grid value i.
+  [[nodiscard]] int events_at(std::size_t i) const { return n_events_at.empty() ? n_events : n_events_at.at(i); }
   [[nodiscard]] std::size_t n_grid_events() const {
-    return radii.size() * n_values() * static_cast<std::size_t>(n_events);
+    std::size_t per_R = 0;
+    for (std::size_t i = 0; i < n_values(); ++i) per_R += static_cast<std::size_t>(events_at(i));
+    return variants.size() * radii.size() * per_R;
   }
 };
 
 /// Parses a study file; errors are ConfigError naming the key, value and range.
 StudyDef parse_study(const std::string& toml_text, const std::string& origin);
 StudyDef load_study(const std::filesystem::path& path);
-/// The built-in presets: "quick" and "paper" (STUDY.md section 8). Unknown: ConfigError.
+/// The built-in presets: "quick", "sizes", "paper" and "sensitivity" (STUDY.md section 8).
+/// Unknown: ConfigError.
 StudyDef study_preset(const std::string& name);
 std::vector<std::string> study_preset_names();
 /// The study as TOML text (every key, after defaults); parse_study reads it back.

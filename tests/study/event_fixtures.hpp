@@ -17,9 +17,9 @@ inline const std::string kFixtureHash = "hash-a";
 /// A deterministic event, its fields of distinct values (so that a field stored under
 /// another's name shows), most depending on `i`, with `n_frag` fragments.
 inline EventRecord make_event(std::uint64_t i, std::size_t n_frag, double R = 10.0, int eta_index = 0,
-                              const std::string& hash = kFixtureHash) {
+                              const std::string& hash = kFixtureHash, int variant = 0) {
   EventRecord r;
-  r.key = {hash, R, eta_index, i};
+  r.key = {hash, variant, R, eta_index, i};
   const double x = static_cast<double>(i);
   r.eta_nominal = 0.1 + x / 7.0;
   r.v0 = 1234.5 + x / 3.0;
@@ -51,6 +51,14 @@ inline EventRecord make_event(std::uint64_t i, std::size_t n_frag, double R = 10
   r.phase1_fragments = static_cast<std::uint32_t>(200 + 3 * i);
   r.breaks_phase2 = static_cast<std::uint32_t>(300 + 2 * i);
   r.contained_contacts = 1'000'000'000'000 + 13 * i;
+  r.K_trans = r.K / 3.0;
+  r.K_rot = r.K / 5.0 + 1e-7 * x;
+  r.K_internal = r.K / 11.0 - 2e-9;
+  r.jet_fragments = static_cast<std::uint32_t>(400 + 7 * i);
+  r.jet_mass = 0.75 + x / 13.0;
+  r.jet_K = r.E_0 / 17.0;
+  r.breaks_bending = static_cast<std::uint32_t>(500 + 11 * i);
+  r.breaks_compression = static_cast<std::uint32_t>(600 + 17 * i);
   for (std::size_t k = 0; k < n_frag; ++k) {
     const double y = static_cast<double>(k);
     r.fragments.push_back({static_cast<int>(k % 2), 10.0 / (y + 1.0) + x,
@@ -75,6 +83,7 @@ inline void expect_same_double(double a, double b, const char* what) {
 /// table must make a round trip through the store or the JSON fail here.
 inline void expect_same(const EventRecord& a, const EventRecord& b) {
   EXPECT_EQ(a.key.config_hash, b.key.config_hash);
+  EXPECT_EQ(a.key.variant, b.key.variant);
   expect_same_double(a.key.R, b.key.R, "R");
   EXPECT_EQ(a.key.eta_index, b.key.eta_index);
   EXPECT_EQ(a.key.seed, b.key.seed);
@@ -109,6 +118,14 @@ inline void expect_same(const EventRecord& a, const EventRecord& b) {
   EXPECT_EQ(a.phase1_fragments, b.phase1_fragments);
   EXPECT_EQ(a.breaks_phase2, b.breaks_phase2);
   EXPECT_EQ(a.contained_contacts, b.contained_contacts);
+  expect_same_double(a.K_trans, b.K_trans, "K_trans");
+  expect_same_double(a.K_rot, b.K_rot, "K_rot");
+  expect_same_double(a.K_internal, b.K_internal, "K_internal");
+  EXPECT_EQ(a.jet_fragments, b.jet_fragments);
+  expect_same_double(a.jet_mass, b.jet_mass, "jet_mass");
+  expect_same_double(a.jet_K, b.jet_K, "jet_K");
+  EXPECT_EQ(a.breaks_bending, b.breaks_bending);
+  EXPECT_EQ(a.breaks_compression, b.breaks_compression);
   ASSERT_EQ(a.fragments.size(), b.fragments.size());
   for (std::size_t k = 0; k < a.fragments.size(); ++k) {
     const auto &fa = a.fragments[k], &fb = b.fragments[k];

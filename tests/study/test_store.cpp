@@ -412,10 +412,11 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
   std::string msg = expect_refused_unchanged(kHash, kText, false);
   EXPECT_NE(msg.find("another application"), std::string::npos) << msg;
 
-  // A store of the previous schema (version 1, before the two-phase end of a run) and
-  // one of a newer fragsim: refused, unchanged, saying what to do.
-  static_assert(ResultsStore::schema_version == 2);
-  for (const int v : {1, 3}) {
+  // Stores of the previous schemas (1: before the two-phase end of a run; 2: before
+  // variants and the energy split) and one of a newer fragsim: refused, unchanged,
+  // saying what to do.
+  static_assert(ResultsStore::schema_version == 3);
+  for (const int v : {1, 2, 4}) {
     SCOPED_TRACE("user_version " + std::to_string(v));
     fs::remove(db_);
     fill(1, 1);
@@ -425,11 +426,12 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
     }
     msg = expect_refused_unchanged(kHash, kText, false);
     EXPECT_NE(msg.find("has schema version " + std::to_string(v)), std::string::npos) << msg;
-    EXPECT_NE(msg.find("reads schema version 2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("reads schema version 3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("0.1.0"), std::string::npos) << msg;  // which fragsim wrote it
     EXPECT_NE(msg.find("pass another --db path"), std::string::npos) << msg;
     EXPECT_NE(msg.find("--new-study"), std::string::npos) << msg;
     EXPECT_EQ(msg.find("two-phase end") != std::string::npos, v == 1) << msg;
+    EXPECT_EQ(msg.find("schema 3 added variants") != std::string::npos, v < 3) << msg;
     // open_existing (fragsim analyze, report) refuses it the same way.
     const std::string again = store_error([&] { ResultsStore::open_existing(db_); });
     EXPECT_NE(again.find("has schema version " + std::to_string(v)), std::string::npos) << again;

@@ -1,5 +1,6 @@
 // Studies: bad input is refused before anything runs; results do not depend on the
 // number of workers; a killed study resumes to exactly the events of an uninterrupted one.
+#include <algorithm>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -68,11 +69,87 @@ TEST(StudyDef, PresetsParseAndRoundTrip) {
     const StudyDef s = study_preset(name);
     const StudyDef back = parse_study(study_to_toml(s), "round trip");
     EXPECT_EQ(study_hash(s), study_hash(back)) << name;
-    EXPECT_GE(s.n_values(), 19u);
+    EXPECT_GE(s.n_values(), 15u) << name;
   }
   const StudyDef paper = study_preset("paper");
   EXPECT_EQ(paper.radii, (std::vector<double>{10, 15, 20, 25, 30}));
   EXPECT_EQ(paper.n_events, 10);
+  // The sizes study: at least 8 events at every value between 0.5 and 0.8.
+  const StudyDef sizes = study_preset("sizes");
+  EXPECT_EQ(sizes.radii, (std::vector<double>{10, 15, 20}));
+  ASSERT_EQ(sizes.n_events_at.size(), sizes.eta.size());
+  for (std::size_t i = 0; i < sizes.eta.size(); ++i) {
+    if (sizes.eta[i] >= 0.5 && sizes.eta[i] <= 0.8) {
+      EXPECT_GE(sizes.events_at(i), 8) << "eta " << sizes.eta[i];
+    }
+  }
+}
+
+TEST(StudyDef, VaryMakesOneVariantPerValueAndRoundTrips) {
+  const std::string text = R"([study]
+radii = [3.0]
+eta = [0.5, 1.0]
+n_events = [1, 2]
+[study.vary]
+"material.t_theta_deg" = [2.0, 8.0]
+lattice.xi = [0.5]
+material.contact = ["kh"]
+)";
+  const StudyDef s = parse_study(text, "vary.toml");
+  ASSERT_EQ(s.variants.size(), 5u);
+  EXPECT_EQ(s.variants[0].name, "base");
+  EXPECT_TRUE(s.variants[0].overrides.empty());
+  std::vector<std::string> names;
+  for (const Variant& v : s.variants) names.push_back(v.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "material.t_theta_deg = 8.0"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "lattice.xi = 0.5"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "material.contact = \"kh\""), names.end());
+  // Each variant changes its key and only it.
+  for (std::size_t k = 1; k < s.variants.size(); ++k) {
+    const RunConfig c = s.variant_config(static_cast<int>(k));
+    const std::string& n = s.variants[k].name;
+    if (n == "material.t_theta_deg = 8.0") {
+      EXPECT_EQ(c.material.t_theta_deg, 8.0);
+      EXPECT_EQ(c.lattice.xi, s.base.lattice.xi);
+    }
+    if (n == "lattice.xi = 0.5") {
+      EXPECT_EQ(c.lattice.xi, 0.5);
+      EXPECT_EQ(c.material.t_theta_deg, s.base.material.t_theta_deg);
+    }
+  }
+  EXPECT_EQ(s.events_at(0), 1);
+  EXPECT_EQ(s.events_at(1), 2);
+  EXPECT_EQ(s.n_grid_events(), 5u * 3u);
+  const StudyDef back = parse_study(study_to_toml(s), "round trip");
+  EXPECT_EQ(study_hash(back), study_hash(s));
+  ASSERT_EQ(back.variants.size(), s.variants.size());
+  for (std::size_t k = 0; k < s.variants.size(); ++k) EXPECT_EQ(back.variants[k].overrides, s.variants[k].overrides);
+  // A different variant list is a different study.
+  const StudyDef fewer = parse_study(R"([study]
+radii = [3.0]
+eta = [0.5, 1.0]
+n_events = [1, 2]
+[study.vary]
+"material.t_theta_deg" = [2.0]
+)", "fewer.toml");
+  EXPECT_NE(study_hash(fewer), study_hash(s));
+}
+
+TEST(StudyDef, BadVaryAndEventListsNameTheKey) {
+  auto msg = [](const std::string& extra) {
+    try {
+      parse_study("[study]\nradii = [3.0]\neta = [0.5, 1.0]\n" + extra, "bad.toml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg("n_events = [1, 2, 3]\n").find("n_events lists 3 counts but the grid has 2"), std::string::npos);
+  EXPECT_NE(msg("n_events = [1, 0]\n").find("integers >= 1"), std::string::npos);
+  EXPECT_NE(msg("[study.vary]\n\"material.t_eps\" = [-1.0]\n").find("study.vary.material.t_eps"), std::string::npos);
+  EXPECT_NE(msg("[study.vary]\n\"material.nope\" = [1.0]\n").find("unknown key material.nope"), std::string::npos);
+  EXPECT_NE(msg("[study.vary]\n\"collision.R_A\" = [1.0]\n").find("set by the study grid"), std::string::npos);
+  EXPECT_NE(msg("[study.vary]\n\"material.t_eps\" = []\n").find("non-empty list"), std::string::npos);
 }
 
 /// Events with wall-clock fields cleared, for comparisons.
