@@ -21,7 +21,12 @@ std::vector<Event> events_from_records(std::span<const EventRecord> records, std
     e.E_R = r.E_R;
     e.M_tot = r.M_tot;
     e.fragments.reserve(r.fragments.size());
-    for (const EventFragment& f : r.fragments) e.fragments.push_back(Piece{f.body, f.mass});
+    double polygons = 0.0;
+    for (const EventFragment& f : r.fragments) {
+      e.fragments.push_back(Piece{f.body, f.mass});
+      polygons += f.polygons;
+    }
+    if (polygons > 0.0) e.unit_mass = r.M_tot / polygons;
     out.push_back(std::move(e));
   }
   return out;

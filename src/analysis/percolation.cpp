@@ -40,6 +40,7 @@ Event percolation_event(int L, double p, int point, std::uint64_t seed, std::uin
   e.point = point;
   e.eta = 1.0 - p;
   e.M_tot = static_cast<double>(L) * L;
+  e.unit_mass = 1.0;  // one site
   const std::vector<std::uint32_t> c = bond_percolation_clusters(L, p, seed, index);
   e.fragments.reserve(c.size());
   for (std::uint32_t s : c) e.fragments.push_back(Piece{0, static_cast<double>(s)});

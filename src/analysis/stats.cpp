@@ -77,9 +77,13 @@ EventStats event_stats(const Event& e) {
   s.M = m.M;
   if (e.fragments.size() > m.excluded && m.M[1] > 0.0) s.mean_size = m.M[2] / m.M[1];
   s.n_pieces = e.fragments.size();
+  std::vector<int> bodies;
   for (const Piece& p : e.fragments) {
     if (!(s.m_min <= p.mass)) s.m_min = p.mass;  // also replaces the initial NaN
+    if (std::find(bodies.begin(), bodies.end(), p.body) == bodies.end()) bodies.push_back(p.body);
   }
+  s.unit_mass = e.unit_mass;
+  if (!bodies.empty() && e.M_tot > 0.0) s.body_mass = e.M_tot / static_cast<double>(bodies.size());
   return s;
 }
 
@@ -150,8 +154,13 @@ std::vector<Series> SeriesBuilder::finish() const {
     s.R = R;
     s.mass_quantum = quantum_;
     std::vector<std::pair<GridPoint, PooledMasses>> pts;
+    std::vector<double> units, bodies;
     for (const Acc& a : acc_) {
       if (a.R != R) continue;
+      for (const EventStats& e : a.events) {
+        units.push_back(e.unit_mass);
+        bodies.push_back(e.body_mass);
+      }
       GridPoint g;
       g.index = a.point;
       g.events = a.events;
@@ -171,6 +180,8 @@ std::vector<Series> SeriesBuilder::finish() const {
       s.points.push_back(std::move(g));
       s.pooled.push_back(std::move(pm));
     }
+    s.unit_mass = mean_se(units).value;
+    s.body_mass = mean_se(bodies).value;
     out.push_back(std::move(s));
   }
   return out;
@@ -493,11 +504,11 @@ ExponentFit fit_gamma(std::span<const PointSummary> s, double eta_c, const Analy
   return finish_fit(std::move(f), -1.0, p);
 }
 
-ExponentFit fit_tau(const LogHistogram& F, const AnalysisParams& p) {
+ExponentFit fit_tau(const LogHistogram& F, double m_lo, double m_hi, const AnalysisParams& p) {
   ExponentFit f;
-  const double decades = std::log10(F.m_max / F.m_min);
-  f.window_lo = F.m_min * std::pow(10.0, p.tau_lo * decades);
-  f.window_hi = F.m_min * std::pow(10.0, p.tau_hi * decades);
+  f.window_lo = m_lo;
+  f.window_hi = m_hi;
+  if (!(m_lo > 0.0) || !(m_hi > m_lo)) return f;
   for (std::size_t i = 0; i < F.centre.size(); ++i) {
     if (F.centre[i] < f.window_lo || F.centre[i] > f.window_hi || F.count[i] == 0 || !(F.F[i] > 0.0)) continue;
     f.x.push_back(std::log(F.centre[i]));
@@ -558,17 +569,29 @@ SeriesAnalysis analyse(const Series& s, const AnalysisParams& p) {
       if (std::fabs(s.points[i].eta - a.eta_c) < std::fabs(s.points[a.tau_point].eta - a.eta_c)) a.tau_point = i;
     }
     if (a.tau_point < s.pooled.size()) a.F_c = log_histogram(s.pooled[a.tau_point], p.bins_per_decade, s.mass_quantum);
-    a.tau = fit_tau(a.F_c, p);
-  }
-
-  // Moment scatter, threshold in units of the smallest piece of the series.
-  double m_min = kNaN;
-  for (const GridPoint& g : s.points) {
-    for (const EventStats& e : g.events) {
-      if (!(m_min <= e.m_min)) m_min = e.m_min;
+    std::vector<double> m32;
+    for (const EventStats& e : s.points[a.tau_point].events) m32.push_back(e.M[2] > 0.0 ? e.M[3] / e.M[2] : kNaN);
+    a.tau_cutoff_mass = mean_se(m32).value;
+    a.tau = fit_tau(a.F_c, p.tau_lo_units * s.unit_mass, p.tau_hi_cutoff * a.tau_cutoff_mass, p);
+    for (double lo : p.tau_lo_scan) {
+      for (double hi : p.tau_hi_scan) {
+        a.tau_scan.push_back({lo, hi, fit_tau(a.F_c, lo * s.unit_mass, hi * a.tau_cutoff_mass, p)});
+      }
     }
   }
-  const double threshold = p.scatter_min_size * m_min;
+
+  // Moment scatter: the events whose M_2 / M_1 is a fraction of the largest one.
+  for (const GridPoint& g : s.points) {
+    for (const EventStats& e : g.events) {
+      if (e.mean_size && !(a.max_mean_size >= *e.mean_size)) a.max_mean_size = *e.mean_size;
+    }
+  }
+  const double threshold = p.scatter_fraction * a.max_mean_size;
+  a.scatter_threshold = threshold;
+  for (double fr : p.scatter_scan) {
+    const double th = fr * a.max_mean_size;
+    a.scatter_scan.push_back({fr, th, fit_moment_scatter(s.points, 3, th, p), fit_moment_scatter(s.points, 5, th, p)});
+  }
   auto scatter = [&](int k) {
     MomentScatter m;
     m.k = k;

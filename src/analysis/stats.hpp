@@ -46,6 +46,7 @@ struct Event {
   double E_0 = kNaN;     ///< impact energy; NaN when the system has none (percolation)
   double E_R = kNaN;     ///< released energy
   double M_tot = 0.0;    ///< total mass of the bodies (same unit as the piece masses)
+  double unit_mass = kNaN;  ///< mean mass of one lattice element: a polygon (M_tot / polygons), a site (1)
   std::vector<Piece> fragments;
 };
 
@@ -78,6 +79,8 @@ struct EventStats {
   std::optional<double> mean_size;     ///< M_2 / M_1; empty when no piece is left after the exclusion
   std::size_t n_pieces = 0;
   double m_min = kNaN;                 ///< smallest piece mass (NaN for an event without pieces)
+  double unit_mass = kNaN;             ///< Event::unit_mass
+  double body_mass = kNaN;             ///< M_tot / (number of body ids among the pieces)
 };
 EventStats event_stats(const Event& e);
 
@@ -127,6 +130,8 @@ struct Series {
   double mass_quantum = 0.0;
   std::vector<GridPoint> points;
   std::vector<PooledMasses> pooled;  ///< parallel to points
+  double unit_mass = kNaN;           ///< mean over the events of EventStats::unit_mass
+  double body_mass = kNaN;           ///< mean over the events of EventStats::body_mass
 };
 
 /// Accumulates events into series without keeping their piece lists (so very many
@@ -253,17 +258,28 @@ struct AnalysisParams {
   /// [gamma_t_min, gamma_t_max] (dimensionless): near eta_c only.
   double gamma_t_min = 0.04;
   double gamma_t_max = 0.40;
-  /// tau window: bins of F(m; eta_c) whose centre lies in
-  /// [m_min D^tau_lo, m_min D^tau_hi], D = m_max / m_min, m_min and m_max the smallest
-  /// and largest pooled mass at that grid point: fractions of the decades between the
-  /// two (dimensionless). The lower cut leaves out the pieces of a few polygons (lattice
-  /// scale), the upper one the bump of the finite-size cut-off. Over the three decades
-  /// of a 20 cm disc at a = 1 cm this is about 3 to 30 smallest masses.
-  double tau_lo = 0.15;
-  double tau_hi = 0.50;
-  /// Moment scatter: events with M_2 / M_1 >= scatter_min_size * (smallest piece mass
-  /// of the series) (dimensionless factor).
-  double scatter_min_size = 4.0;
+  /// tau window (STUDY.md section 4, revision 2), set from the distribution itself: bins
+  /// of F(m; eta_c) whose centre lies in [tau_lo_units u, tau_hi_cutoff m_xi].
+  /// - u is the mean mass of one polygon (Series::unit_mass): single polygons reach
+  ///   about 2 u, so the lower edge lies above the single-polygon peak.
+  /// - m_xi = < M_3 / M_2 > over the events of that grid point (moments without the
+  ///   largest piece of each body) is the finite-size cut-off mass: for
+  ///   n(m) ~ m^-tau f(m / m_xi), M_3 / M_2 is proportional to m_xi. The fraction keeps
+  ///   the upper edge below the bump that precedes the cut-off.
+  /// On bond percolation at p_c (L = 256, tests/analysis/test_percolation.cpp) the local
+  /// slope falls from 2.03 at [4, 200] sites to 1.91 at [4, 6400]; m_xi is about 5400
+  /// sites there, and the default edges give [4, 540].
+  double tau_lo_units = 4.0;
+  double tau_hi_cutoff = 0.1;
+  /// The edges tried for the table of tau against its window (same units).
+  std::vector<double> tau_lo_scan{2.0, 4.0, 8.0};
+  std::vector<double> tau_hi_scan{0.05, 0.1, 0.2};
+  /// Moment scatter (STUDY.md section 4, revision 2): the events whose M_2 / M_1 is at
+  /// least scatter_fraction times the largest M_2 / M_1 of the series (dimensionless):
+  /// the near-critical events, for which the moment relations hold.
+  double scatter_fraction = 0.1;
+  /// The fractions tried for the table of the slopes against the threshold.
+  std::vector<double> scatter_scan{0.02, 0.05, 0.1, 0.2, 0.3, 0.5};
   /// A fit with fewer points than this is not made (its slope is NaN).
   std::size_t min_fit_points = 3;
 };
@@ -287,6 +303,19 @@ struct CriticalPoint {
   double boot_mean = kNaN, boot_sd = kNaN;
 };
 
+/// tau with one choice of window edges.
+struct TauWindow {
+  double lo_units = kNaN, hi_cutoff = kNaN;   ///< the edges, in polygon masses and in cut-off masses m_xi
+  ExponentFit fit;
+};
+
+/// The moment-scatter slopes with one threshold.
+struct ScatterThreshold {
+  double fraction = kNaN;                     ///< of the largest M_2 / M_1 of the series
+  double threshold = kNaN;                    ///< M_2 / M_1 (mass unit)
+  ExponentFit fit3, fit5;
+};
+
 struct MomentScatter {
   int k = 0;
   ExponentFit fit;                 ///< value = mu_k / mu_2
@@ -305,6 +334,11 @@ struct SeriesAnalysis {
   std::size_t tau_point = 0;       ///< index of the grid point nearest eta_c, where F is taken
   LogHistogram F_c;                ///< F(m) at that point
   MomentScatter scatter3, scatter5;
+  double max_mean_size = kNaN;     ///< largest M_2 / M_1 of any event of the series
+  double scatter_threshold = kNaN; ///< scatter_fraction * max_mean_size
+  double tau_cutoff_mass = kNaN;   ///< m_xi = < M_3 / M_2 > at the grid point of F_c
+  std::vector<TauWindow> tau_scan;         ///< tau for every pair of tau_lo_scan x tau_hi_scan
+  std::vector<ScatterThreshold> scatter_scan;  ///< the slopes for every scatter_scan fraction
 };
 
 /// eta_c from a summary column (by default < eps_R > or < M_2 / M_1 >).
@@ -313,8 +347,9 @@ ParabolaMax critical_point(std::span<const PointSummary> s, CriticalFrom from, i
 ExponentFit fit_beta(std::span<const PointSummary> s, double eta_c, const AnalysisParams& p);
 /// gamma: minus the slope of log <M_2 / M_1> against log(eta - eta_c), eta > eta_c in the window.
 ExponentFit fit_gamma(std::span<const PointSummary> s, double eta_c, const AnalysisParams& p);
-/// tau: minus the slope of log F against log m in [m_min D^tau_lo, m_min D^tau_hi].
-ExponentFit fit_tau(const LogHistogram& F, const AnalysisParams& p);
+/// tau: minus the slope of log F against log m over the bins whose centre lies in
+/// [m_lo, m_hi] (empty bins are left out).
+ExponentFit fit_tau(const LogHistogram& F, double m_lo, double m_hi, const AnalysisParams& p);
 /// mu_k / mu_2: slope of log(M_k / M_1) against log(M_2 / M_1) over the events of all
 /// points with M_2 / M_1 >= threshold.
 ExponentFit fit_moment_scatter(std::span<const GridPoint> points, int k, double threshold, const AnalysisParams& p);

@@ -10,6 +10,7 @@
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
 #include "io/config.hpp"
+#include "study/event_fields.hpp"
 #include "study/runner.hpp"
 #include "study/study.hpp"
 
@@ -59,19 +60,8 @@ json fit_json(const an::ExponentFit& f, double sign, double window_scale) {
           {"n", f.n()}};
 }
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? NAN : s / static_cast<double>(v.size());
-}
-
-double se_of(const std::vector<double>& v) {
-  if (v.size() < 2) return NAN;
-  const double m = mean_of(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
-}
+double mean_of(const std::vector<double>& v) { return an::mean_se(v).value; }
+double se_of(const std::vector<double>& v) { return an::mean_se(v).se; }
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -81,6 +71,132 @@ double median_of(std::vector<double> v) {
 }
 
 json or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// The error of a fit as the report quotes it: the bootstrap standard deviation when
+/// there is one, else the fit's standard error.
+double fit_error(const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; }
+
+/// The index of the grid point whose eta is nearest x (0 for an empty list).
+std::size_t nearest_point(const std::vector<an::PointSummary>& pts, double x) {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (std::fabs(pts[i].eta - x) < std::fabs(pts[k].eta - x)) k = i;
+  }
+  return k;
+}
+
+/// Full width at half maximum of y(x) on a grid, by linear interpolation between grid
+/// points on each side of the largest y; NaN when y does not fall below half its
+/// maximum on both sides.
+double half_width(const std::vector<double>& x, const std::vector<double>& y) {
+  std::size_t m = 0;
+  bool any = false;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (std::isfinite(y[i]) && (!any || y[i] > y[m])) {
+      m = i;
+      any = true;
+    }
+  }
+  if (!any || !(y[m] > 0.0)) return NAN;
+  const double h = 0.5 * y[m];
+  double lo = NAN, hi = NAN;
+  for (std::size_t i = m; i-- > 0;) {
+    if (std::isfinite(y[i]) && y[i] < h) {
+      const std::size_t j = i + 1;  // y[j] >= h (nearest finite above)
+      lo = x[i] + (h - y[i]) * (x[j] - x[i]) / (y[j] - y[i]);
+      break;
+    }
+  }
+  for (std::size_t i = m + 1; i < y.size(); ++i) {
+    if (std::isfinite(y[i]) && y[i] < h) {
+      const std::size_t j = i - 1;
+      hi = x[j] + (y[j] - h) * (x[i] - x[j]) / (y[j] - y[i]);
+      break;
+    }
+  }
+  return hi - lo;
+}
+
+/// Per-event records of one variant's grid, grouped by (R, eta_index).
+using ByPoint = std::map<std::pair<double, int>, std::vector<const EventRecord*>>;
+
+/// Mean and standard error of f(event) over the events of a grid point.
+template <class F>
+an::Mean over(const std::vector<const EventRecord*>& evs, F f) {
+  std::vector<double> v;
+  v.reserve(evs.size());
+  for (const EventRecord* e : evs) v.push_back(f(*e));
+  return an::mean_se(v);
+}
+
+/// The damage threshold of one (variant, R) from the store's meta entries:
+/// E_d = <E_0 at the first break>, eta_0 = sqrt(<E_d> / E_b), E_b = <N_c> E_s
+/// (STUDY.md section 1). n = 0 when none is stored.
+struct ThresholdAt {
+  double R = 0.0;
+  an::Mean E_d;
+  double N_c = NAN, eta_0 = NAN, eta_0_error = NAN;
+};
+ThresholdAt threshold_at(ResultsStore& store, const StudyDef& def, int variant, double R, double E_s) {
+  ThresholdAt t;
+  t.R = R;
+  std::vector<double> Ed, Nc;
+  for (int j = 0; j < def.threshold_events; ++j) {
+    if (auto m = store.get_meta(threshold_meta_key(R, def.seed + static_cast<std::uint64_t>(j), variant))) {
+      const json v = json::parse(*m);
+      Ed.push_back(v.at("E_0"));
+      Nc.push_back(v.at("N_c"));
+    }
+  }
+  t.E_d = an::mean_se(Ed);
+  t.N_c = an::mean_se(Nc).value;
+  if (t.E_d.n > 0 && E_s > 0.0 && t.N_c > 0.0) {
+    t.eta_0 = std::sqrt(t.E_d.value / (t.N_c * E_s));
+    t.eta_0_error = 0.5 * t.eta_0 * t.E_d.se / t.E_d.value;  // d sqrt(x) = sqrt(x) dx / (2 x)
+  }
+  return t;
+}
+
+/// One variant analysed: its events on the eta axis of its own calibrated E_s.
+struct VariantAnalysis {
+  std::vector<EventRecord> grid;
+  double E_s_cal = NAN;
+  std::vector<an::Series> series;
+  std::vector<an::SeriesAnalysis> res;
+  ByPoint by_point;
+};
+
+VariantAnalysis analyse_variant(std::vector<EventRecord> grid, double E_s_cal, const an::AnalysisParams& params) {
+  VariantAnalysis v;
+  v.grid = std::move(grid);
+  v.E_s_cal = E_s_cal;
+  // The calibrated E_s fixes the eta axis (STUDY.md section 1, revision 2): each event's
+  // eta follows from its own v0, N_c and masses with that E_s, never a re-measured one.
+  const std::vector<an::Event> events =
+      an::events_from_records(v.grid, std::isfinite(E_s_cal) ? std::optional<double>(E_s_cal) : std::nullopt);
+  v.series = an::build_series(events);
+  for (const an::Series& s : v.series) v.res.push_back(an::analyse(s, params));
+  for (const EventRecord& e : v.grid) v.by_point[{e.key.R, e.key.eta_index}].push_back(&e);
+  return v;
+}
+
+/// Energy per broken beam over the events of a grid point: sum E_R / sum N_broken.
+double energy_per_break(const std::vector<const EventRecord*>& evs) {
+  double ER = 0.0, NB = 0.0;
+  for (const EventRecord* e : evs) {
+    ER += e->E_R;
+    NB += e->broken;
+  }
+  return NB > 0.0 ? ER / NB : NAN;
+}
+
+/// A straight-line fit y = a + b x with the standard errors of a and b, as JSON.
+json line_json(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& sy) {
+  const an::LineFit f = sy.empty() ? an::fit_line(x, y) : an::fit_line(x, y, sy);
+  if (!f.ok()) return nullptr;
+  return {{"intercept", f.intercept}, {"intercept_error", or_null(f.intercept_se)}, {"slope", f.slope},
+          {"slope_error", or_null(f.slope_se)}, {"n", f.n}, {"weighted", !sy.empty()}};
+}
 
 /// The run checks of every grid point (events, capped events, largest ledger error) and
 /// the run length per R, into data/grid_points.csv and the analysis.json members
@@ -126,6 +242,37 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res,
   out["run_length"] = lengths;
 }
 
+
+/// Every stored event (data/events.csv: the key, the variant's name and every field of
+/// the store) and its fragments (data/fragments.csv), for readers without SQLite.
+void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, const fs::path& data) {
+  std::ofstream ev(data / "events.csv"), fr(data / "fragments.csv");
+  if (!ev || !fr) throw std::runtime_error("cannot write " + (data / "events.csv").string());
+  ev.precision(17);
+  fr.precision(17);
+  ev << "event,variant,variant_name,R,eta_index,seed";
+  for (const EventField& f : kEventFields) ev << ',' << f.column;
+  ev << '\n';
+  fr << "event,rank,body,mass,polygons,vx,vy\n";
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const EventRecord& e = all[k];
+    const std::string vname = static_cast<std::size_t>(e.key.variant) < def.variants.size()
+                                  ? def.variants[static_cast<std::size_t>(e.key.variant)].name
+                                  : std::string("?");
+    std::string q;
+    for (char ch : vname) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    ev << k << ',' << e.key.variant << ",\"" << q << "\"," << e.key.R << ',' << e.key.eta_index << ',' << e.key.seed;
+    for (const EventField& f : kEventFields) {
+      std::visit([&](auto m) { ev << ',' << e.*m; }, f.member);
+    }
+    ev << '\n';
+    for (std::size_t r = 0; r < e.fragments.size(); ++r) {
+      const EventFragment& g = e.fragments[r];
+      fr << k << ',' << r << ',' << g.body << ',' << g.mass << ',' << g.polygons << ',' << g.vx << ',' << g.vy << '\n';
+    }
+  }
+}
+
 }  // namespace
 
 json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
@@ -133,38 +280,44 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   fs::create_directories(data);
   const StudyDef def = parse_study(store.info().config_text, store.path().string());
   const std::vector<EventRecord> all = store.load_all();
-  std::vector<EventRecord> grid;
+  const std::size_t n_var = def.variants.size();
+  std::vector<std::vector<EventRecord>> grids(n_var);
   double cpu = 0.0;
   std::size_t capped_calibration = 0;
   for (const EventRecord& e : all) {
     cpu += e.wall;
+    if (e.key.variant < 0 || static_cast<std::size_t>(e.key.variant) >= n_var) continue;
     if (e.key.eta_index >= 0) {
-      grid.push_back(e);
+      grids[static_cast<std::size_t>(e.key.variant)].push_back(e);
     } else if (e.capped()) {
       ++capped_calibration;
     }
   }
-  if (grid.empty()) throw std::runtime_error("the store " + store.path().string() + " holds no grid events yet: run fragsim study first");
-
-  // E_s re-measured from every grid event, pooled (STUDY.md section 1).
+  if (grids.front().empty())
+    throw std::runtime_error("the store " + store.path().string() + " holds no grid events yet: run fragsim study first");
+  std::vector<VariantAnalysis> var;
+  for (std::size_t v = 0; v < n_var; ++v) {
+    const double E_s_cal =
+        std::stod(store.get_meta(calibration_meta_key(static_cast<int>(v))).value_or("nan"));
+    var.push_back(analyse_variant(std::move(grids[v]), E_s_cal, params));
+  }
+  const VariantAnalysis& V = var.front();  // the base configuration: every figure
+  const std::vector<EventRecord>& grid = V.grid;
+  const double E_s_cal = V.E_s_cal;
+  // The mean energy per break of all grid events pooled: a diagnostic of how E_s moves
+  // with eta, never the axis.
   double ER = 0.0, NB = 0.0;
   for (const EventRecord& e : grid) {
     ER += e.E_R;
     NB += e.broken;
   }
-  const double E_s_cal = std::stod(store.get_meta("E_s_calibration").value_or("nan"));
-  const double E_s = NB > 0 ? ER / NB : E_s_cal;
-  const std::vector<an::Event> events = an::events_from_records(grid, E_s);
-  const std::vector<an::Series> series = an::build_series(events);
-  std::vector<an::SeriesAnalysis> res;
-  for (const an::Series& s : series) res.push_back(an::analyse(s, params));
-  const an::Series& S = series.back();  // the largest radius
+  const double E_s_pooled = NB > 0 ? ER / NB : NAN;
+  const double E_s = E_s_cal;
+  const std::vector<an::SeriesAnalysis>& res = V.res;
+  const an::Series& S = V.series.back();  // the largest radius
   const an::SeriesAnalysis& A = res.back();
   const double eta_c = A.eta_c;
-
-  // Per-R records grouped by grid point, for the energies.
-  std::map<std::pair<double, int>, std::vector<const EventRecord*>> by_point;
-  for (const EventRecord& e : grid) by_point[{e.key.R, e.key.eta_index}].push_back(&e);
+  ByPoint by_point = V.by_point;
   const double R_max = S.R;
   double Nc_max = 0.0, n_max = 0.0;
   for (const EventRecord& e : grid) {
@@ -198,35 +351,35 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   {
     Csv c5(data / "fig05_epsR_by_R.csv", "R,eta,mean,se");
     Csv c8(data / "fig08_M2M1_by_R.csv", "R,eta,mean,se");
-    Csv c7(data / "fig07_F_etac_by_R.csv", "R,m,F");
+    Csv c7(data / "fig07_F_etac_by_R.csv", "R,m,F,count");
     for (const an::SeriesAnalysis& a : res) {
       for (const an::PointSummary& p : a.points) {
         c5.row(a.R, p.eta, p.eps_R.value, p.eps_R.se);
         c8.row(a.R, p.eta, p.mean_size.value, p.mean_size.se);
       }
+      // Empty bins are written with F = 0, so that a curve breaks there on log axes
+      // instead of bridging the gap between the small- and the large-fragment peak.
       for (std::size_t b = 0; b < a.F_c.F.size(); ++b) {
-        if (a.F_c.count[b] > 0 && std::isfinite(a.F_c.F[b])) c7.row(a.R, a.F_c.centre[b], a.F_c.F[b]);
+        if (std::isfinite(a.F_c.F[b])) c7.row(a.R, a.F_c.centre[b], a.F_c.F[b], a.F_c.count[b]);
       }
     }
   }
   {  // Figure 6: F(m) at up to six eta of the largest R, spread over the grid.
-    Csv c(data / "fig06_F_eta.csv", "eta,m,F");
+    Csv c(data / "fig06_F_eta.csv", "eta,m,F,count");
     const std::size_t n = S.points.size();
     const std::size_t stride = std::max<std::size_t>(1, (n + 5) / 6);
     for (std::size_t i = 0; i < n; i += stride) {
       const an::LogHistogram h = an::log_histogram(S.pooled[i], params.bins_per_decade);
-      for (std::size_t b = 0; b < h.F.size(); ++b) {
-        if (h.count[b] > 0) c.row(S.points[i].eta, h.centre[b], h.F[b]);
-      }
+      for (std::size_t b = 0; b < h.F.size(); ++b) c.row(S.points[i].eta, h.centre[b], h.F[b], h.count[b]);
     }
   }
   {  // Figure 9: moment scatter, every event of the largest R.
-    Csv c(data / "fig09_moments.csv", "k,x,y");
+    Csv c(data / "fig09_moments.csv", "k,x,y,used");
     for (int k : {3, 5}) {
       for (const an::GridPoint& g : S.points) {
         for (const an::EventStats& e : g.events) {
           if (!e.mean_size || !(e.M[1] > 0.0)) continue;
-          c.row(k, *e.mean_size, e.M[static_cast<std::size_t>(k)] / e.M[1]);
+          c.row(k, *e.mean_size, e.M[static_cast<std::size_t>(k)] / e.M[1], int(*e.mean_size >= A.scatter_threshold));
         }
       }
     }
@@ -245,26 +398,67 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
       }
     }
   }
+  {  // Figure 14: E_s(eta), the mean energy per break at every grid point, by R.
+    Csv c(data / "fig14_Es_eta.csv", "R,eta,E_per_break,mean,se,E_s_calibration");
+    for (const an::SeriesAnalysis& a : res) {
+      for (const an::PointSummary& p : a.points) {
+        const auto& evs = by_point[{a.R, p.index}];
+        const an::Mean m = over(evs, [](const EventRecord& e) { return e.broken > 0 ? e.E_R / e.broken : NAN; });
+        c.row(a.R, p.eta, energy_per_break(evs), m.value, m.se, E_s_cal);
+      }
+    }
+  }
+  {  // Figure 15: where E_0 went at the end; figure 16: the jets.
+    Csv c(data / "fig15_energy_split.csv",
+          "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
+          "E_diss_se,ledger_error");
+    Csv j(data / "fig16_jets.csv", "R,eta,jet_K,jet_K_se,jet_mass,jet_mass_se,jet_fragments");
+    for (const an::SeriesAnalysis& a : res) {
+      for (const an::PointSummary& p : a.points) {
+        const auto& evs = by_point[{a.R, p.index}];
+        auto frac = [&](auto f) { return over(evs, [&](const EventRecord& e) { return f(e) / e.E_0; }); };
+        const an::Mean er = frac([](const EventRecord& e) { return e.E_R; });
+        const an::Mean kt = frac([](const EventRecord& e) { return e.K_trans; });
+        const an::Mean kr = frac([](const EventRecord& e) { return e.K_rot; });
+        const an::Mean ki = frac([](const EventRecord& e) { return e.K_internal; });
+        const an::Mean us = frac([](const EventRecord& e) { return e.U_beams + e.U_contacts; });
+        const an::Mean ed = frac([](const EventRecord& e) { return e.E_diss; });
+        const an::Mean le = frac([](const EventRecord& e) { return e.ledger_error; });
+        c.row(a.R, p.eta, er.value, er.se, kt.value, kt.se, kr.value, kr.se, ki.value, ki.se, us.value, us.se, ed.value,
+              ed.se, le.value);
+        const an::Mean jk = frac([](const EventRecord& e) { return e.jet_K; });
+        const an::Mean jm = over(evs, [](const EventRecord& e) { return e.jet_mass / e.M_tot; });
+        const an::Mean jn = over(evs, [](const EventRecord& e) { return static_cast<double>(e.jet_fragments); });
+        j.row(a.R, p.eta, jk.value, jk.se, jm.value, jm.se, jn.value);
+      }
+    }
+  }
+  {  // How tau moves with its window, and the scatter slopes with their threshold.
+    Csv c(data / "tau_windows.csv", "R,lo_polygons,hi_cutoff,m_xi,m_lo,m_hi,tau,se,n");
+    Csv d(data / "scatter_thresholds.csv", "R,fraction,threshold,k,slope,se,n");
+    for (std::size_t r = 0; r < res.size(); ++r) {
+      const an::SeriesAnalysis& a = res[r];
+      for (const an::TauWindow& w : a.tau_scan)
+        c.row(a.R, w.lo_units, w.hi_cutoff, a.tau_cutoff_mass, w.fit.window_lo, w.fit.window_hi, w.fit.value, w.fit.se, w.fit.n());
+      for (const an::ScatterThreshold& t : a.scatter_scan) {
+        d.row(a.R, t.fraction, t.threshold, 3, t.fit3.value, t.fit3.se, t.fit3.n());
+        d.row(a.R, t.fraction, t.threshold, 5, t.fit5.value, t.fit5.se, t.fit5.n());
+      }
+    }
+  }
 
   // Damage threshold per R (meta written by the study).
   json thresholds = json::array();
   for (double R : def.radii) {
-    std::vector<double> Ed, eta0;
-    for (int j = 0; j < def.threshold_events; ++j) {
-      if (auto m = store.get_meta(threshold_meta_key(R, def.seed + static_cast<std::uint64_t>(j)))) {
-        const json t = json::parse(*m);
-        const double E = t.at("E_0");
-        Ed.push_back(E);
-        eta0.push_back(std::sqrt(E / (static_cast<double>(t.at("N_c")) * E_s)));
-      }
-    }
-    if (Ed.empty()) continue;
+    const ThresholdAt t = threshold_at(store, def, 0, R, E_s);
+    if (t.E_d.n == 0) continue;
     thresholds.push_back({{"R", R},
-                          {"E_d", mean_of(Ed)},
-                          {"E_d_error", std::isfinite(se_of(Ed)) ? json(se_of(Ed)) : json(nullptr)},
-                          {"eta_0", mean_of(eta0)},
-                          {"eta_0_error", std::isfinite(se_of(eta0)) ? json(se_of(eta0)) : json(nullptr)},
-                          {"n", Ed.size()}});
+                          {"E_d", t.E_d.value},
+                          {"E_d_error", or_null(t.E_d.se)},
+                          {"N_c", t.N_c},
+                          {"eta_0", or_null(t.eta_0)},
+                          {"eta_0_error", or_null(t.eta_0_error)},
+                          {"n", t.E_d.n}});
   }
 
   double v_lo = INFINITY, v_hi = 0.0;
@@ -272,14 +466,10 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
     v_lo = std::min(v_lo, e.v0);
     v_hi = std::max(v_hi, e.v0);
   }
-  auto err = [](const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; };
-  const an::ScalingTable table = an::scaling_table({A.tau.value, A.tau.se}, {A.beta.value, err(A.beta)},
-                                                   {A.gamma.value, err(A.gamma)});
+  const an::ScalingTable table = an::scaling_table({A.tau.value, A.tau.se}, {A.beta.value, fit_error(A.beta)},
+                                                   {A.gamma.value, fit_error(A.gamma)});
   json scaling = json::array();
-  auto ve = [](const an::Value& v) {
-    return json::array({std::isfinite(v.value) ? json(v.value) : json(nullptr),
-                        std::isfinite(v.se) ? json(v.se) : json(nullptr)});
-  };
+  auto ve = [](const an::Value& v) { return json::array({or_null(v.value), or_null(v.se)}); };
   for (const an::ScalingRow& r : table.rows) {
     scaling.push_back({{"from", an::pair_name(r.pair)},
                        {"derived", an::derived_name(r.pair)},
@@ -288,14 +478,63 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
                        {"beta", ve(r.beta)},
                        {"gamma", ve(r.gamma)},
                        {"alpha", ve(r.alpha)},
-                       {"deviation", std::isfinite(r.deviation) ? json(r.deviation) : json(nullptr)}});
+                       {"deviation", or_null(r.deviation)}});
   }
+
+  // Finite size (STUDY.md section 5): eta_c(R) by both estimators, its extrapolation, and
+  // the height and width of the <M_2/M_1> peak against R.
   json per_R = json::array();
+  std::vector<double> invR, invR34, ec_eps, ec_eps_e, ec_size, ec_size_e, logR, log_height, log_width;
   for (const an::SeriesAnalysis& a : res) {
+    std::vector<double> x, y;
+    for (const an::PointSummary& p : a.points) {
+      x.push_back(p.eta);
+      y.push_back(p.mean_size.value);
+    }
+    const double height = a.eta_c_size.fit.y_max, width = half_width(x, y);
+    const an::PointSummary& pc = a.points[a.tau_point];
     per_R.push_back({{"R", a.R},
                      {"eta_c_epsR", value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd)},
-                     {"eta_c_M2M1", value_error(a.eta_c_size.value, a.eta_c_size.boot_sd)}});
+                     {"eta_c_M2M1", value_error(a.eta_c_size.value, a.eta_c_size.boot_sd)},
+                     {"epsR_max", or_null(a.eta_c_eps.fit.y_max)},
+                     {"M2M1_peak_height", or_null(height)},
+                     {"M2M1_peak_width", or_null(width)},
+                     {"tau", fit_json(a.tau, -1.0, 1.0)},
+                     {"tau_eta", or_null(pc.eta)},
+                     {"order_at_eta_c", value_error(pc.order.value, pc.order.se)},
+                     {"unit_mass", or_null(V.series[&a - res.data()].unit_mass)},
+                     {"body_mass", or_null(V.series[&a - res.data()].body_mass)},
+                     {"tau_cutoff_mass", or_null(a.tau_cutoff_mass)},
+                     {"scatter_threshold", or_null(a.scatter_threshold)}});
+    if (std::isfinite(a.eta_c_eps.value) && a.eta_c_eps.boot_sd > 0) {
+      ec_eps.push_back(a.eta_c_eps.value);
+      ec_eps_e.push_back(a.eta_c_eps.boot_sd);
+    }
+    if (std::isfinite(a.eta_c_size.value) && a.eta_c_size.boot_sd > 0) {
+      ec_size.push_back(a.eta_c_size.value);
+      ec_size_e.push_back(a.eta_c_size.boot_sd);
+    }
+    invR.push_back(1.0 / a.R);
+    invR34.push_back(std::pow(a.R, -0.75));
+    if (height > 0 && width > 0) {
+      logR.push_back(std::log(a.R));
+      log_height.push_back(std::log(height));
+      log_width.push_back(std::log(width));
+    }
   }
+  json extrapolation = json::object();
+  auto extrapolate = [&](const std::vector<double>& y, const std::vector<double>& e, const std::string& est) {
+    if (y.size() != res.size() || y.size() < 3) return;  // every R needs an eta_c with an error
+    extrapolation[est] = {{"1/R", line_json(invR, y, e)}, {"R^-3/4", line_json(invR34, y, e)}};
+  };
+  extrapolate(ec_eps, ec_eps_e, "epsR");
+  extrapolate(ec_size, ec_size_e, "M2M1");
+  json peak_scaling = nullptr;
+  if (logR.size() >= 2) {
+    peak_scaling = {{"log_height_vs_log_R", line_json(logR, log_height, {})},
+                    {"log_width_vs_log_R", line_json(logR, log_width, {})}};
+  }
+
   json moments = json::object();
   for (const an::MomentScatter* m : {&A.scatter3, &A.scatter5}) {
     if (!m->fit.ok()) {
@@ -303,15 +542,76 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
       continue;
     }
     moments[std::to_string(m->k)] = {{"slope", m->fit.line.slope},
-                                     {"error", err(m->fit)},
+                                     {"error", fit_error(m->fit)},
                                      {"intercept", m->fit.line.intercept},
                                      {"threshold", m->fit.window_lo},
                                      {"n", m->fit.n()},
                                      {"prediction", m->prediction},
                                      {"prediction_error", m->prediction_se}};
   }
+  json tau_scan = json::array(), scatter_scan = json::array();
+  for (const an::TauWindow& w : A.tau_scan) {
+    tau_scan.push_back({{"lo_polygons", w.lo_units},
+                        {"hi_cutoff", w.hi_cutoff},
+                        {"window", {or_null(w.fit.window_lo), or_null(w.fit.window_hi)}},
+                        {"tau", or_null(w.fit.value)},
+                        {"error", or_null(w.fit.se)},
+                        {"n", w.fit.n()}});
+  }
+  for (const an::ScatterThreshold& t : A.scatter_scan) {
+    scatter_scan.push_back({{"fraction", t.fraction},
+                            {"threshold", or_null(t.threshold)},
+                            {"mu3_mu2", value_error(t.fit3.value, t.fit3.se)},
+                            {"mu5_mu2", value_error(t.fit5.value, t.fit5.se)},
+                            {"n", t.fit3.n()}});
+  }
+
+  // The variants side by side, at the largest R (docs/STUDY.md section 9).
+  json variants = json::array();
+  {
+    Csv c(data / "variants_epsR.csv", "variant,eta,mean,se");
+    for (std::size_t v = 0; v < var.size(); ++v) {
+      const VariantAnalysis& W = var[v];
+      json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
+      row["E_s"] = or_null(W.E_s_cal);
+      if (W.res.empty()) {
+        variants.push_back(row);
+        continue;
+      }
+      const an::SeriesAnalysis& a = W.res.back();
+      ByPoint bp = W.by_point;
+      for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
+      const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
+      const an::PointSummary& pc = a.points[a.tau_point];
+      const an::PointSummary& p15 = a.points[nearest_point(a.points, 1.5)];
+      const an::PointSummary& p10 = a.points[nearest_point(a.points, 1.0)];
+      const an::Mean jet = over(bp[{a.R, p10.index}], [](const EventRecord& e) { return e.jet_K / e.E_0; });
+      double broken = 0.0, bending = 0.0, compression = 0.0;
+      std::size_t capped = 0;
+      for (const EventRecord& e : W.grid) {
+        if (e.key.R != a.R) continue;
+        broken += e.broken;
+        bending += e.breaks_bending;
+        compression += e.breaks_compression;
+        capped += e.capped() ? 1 : 0;
+      }
+      row["R"] = a.R;
+      row["eta_0"] = value_error(t.eta_0, t.eta_0_error);
+      row["eta_c_epsR"] = value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd);
+      row["eta_c_M2M1"] = value_error(a.eta_c_size.value, a.eta_c_size.boot_sd);
+      row["epsR_max"] = or_null(a.eta_c_eps.fit.y_max);
+      row["order_at_eta_c"] = {{"eta", pc.eta}, {"value", or_null(pc.order.value)}, {"error", or_null(pc.order.se)}};
+      row["order_at_1.5"] = {{"eta", p15.eta}, {"value", or_null(p15.order.value)}, {"error", or_null(p15.order.se)}};
+      row["tau"] = fit_json(a.tau, -1.0, 1.0);
+      row["jet_fraction_at_1"] = {{"eta", p10.eta}, {"value", or_null(jet.value)}, {"error", or_null(jet.se)}};
+      row["bending_share"] = or_null(broken > 0 ? bending / broken : NAN);
+      row["compression_share"] = or_null(broken > 0 ? compression / broken : NAN);
+      row["capped"] = capped;
+      variants.push_back(row);
+    }
+  }
+
   const json cfg = config_to_json(def.base);
-  json tau = fit_json(A.tau, -1.0, 1.0);
   json out = {
       {"study", def.name},
       {"code_version", std::string(code_version())},
@@ -323,32 +623,43 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
       {"material", cfg.at("material")},
       {"lattice", cfg.at("lattice")},
       {"E_s_calibration", E_s_cal},
+      {"calibration_eta", def.calibration_eta},
       {"E_s", E_s},
-      {"E_s_relative_change", (E_s - E_s_cal) / E_s_cal},
+      {"E_s_pooled", or_null(E_s_pooled)},
+      {"E_s_pooled_relative_change", or_null((E_s_pooled - E_s_cal) / E_s_cal)},
       {"E_b", E_b},
       {"threshold", thresholds},
       {"v0_range", {v_lo, v_hi}},
       {"eta_c_epsR", value_error(A.eta_c_eps.value, A.eta_c_eps.boot_sd)},
       {"eta_c_M2M1", value_error(A.eta_c_size.value, A.eta_c_size.boot_sd)},
       {"eta_c_by_R", per_R},
+      {"eta_c_extrapolation", extrapolation},
+      {"M2M1_peak_scaling", peak_scaling},
       {"beta", fit_json(A.beta, 1.0, std::fabs(eta_c))},
       {"gamma", fit_json(A.gamma, -1.0, std::fabs(eta_c))},
-      {"tau", tau},
+      {"tau", fit_json(A.tau, -1.0, 1.0)},
       {"tau_eta", A.points.empty() ? json(nullptr) : json(A.points[A.tau_point].eta)},
+      {"tau_windows", tau_scan},
+      {"tau_cutoff_mass", or_null(A.tau_cutoff_mass)},
+      {"unit_mass", or_null(S.unit_mass)},
       {"moments", moments},
+      {"moment_thresholds", scatter_scan},
       {"scaling", scaling},
+      {"variants", variants},
       {"windows",
        {{"bins_per_decade", params.bins_per_decade},
         {"parabola_half_window", params.parabola_half_window},
         {"bootstrap_replicates", params.bootstrap_replicates},
         {"beta_t (relative distance from eta_c)", {params.beta_t_min, params.beta_t_max}},
         {"gamma_t (relative distance from eta_c)", {params.gamma_t_min, params.gamma_t_max}},
-        {"tau (fractions of the decades between smallest and largest mass)", {params.tau_lo, params.tau_hi}},
-        {"scatter_min_size (x smallest piece mass)", params.scatter_min_size},
+        {"tau (from tau_lo_units polygon masses to tau_hi_cutoff times m_xi = <M3/M2>)",
+         {params.tau_lo_units, params.tau_hi_cutoff}},
+        {"scatter_fraction (of the largest M2/M1 of the series)", params.scatter_fraction},
         {"min_fit_points", params.min_fit_points}}},
   };
   run_checks(res, by_point, data, out);
   out["capped_calibration_events"] = capped_calibration;
+  write_events_csv(all, def, data);
   std::ofstream(data / "analysis.json") << out.dump(2) << '\n';
   return out;
 }

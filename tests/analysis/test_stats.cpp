@@ -203,30 +203,81 @@ TEST(AnalysisHistogram, QuantisedMassesUseTheMultiplesInEachBin) {
 
 TEST(AnalysisHistogram, PowerLawGivesTauBack) {
   // Inverse-transform sampling of p(m) ~ m^-tau, m >= 1: m = (1 - u)^(-1 / (tau - 1)).
-  // 2000 events of 100 fragments each (body alternating), pooled as in a series.
+  // 2000 events of 100 fragments each (body alternating), pooled as in a series; one
+  // lattice element weighs 1 and each body 1e5.
   const double tau = 2.2;
   SeriesBuilder b;
   for (int j = 0; j < 2000; ++j) {
     Rng rng(11, Stream::test_velocities, static_cast<std::uint64_t>(j));
     Event e;
     e.eta = 0.3;
-    e.M_tot = 1.0;
+    e.M_tot = 2e5;
+    e.unit_mass = 1.0;
     for (int i = 0; i < 100; ++i) e.fragments.push_back({i % 2, std::pow(1.0 - rng.uniform(), -1.0 / (tau - 1.0))});
     b.add(e);
   }
   const std::vector<Series> s = b.finish();
   ASSERT_EQ(s.size(), 1u);
-  const LogHistogram h = log_histogram(s[0].pooled[0], AnalysisParams{}.bins_per_decade);
+  EXPECT_DOUBLE_EQ(s[0].unit_mass, 1.0);
+  EXPECT_DOUBLE_EQ(s[0].body_mass, 1e5);
+  const AnalysisParams p;
+  const LogHistogram h = log_histogram(s[0].pooled[0], p.bins_per_decade);
   EXPECT_EQ(h.total, 200000u);
-  const ExponentFit f = fit_tau(h, AnalysisParams{});
+  const ExponentFit f = fit_tau(h, 4.0, 1e4, p);
   ASSERT_TRUE(f.ok());
-  EXPECT_GE(f.n(), 6u);
+  EXPECT_GE(f.n(), 10u);
   EXPECT_LT(f.se, 0.05);
   EXPECT_NEAR(f.value, tau, 3.0 * f.se) << "tau = " << f.value << " +- " << f.se;
-  // The window is the stated fraction of the decades between the smallest and largest mass.
-  const double D = std::log10(h.m_max / h.m_min);
-  EXPECT_NEAR(std::log10(f.window_lo / h.m_min), 0.15 * D, 1e-9);
-  EXPECT_NEAR(std::log10(f.window_hi / h.m_min), 0.50 * D, 1e-9);
+  EXPECT_DOUBLE_EQ(f.window_lo, 4.0);
+  EXPECT_DOUBLE_EQ(f.window_hi, 1e4);
+}
+
+TEST(AnalysisTau, WindowStartsAboveTheSinglePolygonPeak) {
+  // A distribution with a lattice cut-off: many single polygons of masses spread over
+  // 0.3 .. 1.7 (mean 1, as in the Voronoi lattice), and pieces of n >= 2 polygons with
+  // p(n) ~ n^-tau up to the body mass of 3000. The old window, anchored on the smallest
+  // mass, starts inside the peak and measures it; the window from the distribution
+  // (4 polygon masses to 0.1 <M_3 / M_2>) finds tau.
+  const double tau = 2.0;
+  SeriesBuilder b;
+  for (int j = 0; j < 200; ++j) {
+    Rng rng(12, Stream::test_velocities, static_cast<std::uint64_t>(j));
+    Event e;
+    e.eta = 0.5;
+    e.M_tot = 6000.0;
+    e.unit_mass = 1.0;
+    e.fragments.push_back({0, 1500.0});
+    e.fragments.push_back({1, 1500.0});
+    for (int i = 0; i < 3000; ++i) e.fragments.push_back({i % 2, 0.3 + 1.4 * rng.uniform()});
+    for (int i = 0; i < 300; ++i) {
+      double n = 0.0;
+      do {  // a Pareto n >= 2, kept below the body mass
+        n = 2.0 * std::pow(1.0 - rng.uniform(), -1.0 / (tau - 1.0));
+      } while (n > 1400.0);
+      e.fragments.push_back({i % 2, std::floor(n)});
+    }
+    b.add(e);
+  }
+  const std::vector<Series> s = b.finish();
+  const SeriesAnalysis a = analyse(s[0], AnalysisParams{});
+  ASSERT_TRUE(a.tau.ok());
+  EXPECT_DOUBLE_EQ(a.tau.window_lo, 4.0);
+  EXPECT_DOUBLE_EQ(a.tau.window_hi, 0.1 * a.tau_cutoff_mass);
+  EXPECT_GT(a.tau.n(), 4u);
+  EXPECT_NEAR(a.tau.value, tau, std::max(3.0 * a.tau.se, 0.1)) << a.tau.value << " +- " << a.tau.se;
+  // The old rule, for the record: a window anchored on the smallest mass is far off.
+  const double D = std::log10(a.F_c.m_max / a.F_c.m_min);
+  const ExponentFit old = fit_tau(a.F_c, a.F_c.m_min * std::pow(10.0, 0.15 * D), a.F_c.m_min * std::pow(10.0, 0.5 * D),
+                                  AnalysisParams{});
+  ASSERT_TRUE(old.ok());
+  EXPECT_GT(std::fabs(old.value - tau), 0.15) << "old window tau = " << old.value;
+  // The table of tau against its window holds every pair of edges.
+  AnalysisParams p;
+  EXPECT_EQ(a.tau_scan.size(), p.tau_lo_scan.size() * p.tau_hi_scan.size());
+  for (const TauWindow& w : a.tau_scan) {
+    EXPECT_DOUBLE_EQ(w.fit.window_lo, w.lo_units * 1.0);
+    EXPECT_DOUBLE_EQ(w.fit.window_hi, w.hi_cutoff * a.tau_cutoff_mass);
+  }
 }
 
 // ---------------------------------------------------------------------------------
@@ -363,8 +414,7 @@ TEST(AnalysisBootstrap, ReproducibleWithTheSameSeed) {
 
 TEST(AnalysisMomentScatter, SlopesOfEventsWithEqualPieces) {
   // An event whose pieces (besides the largest of each body) all have mass s gives
-  // M_k / M_1 = s^(k - 1) and M_2 / M_1 = s: slopes k - 1. Events with s below the
-  // threshold (4 smallest masses, the smallest being 1) are left out.
+  // M_k / M_1 = s^(k - 1) and M_2 / M_1 = s: slopes k - 1.
   std::vector<Event> ev;
   for (int j = 0; j < 30; ++j) {
     const double s = 1.0 + j;
@@ -374,13 +424,50 @@ TEST(AnalysisMomentScatter, SlopesOfEventsWithEqualPieces) {
   }
   const std::vector<Series> s = build_series(ev);
   const AnalysisParams p;
-  const ExponentFit f3 = fit_moment_scatter(s[0].points, 3, p.scatter_min_size * 1.0, p);
-  const ExponentFit f5 = fit_moment_scatter(s[0].points, 5, p.scatter_min_size * 1.0, p);
+  const ExponentFit f3 = fit_moment_scatter(s[0].points, 3, 4.0, p);
+  const ExponentFit f5 = fit_moment_scatter(s[0].points, 5, 4.0, p);
   EXPECT_EQ(f3.n(), 27u);  // s = 4 .. 30
   EXPECT_NEAR(f3.value, 2.0, 1e-12);
   EXPECT_NEAR(f5.value, 4.0, 1e-12);
   EXPECT_DOUBLE_EQ(f3.window_lo, 4.0);
   EXPECT_DOUBLE_EQ(f3.window_hi, 30.0);
+}
+
+TEST(AnalysisMomentScatter, ThresholdIsAFractionOfTheLargestMeanSize) {
+  // Near-critical events (equal pieces of mass s = 10 .. 100: slopes k - 1 exactly) and
+  // damaged ones (M_2 / M_1 of 3.7 .. 6.9, a mix of single polygons and one piece of a few:
+  // off the line). The threshold scatter_fraction * max M_2 / M_1 = 10 keeps only the
+  // first; the old one, 4 smallest masses, let the damaged events bend the slopes.
+  std::vector<Event> ev;
+  for (int j = 0; j < 10; ++j) {
+    const double s = 10.0 * (1 + j);
+    Event e = make_event({{0, 1000.0}, {1, 1000.0}}, 3000.0, 0.5);
+    for (int i = 0; i < 5; ++i) e.fragments.push_back({i % 2, s});
+    ev.push_back(std::move(e));
+  }
+  for (int j = 0; j < 20; ++j) {
+    Event e = make_event({{0, 1000.0}, {1, 1000.0}}, 3000.0, 0.4);
+    for (int i = 0; i < 5; ++i) e.fragments.push_back({i % 2, 1.0});
+    e.fragments.push_back({0, 6.0 + 0.2 * j});  // M_2 / M_1 from 3.7 to 6.9
+    ev.push_back(std::move(e));
+  }
+  const std::vector<Series> s = build_series(ev);
+  const AnalysisParams p;
+  const SeriesAnalysis a = analyse(s[0], p);
+  EXPECT_DOUBLE_EQ(a.max_mean_size, 100.0);
+  EXPECT_DOUBLE_EQ(a.scatter_threshold, p.scatter_fraction * 100.0);
+  EXPECT_EQ(a.scatter3.fit.n(), 10u);
+  EXPECT_NEAR(a.scatter3.fit.value, 2.0, 1e-12);
+  EXPECT_NEAR(a.scatter5.fit.value, 4.0, 1e-12);
+  const ExponentFit old3 = fit_moment_scatter(s[0].points, 3, 4.0 * 1.0, p);
+  EXPECT_GT(old3.n(), 10u);
+  EXPECT_GT(std::fabs(old3.value - 2.0), 0.05) << old3.value;
+  // The slopes against the threshold: one row per fraction, fewer events as it rises.
+  ASSERT_EQ(a.scatter_scan.size(), p.scatter_scan.size());
+  for (std::size_t k = 1; k < a.scatter_scan.size(); ++k) {
+    EXPECT_DOUBLE_EQ(a.scatter_scan[k].threshold, p.scatter_scan[k] * 100.0);
+    EXPECT_LE(a.scatter_scan[k].fit3.n(), a.scatter_scan[k - 1].fit3.n());
+  }
 }
 
 TEST(AnalysisPipeline, RecoversKnownTransitionAndExponents) {

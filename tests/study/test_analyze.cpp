@@ -61,7 +61,20 @@ TEST(Analyze, FromTheStoreAlone) {
     NB += e.broken;
   }
   ASSERT_GT(NB, 0.0);
-  EXPECT_DOUBLE_EQ(a.at("E_s").get<double>(), ER / NB);
+  // The calibrated E_s fixes the axis; the pooled mean energy per break is a diagnostic.
+  EXPECT_DOUBLE_EQ(a.at("E_s").get<double>(), std::stod(*st.get_meta("E_s_calibration")));
+  EXPECT_DOUBLE_EQ(a.at("E_s_pooled").get<double>(), ER / NB);
+  // eta_0 = sqrt(<E_d> / E_b), E_b = <N_c> E_s (not the mean of per-event values).
+  for (const auto& t : a.at("threshold")) {
+    const double want = std::sqrt(t.at("E_d").get<double>() / (t.at("N_c").get<double>() * a.at("E_s").get<double>()));
+    EXPECT_DOUBLE_EQ(t.at("eta_0").get<double>(), want);
+  }
+  // Every event's eta is v0 / sqrt(2 N_c E_s / M) with the calibrated E_s: the nominal eta.
+  for (const EventRecord& e : st.load_all()) {
+    if (e.key.eta_index < 0) continue;
+    EXPECT_NEAR(e.v0 / std::sqrt(2.0 * e.N_c * a.at("E_s").get<double>() / (e.M_A + e.M_B)), e.eta_nominal,
+                1e-12 * e.eta_nominal);
+  }
   EXPECT_EQ(a.at("events").get<int>(), 18);       // 2 calibration + 16 grid events
   EXPECT_EQ(a.at("grid_events").get<int>(), 16);
   EXPECT_EQ(a.at("threshold").size(), 2u);
