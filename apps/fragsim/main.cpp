@@ -199,8 +199,10 @@ void print_analysis(const nlohmann::json& a) {
                   num(v.value("error", nlohmann::json())));
     return std::string(b);
   };
-  std::printf("E_s: calibration %.4e erg, re-measured %.4e erg (%+.1f %%)\n", num(a["E_s_calibration"]),
-              num(a["E_s"]), 100.0 * num(a["E_s_relative_change"]));
+  std::printf("E_s: %.4e erg (calibration at eta = %g; it fixes the eta axis); pooled energy per break %.4e erg "
+              "(%+.1f %%)\n",
+              num(a["E_s_calibration"]), num(a["calibration_eta"]), num(a["E_s_pooled"]),
+              100.0 * num(a["E_s_pooled_relative_change"]));
   for (const auto& t : a["threshold"]) {
     std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%d events)\n", num(t["R"]), num(t["E_d"]), num(t["eta_0"]),
                 t["n"].get<int>());
@@ -209,10 +211,12 @@ void print_analysis(const nlohmann::json& a) {
   std::printf("beta = %s, gamma = %s, tau = %s\n", ve(a["beta"]).c_str(), ve(a["gamma"]).c_str(), ve(a["tau"]).c_str());
 }
 
-int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw) {
+int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {
   ResultsStore store = ResultsStore::open_existing(db);
   if (out_dir.empty()) out_dir = (fs::path(db).parent_path() / "report").string();
-  const nlohmann::json a = analyze_study(store, out_dir);
+  analysis::AnalysisParams params;
+  params.bins_per_decade = bins_per_decade;
+  const nlohmann::json a = analyze_study(store, out_dir, params);
   if (!quiet) print_analysis(a);
   if (draw) {
     write_report(out_dir, fs::path(db).parent_path() / "pictures");
@@ -386,7 +390,7 @@ int main(int argc, char** argv) {
   int jobs = 0;
   bool new_study = false;
   study->add_option("STUDY", study_path, "study file (TOML): a [study] section plus material, lattice, run");
-  study->add_option("--preset", preset, "a built-in study instead of a file: quick or paper");
+  study->add_option("--preset", preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-20 cm, about an hour) or paper (hours)");
   study->add_option("-j,--jobs", jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
   study->add_option("--out", study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
       ->type_name("DIR");
@@ -400,6 +404,10 @@ int main(int argc, char** argv) {
   analyze->add_option("--out", analyze_out, "report folder (default: report/ beside DB); data/ goes inside")
       ->type_name("DIR");
   analyze->add_flag("-q,--quiet", quiet, "print nothing");
+  double bins_per_decade = analysis::AnalysisParams{}.bins_per_decade;
+  analyze->add_option("--bins-per-decade", bins_per_decade,
+                      "bins per decade of mass of F(m) (default 5; 8-10 suit R = 20-30 cm)")
+      ->check(CLI::Range(1.0, 50.0));
 
   auto* perc = app.add_subcommand("percolation",
                                    "Bond percolation on L x L lattices through the study's analysis (STUDY.md 7):\n"
@@ -414,6 +422,8 @@ int main(int argc, char** argv) {
   report->add_option("DB", db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
   report->add_option("--out", analyze_out, "report folder (default: report/ beside DB)")->type_name("DIR");
   report->add_flag("-q,--quiet", quiet, "print nothing but errors");
+  report->add_option("--bins-per-decade", bins_per_decade, "bins per decade of mass of F(m) (default 5)")
+      ->check(CLI::Range(1.0, 50.0));
 
   auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
@@ -427,8 +437,8 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
     if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank);
     if (mpi.rank > 0) return 0;  // only studies use the other ranks
-    if (*analyze) return cmd_analyze(db_path, analyze_out, quiet, false);
-    if (*report) return cmd_analyze(db_path, analyze_out, quiet, true);
+    if (*analyze) return cmd_analyze(db_path, analyze_out, quiet, false, bins_per_decade);
+    if (*report) return cmd_analyze(db_path, analyze_out, quiet, true, bins_per_decade);
     if (*perc) return cmd_percolation(perc_L, perc_n, perc_seed);
     if (*defaults) {
       std::cout << config_to_toml(RunConfig{});

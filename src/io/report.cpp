@@ -949,6 +949,40 @@ Figure fig09(const Ctx& ctx) {
   return f;
 }
 
+// ---- figure 15: where E_0 went, at the largest R
+
+Figure fig15(const Ctx& ctx) {
+  Figure f;
+  f.number = 15;
+  f.name = "fig15_energy_split";
+  f.title = "Where the impact energy went";
+  f.caption = "The split of E<sub>0</sub> at the end of the run at " + ctx.largest_R_html() +
+              ", mean over events ± standard error: released by breaking (E<sub>R</sub>), translation and rigid "
+              "rotation of the fragments, their internal vibration, elastic energy still stored in beams and "
+              "contacts, and dissipation (contact damping, friction, relaxation damping). The parts sum to 1 "
+              "up to the ledger error.";
+  const auto c = load(ctx, f, {"R", "eta", "E_R", "K_trans", "K_rot", "K_internal", "U_stored", "E_diss"});
+  if (!c) return f;
+  Script s(csv_rel(f));
+  const int R = c->col("R"), eta = c->col("eta");
+  const std::string filter = eq_filter(R, ctx.R_max);
+  const char* parts[][2] = {{"E_R", "E_R (breaking)"},         {"K_trans", "fragment translation"},
+                            {"K_rot", "fragment rotation"},     {"K_internal", "internal vibration"},
+                            {"U_stored", "stored elastic"},     {"E_diss", "dissipated"}};
+  for (std::size_t i = 0; i < std::size(parts); ++i) {
+    const std::string col = parts[i][0];
+    const std::string style = "lw 2 pt " + std::to_string(point_type(i)) + " ps 0.8 lc rgb \"" + seq_color(i, std::size(parts)) + "\"";
+    // The filtered column must be among the columns read (gnuplot evaluates only those).
+    s.items.push_back(mean_item(s, eta, c->col(col), c->col(col + "_se"), filter, R, style, parts[i][1]));
+  }
+  mark_etac(s, ctx.etac, "η_c", 1);
+  s.settings << "set xlabel \"η\"\nset ylabel \"fraction of E_0\"\nset key outside bottom center horizontal maxcols 3\n"
+             << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, graph 0.3, 0\nset yrange [0:*]\n"
+             << "set title \"Where E_0 went\"\n";
+  run_gnuplot(ctx, f, s, *c);
+  return f;
+}
+
 // ---- figures 10 and 11: exponent fits against |eta - eta_c|
 
 Figure exponent_fit(const Ctx& ctx, int number, const std::string& name, const char* key, const std::string& sym_html,
@@ -1036,12 +1070,14 @@ std::string table12(const Ctx& ctx) {
 
   s += "<div><h3>Energy per broken beam E<sub>s</sub></h3>\n<table>\n";
   const auto cal = val_err(member(a, "E_s_calibration"));
-  const auto re = val_err(member(a, "E_s"));
-  s += row({"E<sub>s</sub> from the calibration (erg)", fmt_ve(cal, Style::html)});
-  s += row({"E<sub>s</sub> re-measured from all runs (erg)", fmt_ve(re, Style::html)});
-  double rel = num(a, "E_s_relative_change");
-  if (!std::isfinite(rel) && cal && re && cal->value != 0.0) rel = (re->value - cal->value) / cal->value;
-  s += row({"relative difference (re-measured − calibration) / calibration",
+  const auto pooled = val_err(member(a, "E_s_pooled"));
+  s += row({"E<sub>s</sub> from the calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
+                " (erg): fixes the η axis",
+            fmt_ve(cal, Style::html)});
+  s += row({"mean energy per break of all grid events, pooled (erg): a diagnostic, see Figure 14",
+            fmt_ve(pooled, Style::html)});
+  const double rel = num(a, "E_s_pooled_relative_change");
+  s += row({"relative difference (pooled − calibration) / calibration",
             std::isfinite(rel) ? fmt_num(100.0 * rel, 3, Style::html) + " %" : "—"});
   double Eb = scalar_for_largest_R(member(a, "E_b"), "E_b");
   if (std::isfinite(Eb)) s += row({"E<sub>b</sub>, breaking energy of one beam (erg)", fmt_num(Eb, 4, Style::html)});
@@ -1349,6 +1385,146 @@ std::string figure_html(const Figure& f) {
   return s + "</figure>\n";
 }
 
+/// "v ± e" of a {"value", "error"} member.
+std::string ve_html(const json& j, const char* key) { return fmt_ve(val_err(member(j, key)), Style::html); }
+
+/// The results at a glance: what a reader looks for first (docs/STUDY.md section 6).
+std::string at_a_glance(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s = "<section id=\"glance\" class=\"table\">\n<h2>Results at a glance</h2>\n<div class=\"tables\">\n";
+  s += "<div><h3>Material and transition</h3>\n<table>\n";
+  s += row({"E<sub>s</sub> (calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) + ", erg)",
+            fmt_num(num(a, "E_s_calibration"), 4, Style::html)});
+  if (const json* thr = member(a, "threshold"); thr && thr->is_array()) {
+    for (const auto& t : *thr)
+      s += row({"η<sub>0</sub> at R = " + fmt_num(num(t, "R"), 4, Style::html) + " cm",
+                fmt_pm(num(t, "eta_0"), num(t, "eta_0_error"), Style::html)});
+  }
+  if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) {
+    for (const auto& r : *per) {
+      s += row({"η<sub>c</sub> at R = " + fmt_num(num(r, "R"), 4, Style::html) + " cm: max ⟨ε<sub>R</sub>⟩ / max ⟨M<sub>2</sub>/M<sub>1</sub>⟩",
+                ve_html(r, "eta_c_epsR") + " / " + ve_html(r, "eta_c_M2M1")});
+    }
+  }
+  if (const json* ex = member(a, "eta_c_extrapolation"); ex && ex->is_object()) {
+    for (const auto& [est, forms] : ex->items()) {
+      for (const auto& [form, fit] : forms.items()) {
+        if (fit.is_null()) continue;
+        s += row({"η<sub>c</sub>(R → ∞), " + html_escape(est) + ", fitted a + b " + html_escape(form),
+                  fmt_pm(num(fit, "intercept"), num(fit, "intercept_error"), Style::html)});
+      }
+    }
+  }
+  s += "</table>\n</div>\n<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
+  for (const char* k : {"beta", "gamma", "tau"}) {
+    const json* fit = member(a, k);
+    s += row({k, fit && !fit->is_null() ? fmt_pm(num(*fit, "value"), num(*fit, "error"), Style::html) +
+                                              " (n = " + fmt_num(num(*fit, "n"), 4, Style::html) + ")"
+                                        : "not measurable"});
+  }
+  if (const json* m = member(a, "moments"); m && m->is_object()) {
+    for (const char* k : {"3", "5"}) {
+      const json* f = member(*m, k);
+      s += row({std::string("μ<sub>") + k + "</sub>/μ<sub>2</sub> (gap scaling: " +
+                    (f && !f->is_null() ? fmt_pm(num(*f, "prediction"), num(*f, "prediction_error"), Style::html) : "—") + ")",
+                f && !f->is_null() ? fmt_pm(num(*f, "slope"), num(*f, "error"), Style::html) : "not measurable"});
+    }
+  }
+  s += "</table>\n<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
+       "<a href=\"#run-checks\">Run checks</a> (" + fmt_num(num(a, "capped_events"), 6, Style::html) +
+       " capped grid events).</p>\n</div>\n</div>\n</section>\n";
+  return s;
+}
+
+/// Finite size: eta_c, the <M_2/M_1> peak and tau by R; tau against its window; the
+/// moment-scatter slopes against their threshold (docs/STUDY.md sections 4 and 5).
+std::string finite_size_tables(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s = "<section id=\"finite-size\" class=\"table\">\n<h2>Finite size and the fit windows</h2>\n"
+                  "<div class=\"tables\">\n";
+  if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) {
+    s += "<div><h3>By radius</h3>\n<table>\n" +
+         row({"R (cm)", "η<sub>c</sub> (max ⟨ε<sub>R</sub>⟩)", "η<sub>c</sub> (max ⟨M<sub>2</sub>/M<sub>1</sub>⟩)",
+              "max ⟨ε<sub>R</sub>⟩", "peak ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (g)", "peak width (FWHM in η)",
+              "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>", "τ", "τ window (g)"},
+             true);
+    for (const auto& r : *per) {
+      const json* tau = member(r, "tau");
+      const auto win = tau && !tau->is_null() ? range_of(member(*tau, "window")) : std::nullopt;
+      s += row({fmt_num(num(r, "R"), 4, Style::html), ve_html(r, "eta_c_epsR"), ve_html(r, "eta_c_M2M1"),
+                fmt_num(num(r, "epsR_max"), 3, Style::html), fmt_num(num(r, "M2M1_peak_height"), 3, Style::html),
+                fmt_num(num(r, "M2M1_peak_width"), 3, Style::html), ve_html(r, "order_at_eta_c"),
+                tau && !tau->is_null() ? fmt_pm(num(*tau, "value"), num(*tau, "error"), Style::html) : "—",
+                win ? fmt_num(win->first, 3, Style::html) + " … " + fmt_num(win->second, 3, Style::html) : "—"});
+    }
+    s += "</table>\n";
+    if (const json* ps = member(a, "M2M1_peak_scaling"); ps && ps->is_object()) {
+      s += "<table>\n" + row({"power law in R", "exponent", "points"}, true);
+      for (const auto& [k, fit] : ps->items()) {
+        if (fit.is_null()) continue;
+        s += row({html_escape(k), fmt_pm(num(fit, "slope"), num(fit, "slope_error"), Style::html),
+                  fmt_num(num(fit, "n"), 3, Style::html)});
+      }
+      s += "</table>\n";
+    }
+    s += "</div>\n";
+  }
+  if (const json* tw = member(a, "tau_windows"); tw && tw->is_array() && !tw->empty()) {
+    s += "<div><h3>τ against its window (" + ctx.largest_R_html() + ")</h3>\n<p class=\"sub\">Lower edge in mean "
+         "polygon masses, upper edge in units of the cut-off mass m<sub>ξ</sub> = ⟨M<sub>3</sub>/M<sub>2</sub>⟩ = " +
+         fmt_num(num(a, "tau_cutoff_mass"), 3, Style::html) + " g at the grid point of F(m; η<sub>c</sub>).</p>\n<table>\n" +
+         row({"lower (polygons)", "upper (× m<sub>ξ</sub>)", "window (g)", "τ", "bins"}, true);
+    for (const auto& w : *tw) {
+      const auto win = range_of(member(w, "window"));
+      s += row({fmt_num(num(w, "lo_polygons"), 3, Style::html), fmt_num(num(w, "hi_cutoff"), 3, Style::html),
+                win ? fmt_num(win->first, 3, Style::html) + " … " + fmt_num(win->second, 3, Style::html) : "—",
+                fmt_pm(num(w, "tau"), num(w, "error"), Style::html), fmt_num(num(w, "n"), 3, Style::html)});
+    }
+    s += "</table>\n</div>\n";
+  }
+  if (const json* mt = member(a, "moment_thresholds"); mt && mt->is_array() && !mt->empty()) {
+    s += "<div><h3>Moment-scatter slopes against the threshold</h3>\n<p class=\"sub\">Events with "
+         "M<sub>2</sub>/M<sub>1</sub> at least the fraction of the largest one at " + ctx.largest_R_html() +
+         ".</p>\n<table>\n" + row({"fraction", "threshold (g)", "μ<sub>3</sub>/μ<sub>2</sub>", "μ<sub>5</sub>/μ<sub>2</sub>", "events"}, true);
+    for (const auto& t : *mt) {
+      s += row({fmt_num(num(t, "fraction"), 3, Style::html), fmt_num(num(t, "threshold"), 3, Style::html),
+                ve_html(t, "mu3_mu2"), ve_html(t, "mu5_mu2"), fmt_num(num(t, "n"), 4, Style::html)});
+    }
+    s += "</table>\n</div>\n";
+  }
+  s += "</div>\n</section>\n";
+  return s;
+}
+
+/// The variants of [study.vary] side by side (docs/STUDY.md section 9).
+std::string variants_table(const Ctx& ctx) {
+  const json* v = member(ctx.a, "variants");
+  if (!v || !v->is_array() || v->size() < 2) return {};
+  std::string s = "<section id=\"variants\" class=\"table\">\n<h2>Variants</h2>\n<p class=\"sub\">One key changed at a "
+                  "time from the base configuration; each variant has its own calibration of E<sub>s</sub> and its "
+                  "own η axis. At " + ctx.largest_R_html() + "; errors are bootstrap (η<sub>c</sub>) or standard errors.</p>\n<table>\n";
+  s += row({"variant", "events", "E<sub>s</sub> (erg)", "η<sub>0</sub>", "η<sub>c</sub> (ε<sub>R</sub>)",
+            "η<sub>c</sub> (M<sub>2</sub>/M<sub>1</sub>)", "max ⟨ε<sub>R</sub>⟩", "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>",
+            "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η = 1.5", "τ", "jet share of E<sub>0</sub> at η = 1", "bending-dominated breaks",
+            "breaks under compression", "capped"},
+           true);
+  for (const auto& r : *v) {
+    const json* tau = member(r, "tau");
+    auto share = [&](const char* k) {
+      const double x = num(r, k);
+      return std::isfinite(x) ? fmt_num(100.0 * x, 3, Style::html) + " %" : std::string("—");
+    };
+    s += row({html_escape(r.value("name", std::string("?"))), fmt_num(num(r, "events"), 5, Style::html),
+              fmt_num(num(r, "E_s"), 4, Style::html), ve_html(r, "eta_0"), ve_html(r, "eta_c_epsR"), ve_html(r, "eta_c_M2M1"),
+              fmt_num(num(r, "epsR_max"), 3, Style::html), ve_html(r, "order_at_eta_c"), ve_html(r, "order_at_1.5"),
+              tau && !tau->is_null() ? fmt_pm(num(*tau, "value"), num(*tau, "error"), Style::html) : "—",
+              ve_html(r, "jet_fraction_at_1"), share("bending_share"), share("compression_share"),
+              fmt_num(num(r, "capped"), 4, Style::html)});
+  }
+  s += "</table>\n</section>\n";
+  return s;
+}
+
 std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
   const json& a = ctx.a;
   const json* study = member(a, "study");
@@ -1360,7 +1536,7 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
     << "<header>\n<h1>fragsim report: " << html_escape(name) << "</h1>\n"
     << "<p>From damage to fragmentation: collisions of two brittle discs at many impact energies, sizes and "
        "disorder realisations (STUDY.md).</p>\n</header>\n"
-    << capped_warning(a);
+    << capped_warning(a) << at_a_glance(ctx);
 
   // Provenance.
   s << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"kv\">\n";
@@ -1412,7 +1588,7 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
   for (const auto& f : figs) s << figure_html(f);
   s << "</div>\n</section>\n";
 
-  s << table12(ctx) << table13(ctx) << run_checks(ctx);
+  s << table12(ctx) << table13(ctx) << finite_size_tables(ctx) << variants_table(ctx) << run_checks(ctx);
   s << "<footer>Written by fragsim's report generator from <code>data/analysis.json</code> and the CSV files in "
        "<code>data/</code>.</footer>\n</main>\n</body>\n</html>\n";
   return s.str();
@@ -1473,6 +1649,17 @@ void write_report(const std::filesystem::path& report_dir, const std::filesystem
                               "The γ fit: ⟨M<sub>2</sub>/M<sub>1</sub>⟩ against |η − η<sub>c</sub>| for η &gt; "
                               "η<sub>c</sub> at " + ctx.largest_R_html() +
                                   ", log-log; filled points are in the fit window, open ones outside it."));
+  figs.push_back(mean_vs_eta_by_R(ctx, 14, "fig14_Es_eta", "Energy per broken beam against η",
+                                  "Mean energy per broken beam E<sub>R</sub>/N<sub>broken</sub> (the E<sub>s</sub> of "
+                                  "each grid point) against η; the study's E<sub>s</sub>, from its calibration, is " +
+                                      fmt_num(num(ctx.a, "E_s_calibration"), 4, Style::html) +
+                                      " erg and fixes the η axis whatever this curve does",
+                                  "E_R / N_{broken} (erg)", ctx.etac, "maximum of ⟨ε<sub>R</sub>⟩"));
+  figs.push_back(fig15(ctx));
+  figs.push_back(mean_vs_eta_by_R(ctx, 16, "fig16_jets", "Jets",
+                                  "Share of E<sub>0</sub> carried by jets, fragments faster than 2 v<sub>0</sub> in the "
+                                  "centre-of-mass frame (their whole kinetic energy over E<sub>0</sub>), against η",
+                                  "jet kinetic energy / E_0", ctx.etac, "maximum of ⟨ε<sub>R</sub>⟩"));
   write_text(report_dir / "index.html", page(ctx, figs));
 }
 

@@ -412,7 +412,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
     Csv c(data / "fig15_energy_split.csv",
           "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
           "E_diss_se,ledger_error");
-    Csv j(data / "fig16_jets.csv", "R,eta,jet_K,jet_K_se,jet_mass,jet_mass_se,jet_fragments");
+    Csv j(data / "fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments");
     for (const an::SeriesAnalysis& a : res) {
       for (const an::PointSummary& p : a.points) {
         const auto& evs = by_point[{a.R, p.index}];

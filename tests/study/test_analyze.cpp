@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -217,6 +221,130 @@ TEST(Analyze, CappedEventsAreCountedPerGridPointAndWarnedInTheReport) {
   EXPECT_EQ(occurrences(html, "<tr class=\"capped\">"), 1u);
   EXPECT_NE(html.find("<td class=\"num\">19</td>"), std::string::npos);  // median wave crossings
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+TEST(Analyze, EventRecordsSplitTheKineticEnergyAndFindTheJets) {
+  // A violent event (eta 1.4 at R = 4): K = K_trans + K_rot + K_internal, K_trans and the
+  // jets recomputed from the stored fragments, the breaking modes counted from the breaks.
+  const StudyDef s = small_study("split", 1, 0);
+  const EventKey key{"h", 0, 4.0, 0, 7};
+  const EventRecord e = run_event(s, key, 1.4, 0.0, prior_E_s(s.base));
+  ASSERT_GT(e.broken, 10u);
+  EXPECT_NEAR(e.K_trans + e.K_rot + e.K_internal, e.K, 1e-9 * e.K);
+  EXPECT_GE(e.K_internal, -1e-9 * e.K);
+  EXPECT_GE(e.K_rot, 0.0);
+  double Kt = 0.0, px = 0.0, py = 0.0, M = 0.0;
+  for (const EventFragment& f : e.fragments) {
+    Kt += 0.5 * f.mass * (f.vx * f.vx + f.vy * f.vy);
+    px += f.mass * f.vx;
+    py += f.mass * f.vy;
+    M += f.mass;
+  }
+  EXPECT_NEAR(e.K_trans, Kt, 1e-12 * Kt);
+  double jet_mass = 0.0;
+  std::uint32_t jets = 0;
+  for (const EventFragment& f : e.fragments) {
+    if (std::hypot(f.vx - px / M, f.vy - py / M) > 2.0 * e.v0) {
+      jet_mass += f.mass;
+      ++jets;
+    }
+  }
+  EXPECT_EQ(e.jet_fragments, jets);
+  EXPECT_NEAR(e.jet_mass, jet_mass, 1e-12 * M);
+  EXPECT_LE(e.jet_K, e.K * (1.0 + 1e-12));
+  EXPECT_EQ(e.jet_K > 0.0, jets > 0);
+  // The ledger closes with the split: E_0 = E_R + K + U + E_diss + error.
+  EXPECT_NEAR(e.E_R + e.K_trans + e.K_rot + e.K_internal + e.U_beams + e.U_contacts + e.E_diss + e.ledger_error, e.E_0,
+              1e-9 * e.E_0);
+  EXPECT_LE(e.breaks_bending, e.broken);
+  EXPECT_LE(e.breaks_compression, e.broken);
+  EXPECT_GT(e.breaks_bending + e.breaks_compression, 0u);
+}
+
+TEST(Analyze, VariantsGetTheirOwnCalibrationAndRow) {
+  const fs::path dir = fresh_dir("fragsim_analyze_variants");
+  const StudyDef s = parse_study(R"([study]
+name = "variants"
+radii = [3.0]
+eta = [0.6, 1.0, 1.4]
+n_events = [1, 2, 1]
+calibration_events = 1
+threshold_events = 0
+picture_eta = []
+[study.vary]
+"material.t_theta_deg" = [16.0]
+)",
+                                 "variants.toml");
+  ASSERT_EQ(s.variants.size(), 2u);
+  {
+    ResultsStore st = ResultsStore::open(dir / "results.db", study_hash(s), study_to_toml(s), true);
+    const StudyOutcome o = run_study(s, st, {});
+    ASSERT_EQ(o.E_s_variants.size(), 2u);
+    // A beam four times as tolerant of bending stores more energy when it breaks.
+    EXPECT_GT(o.E_s_variants[1], o.E_s_variants[0]);
+    EXPECT_EQ(o.events_run, 8u);
+  }
+  ResultsStore st = ResultsStore::open_existing(dir / "results.db");
+  EXPECT_TRUE(st.get_meta(calibration_meta_key(0)));
+  EXPECT_TRUE(st.get_meta(calibration_meta_key(1)));
+  std::size_t per[2] = {0, 0};
+  for (const EventRecord& e : st.load_all()) {
+    if (e.key.eta_index >= 0) ++per[e.key.variant];
+  }
+  EXPECT_EQ(per[0], 4u);
+  EXPECT_EQ(per[1], 4u);
+  const nlohmann::json a = analyze_study(st, dir / "report");
+  ASSERT_EQ(a.at("variants").size(), 2u);
+  EXPECT_EQ(a.at("variants")[1].at("name"), "material.t_theta_deg = 16.0");
+  EXPECT_DOUBLE_EQ(a.at("variants")[1].at("E_s").get<double>(), std::stod(*st.get_meta(calibration_meta_key(1))));
+  EXPECT_EQ(a.at("variants")[1].at("events").get<int>(), 4);
+  EXPECT_TRUE(fs::exists(dir / "report" / "data" / "variants_epsR.csv"));
+  // Resuming runs nothing.
+  EXPECT_EQ(run_study(s, st, {}).events_run, 0u);
+}
+
+TEST(Analyze, MassDistributionsKeepTheirEmptyBins) {
+  // F(m) is written for every bin from the smallest to the largest mass, empty ones
+  // with F = 0, so curves break at gaps; the counts add up to the pooled fragments.
+  const fs::path dir = fresh_dir("fragsim_analyze_bins");
+  const StudyDef s = small_study("bins", 1, 0);
+  {
+    ResultsStore st = ResultsStore::open(dir / "results.db", study_hash(s), study_to_toml(s), true);
+    run_study(s, st, {});
+  }
+  ResultsStore st = ResultsStore::open_existing(dir / "results.db");
+  analysis::AnalysisParams p;
+  p.bins_per_decade = 10.0;
+  analyze_study(st, dir / "report", p);
+  std::ifstream in(dir / "report" / "data" / "fig06_F_eta.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "eta,m,F,count");
+  std::map<double, std::vector<std::array<double, 3>>> by_eta;
+  while (std::getline(in, line)) {
+    double eta = 0, m = 0, F = 0, c = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &eta, &m, &F, &c), 4) << line;
+    by_eta[eta].push_back({m, F, c});
+  }
+  ASSERT_FALSE(by_eta.empty());
+  std::size_t empty_bins = 0;
+  for (const auto& [eta, bins] : by_eta) {
+    for (std::size_t k = 1; k < bins.size(); ++k) {
+      // Successive bin centres a tenth of a decade apart: no bin left out.
+      EXPECT_NEAR(std::log10(bins[k][0] / bins[k - 1][0]), 0.1, 1e-9) << "eta " << eta;
+      if (bins[k][2] == 0.0) {
+        EXPECT_EQ(bins[k][1], 0.0);
+        ++empty_bins;
+      }
+    }
+  }
+  EXPECT_GT(empty_bins, 0u);  // small discs leave gaps between the small and the large fragments
 }
 
 }  // namespace
