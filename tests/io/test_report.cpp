@@ -259,6 +259,26 @@ void write_synthetic(const fs::path& root, const Synthetic& opt) {
   spit(data / "fig10_beta.csv", f10.str());
   spit(data / "fig11_gamma.csv", f11.str());
 
+  // Figures 14-16: energy per break, the split of E_0 and the jets, against eta.
+  std::ostringstream f14, f15, f16;
+  f14 << "R,eta,E_per_break,mean,se,E_s_calibration\n";
+  f15 << "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
+         "E_diss_se,ledger_error\n";
+  f16 << "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments\n";
+  for (const double R : radii) {
+    for (const double eta : etas) {
+      f14 << num(R) << "," << num(eta) << "," << num(2.0e4 * (1 + 0.2 * eta)) << "," << num(2.0e4 * (1 + 0.2 * eta))
+          << ",300,2.03e4\n";
+      const double er = eps_R(eta, R);
+      f15 << num(R) << "," << num(eta) << "," << num(er) << ",0.01," << num(0.9 - er) << ",0.01,0.03,0.002,0.01,0.001,"
+          << "0.001,0.0001,0.06,0.004,1e-5\n";
+      f16 << num(R) << "," << num(eta) << "," << num(0.1 * eta) << ",0.01,0.02,0.002,3\n";
+    }
+  }
+  spit(data / "fig14_Es_eta.csv", f14.str());
+  spit(data / "fig15_energy_split.csv", f15.str());
+  spit(data / "fig16_jets.csv", f16.str());
+
   json a;
   a["study"] = "synthetic & test";
   a["code_version"] = "0.1.0-test-0123456789ab";
@@ -272,7 +292,9 @@ void write_synthetic(const fs::path& root, const Synthetic& opt) {
   a["lattice"] = {{"a (cm)", 1.0}, {"kind", "random Voronoi"}, {"seed", 7}};
   a["E_s_calibration"] = 2.03e4;
   a["E_s"] = E_s;
-  a["E_s_relative_change"] = (E_s - 2.03e4) / 2.03e4;
+  a["E_s_pooled"] = E_s;
+  a["E_s_pooled_relative_change"] = (E_s - 2.03e4) / 2.03e4;
+  a["calibration_eta"] = 1.0;
   a["E_b"] = E_b;
   a["threshold"] = json::array();
   for (const double R : radii) {
@@ -351,7 +373,8 @@ bool is_png(const fs::path& p, std::uint32_t* w = nullptr, std::uint32_t* h = nu
 
 const std::vector<std::string> kPlotted = {"fig02_energy",      "fig03_epsR",    "fig04_order",
                                            "fig05_epsR_by_R",   "fig06_F_eta",   "fig07_F_etac_by_R",
-                                           "fig09_moments",     "fig10_beta",    "fig11_gamma"};
+                                           "fig09_moments",     "fig10_beta",    "fig11_gamma",
+                                           "fig14_Es_eta",      "fig15_energy_split", "fig16_jets"};
 
 TEST(Report, SyntheticStudyWithMissingCsvAndNullFit) {
   const fs::path root = test_dir();
@@ -393,7 +416,7 @@ TEST(Report, SyntheticStudyWithMissingCsvAndNullFit) {
       EXPECT_TRUE(s.rfind("<?xml", 0) == 0 || s.find("<svg") != std::string::npos) << n;
     }
   }
-  EXPECT_EQ(pngs, 9 + 4);
+  EXPECT_EQ(pngs, kPlotted.size() + 4);
 
   // Figure 1: the four pictures of R = 10 (the R with most pictures), sorted by eta.
   const std::vector<std::string> etas{"0.09", "0.2", "0.3", "0.5"};
@@ -518,7 +541,7 @@ TEST(Report, EmptyDataFolderStillWritesAPage) {
     std::snprintf(id, sizeof id, "id=\"fig%02d\"", n);
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
-  EXPECT_EQ(count(html, " skipped\">"), 11u);
+  EXPECT_EQ(count(html, " skipped\">"), 14u);
   // An analysis.json without run checks (an older fragsim's) says so, and warns of nothing.
   EXPECT_NE(html.find("Not given in analysis.json (an analysis of an older fragsim)"), std::string::npos);
   EXPECT_EQ(html.find("capped-warning"), std::string::npos);
