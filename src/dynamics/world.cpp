@@ -40,9 +40,7 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   contact.mu = mat.mu;
   contact.v_slip = mat.v_slip;
   contact.potential = mat.potential_contact();
-  rule.inv_t_eps = 1.0 / mat.t_eps;
-  rule.inv_t_theta = 1.0 / (mat.t_theta_deg * std::numbers::pi / 180.0);
-  rule.compression = mat.break_in_compression;
+  rule = BreakRule::of(mat.t_eps, mat.t_theta_deg, mat.break_in_compression);
 
   std::size_t n = 0, nb = 0;
   for (const auto& b : bodies) {

@@ -45,10 +45,14 @@ json value_error(double v, double e) {
   return {{"value", std::isfinite(v) ? json(v) : json(nullptr)}, {"error", std::isfinite(e) ? json(e) : json(nullptr)}};
 }
 
+/// The error of a fit as the report quotes it: the bootstrap standard deviation when
+/// there is one, else the fit's standard error.
+double fit_error(const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; }
+
 /// An exponent fit as the report reads it; null when the fit could not be made.
 json fit_json(const an::ExponentFit& f, double sign, double window_scale) {
   if (!f.ok()) return nullptr;
-  const double err = std::isfinite(f.boot_sd) ? f.boot_sd : f.se;
+  const double err = fit_error(f);
   return {{"value", f.value},
           {"error", err},
           {"fit_error", f.se},
@@ -72,9 +76,6 @@ double median_of(std::vector<double> v) {
 
 json or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-/// The error of a fit as the report quotes it: the bootstrap standard deviation when
-/// there is one, else the fit's standard error.
-double fit_error(const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; }
 
 /// The index of the grid point whose eta is nearest x (0 for an empty list).
 std::size_t nearest_point(const std::vector<an::PointSummary>& pts, double x) {
@@ -102,7 +103,7 @@ double half_width(const std::vector<double>& x, const std::vector<double>& y) {
   double lo = NAN, hi = NAN;
   for (std::size_t i = m; i-- > 0;) {
     if (std::isfinite(y[i]) && y[i] < h) {
-      const std::size_t j = i + 1;  // y[j] >= h (nearest finite above)
+      const std::size_t j = i + 1;  // y[j] >= h, or NaN (then the width is NaN)
       lo = x[i] + (h - y[i]) * (x[j] - x[i]) / (y[j] - y[i]);
       break;
     }
@@ -119,6 +120,13 @@ double half_width(const std::vector<double>& x, const std::vector<double>& y) {
 
 /// Per-event records of one variant's grid, grouped by (R, eta_index).
 using ByPoint = std::map<std::pair<double, int>, std::vector<const EventRecord*>>;
+
+/// The events of one grid point (none when the point has no events).
+const std::vector<const EventRecord*>& events_at(const ByPoint& b, double R, int index) {
+  static const std::vector<const EventRecord*> none;
+  const auto it = b.find({R, index});
+  return it == b.end() ? none : it->second;
+}
 
 /// Mean and standard error of f(event) over the events of a grid point.
 template <class F>
@@ -158,12 +166,19 @@ ThresholdAt threshold_at(ResultsStore& store, const StudyDef& def, int variant, 
 }
 
 /// One variant analysed: its events on the eta axis of its own calibrated E_s.
+/// by_point points into grid, so it may be moved (the vector keeps its buffer) but never copied.
 struct VariantAnalysis {
   std::vector<EventRecord> grid;
   double E_s_cal = NAN;
   std::vector<an::Series> series;
   std::vector<an::SeriesAnalysis> res;
   ByPoint by_point;
+
+  VariantAnalysis() = default;
+  VariantAnalysis(VariantAnalysis&&) = default;
+  VariantAnalysis& operator=(VariantAnalysis&&) = default;
+  VariantAnalysis(const VariantAnalysis&) = delete;
+  VariantAnalysis& operator=(const VariantAnalysis&) = delete;
 };
 
 VariantAnalysis analyse_variant(std::vector<EventRecord> grid, double E_s_cal, const an::AnalysisParams& params) {
@@ -202,8 +217,7 @@ json line_json(const std::vector<double>& x, const std::vector<double>& y, const
 /// the run length per R, into data/grid_points.csv and the analysis.json members
 /// "grid_points", "capped_events" and "run_length". Capped events stay in every
 /// average; these counts are how the report flags them.
-void run_checks(const std::vector<an::SeriesAnalysis>& res,
-                std::map<std::pair<double, int>, std::vector<const EventRecord*>>& by_point, const fs::path& data,
+void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_point, const fs::path& data,
                 json& out) {
   json points = json::array(), lengths = json::array();
   std::size_t capped_total = 0;
@@ -212,7 +226,7 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res,
     std::vector<double> crossings, steps;
     std::size_t capped_R = 0;
     for (const an::PointSummary& p : a.points) {
-      const std::vector<const EventRecord*>& evs = by_point[{a.R, p.index}];
+      const std::vector<const EventRecord*>& evs = events_at(by_point, a.R, p.index);
       std::size_t capped = 0;
       double worst = 0.0;  // NaN once any event's is NaN
       for (const EventRecord* e : evs) {
@@ -296,6 +310,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   if (grids.front().empty())
     throw std::runtime_error("the store " + store.path().string() + " holds no grid events yet: run fragsim study first");
   std::vector<VariantAnalysis> var;
+  var.reserve(n_var);
   for (std::size_t v = 0; v < n_var; ++v) {
     const double E_s_cal =
         std::stod(store.get_meta(calibration_meta_key(static_cast<int>(v))).value_or("nan"));
@@ -317,7 +332,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   const an::Series& S = V.series.back();  // the largest radius
   const an::SeriesAnalysis& A = res.back();
   const double eta_c = A.eta_c;
-  ByPoint by_point = V.by_point;
+  const ByPoint& by_point = V.by_point;
   const double R_max = S.R;
   double Nc_max = 0.0, n_max = 0.0;
   for (const EventRecord& e : grid) {
@@ -332,7 +347,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
     Csv c(data / "fig02_energy.csv", "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean");
     for (const an::PointSummary& p : A.points) {
       std::vector<double> er, rest, e0;
-      for (const EventRecord* e : by_point[{R_max, p.index}]) {
+      for (const EventRecord* e : events_at(by_point, R_max, p.index)) {
         er.push_back(e->E_R);
         rest.push_back(e->E_0 - e->E_R);
         e0.push_back(e->E_0);
@@ -402,7 +417,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
     Csv c(data / "fig14_Es_eta.csv", "R,eta,E_per_break,mean,se,E_s_calibration");
     for (const an::SeriesAnalysis& a : res) {
       for (const an::PointSummary& p : a.points) {
-        const auto& evs = by_point[{a.R, p.index}];
+        const auto& evs = events_at(by_point, a.R, p.index);
         const an::Mean m = over(evs, [](const EventRecord& e) { return e.broken > 0 ? e.E_R / e.broken : NAN; });
         c.row(a.R, p.eta, energy_per_break(evs), m.value, m.se, E_s_cal);
       }
@@ -415,7 +430,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
     Csv j(data / "fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments");
     for (const an::SeriesAnalysis& a : res) {
       for (const an::PointSummary& p : a.points) {
-        const auto& evs = by_point[{a.R, p.index}];
+        const auto& evs = events_at(by_point, a.R, p.index);
         auto frac = [&](auto f) { return over(evs, [&](const EventRecord& e) { return f(e) / e.E_0; }); };
         const an::Mean er = frac([](const EventRecord& e) { return e.E_R; });
         const an::Mean kt = frac([](const EventRecord& e) { return e.K_trans; });
@@ -579,13 +594,12 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
         continue;
       }
       const an::SeriesAnalysis& a = W.res.back();
-      ByPoint bp = W.by_point;
       for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
       const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
       const an::PointSummary& pc = a.points[a.tau_point];
       const an::PointSummary& p15 = a.points[nearest_point(a.points, 1.5)];
       const an::PointSummary& p10 = a.points[nearest_point(a.points, 1.0)];
-      const an::Mean jet = over(bp[{a.R, p10.index}], [](const EventRecord& e) { return e.jet_K / e.E_0; });
+      const an::Mean jet = over(events_at(W.by_point, a.R, p10.index), [](const EventRecord& e) { return e.jet_K / e.E_0; });
       double broken = 0.0, bending = 0.0, compression = 0.0;
       std::size_t capped = 0;
       for (const EventRecord& e : W.grid) {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragsim/run.hpp"
+#include "fracture/breaking.hpp"
 #include "fragsim/version.hpp"
 #include "io/picture.hpp"
 #include "io/snapshot.hpp"
@@ -39,7 +40,6 @@ RunConfig event_config(const StudyDef& def, int variant, double R, std::uint64_t
 double speed_for(const Collision& col, double eta, double E_s) {
   return fragsim::speed_for(eta, col.N_c(), col.total_mass(), E_s);
 }
-
 
 }  // namespace
 
@@ -103,12 +103,10 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const
   }
   e.K_internal = K_frag - e.K_trans - e.K_rot;
   // The breaking modes: the larger of the two terms of the load (MODEL.md section 3).
-  const double t_eps = cfg.material.t_eps, t_theta = cfg.material.t_theta_deg * (M_PI / 180.0);
+  const BreakRule rule =
+      BreakRule::of(cfg.material.t_eps, cfg.material.t_theta_deg, cfg.material.break_in_compression);
   for (const BreakInfo& b : r.breaks) {
-    const double ep = cfg.material.break_in_compression ? std::fabs(b.eps) : std::max(b.eps, 0.0);
-    const double stretch = (ep / t_eps) * (ep / t_eps);
-    const double bend = std::max(std::fabs(b.theta_i), std::fabs(b.theta_j)) / t_theta;
-    e.breaks_bending += bend > stretch ? 1 : 0;
+    e.breaks_bending += rule.bend_term(b.theta_i, b.theta_j) > rule.stretch_term(b.eps) ? 1 : 0;
     e.breaks_compression += b.eps < 0.0 ? 1 : 0;
   }
   return e;

@@ -122,8 +122,7 @@ void read_vary(const toml::table& t, const std::string& prefix, const StudyDef& 
     const toml::array* a = node.as_array();
     if (!a || a->empty())
       throw ConfigError(what + " must be a non-empty list of values, e.g. \"material.t_theta_deg\" = [1.0, 16.0].");
-    if (key.rfind("collision.", 0) == 0 &&
-        (key == "collision.R_A" || key == "collision.R_B" || key == "collision.v0" || key == "collision.seed"))
+    if (key == "collision.R_A" || key == "collision.R_B" || key == "collision.v0" || key == "collision.seed")
       throw ConfigError(what + " is set by the study grid (study.radii, study.eta or study.v0, study.seed); vary "
                                "another key.");
     for (const toml::node& v : *a) {
