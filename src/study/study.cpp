@@ -226,7 +226,7 @@ StudyDef load_study(const std::filesystem::path& path) {
   return parse_study(ss.str(), path.string());
 }
 
-std::vector<std::string> study_preset_names() { return {"quick", "sizes", "paper"}; }
+std::vector<std::string> study_preset_names() { return {"quick", "sizes", "paper", "sensitivity"}; }
 
 StudyDef study_preset(const std::string& name) {
   if (name == "quick") {
@@ -274,6 +274,33 @@ picture_eta = [0.09, 0.2, 0.3, 0.5]
 picture_R = 20.0
 )";
     return parse_study(text, "preset sizes");
+  }
+  if (name == "sensitivity") {
+    // What moves the transition (docs/STUDY.md section 7; docs/results/sensitivity/): R = 15 cm,
+    // one model choice changed at a time from the defaults, 6 events at each value from 0.5
+    // to 0.9. About an hour on two cores.
+    std::string text = R"([study]
+name = "sensitivity"
+radii = [15.0]
+eta = [0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.5]
+n_events = [3, 6, 6, 6, 6, 6, 4, 3]
+seed = 1
+calibration_events = 3
+threshold_events = 2
+picture_eta = []
+
+[study.vary]
+"lattice.xi" = [0.5]
+"material.break_in_compression" = [true]
+"material.contact" = ["kh"]
+"material.euler_bernoulli" = [true]
+"material.mu" = [0.3]
+"material.t_theta_deg" = [1.0, 16.0]
+"material.Y_p" = [3.0e9, 1.2e10]
+"run.c_dt" = [0.15]
+"run.relax" = ["none"]
+)";
+    return parse_study(text, "preset sensitivity");
   }
   std::string m = "unknown preset '" + name + "'. Known presets:";
   for (const auto& p : study_preset_names()) m += " " + p;

@@ -69,7 +69,9 @@ TEST(StudyDef, PresetsParseAndRoundTrip) {
     const StudyDef s = study_preset(name);
     const StudyDef back = parse_study(study_to_toml(s), "round trip");
     EXPECT_EQ(study_hash(s), study_hash(back)) << name;
-    EXPECT_GE(s.n_values(), 15u) << name;
+    if (name != "sensitivity") {
+      EXPECT_GE(s.n_values(), 15u) << name;
+    }
   }
   const StudyDef paper = study_preset("paper");
   EXPECT_EQ(paper.radii, (std::vector<double>{10, 15, 20, 25, 30}));
@@ -81,6 +83,22 @@ TEST(StudyDef, PresetsParseAndRoundTrip) {
   for (std::size_t i = 0; i < sizes.eta.size(); ++i) {
     if (sizes.eta[i] >= 0.5 && sizes.eta[i] <= 0.8) {
       EXPECT_GE(sizes.events_at(i), 8) << "eta " << sizes.eta[i];
+    }
+  }
+}
+
+TEST(StudyDef, SensitivityPresetVariesOneChoiceAtATime) {
+  const StudyDef s = study_preset("sensitivity");
+  EXPECT_EQ(s.radii, (std::vector<double>{15.0}));
+  ASSERT_EQ(s.variants.size(), 12u);  // the base and 11 single changes
+  const RunConfig base = s.variant_config(0);
+  for (std::size_t k = 1; k < s.variants.size(); ++k) {
+    ASSERT_EQ(s.variants[k].overrides.size(), 1u) << s.variants[k].name;
+    EXPECT_NE(config_to_toml(s.variant_config(static_cast<int>(k))), config_to_toml(base)) << s.variants[k].name;
+  }
+  for (std::size_t i = 0; i < s.eta.size(); ++i) {
+    if (s.eta[i] >= 0.5 && s.eta[i] <= 0.9) {
+      EXPECT_GE(s.events_at(i), 6) << "eta " << s.eta[i];
     }
   }
 }
