@@ -10,6 +10,9 @@ dest=${2:?destination folder}
 mkdir -p "$dest/data"
 cp "$src"/report/index.html "$dest/"
 cp "$src"/report/*.png "$src"/report/*.svg "$src"/report/*.gp "$dest/" 2>/dev/null || true
+# The final-state pictures as SVG are about 2 MB each: keep their PNG and link it instead.
+rm -f "$dest"/fig01_*.svg
+sed -i 's|href="\(fig01_[^"]*\)\.svg"|href="\1.png"|g' "$dest/index.html"
 for f in "$src"/report/data/*; do
   case "$(basename "$f")" in
     events.csv|fragments.csv) gzip -9 -n -c "$f" > "$dest/data/$(basename "$f").gz" ;;
