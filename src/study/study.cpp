@@ -260,7 +260,7 @@ picture_R = 20.0
     return parse_study(text, "preset paper");
   }
   if (name == "sizes") {
-    // The transition at R = 10, 15 and 20 cm, 8 events per value near it: about 40 minutes
+    // The transition at R = 10, 15 and 20 cm, 8 events per value near it: 35 minutes
     // on two cores (docs/STUDY.md section 8; docs/results/sizes/).
     std::string text = R"([study]
 name = "sizes"
