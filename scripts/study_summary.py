@@ -66,3 +66,17 @@ for r in a.get("scaling", []):
     d = r["derived"]
     v = r[d]
     print(f"| {r['from']} | {d} | {num(v[0])} ± {num(v[1], 2)} | {num(r['deviation'], 2)} |")
+variants = a.get("variants", [])
+if len(variants) > 1:
+    print("\nVariants (largest R):\n")
+    print("| variant | events | E_s (erg) | eta_0 | eta_c (eps_R) | eta_c (M2/M1) | max <eps_R> | "
+          "<M_max/M_tot> at eta_c | at eta 1.5 | tau | jet share at eta 1 | bending | compression | capped |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for v in variants:
+        def share(k):
+            return "n/a" if v.get(k) is None else f"{100 * v[k]:.1f} %"
+        print(f"| {v['name']} | {v['events']} | {num(v.get('E_s'), 4)} | {pm(v.get('eta_0'))} | "
+              f"{pm(v.get('eta_c_epsR'))} | {pm(v.get('eta_c_M2M1'))} | {num(v.get('epsR_max'))} | "
+              f"{pm(v.get('order_at_eta_c'))} | {pm(v.get('order_at_1.5'))} | {pm(v.get('tau'))} | "
+              f"{pm(v.get('jet_fraction_at_1'))} | {share('bending_share')} | {share('compression_share')} | "
+              f"{v.get('capped', 'n/a')} |")
