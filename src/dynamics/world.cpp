@@ -14,6 +14,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// Largest viscous friction coefficient of one contact, in units of m_eff / dt (unit: -).
+constexpr double kFrictionRate = 0.1;
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -312,7 +315,11 @@ void World::contact_pass() {
       const double fn_total = f.fn + fd;
       const double tx = -ov.ny, ty = ov.nx;
       const double vt = vrx * tx + vry * ty;
-      const double ft = -contact.mu * fn_total * std::clamp(vt / contact.v_slip, -1.0, 1.0);
+      // Regularised Coulomb friction: viscous below the slip speed, mu F_n above it. The
+      // viscous coefficient mu F_n / v_slip is capped at kFrictionRate m_eff / dt, which
+      // keeps the explicit step stable (the slip speed is raised where F_n is large).
+      const double c_visc = std::min(contact.mu * fn_total / contact.v_slip, kFrictionRate * m_eff / dt);
+      const double ft = std::clamp(-c_visc * vt, -contact.mu * fn_total, contact.mu * fn_total);
       const double ex = fd * ov.nx + ft * tx, ey = fd * ov.ny + ft * ty;  // extra force on j
       f.fx += ex;
       f.fy += ey;

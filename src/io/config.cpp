@@ -80,7 +80,8 @@ const std::array kKeys{
     KeyDesc{FRAGSIM_FIELD(material, mu), ge(0), kNone, "", "-",
             "Coulomb friction coefficient of contacts", "0 means none (reference model)"},
     KeyDesc{FRAGSIM_FIELD(material, v_slip), gt(0), kNone, "", "cm/s",
-            "slip speed below which friction is viscous", ""},
+            "slip speed below which friction is viscous",
+            "raised where needed for a stable step: the viscous coefficient is capped at 0.1 m_eff / dt"},
     KeyDesc{FRAGSIM_FIELD(material, contact), kNone, kNone, "", "-", "contact law",
             "potential: force = -grad of U_c = Y_p h A^2 / (2 L_c l_ij), conservative; kh: the first "
             "version's law (force Y_p h A / L_c at the overlap centroid), not conservative, for comparison",

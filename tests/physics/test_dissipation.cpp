@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dynamics/world.hpp"
+#include "fragsim/run.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {
@@ -69,6 +70,23 @@ TEST(Dissipation, FrictionTakesEnergyFromSlip) {
   const PairResult r = square_pair(0.0, 0.5, 100.0, 50.0);
   EXPECT_GT(r.E_diss, 0.01 * r.K0);
   EXPECT_NEAR(r.K1 + r.E_diss, r.K0, 2e-3 * r.K0);
+}
+
+TEST(Dissipation, FrictionInCollisionsKeepsTheLedgerAtTheDefaultStep) {
+  // Discs with mu = 0.3 at the default c_dt, gentle and violent. The viscous part of the
+  // regularised friction (mu F_n / v_slip) is stiff where F_n is large; uncapped it made
+  // the explicit step gain energy (ledger errors of 9 % at R = 4, a blow-up at R = 15).
+  for (const double v0 : {200.0, 2000.0}) {
+    SCOPED_TRACE("v0 = " + std::to_string(v0));
+    RunConfig c;
+    c.collision.R_A = 4.0;
+    c.collision.v0 = v0;
+    c.material.mu = 0.3;
+    Collision col(c);
+    const RunResult r = col.run();
+    EXPECT_LT(r.max_rel_error, 2e-3);
+    EXPECT_GT(r.final_energy.E_diss_contact, 0.0);  // friction took something
+  }
 }
 
 }  // namespace
