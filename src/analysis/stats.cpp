@@ -77,13 +77,10 @@ EventStats event_stats(const Event& e) {
   s.M = m.M;
   if (e.fragments.size() > m.excluded && m.M[1] > 0.0) s.mean_size = m.M[2] / m.M[1];
   s.n_pieces = e.fragments.size();
-  std::vector<int> bodies;
   for (const Piece& p : e.fragments) {
     if (!(s.m_min <= p.mass)) s.m_min = p.mass;  // also replaces the initial NaN
-    if (std::find(bodies.begin(), bodies.end(), p.body) == bodies.end()) bodies.push_back(p.body);
   }
   s.unit_mass = e.unit_mass;
-  if (!bodies.empty() && e.M_tot > 0.0) s.body_mass = e.M_tot / static_cast<double>(bodies.size());
   return s;
 }
 
@@ -154,13 +151,10 @@ std::vector<Series> SeriesBuilder::finish() const {
     s.R = R;
     s.mass_quantum = quantum_;
     std::vector<std::pair<GridPoint, PooledMasses>> pts;
-    std::vector<double> units, bodies;
+    std::vector<double> units;
     for (const Acc& a : acc_) {
       if (a.R != R) continue;
-      for (const EventStats& e : a.events) {
-        units.push_back(e.unit_mass);
-        bodies.push_back(e.body_mass);
-      }
+      for (const EventStats& e : a.events) units.push_back(e.unit_mass);
       GridPoint g;
       g.index = a.point;
       g.events = a.events;
@@ -181,7 +175,6 @@ std::vector<Series> SeriesBuilder::finish() const {
       s.pooled.push_back(std::move(pm));
     }
     s.unit_mass = mean_se(units).value;
-    s.body_mass = mean_se(bodies).value;
     out.push_back(std::move(s));
   }
   return out;

@@ -80,7 +80,6 @@ struct EventStats {
   std::size_t n_pieces = 0;
   double m_min = kNaN;                 ///< smallest piece mass (NaN for an event without pieces)
   double unit_mass = kNaN;             ///< Event::unit_mass
-  double body_mass = kNaN;             ///< M_tot / (number of body ids among the pieces)
 };
 EventStats event_stats(const Event& e);
 
@@ -131,7 +130,6 @@ struct Series {
   std::vector<GridPoint> points;
   std::vector<PooledMasses> pooled;  ///< parallel to points
   double unit_mass = kNaN;           ///< mean over the events of EventStats::unit_mass
-  double body_mass = kNaN;           ///< mean over the events of EventStats::body_mass
 };
 
 /// Accumulates events into series without keeping their piece lists (so very many

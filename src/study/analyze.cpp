@@ -518,7 +518,6 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
                      {"tau_eta", or_null(pc.eta)},
                      {"order_at_eta_c", value_error(pc.order.value, pc.order.se)},
                      {"unit_mass", or_null(V.series[&a - res.data()].unit_mass)},
-                     {"body_mass", or_null(V.series[&a - res.data()].body_mass)},
                      {"tau_cutoff_mass", or_null(a.tau_cutoff_mass)},
                      {"scatter_threshold", or_null(a.scatter_threshold)}});
     if (std::isfinite(a.eta_c_eps.value) && a.eta_c_eps.boot_sd > 0) {

@@ -219,7 +219,6 @@ TEST(AnalysisHistogram, PowerLawGivesTauBack) {
   const std::vector<Series> s = b.finish();
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].unit_mass, 1.0);
-  EXPECT_DOUBLE_EQ(s[0].body_mass, 1e5);
   const AnalysisParams p;
   const LogHistogram h = log_histogram(s[0].pooled[0], p.bins_per_decade);
   EXPECT_EQ(h.total, 200000u);
