@@ -983,6 +983,43 @@ Figure fig15(const Ctx& ctx) {
   return f;
 }
 
+// ---- figure 17: <eps_R> of every variant
+
+Figure fig17(const Ctx& ctx) {
+  Figure f;
+  f.number = 17;
+  f.name = "variants_epsR";
+  f.title = "Released fraction for every variant";
+  f.caption = "⟨ε<sub>R</sub>⟩ against η at " + ctx.largest_R_html() +
+              " for every variant of [study.vary], each on the η axis of its own calibrated E<sub>s</sub> "
+              "(mean over events ± standard error).";
+  const json* names = member(ctx.a, "variants");
+  if (!names || !names->is_array() || names->size() < 2) {
+    f.reason = "the study has no variants.";
+    return f;
+  }
+  const auto c = load(ctx, f, {"variant", "eta", "mean"});
+  if (!c) return f;
+  const int v = c->col("variant"), eta = c->col("eta"), mean = c->col("mean"), se = c->col("se");
+  const auto vs = groups(*c, v, [&](std::size_t r) { return std::isfinite(c->at(r, mean)); });
+  Script s(csv_rel(f));
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    const auto k = static_cast<std::size_t>(vs[i]);
+    const std::string name = k < names->size() ? (*names)[k].value("name", std::string("?")) : std::string("?");
+    const std::string style = std::string(k == 0 ? "lw 3 dt 1" : "lw 1.5") + " pt " + std::to_string(point_type(i)) +
+                              " ps 0.7 lc rgb \"" + (k == 0 ? std::string("#000000") : seq_color(i, vs.size())) + "\"";
+    // Key names hold underscores: no enhanced-text subscripts in them.
+    s.items.push_back(mean_item(s, eta, mean, se, eq_filter(v, vs[i]), v, style, name) + " noenhanced");
+  }
+  s.settings << "set xlabel \"η\"\nset ylabel \"<ε_R>\"\nset key outside bottom center horizontal maxcols 3 font \",11\"\n"
+             << "set bmargin " << 4 + 1.2 * static_cast<double>((vs.size() + 2) / 3) << "   # room for the key\n"
+             << "set autoscale xfix\n"
+             << "set offsets graph 0.03, graph 0.03, graph 0.1, 0\nset yrange [0:*]\n"
+             << "set title \"<ε_R> against η for every variant\"\n";
+  run_gnuplot(ctx, f, s, *c);
+  return f;
+}
+
 // ---- figures 10 and 11: exponent fits against |eta - eta_c|
 
 Figure exponent_fit(const Ctx& ctx, int number, const std::string& name, const char* key, const std::string& sym_html,
@@ -1660,6 +1697,7 @@ void write_report(const std::filesystem::path& report_dir, const std::filesystem
                                   "Share of E<sub>0</sub> carried by jets, fragments faster than 2 v<sub>0</sub> in the "
                                   "centre-of-mass frame (their whole kinetic energy over E<sub>0</sub>), against η",
                                   "jet kinetic energy / E_0", ctx.etac, "maximum of ⟨ε<sub>R</sub>⟩"));
+  if (const json* v = member(ctx.a, "variants"); v && v->is_array() && v->size() > 1) figs.push_back(fig17(ctx));
   write_text(report_dir / "index.html", page(ctx, figs));
 }
 

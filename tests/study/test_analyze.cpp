@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <filesystem>
 #include <fstream>
@@ -305,6 +306,13 @@ picture_eta = []
   EXPECT_DOUBLE_EQ(a.at("variants")[1].at("E_s").get<double>(), std::stod(*st.get_meta(calibration_meta_key(1))));
   EXPECT_EQ(a.at("variants")[1].at("events").get<int>(), 4);
   EXPECT_TRUE(fs::exists(dir / "report" / "data" / "variants_epsR.csv"));
+  // The report draws them side by side: the table and figure 17.
+  write_report(dir / "report", dir / "pictures");
+  std::ifstream page(dir / "report" / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("id=\"variants\""), std::string::npos);
+  EXPECT_NE(html.find("material.t_theta_deg = 16.0"), std::string::npos);
+  EXPECT_GT(fs::file_size(dir / "report" / "variants_epsR.png"), 1000u);
   // Resuming runs nothing.
   EXPECT_EQ(run_study(s, st, {}).events_run, 0u);
 }
