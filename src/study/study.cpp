@@ -365,8 +365,26 @@ std::string study_to_toml(const StudyDef& s) {
   return o.str();
 }
 
-std::string study_hash(const StudyDef& s) {
-  const std::string text = study_to_toml(s);
+std::string study_hash(const StudyDef& s) { return values_hash(study_to_toml(s)); }
+
+std::string values_hash(const std::string& toml_text) {
+  // Comments (the key descriptions of config_to_toml), the blanks before them and empty
+  // lines are left out, so that rewording a description does not orphan a store.
+  std::string text;
+  std::istringstream in(toml_text);
+  for (std::string line; std::getline(in, line);) {
+    bool quoted = false;
+    std::size_t end = line.size();
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      if (line[k] == '"' && (k == 0 || line[k - 1] != '\\')) quoted = !quoted;
+      if (line[k] == '#' && !quoted) {
+        end = k;
+        break;
+      }
+    }
+    while (end > 0 && (line[end - 1] == ' ' || line[end - 1] == '\t')) --end;
+    if (end > 0) text += line.substr(0, end) + '\n';
+  }
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char c : text) {
     h ^= c;

@@ -67,8 +67,11 @@ StudyDef study_preset(const std::string& name);
 std::vector<std::string> study_preset_names();
 /// The study as TOML text (every key, after defaults); parse_study reads it back.
 std::string study_to_toml(const StudyDef& s);
-/// Hash of the canonical TOML text (64-bit FNV-1a, hex): identifies the study in its store.
+/// Hash of the canonical TOML text without its comments and blank lines (64-bit FNV-1a,
+/// hex): identifies the study in its store. Values change it; key descriptions do not.
 std::string study_hash(const StudyDef& s);
+/// The hash of TOML text as study_hash takes it: without comments and blank lines.
+std::string values_hash(const std::string& toml_text);
 
 /// The prior guess of E_s (unit: erg) that sets the calibration speeds: 1.4e6 erg, the
 /// measured value of the default material at a = 1 cm, h = 1 cm, scaled with Y_b h a^2.

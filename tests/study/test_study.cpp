@@ -87,6 +87,13 @@ TEST(StudyDef, PresetsParseAndRoundTrip) {
   }
 }
 
+TEST(StudyDef, HashIgnoresCommentsNotValues) {
+  const std::string a = values_hash("name = \"x#y\"  # the name\nn = 1    # one\n");
+  EXPECT_EQ(a, values_hash("name = \"x#y\" # reworded\n\nn = 1\n"));
+  EXPECT_NE(a, values_hash("name = \"x#z\"  # the name\nn = 1    # one\n"));  // '#' inside a string is a value
+  EXPECT_NE(a, values_hash("name = \"x#y\"  # the name\nn = 2    # one\n"));
+}
+
 TEST(StudyDef, SensitivityPresetVariesOneChoiceAtATime) {
   const StudyDef s = study_preset("sensitivity");
   EXPECT_EQ(s.radii, (std::vector<double>{15.0}));
