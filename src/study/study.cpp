@@ -278,7 +278,7 @@ picture_R = 20.0
   if (name == "sensitivity") {
     // What moves the transition (docs/STUDY.md section 7; docs/results/sensitivity/): R = 15 cm,
     // one model choice changed at a time from the defaults, 6 events at each value from 0.5
-    // to 0.9. About an hour on two cores.
+    // to 0.9. About 45 minutes on two cores.
     std::string text = R"([study]
 name = "sensitivity"
 radii = [15.0]
