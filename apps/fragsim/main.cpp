@@ -390,7 +390,7 @@ int main(int argc, char** argv) {
   int jobs = 0;
   bool new_study = false;
   study->add_option("STUDY", study_path, "study file (TOML): a [study] section plus material, lattice, run");
-  study->add_option("--preset", preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-20 cm, about an hour), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
+  study->add_option("--preset", preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 2.5 hours), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
   study->add_option("-j,--jobs", jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
   study->add_option("--out", study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
       ->type_name("DIR");

@@ -1091,6 +1091,12 @@ std::string row(std::initializer_list<std::string> cells, bool header = false) {
   return s + "</tr>\n";
 }
 
+/// ", R = 20 cm" when the analysis names the radius of the calibration (older analyses do not).
+std::string calibration_radius_text(const json& a) {
+  const double R = num(a, "calibration_R");
+  return std::isfinite(R) ? ", R = " + fmt_num(R, 4, Style::html) + " cm" : "";
+}
+
 std::string kv_table(const json* obj) {
   if (obj == nullptr || !obj->is_object() || obj->empty()) return "<p class=\"note\">Not given in analysis.json.</p>\n";
   std::string s = "<table>\n";
@@ -1109,7 +1115,7 @@ std::string table12(const Ctx& ctx) {
   const auto cal = val_err(member(a, "E_s_calibration"));
   const auto pooled = val_err(member(a, "E_s_pooled"));
   s += row({"E<sub>s</sub> from the calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
-                " (erg): fixes the η axis",
+                calibration_radius_text(a) + " (erg): fixes the η axis",
             fmt_ve(cal, Style::html)});
   s += row({"mean energy per break of all grid events, pooled (erg): a diagnostic, see Figure 14",
             fmt_ve(pooled, Style::html)});
@@ -1430,7 +1436,8 @@ std::string at_a_glance(const Ctx& ctx) {
   const json& a = ctx.a;
   std::string s = "<section id=\"glance\" class=\"table\">\n<h2>Results at a glance</h2>\n<div class=\"tables\">\n";
   s += "<div><h3>Material and transition</h3>\n<table>\n";
-  s += row({"E<sub>s</sub> (calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) + ", erg)",
+  s += row({"E<sub>s</sub> (calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
+                calibration_radius_text(a) + ", erg)",
             fmt_num(num(a, "E_s_calibration"), 4, Style::html)});
   if (const json* thr = member(a, "threshold"); thr && thr->is_array()) {
     for (const auto& t : *thr)

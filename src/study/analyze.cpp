@@ -637,6 +637,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
       {"lattice", cfg.at("lattice")},
       {"E_s_calibration", E_s_cal},
       {"calibration_eta", def.calibration_eta},
+      {"calibration_R", def.calibration_radius()},
       {"E_s", E_s},
       {"E_s_pooled", or_null(E_s_pooled)},
       {"E_s_pooled_relative_change", or_null((E_s_pooled - E_s_cal) / E_s_cal)},

@@ -352,11 +352,11 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   StudyOutcome out;
   const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string hash = store.info().config_hash;
-  const double R_max = def.radii.back();
+  const double R_cal = def.calibration_radius();
   auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
 
   const int n_var = static_cast<int>(def.variants.size());
-  // 1. Calibration of E_s per variant at the largest radius (STUDY.md section 1), at
+  // 1. Calibration of E_s per variant at study.calibration_R (the largest radius unless set; STUDY.md section 1), at
   // eta = calibration_eta of the prior E_s. The calibrated E_s then fixes the variant's
   // eta axis for the whole study.
   std::vector<std::string> cal_tasks;
@@ -364,7 +364,7 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
     if (store.get_meta(calibration_meta_key(var))) continue;
     const double prior = prior_E_s(def.variant_config(var));
     for (int j = 0; j < def.calibration_events; ++j) {
-      const EventKey k{hash, var, R_max, -1, def.seed + static_cast<std::uint64_t>(j)};
+      const EventKey k{hash, var, R_cal, -1, def.seed + static_cast<std::uint64_t>(j)};
       if (!store.has(k)) cal_tasks.push_back(event_task(k, def.calibration_eta, 0.0, prior));
     }
   }

@@ -81,7 +81,7 @@ double read_double(const toml::table& t, const std::string& key, double def, dou
 }
 
 const char* kStudyKeys[] = {"name",           "radii",         "eta",         "v0",          "n_events",
-                            "seed",           "calibration_events", "calibration_eta", "threshold_events",
+                            "seed",           "calibration_events", "calibration_eta", "calibration_R", "threshold_events",
                             "threshold_tol",  "picture_eta",   "picture_R",   "vary"};
 
 /// The shortest text that reads back to the same double ("0.15", not "0.14999999999999999").
@@ -206,6 +206,7 @@ StudyDef parse_study(const std::string& text, const std::string& origin) {
   s.seed = static_cast<std::uint64_t>(read_int(*st, "seed", 1, 0, origin));
   s.calibration_events = static_cast<int>(read_int(*st, "calibration_events", 3, 1, origin));
   s.calibration_eta = read_double(*st, "calibration_eta", kCalibrationEta, 0.0, true, INFINITY, origin);
+  if (st->get("calibration_R")) s.calibration_R = read_double(*st, "calibration_R", 0.0, 0.0, true, INFINITY, origin);
   s.threshold_events = static_cast<int>(read_int(*st, "threshold_events", 3, 0, origin));
   s.threshold_tol = read_double(*st, "threshold_tol", 0.02, 0.0, true, 1.0, origin);
   s.picture_R = read_double(*st, "picture_R", 20.0, 0.0, true, INFINITY, origin);
@@ -260,15 +261,17 @@ picture_R = 20.0
     return parse_study(text, "preset paper");
   }
   if (name == "sizes") {
-    // The transition at R = 10, 15 and 20 cm, 8 events per value near it: 35 minutes
-    // on two cores (docs/STUDY.md section 8; docs/results/sizes/).
+    // The transition at R = 10, 15, 20 and 30 cm, 8 events per value near it: about 2.5 hours
+    // on two cores (docs/STUDY.md section 8; docs/results/sizes/). E_s is calibrated at
+    // R = 20 cm, so the smaller radii keep the events of the earlier R = 10-20 study.
     std::string text = R"([study]
 name = "sizes"
-radii = [10.0, 15.0, 20.0]
+radii = [10.0, 15.0, 20.0, 30.0]
 eta = [0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5]
 n_events = [3, 3, 3, 4, 8, 8, 8, 8, 8, 8, 8, 4, 3, 3, 3]
 seed = 1
 calibration_events = 3
+calibration_R = 20.0
 threshold_events = 3
 picture_eta = [0.09, 0.2, 0.3, 0.5]
 picture_R = 20.0
@@ -327,6 +330,8 @@ std::string study_to_toml(const StudyDef& s) {
   o << "seed = " << s.seed << "\n";
   o << "calibration_events = " << s.calibration_events << "\n";
   o << "calibration_eta = " << num(s.calibration_eta) << "\n";
+  // Written only when set, so the hash of a study without it is unchanged.
+  if (s.calibration_R > 0.0) o << "calibration_R = " << num(s.calibration_R) << "\n";
   o << "threshold_events = " << s.threshold_events << "\n";
   o << "threshold_tol = " << num(s.threshold_tol) << "\n";
   o << "picture_eta = " << list_text(s.picture_eta) << "\n";

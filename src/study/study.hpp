@@ -33,8 +33,11 @@ struct StudyDef {
   /// for more events near the transition. Empty: n_events at every value.
   std::vector<int> n_events_at;
   std::uint64_t seed = 1;              ///< event j of every grid point has seed + j (unit: -, >= 0)
-  int calibration_events = 3;          ///< events of the E_s calibration at the largest R (unit: -, >= 1)
+  int calibration_events = 3;          ///< events of the E_s calibration at calibration_radius() (unit: -, >= 1)
   double calibration_eta = kCalibrationEta;  ///< eta of the calibration, at the prior E_s (unit: -, > 0)
+  /// Radius of the calibration events (unit: cm, > 0); 0, the default, means the largest of radii.
+  double calibration_R = 0.0;
+  [[nodiscard]] double calibration_radius() const { return calibration_R > 0.0 ? calibration_R : radii.back(); }
   int threshold_events = 3;            ///< events per R of the damage-threshold search (unit: -, >= 0; 0 means skip)
   double threshold_tol = 0.02;         ///< relative tolerance on v0 of the bisection (unit: -, 0 < tol < 1)
   std::vector<double> picture_eta{0.09, 0.2, 0.3, 0.5};  ///< final-state pictures at R = picture_R (unit: -)

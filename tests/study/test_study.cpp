@@ -56,6 +56,7 @@ TEST(StudyDef, BadInputIsRefusedWithTheKey) {
   EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\nevents = 3\n"), HasSubstr("unknown key study.events"));
   EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\n[collision]\nv0 = 3.0\n"), HasSubstr("collision.v0"));
   EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\n[material]\nt_eps = -1.0\n"), HasSubstr("material.t_eps"));
+  EXPECT_THAT(refusal("[study]\nradii = [5.0]\neta = [0.2]\ncalibration_R = -1.0\n"), HasSubstr("study.calibration_R"));
   try {
     study_preset("fast");
     ADD_FAILURE() << "unknown preset accepted";
@@ -78,7 +79,8 @@ TEST(StudyDef, PresetsParseAndRoundTrip) {
   EXPECT_EQ(paper.n_events, 10);
   // The sizes study: at least 8 events at every value between 0.5 and 0.8.
   const StudyDef sizes = study_preset("sizes");
-  EXPECT_EQ(sizes.radii, (std::vector<double>{10, 15, 20}));
+  EXPECT_EQ(sizes.radii, (std::vector<double>{10, 15, 20, 30}));
+  EXPECT_EQ(sizes.calibration_radius(), 20.0);  // the calibration of the earlier R = 10-20 study
   ASSERT_EQ(sizes.n_events_at.size(), sizes.eta.size());
   for (std::size_t i = 0; i < sizes.eta.size(); ++i) {
     if (sizes.eta[i] >= 0.5 && sizes.eta[i] <= 0.8) {
@@ -240,6 +242,33 @@ TEST_F(Study, OneAndTwoWorkersStoreIdenticalResults) {
   const StudyOutcome again = run_study(s, st, {});
   EXPECT_EQ(again.events_run, 0u);
   EXPECT_EQ(again.events_skipped, 12u);
+}
+
+TEST_F(Study, CalibrationRunsAtCalibrationRAndGivesSumERoverSumBroken) {
+  // E_s = sum E_R / sum N_broken over the calibration events (STUDY.md section 1), run at
+  // study.calibration_R, which need not be the largest radius.
+  const std::string text = "[study]\nradii = [3.0, 4.0]\neta = [0.5]\nn_events = 1\ncalibration_events = 2\n"
+                           "calibration_R = 3.0\nthreshold_events = 0\npicture_eta = []\n";
+  const StudyDef s = parse_study(text, "cal");
+  EXPECT_EQ(s.calibration_radius(), 3.0);
+  EXPECT_EQ(parse_study(study_to_toml(s), "round trip").calibration_R, 3.0);
+  EXPECT_EQ(parse_study(kTiny, "tiny").calibration_radius(), 4.0);  // default: the largest radius
+  EXPECT_EQ(study_to_toml(parse_study(kTiny, "tiny")).find("calibration_R"), std::string::npos);
+  ResultsStore st = ResultsStore::open(dir_ / "cal.db", study_hash(s), study_to_toml(s), true);
+  const StudyOutcome out = run_study(s, st, {});
+  double ER = 0.0, NB = 0.0;
+  int n_cal = 0;
+  for (const EventRecord& e : st.load_all()) {
+    if (e.key.eta_index != -1) continue;
+    ++n_cal;
+    EXPECT_EQ(e.key.R, 3.0);
+    ER += e.E_R;
+    NB += e.broken;
+  }
+  EXPECT_EQ(n_cal, 2);
+  ASSERT_GT(NB, 0.0);
+  EXPECT_DOUBLE_EQ(out.E_s_calibration, ER / NB);
+  EXPECT_DOUBLE_EQ(std::stod(st.get_meta("E_s_calibration").value()), ER / NB);
 }
 
 TEST_F(Study, KilledStudyResumesToTheSameEvents) {
