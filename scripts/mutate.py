@@ -4,8 +4,8 @@
 Each mutant below is one small, plausible bug: an exact piece of source text and what it
 becomes. The script applies one mutant at a time, rebuilds, and runs the tests:
 
-  1. the mutant's focus tests (a gtest filter naming the tests most likely to catch it),
-     to kill it fast;
+  1. the mutant's focus tests (a gtest filter naming the tests most likely to catch it)
+     and the golden tests, to kill it fast;
   2. if they all pass, the whole suite (ctest, stopping at the first failure).
 
 A mutant is killed when a test fails, times out, or crashes; it survives when the whole
@@ -278,7 +278,8 @@ def test_mutant(m: Mutant, build: Path, log, test_timeout: float) -> tuple[str, 
     if build_targets(build, log) != 0:
         return "invalid", "does not compile"
     exe = str(build / "fragsim_tests")
-    rc = run([exe, f"--gtest_filter={m.focus}", "--gtest_fail_fast", "--gtest_brief=1"], test_timeout, log)
+    # The golden tests take a fraction of a second and catch most changes of the physics.
+    rc = run([exe, f"--gtest_filter={m.focus}:Golden.*", "--gtest_fail_fast", "--gtest_brief=1"], test_timeout, log)
     if rc != 0:
         return "killed", "focus tests" + (" (timeout)" if rc == -1 else "")
     rc = run(["ctest", "--test-dir", str(build), "-j", str(os.cpu_count() or 2), "--stop-on-failure",
