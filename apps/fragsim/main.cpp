@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -147,25 +148,29 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     write_vtp(s, dir / name);
     vtk_files.emplace_back(s.time, name);
   };
-  hooks.on_final = [&](const Snapshot& s) {
+  std::optional<Snapshot> final_state;
+  hooks.on_final = [&](const Snapshot& s) { final_state = s; };
+  RunResult r = col.run(hooks);
+  progress.finish();
+  // The data first, the summary (which says the run is complete) after them, the pictures
+  // last: a full disk costs pictures before results. Each file appears whole or not at all.
+  write_energy_csv(dir / "energy.csv", r);
+  write_breaks_csv(dir / "breaks.csv", r);
+  if (final_state && cfg.run.snapshots > 0) {
+    write_vtp(*final_state, dir / "vtk/final.vtp");
+    vtk_files.emplace_back(final_state->time, "vtk/final.vtp");
+  }
+  if (!vtk_files.empty()) write_pvd(vtk_files, dir / "states.pvd");
+  write_summary(dir / "summary.json", run_summary(cfg, r));
+  if (final_state) {
     PictureOptions opt;
     char title[160];
     std::snprintf(title, sizeof title, "R = %g cm, v0 = %g cm/s, t = %.3g s", cfg.collision.R_A, cfg.collision.v0,
-                  s.time);
+                  final_state->time);
     opt.title = title;
-    write_picture_svg(s, dir / "final.svg", opt);
-    write_picture_png(s, dir / "final.png", opt);
-    if (cfg.run.snapshots > 0) {
-      write_vtp(s, dir / "vtk/final.vtp");
-      vtk_files.emplace_back(s.time, "vtk/final.vtp");
-    }
-  };
-  RunResult r = col.run(hooks);
-  progress.finish();
-  write_summary(dir / "summary.json", run_summary(cfg, r));
-  write_energy_csv(dir / "energy.csv", r);
-  write_breaks_csv(dir / "breaks.csv", r);
-  if (!vtk_files.empty()) write_pvd(vtk_files, dir / "states.pvd");
+    write_picture_svg(*final_state, dir / "final.svg", opt);
+    write_picture_png(*final_state, dir / "final.png", opt);
+  }
   if (!quiet) {
     const double broken = r.broken_A + r.broken_B;
     std::printf("ended by %s after %.4e s simulated (%.1f wave crossings 2R/c), %llu steps, %.1f s wall\n",

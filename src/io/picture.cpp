@@ -17,6 +17,8 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include "io/atomic_file.hpp"
+
 namespace fragsim {
 namespace {
 
@@ -82,6 +84,7 @@ using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 }
 
 void check(cairo_status_t st, const char* what, const std::filesystem::path& path) {
+  if (st == CAIRO_STATUS_WRITE_ERROR) fail(what, path, "writing failed (disk full?)");
   if (st != CAIRO_STATUS_SUCCESS) fail(what, path, cairo_status_to_string(st));
 }
 
@@ -292,17 +295,22 @@ void write_picture_svg(const Snapshot& s, const std::filesystem::path& path, con
   const char* what = "write_picture_svg";
   check_folder(what, path);
   const Layout L = make_layout(s, opt, what, path);
-  Surface surf(cairo_svg_surface_create(path.c_str(), L.width, L.height));
-  check(cairo_surface_status(surf.get()), what, path);
-  cairo_svg_surface_set_document_unit(surf.get(), CAIRO_SVG_UNIT_PX);
+  AtomicFile file(path);  // Cairo writes the temporary; it is renamed once complete
+  file.release_stream();
   {
-    Context cr(cairo_create(surf.get()));
-    check(cairo_status(cr.get()), what, path);
-    draw(cr.get(), s, L, opt);
-    check(cairo_status(cr.get()), what, path);
+    Surface surf(cairo_svg_surface_create(file.temp_path().c_str(), L.width, L.height));
+    check(cairo_surface_status(surf.get()), what, path);
+    cairo_svg_surface_set_document_unit(surf.get(), CAIRO_SVG_UNIT_PX);
+    {
+      Context cr(cairo_create(surf.get()));
+      check(cairo_status(cr.get()), what, path);
+      draw(cr.get(), s, L, opt);
+      check(cairo_status(cr.get()), what, path);
+    }
+    cairo_surface_finish(surf.get());  // the SVG is written here
+    check(cairo_surface_status(surf.get()), what, path);
   }
-  cairo_surface_finish(surf.get());  // the SVG is written here
-  check(cairo_surface_status(surf.get()), what, path);
+  file.commit();
 }
 
 void write_picture_png(const Snapshot& s, const std::filesystem::path& path, const PictureOptions& opt) {
@@ -318,7 +326,10 @@ void write_picture_png(const Snapshot& s, const std::filesystem::path& path, con
     check(cairo_status(cr.get()), what, path);
   }
   cairo_surface_flush(surf.get());
-  check(cairo_surface_write_to_png(surf.get(), path.c_str()), what, path);
+  AtomicFile file(path);  // Cairo writes the temporary; it is renamed once complete
+  file.release_stream();
+  check(cairo_surface_write_to_png(surf.get(), file.temp_path().c_str()), what, path);
+  file.commit();
 }
 
 }  // namespace fragsim

@@ -29,6 +29,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_file.hpp"
+
 namespace fragsim {
 namespace {
 
@@ -438,10 +440,11 @@ struct Ctx {
 };
 
 void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("report: cannot write " + path.string());
+  try {
+    write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("report: ") + e.what());
+  }
 }
 
 std::string read_head(const fs::path& path, std::size_t max_chars) {

@@ -6,25 +6,10 @@
 #include <stdexcept>
 
 #include "fragsim/version.hpp"
+#include "io/atomic_file.hpp"
 #include "io/config.hpp"
 
 namespace fragsim {
-
-namespace {
-
-std::ofstream open_for_writing(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string() + ": check that the folder exists and is writable");
-  out.precision(17);
-  return out;
-}
-
-void check_written(std::ofstream& out, const std::filesystem::path& path) {
-  out.flush();
-  if (!out) throw std::runtime_error("writing " + path.string() + " failed (disk full?)");
-}
-
-}  // namespace
 
 nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time) {
   using nlohmann::json;
@@ -112,13 +97,13 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
 }
 
 void write_summary(const std::filesystem::path& path, const nlohmann::json& summary) {
-  std::ofstream out = open_for_writing(path);
-  out << summary.dump(2) << '\n';
-  check_written(out, path);
+  write_file_atomically(path, summary.dump(2) + '\n');
 }
 
 void write_energy_csv(const std::filesystem::path& path, const RunResult& r) {
-  std::ofstream out = open_for_writing(path);
+  AtomicFile file(path);
+  std::ofstream& out = file.stream();
+  out.precision(17);
   out << "time_s,K_erg,U_beams_erg,U_contacts_erg,E_R_erg,E_diss_erg,E_diss_relax_erg,total_erg,error_erg,rel_error,"
          "broken\n";
   for (const EnergySample& e : r.energy) {
@@ -127,17 +112,19 @@ void write_energy_csv(const std::filesystem::path& path, const RunResult& r) {
         << e.E_diss_relax << ',' << total << ',' << e.error << ',' << (r.E_0 > 0 ? std::fabs(e.error) / r.E_0 : 0.0) << ',' << e.broken
         << '\n';
   }
-  check_written(out, path);
+  file.commit();
 }
 
 void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
-  std::ofstream out = open_for_writing(path);
+  AtomicFile file(path);
+  std::ofstream& out = file.stream();
+  out.precision(17);
   out << "time_s,step,beam,i,j,body,eps,theta_i_rad,theta_j_rad,U_erg\n";
   for (const BreakInfo& b : r.breaks) {
     out << b.time << ',' << b.step << ',' << b.beam << ',' << b.i << ',' << b.j << ',' << (b.body == 0 ? 'A' : 'B')
         << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << '\n';
   }
-  check_written(out, path);
+  file.commit();
 }
 
 }  // namespace fragsim

@@ -5,13 +5,12 @@
 #include "io/vtk.hpp"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
-#include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+
+#include "io/atomic_file.hpp"
 
 namespace fragsim {
 namespace {
@@ -59,12 +58,11 @@ std::string xml_escape(const std::string& s) {
 /// Writes `text` to `path`, checking the open, the write and the close.
 void write_file(const char* what, const std::filesystem::path& path, const std::string& text) {
   check_folder(what, path);
-  errno = 0;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) fail(what, path, errno != 0 ? std::strerror(errno) : "cannot open the file");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) fail(what, path, "writing failed (disk full?)");
+  try {
+    write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    fail(what, path, e.what());
+  }
 }
 
 /// Items per line in the ASCII arrays.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "analysis/event_adapter.hpp"
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
+#include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "study/event_fields.hpp"
 #include "study/runner.hpp"
@@ -22,13 +24,19 @@ namespace an = analysis;
 
 namespace {
 
-/// A CSV file written row by row with full precision; NaN is written as "nan".
+/// A CSV file written row by row with full precision; NaN is written as "nan". It appears
+/// under its name, complete, when the Csv goes out of scope (an AtomicFile), and not at all
+/// when an exception ends the scope. A failed write (disk full) throws from the destructor.
 class Csv {
  public:
-  Csv(const fs::path& p, const std::string& header) : out_(p) {
-    if (!out_) throw std::runtime_error("cannot write " + p.string());
+  Csv(const fs::path& p, const std::string& header) : file_(p), out_(file_.stream()) {
     out_.precision(10);
     out_ << header << '\n';
+  }
+  Csv(const Csv&) = delete;
+  Csv& operator=(const Csv&) = delete;
+  ~Csv() noexcept(false) {
+    if (std::uncaught_exceptions() == unwinding_) file_.commit();
   }
   template <class... T>
   void row(const T&... v) {
@@ -38,7 +46,9 @@ class Csv {
   }
 
  private:
-  std::ofstream out_;
+  AtomicFile file_;
+  std::ofstream& out_;
+  int unwinding_ = std::uncaught_exceptions();
 };
 
 json value_error(double v, double e) {
@@ -260,8 +270,9 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_po
 /// Every stored event (data/events.csv: the key, the variant's name and every field of
 /// the store) and its fragments (data/fragments.csv), for readers without SQLite.
 void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, const fs::path& data) {
-  std::ofstream ev(data / "events.csv"), fr(data / "fragments.csv");
-  if (!ev || !fr) throw std::runtime_error("cannot write " + (data / "events.csv").string());
+  AtomicFile ev_file(data / "events.csv"), fr_file(data / "fragments.csv");
+  std::ofstream& ev = ev_file.stream();
+  std::ofstream& fr = fr_file.stream();
   ev.precision(17);
   fr.precision(17);
   ev << "event,variant,variant_name,R,eta_index,seed";
@@ -285,6 +296,8 @@ void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, 
       fr << k << ',' << r << ',' << g.body << ',' << g.mass << ',' << g.polygons << ',' << g.vx << ',' << g.vy << '\n';
     }
   }
+  ev_file.commit();
+  fr_file.commit();
 }
 
 }  // namespace
@@ -674,7 +687,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   run_checks(res, by_point, data, out);
   out["capped_calibration_events"] = capped_calibration;
   write_events_csv(all, def, data);
-  std::ofstream(data / "analysis.json") << out.dump(2) << '\n';
+  write_file_atomically(data / "analysis.json", out.dump(2) + '\n');
   return out;
 }
 

@@ -1,0 +1,158 @@
+// Outputs are never half written: each file appears complete under its name or not at
+// all, and a full disk is an error that says so (io/atomic_file.hpp).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace fragsim {
+namespace {
+
+class AtomicFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fragsim_atomic_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    if (mounted_) umount(dir_.c_str());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (mounted_) umount(dir_.c_str());
+    fs::remove_all(dir_);
+  }
+  /// A 64 KiB tmpfs on dir_, or false where mounting is not allowed (not root).
+  bool mount_small_disk() {
+    mounted_ = mount("tmpfs", dir_.c_str(), "tmpfs", 0, "size=64k") == 0;
+    return mounted_;
+  }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  std::size_t entries() const {
+    std::size_t n = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++n;
+    return n;
+  }
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+TEST_F(AtomicFileTest, CommitPutsTheWholeFileInPlaceAndNoTemporaryRemains) {
+  {
+    AtomicFile f(dir_ / "a.txt");
+    f.stream() << "first line\n";
+    EXPECT_FALSE(fs::exists(dir_ / "a.txt")) << "the name must not appear before the file is complete";
+    f.stream() << "second line\n";
+    f.commit();
+  }
+  EXPECT_EQ(read(dir_ / "a.txt"), "first line\nsecond line\n");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicFileTest, WithoutCommitThePreviousFileIsKept) {
+  write_file_atomically(dir_ / "a.txt", "old\n");
+  try {
+    AtomicFile f(dir_ / "a.txt");
+    f.stream() << "new, but the writer fails half way";
+    throw std::runtime_error("writer failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(read(dir_ / "a.txt"), "old\n");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicFileTest, MissingFolderNamesThePath) {
+  try {
+    write_file_atomically(dir_ / "no" / "such" / "a.txt", "x");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr((dir_ / "no" / "such" / "a.txt").string()));
+  }
+}
+
+TEST_F(AtomicFileTest, FullDiskIsAnErrorAndThePreviousFileIsKept) {
+  if (!mount_small_disk()) GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  write_file_atomically(dir_ / "a.txt", "old\n");
+  try {
+    write_file_atomically(dir_ / "a.txt", std::string(1 << 20, 'x'));  // 1 MiB on a 64 KiB disk
+    ADD_FAILURE() << "a write to a full disk succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("disk full"));
+  }
+  EXPECT_EQ(read(dir_ / "a.txt"), "old\n");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicFileTest, RunOnAFullDiskExitsNonZeroSayingSo) {
+  if (!mount_small_disk()) GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  const std::string cmd = std::string(FRAGSIM_BINARY) + " run " + FRAGSIM_SOURCE_DIR +
+                          "/examples/reference.toml --set collision.R_A=3 --set collision.v0=2000 -q --out " +
+                          (dir_ / "run").string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0) << out;
+  EXPECT_THAT(out, HasSubstr("disk full"));
+  // Whatever was written is whole: no temporary is left, and a summary, if any, parses.
+  for (const auto& e : fs::directory_iterator(dir_ / "run")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "summary.json")) << "the summary came before the data";
+}
+
+TEST_F(AtomicFileTest, KilledRunLeavesNoSummaryOrACompleteOne) {
+  // SIGKILL at 12 moments spread over a run of about 0.25 s: before, during and after the
+  // writing of the outputs. Each time, every output under its own name is complete.
+  int with_summary = 0;
+  for (int k = 0; k < 12; ++k) {
+    const fs::path out = dir_ / ("run" + std::to_string(k));
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const std::string cfg = std::string(FRAGSIM_SOURCE_DIR) + "/examples/reference.toml";
+      execl(FRAGSIM_BINARY, FRAGSIM_BINARY, "run", cfg.c_str(), "--set", "collision.R_A=3", "--set",
+            "collision.v0=2000", "-q", "--out", out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(25 * k));
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (!fs::exists(out / "summary.json")) continue;
+    ++with_summary;
+    std::ifstream in(out / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << "torn summary after a kill at " << 25 * k << " ms";
+    // The summary is written after the data: they are there, whole.
+    EXPECT_TRUE(fs::exists(out / "energy.csv"));
+    EXPECT_TRUE(fs::exists(out / "breaks.csv"));
+  }
+  EXPECT_GT(with_summary, 0) << "no run got as far as its summary: the kills were all too early";
+}
+
+}  // namespace
+}  // namespace fragsim
