@@ -45,11 +45,8 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   contact.potential = mat.potential_contact();
   rule = BreakRule::of(mat.t_eps, mat.t_theta_deg, mat.break_in_compression);
 
-  std::size_t n = 0, nb = 0;
-  for (const auto& b : bodies) {
-    n += b.geometry->cells.size();
-    nb += b.geometry->edges.size();
-  }
+  std::size_t n = 0;
+  for (const auto& b : bodies) n += b.geometry->cells.size();
   Polygons& P = poly;
   for (auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq, &P.m, &P.J, &P.inv_m, &P.inv_J,
                   &P.area, &P.inv_r, &P.r_bound}) {
@@ -131,7 +128,6 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
     base += static_cast<std::uint32_t>(g.cells.size());
   }
   n_beams_initial = beam_id;
-  (void)nb;
   // l_0, the mean shared-edge length, is l_ij of every pair that is not a neighbour; a
   // neighbour pair uses its own edge length w, floored at l_0 / 4 (MODEL.md section 4).
   contact.l_0 = w_count > 0 ? w_sum / static_cast<double>(w_count) : 1.0;

@@ -215,8 +215,8 @@ struct Conn {
     return "results store " + quoted(path) +
            " is locked by another process: another fragsim may be writing to it (waited " +
            std::to_string(timeout.count()) +
-           " ms for its lock). Wait until that process finishes or stop it, or pass another "
-           "--db path. Nothing was written.";
+           " ms for its lock). Wait until that process finishes or stop it, or use another "
+           "study folder (fragsim study --out DIR). Nothing was written.";
   }
 
   /// Throws the StoreError for a failed SQLite call, with a hint chosen by the error.
@@ -230,7 +230,7 @@ struct Conn {
       case SQLITE_CORRUPT:
       case SQLITE_NOTADB:
         msg += "The file is damaged: restore it from a backup, salvage what is readable with "
-               "`sqlite3 " + path.string() + " .recover`, or pass another --db path.";
+               "`sqlite3 " + path.string() + " .recover`, or use another study folder (fragsim study --out DIR).";
         break;
       case SQLITE_FULL:
         msg += "The disk is full: free space and run the study again; it resumes from the "
@@ -240,8 +240,8 @@ struct Conn {
       case SQLITE_PERM:
       case SQLITE_CANTOPEN:
       case SQLITE_AUTH:
-        msg += "Check that the file and its directory exist and are writable, or pass "
-               "another --db path.";
+        msg += "Check that the file and its directory exist and are writable, or use "
+               "another study folder (fragsim study --out DIR).";
         break;
       case SQLITE_IOERR:
         msg += "The disk reported an I/O error: check the file system, then run the study "
@@ -440,13 +440,13 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
   const auto st = fs::status(db, ec);
   const bool exists = fs::exists(st);
   if (exists && !fs::is_regular_file(st))
-    throw StoreError(where + " is not a regular file (a directory?). Pass the path of a "
-                     "results file (e.g. study.sqlite) with --db.");
+    throw StoreError(where + " is not a regular file (a directory?). Give the path of a "
+                     "results file, e.g. studies/quick/results.db.");
   if (!exists) {
     const fs::path dir = db.parent_path();
     if (!dir.empty() && !fs::is_directory(dir, ec))
       throw StoreError("cannot create " + where + ": directory " + quoted(dir) +
-                       " does not exist. Create it, or pass another --db path.");
+                       " does not exist. Create it, or use another study folder (fragsim study --out DIR).");
   }
   const bool has_bytes = exists && fs::file_size(db, ec) > 0;
   if (has_bytes) {
@@ -455,12 +455,12 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     static constexpr char kMagic[] = "SQLite format 3";  // + its terminating NUL
     const auto head = read_prefix(db, sizeof kMagic);
     if (!head)
-      throw StoreError(where + " exists but cannot be read. Check its permissions, or pass "
-                       "another --db path.");
+      throw StoreError(where + " exists but cannot be read. Check its permissions, or use "
+                       "another study folder (fragsim study --out DIR).");
     if (*head != std::string(kMagic, sizeof kMagic))
       throw StoreError(where + " is not a SQLite database (it does not start with the SQLite "
                        "header), so it is not a fragsim results store." + kLeftUnchanged +
-                       " Pass another --db path, or move that file away.");
+                       " Use another study folder (fragsim study --out DIR), or move that file away.");
   }
 
   sqlite3* raw = nullptr;
@@ -501,8 +501,8 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
       throw StoreError(where + " is corrupt (PRAGMA quick_check: " + problems + ")." +
                        kLeftUnchanged +
                        " Restore it from a backup, salvage what is readable with `sqlite3 " +
-                       db.string() + " .recover`, or pass another --db path to start the study "
-                       "afresh.");
+                       db.string() + " .recover`, or use another study folder (fragsim study --out DIR) "
+                       "to start the study afresh.");
   }
 
   auto schema_objects = [&] {
@@ -539,7 +539,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
   // A file with data: accept it only if it is a store of this schema and study.
   if (pragma_int(I, "application_id") != kApplicationId)
     throw StoreError(where + " is a SQLite database of another application, not a fragsim "
-                     "results store." + kLeftUnchanged + " Pass another --db path.");
+                     "results store." + kLeftUnchanged + " Use another study folder (fragsim study --out DIR).");
   if (const auto v = user_version(); v != schema_version) {
     std::string writer;
     try {
@@ -564,7 +564,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
                      std::string(code_version()) + ") reads schema version " +
                      std::to_string(schema_version) + "." + why + kLeftUnchanged +
                      " Use the fragsim version that wrote it" + writer +
-                     " to analyse or resume it, or pass another --db path to run the study afresh "
+                     " to analyse or resume it, or use another study folder (fragsim study --out DIR) to run the study afresh "
                      "(fragsim study --new-study keeps the old results.db beside the new one).");
   }
   {
@@ -573,7 +573,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     Use u(I, s, "reading the study");
     if (!u.step())
       throw StoreError(where + " has no study record, so it is damaged." + kLeftUnchanged +
-                       " Restore it from a backup, or pass another --db path.");
+                       " Restore it from a backup, or use another study folder (fragsim study --out DIR).");
     I.info = {u.text(0), u.text(1), u.text(2), u.text(3)};
   }
   auto count = [&](const char* table) {
@@ -594,11 +594,12 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     else
       msg += "Configuration lines that differ (- stored, + given):\n" + format_diff(diff);
     if (new_study)
-      msg += "--new-study never reuses an existing results store: pass another --db path (or "
+      msg += "--new-study never reuses an existing results store: use another store path (or "
              "delete that file yourself if its results are not needed).";
     else
       msg += "To resume the stored study, run it with its own configuration; to run the given "
-             "configuration as a new study, pass --new-study with another --db path.";
+             "configuration as a new study, run fragsim study with --new-study (it keeps the old "
+             "results.db beside the new one) or with another --out folder.";
     msg += kLeftUnchanged;
     throw StoreError(msg);
   }
@@ -609,7 +610,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
                        count_of(n_meta, "study result") + " of this configuration, and "
                        "--new-study refuses to reuse a store so that no result is overwritten." +
                        kLeftUnchanged +
-                       " Pass another --db path, drop --new-study to resume this study, or delete "
+                       " Use another store path, drop --new-study to resume this study, or delete "
                        "that file yourself if its results are not needed.");
   }
 
@@ -622,7 +623,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
     if (mode != "wal")
       throw StoreError(where + ": the file system does not support SQLite's WAL mode (journal "
                        "mode is '" + mode + "'); a network file system is the usual cause. "
-                       "Pass a --db path on a local disk.");
+                       "Use a study folder on a local disk (fragsim study --out DIR).");
   }
   I.exec("PRAGMA synchronous = NORMAL", "setting synchronous");
 
@@ -685,7 +686,7 @@ void ResultsStore::put(const EventRecord& r) {
     throw StoreError(where + ": event " + describe(r.key) + " has configuration hash " +
                      r.key.config_hash + " but the store holds study " + I.info.config_hash +
                      "; nothing was written. Events of another configuration belong in another "
-                     "store (another --db path).");
+                     "store (another study folder).");
   if (std::isnan(r.key.R))
     throw StoreError(where + ": event " + describe(r.key) + " has R = NaN, which cannot be a "
                      "key; nothing was written. Check the study grid.");
@@ -787,7 +788,7 @@ std::vector<EventRecord> ResultsStore::load_all() {
           throw StoreError("results store " + quoted(I.path) + " is inconsistent: fragment " +
                            std::to_string(u.i64(1)) + " of event id " + std::to_string(u.i64(0)) +
                            " has no event or is out of sequence. Restore the file from a backup, "
-                           "or pass another --db path.");
+                           "or use another study folder (fragsim study --out DIR).");
         out[it->second].fragments.push_back({static_cast<int>(u.i64(2)), u.real(3),
                                              static_cast<std::uint32_t>(u.i64(4)), u.real(5),
                                              u.real(6)});
@@ -800,7 +801,7 @@ std::vector<EventRecord> ResultsStore::load_all() {
         throw StoreError("results store " + quoted(I.path) + " is inconsistent: event " +
                          describe(out[k].key) + " has " + std::to_string(out[k].fragments.size()) +
                          " fragments stored but recorded " + std::to_string(expected[k]) +
-                         ". Restore the file from a backup, or pass another --db path.");
+                         ". Restore the file from a backup, or use another study folder (fragsim study --out DIR).");
     return out;
   });
 }

@@ -302,7 +302,7 @@ TEST_F(StoreTest, AnotherConfigurationIsRefusedWithTheDifferingLines) {
 
   // The same, asking for a new study: never reuse the file.
   const std::string msg2 = expect_refused_unchanged("hash-b", other, true);
-  EXPECT_NE(msg2.find("another --db path"), std::string::npos) << msg2;
+  EXPECT_NE(msg2.find("another store path"), std::string::npos) << msg2;
   EXPECT_NE(msg2.find("-R = [10, 20]"), std::string::npos) << msg2;
 
   // Identical texts with different hashes still refuse, and say so.
@@ -324,7 +324,7 @@ TEST_F(StoreTest, NewStudyRefusesAStoreWithResultsButCreatesOrReusesAnEmptyOne) 
   }
   std::string msg = expect_refused_unchanged(kHash, kText, true);
   EXPECT_NE(msg.find("already holds 1 event and 0 study results"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("another --db path"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("another store path"), std::string::npos) << msg;
   EXPECT_NE(msg.find("drop --new-study"), std::string::npos) << msg;
 
   const fs::path meta_only = dir_ / "meta_only.sqlite";
@@ -428,7 +428,7 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
     EXPECT_NE(msg.find("has schema version " + std::to_string(v)), std::string::npos) << msg;
     EXPECT_NE(msg.find("reads schema version 3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("0.1.0"), std::string::npos) << msg;  // which fragsim wrote it
-    EXPECT_NE(msg.find("pass another --db path"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("use another study folder"), std::string::npos) << msg;
     EXPECT_NE(msg.find("--new-study"), std::string::npos) << msg;
     EXPECT_EQ(msg.find("two-phase end") != std::string::npos, v == 1) << msg;
     EXPECT_EQ(msg.find("schema 3 added variants") != std::string::npos, v < 3) << msg;
