@@ -4,6 +4,7 @@
 #include <csignal>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "io/config.hpp"
 #include "io/picture.hpp"
 #include "io/report.hpp"
+#include "io/resources.hpp"
 #include "io/run_output.hpp"
 #include "io/vtk.hpp"
 #include "analysis/percolation.hpp"
@@ -122,11 +124,13 @@ class ProgressPrinter {
 };
 
 int cmd_run(const std::string& config_path, const std::vector<std::string>& overrides, std::string out_dir,
-            bool force, bool quiet) {
+            bool force, bool quiet, ResourceLimits limits) {
   RunConfig cfg = load_config(config_path);
   apply_overrides(cfg, overrides);
   if (out_dir.empty()) out_dir = (fs::path("runs") / fs::path(config_path).stem()).string();
   const fs::path dir(out_dir);
+  limits.out = dir;
+  check_resources(cfg, limits);  // before the folder is made or anything allocated
   prepare_output_dir(dir, force);
 
   Collision col(cfg);
@@ -278,11 +282,23 @@ extern "C" void on_study_interrupt(int) {
 }
 
 int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
-              bool new_study, bool quiet, int rank) {
+              bool new_study, bool quiet, int rank, const ResourceLimits& limits) {
   if (study_path.empty() == preset.empty()) {
-    throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (quick or paper)");
+    std::string names;
+    for (const std::string& n : study_preset_names()) names += (names.empty() ? "" : ", ") + n;
+    throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (" + names + ")");
   }
   const StudyDef def = preset.empty() ? load_study(study_path) : study_preset(preset);
+  // The largest events of every variant must fit the machine (the study writes no
+  // per-event files, so only memory and time are checked).
+  for (std::size_t v = 0; v < def.variants.size(); ++v) {
+    RunConfig c = def.variant_config(static_cast<int>(v));
+    c.collision.R_A = *std::max_element(def.radii.begin(), def.radii.end());
+    c.collision.R_B = 0.0;
+    char what[96];
+    std::snprintf(what, sizeof what, "an event of the study at R = %g cm", c.collision.R_A);
+    check_resources(c, limits, what);
+  }
   if (rank > 0) {  // an MPI worker: compute what rank 0 hands out
     mpi_serve([&def](const std::string& task) { return execute_study_task(def, task); });
     return 0;
@@ -386,6 +402,16 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder (default runs/<config name>); must not hold files")
       ->type_name("DIR");
   run->add_flag("--force", force, "write into an output folder that already holds files");
+  ResourceLimits limits;
+  auto add_limits = [&limits](CLI::App* cmd) {
+    cmd->add_option("--max-polygons", limits.max_polygons,
+                    "allow runs of up to N polygons (default: what fits half of this machine's memory)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--max-cpu-hours", limits.max_cpu_hours,
+                    "allow runs estimated at up to H CPU hours to their time cap (default 720)")
+        ->check(CLI::PositiveNumber);
+  };
+  add_limits(run);
   run->add_flag("-q,--quiet", quiet, "no progress, no summary on the terminal");
 
   auto* study = app.add_subcommand(
@@ -402,6 +428,7 @@ int main(int argc, char** argv) {
   study->add_flag("--new-study", new_study,
                   "start a new store in DIR; an existing DIR/results.db is kept, renamed results-<time>.db");
   study->add_flag("-q,--quiet", quiet, "no progress, no summary");
+  add_limits(study);
 
   auto* analyze = app.add_subcommand("analyze", "Analyse a study's results store (STUDY.md sections 2-5) into CSV and JSON.");
   std::string db_path, analyze_out;
@@ -439,8 +466,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet);
-    if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank);
+    if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet, limits);
+    if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank, limits);
     if (mpi.rank > 0) return 0;  // only studies use the other ranks
     if (*analyze) return cmd_analyze(db_path, analyze_out, quiet, false, bins_per_decade);
     if (*report) return cmd_analyze(db_path, analyze_out, quiet, true, bins_per_decade);
