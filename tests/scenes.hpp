@@ -37,6 +37,46 @@ inline BodyGeometry square_row(int n, double a = 1.0) {
   return g;
 }
 
+/// A row of n rectangles of length dx along x and height dy, glued by beams on the shared
+/// edges (hand-made, no Voronoi): cells [k dx, (k+1) dx] x [0, dy]. Beams have L0 = dx and
+/// w = dy, so that a scene with dx != dy != 1 tells L0 from w from 1.
+inline BodyGeometry rect_row(int n, double dx, double dy) {
+  BodyGeometry g;
+  for (int k = 0; k < n; ++k) {
+    Cell c;
+    const double x0 = k * dx;
+    c.verts = {{x0, 0.0}, {x0 + dx, 0.0}, {x0 + dx, dy}, {x0, dy}};
+    c.site = {x0 + 0.5 * dx, 0.5 * dy};
+    const PolygonMass pm = polygon_mass(c.verts);
+    c.centroid = pm.centroid;
+    c.area = pm.area;
+    c.inertia = pm.inertia;
+    g.cells.push_back(c);
+    if (k > 0) {
+      CellEdge e;
+      e.i = static_cast<std::uint32_t>(k - 1);
+      e.j = static_cast<std::uint32_t>(k);
+      e.w = dy;
+      e.p = {x0, 0.0};
+      e.q = {x0, dy};
+      g.edges.push_back(e);
+    }
+  }
+  return g;
+}
+
+/// The non-unit scene of the physics tests: rho = 2.5 g/cm^3, h = 0.3 cm, Y_p = 4e9 dyn/cm^2
+/// (distinct from Y_b = 6e9), so that a dropped rho, h or Y_p, or Y_b for Y_p, changes the
+/// result. Used with rect_row(n, 0.7, 0.5) (L0 = 0.7 cm, w = 0.5 cm) or a lattice of a = 0.5 cm.
+inline MaterialDef scaled_material(MaterialDef m = {}) {
+  m.rho = 2.5;
+  m.h = 0.3;
+  m.Y_b = 6.0e9;
+  m.nu_b = 0.2;
+  m.Y_p = 4.0e9;
+  return m;
+}
+
 /// A material whose beams never break.
 inline MaterialDef unbreakable(MaterialDef m = {}) {
   m.t_eps = 1e9;

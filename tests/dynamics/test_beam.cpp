@@ -33,6 +33,26 @@ TEST(BeamLaw, StiffnessesMatchHandValues) {
   EXPECT_NEAR(eb.k_s, 6.0e10 / 96.0, 1e-6 * 6e8);  // Phi = 0
 }
 
+TEST(BeamLaw, StiffnessesOfANonUnitBeamMatchHandValues) {
+  // L0 = 0.7 cm, w = 0.5 cm, h = 0.3 cm, Y_b = 6e9, G_b = 2.5e9 (nu_b = 0.2). By hand:
+  // S = w h = 0.15, I = h w^3 / 12 = 0.003125, k_a = Y_b S / L0 = 9e8 / 0.7,
+  // Phi = 12 Y_b I / (G_b S L0^2) = 0.09 / 0.0735 = 60 / 49,
+  // k_s = 6 Y_b I / (L0 (1 + Phi)) = 1.125e8 * 49 / (0.7 * 109), k_q = 2 Y_b I / L0 = 3.75e7 / 0.7.
+  const BeamConst c = beam_constants(0.7, 0.5, 0.3, 6e9, 2.5e9, false);
+  EXPECT_DOUBLE_EQ(c.L0, 0.7);
+  EXPECT_NEAR(c.k_a, 9e8 / 0.7, 1e-13 * 9e8 / 0.7);
+  EXPECT_NEAR(c.k_s, 1.125e8 * 49.0 / (0.7 * 109.0), 1e-13 * 1.125e8);
+  EXPECT_NEAR(c.k_q, 3.75e7 / 0.7, 1e-13 * 3.75e7);
+  const BeamConst eb = beam_constants(0.7, 0.5, 0.3, 6e9, 2.5e9, true);
+  EXPECT_NEAR(eb.k_s, 1.125e8 / 0.7, 1e-13 * 1.125e8);  // Phi = 0
+  EXPECT_NEAR(eb.k_q, c.k_q, 1e-13 * c.k_q);
+  // Stretch by 1 %: U = k_a (0.007)^2 / 2 = 31500 erg, N = 9e6 dyn.
+  const BeamEval e = eval_beam(0.707, 0.0, 0.0, 0.0, c);
+  EXPECT_NEAR(e.eps, 0.01, 1e-13);
+  EXPECT_NEAR(e.U, 31500.0, 1e-9 * 31500.0);
+  EXPECT_NEAR(e.fx_i, 9e6, 1e-9 * 9e6);
+}
+
 TEST(BeamLaw, GoldenPureStretch) {
   BeamConst c = golden_beam();
   c.alpha0 = 0.0;
