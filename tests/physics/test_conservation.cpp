@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <utility>
+#include <vector>
 
 #include "core/random.hpp"
 #include "dynamics/world.hpp"
@@ -104,15 +106,88 @@ TEST(Conservation, HalvingDtReducesEnergyErrorFourfold) {
   EXPECT_LT(ea / eb, 5.3) << ea << " " << eb;
 }
 
-TEST(Stability, DtEstimateIsPositiveAndBelowTheSmallestPeriod) {
-  World w = shaken_disc(0.1);
-  // sqrt(m/k) of any polygon with its beam stiffness alone is at least the estimate.
-  const double est = w.dt_estimate();
-  EXPECT_GT(est, 0.0);
-  for (std::size_t b = 0; b < w.beams.size(); ++b) {
-    const std::uint32_t i = w.beams.i[b];
-    EXPECT_LE(est, std::sqrt(w.poly.m[i] / w.beams.k_a[b]) * (1 + 1e-12));
+/// The time-step estimate of MODEL.md section 5 with c_dt = 1, computed here from the
+/// geometry and the material alone (nothing read back from the World's beams):
+///   dt = min_i min(sqrt(m_i / k_i), sqrt(J_i / k_rot_i)),
+///   k_i     = sum over i's beams of k_a = Y_b w h / L0
+///           + sum over the edges of i's polygon of the contact stiffness k_c = Y_p h w_e / L_c,
+///   k_rot_i = sum over i's beams of dM_i/dtheta_i = (k_s + k_q) / 2
+///           + sum over the edges of k_c w_e^2 / 12 (a spring spread along the edge),
+/// with L_c of an edge taken against an equal polygon, 1 / L_c = 1 / r_i, r_i = sqrt(A_i / pi);
+/// m_i = rho h A_i, J_i = rho h I_i, L0 = |c_j - c_i|, k_s = 6 Y_b I / (L0 (1 + Phi)),
+/// k_q = 2 Y_b I / L0, I = h w^3 / 12, Phi = 12 Y_b I / (G_b w h L0^2).
+double independent_dt_estimate(const BodyGeometry& g, const MaterialDef& mat) {
+  const double h = mat.h, Y = mat.Y_b, G = Y / (2.0 * (1.0 + mat.nu_b));
+  const double Yp = mat.Y_p > 0.0 ? mat.Y_p : Y;
+  const std::size_t n = g.cells.size();
+  std::vector<double> k(n, 0.0), kr(n, 0.0);
+  for (const CellEdge& e : g.edges) {
+    const double L0 = norm(g.cells[e.j].centroid - g.cells[e.i].centroid);
+    const double S = e.w * h, I = h * e.w * e.w * e.w / 12.0;
+    const double Phi = mat.euler_bernoulli ? 0.0 : 12.0 * Y * I / (G * S * L0 * L0);
+    const double k_a = Y * S / L0, k_s = 6.0 * Y * I / (L0 * (1.0 + Phi)), k_q = 2.0 * Y * I / L0;
+    for (const std::uint32_t c : {e.i, e.j}) {
+      k[c] += k_a;
+      kr[c] += 0.5 * (k_s + k_q);
+    }
   }
+  double dt = INFINITY;
+  for (std::size_t c = 0; c < n; ++c) {
+    const Cell& cell = g.cells[c];
+    const double r = std::sqrt(cell.area / std::numbers::pi);
+    for (std::size_t v = 0; v < cell.verts.size(); ++v) {
+      const double we = norm(cell.verts[(v + 1) % cell.verts.size()] - cell.verts[v]);
+      const double kc = Yp * h * we / r;
+      k[c] += kc;
+      kr[c] += kc * we * we / 12.0;
+    }
+    const double m = mat.rho * h * cell.area, J = mat.rho * h * cell.inertia;
+    dt = std::min({dt, std::sqrt(m / k[c]), std::sqrt(J / kr[c])});
+  }
+  return dt;
+}
+
+TEST(Stability, DtEstimateMatchesAnIndependentComputation) {
+  // Non-unit scenes (rho = 2.5, h = 0.3, Y_p = 4e9 != Y_b): a row of 0.7 x 0.5 cm
+  // rectangles, and a Voronoi disc of R = 3 cm on a lattice of a = 0.5 cm, Timoshenko and
+  // Euler-Bernoulli. The World's estimate equals the one computed above to 1e-12.
+  const BodyGeometry row = scenes::rect_row(4, 0.7, 0.5);
+  LatticeDef lat;
+  lat.a = 0.5;
+  const BodyGeometry disc = make_disc(lat, 3.0, 2, static_cast<std::uint64_t>(Stream::lattice_body_A));
+  for (const BodyGeometry* g : {&row, &disc}) {
+    for (const bool eb : {false, true}) {
+      MaterialDef m = scenes::scaled_material();
+      m.euler_bernoulli = eb;
+      const BodyPlacement p[] = {{g, {3.0, -1.0}, {10.0, 0.0}}};
+      const World w(p, m);
+      const double expected = independent_dt_estimate(*g, m);
+      EXPECT_NEAR(w.dt_estimate(), expected, 1e-12 * expected) << (g == &row ? "row" : "disc") << " eb " << eb;
+    }
+  }
+  // Y_p = 0 means Y_p = Y_b: the contact stiffness follows.
+  MaterialDef same = scenes::scaled_material();
+  same.Y_p = 0.0;
+  const BodyPlacement p[] = {{&disc, {0.0, 0.0}, {0.0, 0.0}}};
+  const World w(p, same);
+  EXPECT_NEAR(w.dt_estimate(), independent_dt_estimate(disc, same), 1e-12 * w.dt_estimate());
+}
+
+TEST(Stability, DtEstimateOfASquareByHand) {
+  // One free square of side 0.5 cm (no beams), rho = 2.5, h = 0.3, Y_p = 4e9, by hand:
+  // A = 0.25, m = 0.1875 g, I_p = A (a^2 + a^2) / 12 = 0.25 * 0.5 / 12 = 0.0104167 cm^4,
+  // J = 0.75 I_p = 0.0078125 g cm^2; r = sqrt(0.25 / pi) = 0.28209479 cm;
+  // four edges of k_c = Y_p h w / r = 4e9 * 0.3 * 0.5 / r = 6e8 / r each:
+  // k = 2.4e9 / r, k_rot = 4 (6e8 / r) 0.25 / 12 = 5e7 / r.
+  // sqrt(m / k) = sqrt(0.1875 r / 2.4e9), sqrt(J / k_rot) = sqrt(0.0078125 r / 5e7): the
+  // first, 4.6946e-6 s, is the smaller (the second is 6.6389e-6 s).
+  const BodyGeometry sq = scenes::square_row(1, 0.5);
+  const BodyPlacement p[] = {{&sq, {0.0, 0.0}, {0.0, 0.0}}};
+  const World w(p, scenes::scaled_material());
+  const double r = std::sqrt(0.25 / std::numbers::pi);
+  const double expected = std::sqrt(0.1875 * r / 2.4e9);
+  EXPECT_NEAR(w.dt_estimate(), expected, 1e-12 * expected);
+  EXPECT_LT(expected, std::sqrt(0.0078125 * r / 5e7));
 }
 
 }  // namespace
