@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
@@ -87,6 +89,82 @@ TEST(Dissipation, FrictionInCollisionsKeepsTheLedgerAtTheDefaultStep) {
     EXPECT_LT(r.max_rel_error, 2e-3);
     EXPECT_GT(r.final_energy.E_diss_contact, 0.0);  // friction took something
   }
+}
+
+TEST(Dissipation, ContactAndRelaxationDampingHaveSeparateLedgerEntries) {
+  // MODEL.md section 9: E_diss = E_diss_contact (contact damping and friction) + E_diss_relax
+  // (the relaxation damping of section 7), each in its own entry.
+  // (1) Friction alone, no relaxation: all that is dissipated is in the contact entry, and it
+  // is what the mechanical energy lost (K0 = K + U_c + E_diss_contact, up to Verlet's error).
+  {
+    static const BodyGeometry one = scenes::square_row(1);
+    MaterialDef m = scenes::unbreakable();
+    m.mu = 0.5;
+    const BodyPlacement p[] = {{&one, {0.0, 0.0}, {0.0, 0.0}}, {&one, {1.001, 0.2}, {-100.0, 50.0}}};
+    World w(p, m);
+    w.set_dt(0.02 * w.dt_estimate());
+    w.compute_forces();
+    const double K0 = w.kinetic_energy();
+    bool touched = false;
+    for (int s = 0; s < 2000000 && !(touched && w.contacts.empty()); ++s) {
+      w.step();
+      touched = touched || !w.contacts.empty();
+    }
+    ASSERT_TRUE(touched);
+    EXPECT_EQ(w.E_diss_relax, 0.0);
+    EXPECT_GT(w.E_diss_contact, 0.01 * K0);
+    EXPECT_EQ(w.E_diss(), w.E_diss_contact);
+    EXPECT_NEAR(w.kinetic_energy() + w.U_contacts + w.E_diss_contact, K0, 2e-3 * K0);
+    const Ledger l = w.ledger(K0);
+    EXPECT_EQ(l.E_diss_contact, w.E_diss_contact);
+    EXPECT_EQ(l.E_diss_relax, 0.0);
+  }
+  // (2) Relaxation damping alone, on a free vibrating row (no contact pass): exactly the kinetic
+  // energy it removes goes to the relaxation entry, nothing to the contact entry.
+  {
+    static const BodyGeometry row = scenes::rect_row(3, 0.7, 0.5);
+    MaterialDef m = scenes::unbreakable(scenes::scaled_material());
+    m.mu = 0.5;  // friction and damping on: they act only in contacts, and none is evaluated
+    m.gamma_n = 1e3;
+    const BodyPlacement p[] = {{&row, {0.0, 0.0}, {0.0, 0.0}}};
+    World w(p, m);
+    w.set_dt(0.1 * w.dt_estimate());
+    w.poly.vx = {3.0, -1.0, 0.5};
+    w.poly.vy = {0.2, 1.0, -2.0};
+    w.poly.w = {4.0, -3.0, 1.0};
+    const std::vector<std::int32_t> label(3, 0);
+    const double K0 = w.kinetic_energy();
+    w.damp_internal(label, 1, 0.5);
+    const double K1 = w.kinetic_energy();
+    EXPECT_LT(K1, K0);
+    EXPECT_NEAR(w.E_diss_relax, K0 - K1, 1e-12 * K0);
+    EXPECT_EQ(w.E_diss_contact, 0.0);
+    EXPECT_EQ(w.E_diss(), w.E_diss_relax);
+  }
+  // (3) Whole runs of R = 4 cm discs at v0 = 2000 cm/s: with friction and the default
+  // (damped) end both entries fill and add up to E_diss; undamped, the relaxation entry stays
+  // 0; damped without friction, the contact entry stays 0.
+  auto run = [](double mu, const char* relax) {
+    RunConfig c;
+    c.collision.R_A = 4.0;
+    c.collision.v0 = 2000.0;
+    c.material.mu = mu;
+    c.run.relax = relax;
+    if (std::string(relax) == "none") c.run.t_cap = 6.0 * 2.0 * 4.0 / std::sqrt(c.material.Y_b / c.material.rho);
+    Collision col(c);
+    return col.run();
+  };
+  const RunResult both = run(0.3, "damped");
+  EXPECT_GT(both.final_energy.E_diss_contact, 0.0);
+  EXPECT_GT(both.final_energy.E_diss_relax, 0.0);
+  EXPECT_NEAR(both.final_energy.E_diss, both.final_energy.E_diss_contact + both.final_energy.E_diss_relax,
+              1e-14 * both.E_0);
+  const RunResult friction_only = run(0.3, "none");
+  EXPECT_GT(friction_only.final_energy.E_diss_contact, 0.0);
+  EXPECT_EQ(friction_only.final_energy.E_diss_relax, 0.0);
+  const RunResult relax_only = run(0.0, "damped");
+  EXPECT_EQ(relax_only.final_energy.E_diss_contact, 0.0);
+  EXPECT_GT(relax_only.final_energy.E_diss_relax, 0.0);
 }
 
 }  // namespace
