@@ -576,9 +576,19 @@ TEST(ElasticContact, ForceAndTorqueBalance) {
     if (!overlap(i, j, ov)) continue;
     ++checked;
     const ContactForce f = elastic_contact(ov, i.cx, i.cy, j.cx, j.cy, 3.0e9, 0.9);
-    const double fix = -f.fx, fiy = -f.fy;
-    EXPECT_EQ(fix + f.fx, 0.0);
-    EXPECT_EQ(fiy + f.fy, 0.0);
+    // The force and torque on i, from the pair taken the other way round (i as the "j" of
+    // the swapped pair): Newton's third law, F_i = -F_j at the same point, and the torque
+    // on i of the first evaluation.
+    Overlap sw;
+    ASSERT_TRUE(overlap(j, i, sw)) << "trial " << trial;
+    const ContactForce g = elastic_contact(sw, j.cx, j.cy, i.cx, i.cy, 3.0e9, 0.9);
+    const double fix = g.fx, fiy = g.fy;
+    EXPECT_NEAR(fix, -f.fx, 1e-10 * f.fn) << "trial " << trial;
+    EXPECT_NEAR(fiy, -f.fy, 1e-10 * f.fn) << "trial " << trial;
+    EXPECT_NEAR(g.tq_j, f.tq_i, 1e-10 * f.fn * (1.0 + std::hypot(ov.cx - i.cx, ov.cy - i.cy))) << "trial " << trial;
+    EXPECT_NEAR(g.tq_i, f.tq_j, 1e-10 * f.fn * (1.0 + std::hypot(ov.cx - j.cx, ov.cy - j.cy))) << "trial " << trial;
+    // The torque on i is that of F_i at the overlap centroid: (C - c_i) x F_i.
+    EXPECT_NEAR(f.tq_i, cross2(ov.cx - i.cx, ov.cy - i.cy, fix, fiy), 1e-10 * f.fn) << "trial " << trial;
     EXPECT_NEAR(std::hypot(f.fx, f.fy), f.fn, 1e-14 * f.fn);
     const double total = cross2(i.cx, i.cy, fix, fiy) + cross2(j.cx, j.cy, f.fx, f.fy) +
                          f.tq_i + f.tq_j;
