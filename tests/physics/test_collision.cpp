@@ -2,8 +2,10 @@
 // breaking and a closed energy ledger above it, fragments that add up, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstdio>
+#include <vector>
 
 #include "analysis/fragments.hpp"
 #include "dynamics/world.hpp"
@@ -222,26 +224,210 @@ TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
   EXPECT_GT(r.fragments.size(), 2u);
 }
 
-TEST(Collision, NoFragmentMixesBodies) {
-  Collision col(small_collision(5.0, 0.03 * wave_speed(), 4));
-  RunHooks hooks;
-  bool checked = false;
-  hooks.on_final = [&](const Snapshot&) { checked = true; };
-  const RunResult r = col.run(hooks);
-  ASSERT_TRUE(checked);
-  // Recompute from the world: every polygon of a fragment has the fragment's body.
+TEST(Collision, FragmentsAreTheComponentsOfTheIntactBeams) {
+  // MODEL.md section 8, recomputed here by a flood fill over the intact beams of the final
+  // state: every fragment of the result is one such component (one body only, as beams never
+  // join the discs), with its mass, polygon count, centre of mass, velocity and kinetic
+  // energy, and they come heaviest first.
+  Collision col(small_collision(5.0, 0.05 * wave_speed(), 4));
+  const RunResult r = col.run();
   const World& w = col.world();
-  EXPECT_GT(r.fragments.size(), 2u);
-  const FragmentSet fs = find_fragments(w);
-  ASSERT_EQ(fs.fragments.size(), r.fragments.size());
-  std::map<std::int32_t, int> body_of;
-  for (std::size_t k = 0; k < fs.of_polygon.size(); ++k) {
-    const int body = w.poly.body[k];
-    auto [it, fresh] = body_of.emplace(fs.of_polygon[k], body);
-    if (!fresh) {
-      EXPECT_EQ(it->second, body) << "polygon " << k;
+  const Polygons& P = w.poly;
+  ASSERT_GT(r.fragments.size(), 5u);
+  std::vector<std::vector<std::uint32_t>> nb(P.size());
+  for (std::size_t b = 0; b < w.beams.size(); ++b) {
+    nb[w.beams.i[b]].push_back(w.beams.j[b]);
+    nb[w.beams.j[b]].push_back(w.beams.i[b]);
+  }
+  std::vector<int> seen(P.size(), 0);
+  std::vector<FragmentInfo> mine;
+  for (std::uint32_t s = 0; s < P.size(); ++s) {
+    if (seen[s]) continue;
+    std::vector<std::uint32_t> stack{s}, members;
+    seen[s] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t k = stack.back();
+      stack.pop_back();
+      members.push_back(k);
+      for (const std::uint32_t j : nb[k])
+        if (!seen[j]) seen[j] = 1, stack.push_back(j);
     }
-    EXPECT_EQ(fs.fragments[fs.of_polygon[k]].body, body);
+    FragmentInfo f;
+    f.body = P.body[s];
+    for (const std::uint32_t k : members) {
+      EXPECT_EQ(P.body[k], P.body[s]) << "a fragment mixes the bodies";
+      f.mass += P.m[k];
+      f.cx += P.m[k] * P.x[k];
+      f.cy += P.m[k] * P.y[k];
+      f.vx += P.m[k] * P.vx[k];
+      f.vy += P.m[k] * P.vy[k];
+      f.kinetic += 0.5 * (P.m[k] * (P.vx[k] * P.vx[k] + P.vy[k] * P.vy[k]) + P.J[k] * P.w[k] * P.w[k]);
+    }
+    f.polygons = static_cast<std::uint32_t>(members.size());
+    f.cx /= f.mass;
+    f.cy /= f.mass;
+    f.vx /= f.mass;
+    f.vy /= f.mass;
+    mine.push_back(f);
+  }
+  ASSERT_EQ(mine.size(), r.fragments.size());
+  for (std::size_t k = 1; k < r.fragments.size(); ++k) EXPECT_GE(r.fragments[k - 1].mass, r.fragments[k].mass);
+  // Match each fragment of the result to the component with its polygon count and centre.
+  std::vector<int> used(mine.size(), 0);
+  for (const FragmentInfo& f : r.fragments) {
+    bool found = false;
+    for (std::size_t q = 0; q < mine.size() && !found; ++q) {
+      const FragmentInfo& g = mine[q];
+      if (used[q] || g.polygons != f.polygons || std::hypot(g.cx - f.cx, g.cy - f.cy) > 1e-9) continue;
+      used[q] = 1;
+      found = true;
+      EXPECT_EQ(f.body, g.body);
+      EXPECT_NEAR(f.mass, g.mass, 1e-12 * g.mass);
+      EXPECT_NEAR(f.vx, g.vx, 1e-9 * (std::fabs(g.vx) + std::fabs(g.vy) + 1.0));
+      EXPECT_NEAR(f.vy, g.vy, 1e-9 * (std::fabs(g.vx) + std::fabs(g.vy) + 1.0));
+      EXPECT_NEAR(f.kinetic, g.kinetic, 1e-12 * g.kinetic + 1e-300);
+    }
+    EXPECT_TRUE(found) << "fragment of " << f.polygons << " polygons at (" << f.cx << ", " << f.cy << ")";
+  }
+}
+
+TEST(Collision, EveryPolygonStartsWithoutSpinAtItsDiscsVelocity) {
+  // MODEL.md section 6: the discs move rigidly at (+v0, 0) and (-v0, 0); no polygon spins or
+  // is turned, also after set_speed.
+  RunConfig cfg = small_collision(4.0, 700.0, 5);
+  cfg.collision.R_B = 3.0;
+  cfg.collision.b = 1.5;
+  Collision col(cfg);
+  for (const double v0 : {700.0, 1300.0}) {
+    if (v0 != 700.0) col.set_speed(v0);
+    const Polygons& P = col.world().poly;
+    for (std::size_t k = 0; k < P.size(); ++k) {
+      EXPECT_EQ(P.w[k], 0.0) << k;
+      EXPECT_EQ(P.phi[k], 0.0) << k;
+      EXPECT_EQ(P.vx[k], P.body[k] == 0 ? v0 : -v0) << k;
+      EXPECT_EQ(P.vy[k], 0.0) << k;
+    }
+    EXPECT_NEAR(col.E_0(), 0.5 * col.total_mass() * v0 * v0, 1e-12 * col.E_0());
+  }
+}
+
+TEST(Collision, LargestLedgerErrorAtGentleMildAndViolentSpeeds) {
+  // The ledger of MODEL.md section 9 closes during the whole run, not only at its end: with a
+  // sample every step, the largest |error| / E_0 stays below the documented limit 2e-3
+  // (docs/MATERIAL.md, "The time step") at the default c_dt, for breaking collisions just
+  // above the damage threshold, well above it and far above it, head-on and off-centre with
+  // unequal discs. max_rel_error is the largest over the samples, recomputed here. Halving
+  // c_dt makes the largest error of the violent run fall (second order: by about 4).
+  struct Case {
+    const char* name;
+    double v0_over_c, R_B, b;
+    std::uint64_t seed;
+  };
+  // Seed 6 breaks its first beams near 0.0103 c (v0 = 800 cm/s: 2 breaks, 600 cm/s: none).
+  for (const Case& k : {Case{"gentle", 0.012, 5.0, 0.0, 6}, Case{"mild", 0.03, 5.0, 0.0, 6},
+                        Case{"violent", 0.1, 5.0, 0.0, 6}, Case{"violent, unequal, b = 2", 0.1, 3.5, 2.0, 6}}) {
+    RunConfig cfg = small_collision(5.0, k.v0_over_c * wave_speed(), k.seed);
+    cfg.collision.R_B = k.R_B;
+    cfg.collision.b = k.b;
+    cfg.run.sample_every = 1;
+    Collision col(cfg);
+    const RunResult r = col.run();
+    EXPECT_GT(r.broken_A + r.broken_B, 0u) << k.name;
+    double worst = 0.0;
+    for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.error) / r.E_0);
+    EXPECT_EQ(r.max_rel_error, worst) << k.name;
+    EXPECT_EQ(r.energy.size(), r.steps + 1) << k.name;
+    std::printf("[ledger %s] %u breaks, largest error %.3e, final %.3e\n", k.name, r.broken_A + r.broken_B, worst,
+                std::fabs(r.final_energy.error) / r.E_0);
+    EXPECT_LT(worst, 2e-3) << k.name;
+    EXPECT_LE(std::fabs(r.final_energy.error) / r.E_0, worst) << k.name;
+  }
+  // The violent head-on event undamped over 3 wave crossings, at c_dt 0.3 and 0.15.
+  double e[2];
+  for (int h = 0; h < 2; ++h) {
+    RunConfig cfg = small_collision(5.0, 0.1 * wave_speed(), 6);
+    cfg.run.sample_every = 1;
+    cfg.run.relax = "none";
+    cfg.run.t_quiet = 1.0;
+    cfg.run.t_cap = 3.0 * 2.0 * 5.0 / wave_speed();
+    cfg.run.c_dt = 0.3 / (1 << h);
+    Collision col(cfg);
+    e[h] = col.run().max_rel_error;
+  }
+  std::printf("[ledger violent] largest error at c_dt 0.3, 0.15: %.3e %.3e\n", e[0], e[1]);
+  EXPECT_GT(e[0] / e[1], 2.5);
+}
+
+/// Adds a rigid spin omega_k about its own centre of mass to every body k of the world.
+void spin_bodies(World& w, const double omega[2]) {
+  Polygons& P = w.poly;
+  double m[2] = {0, 0}, cx[2] = {0, 0}, cy[2] = {0, 0};
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    m[P.body[k]] += P.m[k];
+    cx[P.body[k]] += P.m[k] * P.x[k];
+    cy[P.body[k]] += P.m[k] * P.y[k];
+  }
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const int b = P.body[k];
+    P.vx[k] -= omega[b] * (P.y[k] - cy[b] / m[b]);
+    P.vy[k] += omega[b] * (P.x[k] - cx[b] / m[b]);
+    P.w[k] += omega[b];
+  }
+}
+
+TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
+  // Hard cases of MODEL.md section 2 and 4's conservation, all with breaking: unequal discs
+  // (R_A = 5, R_B = 3.5 cm), fast (0.08 c), spinning (rim speeds of the order of v0, same and
+  // opposite senses), head-on, off-centre and glancing. The world is stepped by hand over two
+  // wave crossings after the first contact, then damped (the relaxation of section 7) for
+  // 200 steps; at every step the momentum and the angular momentum about the origin stay at
+  // their start to 1e-10 of their scale, and the energy (kinetic + stored + released +
+  // dissipated) stays within the documented ledger limit 2e-3 of its start.
+  struct Case {
+    const char* name;
+    double b, omega_A, omega_B;  // omega in units of v0 / R_A
+  };
+  for (const Case& k : {Case{"head-on, counter-spinning", 0.0, 0.5, -0.8},
+                        Case{"off-centre, co-spinning", 3.0, 0.7, 0.7},
+                        Case{"glancing, spinning", 6.5, -0.6, 1.0}}) {
+    const double v0 = 0.08 * wave_speed();
+    RunConfig cfg = small_collision(5.0, v0, 7);
+    cfg.collision.R_B = 3.5;
+    cfg.collision.b = k.b;
+    Collision col(cfg);
+    World& w = col.world();
+    const double omega[2] = {k.omega_A * v0 / 5.0, k.omega_B * v0 / 5.0};
+    spin_bodies(w, omega);
+    w.compute_forces();
+    const scenes::Momenta m0 = scenes::momenta(w);
+    const double E0 = scenes::total_energy(w);
+    const int crossing = static_cast<int>(col.wave_time() / w.dt);
+    double worst_p = 0.0, worst_L = 0.0, worst_E = 0.0;
+    int after_contact = -1;
+    std::vector<std::int32_t> label;
+    for (int s = 0; s < 40 * crossing; ++s) {
+      w.step();
+      if (after_contact < 0 && w.bodies_touch) after_contact = 0;
+      if (after_contact >= 0) ++after_contact;
+      if (after_contact > 2 * crossing) {
+        // Relaxation: each fragment's relative motion decays.
+        const Components c = connected_components(w.poly.size(), w.beams.i, w.beams.j);
+        w.damp_internal(c.label, c.count, 0.99);
+      }
+      const scenes::Momenta m1 = scenes::momenta(w);
+      worst_p = std::max({worst_p, std::fabs(m1.px - m0.px) / m0.scale_p, std::fabs(m1.py - m0.py) / m0.scale_p});
+      worst_L = std::max(worst_L, std::fabs(m1.L - m0.L) / m0.scale_L);
+      worst_E = std::max(worst_E, std::fabs(scenes::total_energy(w) - E0) / E0);
+      if (after_contact > 2 * crossing + 200) break;
+    }
+    ASSERT_GT(after_contact, 2 * crossing) << k.name << ": the discs did not meet";
+    EXPECT_GT(w.breaks.size(), 0u) << k.name;
+    EXPECT_GT(w.E_diss_relax, 0.0) << k.name;
+    std::printf("[momenta %s] %zu breaks; largest errors: p %.2e, L %.2e, E %.2e\n", k.name, w.breaks.size(), worst_p,
+                worst_L, worst_E);
+    EXPECT_LT(worst_p, 1e-10) << k.name;
+    EXPECT_LT(worst_L, 1e-10) << k.name;
+    EXPECT_LT(worst_E, 2e-3) << k.name;
   }
 }
 
