@@ -66,5 +66,54 @@ TEST(Fragments, RankedByMassAndMassesSum) {
   EXPECT_NEAR(f.fragments[1].vx, -1.0, 1e-12);
 }
 
+TEST(Fragments, CentreOfMassVelocityAndEnergiesByHand) {
+  // Three 0.7 x 0.5 cm cells (rho = 2.5, h = 0.3: m = 0.2625 g, J = 0.0161875 g cm^2 each)
+  // placed at (2, -1): centroids (2.35, -0.75), (3.05, -0.75), (3.75, -0.75). Cell 2 pulled
+  // out by 0.05 cm (eps = 7 %) breaks beam 1; fragments {0, 1} and {2}.
+  const BodyGeometry row = scenes::rect_row(3, 0.7, 0.5);
+  const BodyPlacement p[] = {{&row, {2.0, -1.0}, {0, 0}}};
+  World w(p, scenes::scaled_material());
+  w.poly.x[2] += 0.05;
+  w.poly.vx = {1.0, 3.0, 5.0};
+  w.poly.vy = {2.0, -1.0, 0.0};
+  w.poly.w = {3.0, -1.0, 0.5};
+  w.compute_forces();
+  ASSERT_EQ(w.breaks.size(), 1u);
+  const FragmentSet f = find_fragments(w);
+  ASSERT_EQ(f.fragments.size(), 2u);
+  const double m = 0.2625, J = 0.0161875;
+  // {0, 1}: M = 0.525 g at (2.7, -0.75), V = (2, 0.5) cm/s.
+  const Fragment& a = f.fragments[0];
+  EXPECT_EQ(a.polygons, 2u);
+  EXPECT_NEAR(a.mass, 0.525, 1e-14);
+  EXPECT_NEAR(a.cx, 2.7, 1e-13);
+  EXPECT_NEAR(a.cy, -0.75, 1e-13);
+  EXPECT_NEAR(a.vx, 2.0, 1e-13);
+  EXPECT_NEAR(a.vy, 0.5, 1e-13);
+  // K = sum m v^2 / 2 + J w^2 / 2 = m (1 + 4 + 9 + 1) / 2 + J (9 + 1) / 2 = 2.0496875 erg.
+  EXPECT_NEAR(a.kinetic, 0.5 * m * 15.0 + 0.5 * J * 10.0, 1e-13);
+  EXPECT_NEAR(a.K_trans(), 0.5 * 0.525 * 4.25, 1e-13);
+  // About the centre of mass: r = (-+0.35, 0), relative velocities (-1, 1.5) and (1, -1.5):
+  // L = m (-0.525 - 0.525) + J (3 - 1) = -0.24325, I = 2 m 0.35^2 + 2 J = 0.0966875;
+  // spin = L / I, K_rot = L^2 / (2 I).
+  const double L = m * (-1.05) + J * 2.0, I = 2.0 * m * 0.1225 + 2.0 * J;
+  EXPECT_NEAR(a.spin, L / I, 1e-12);
+  EXPECT_NEAR(a.K_rot, L * L / (2.0 * I), 1e-12);
+  EXPECT_GT(a.K_internal(), 0.0);
+  // {2}: one cell at (3.8, -0.75), V = (5, 0); K = m 25 / 2 + J 0.25 / 2; spin = its own w.
+  const Fragment& b = f.fragments[1];
+  EXPECT_EQ(b.polygons, 1u);
+  EXPECT_NEAR(b.mass, m, 1e-14);
+  EXPECT_NEAR(b.cx, 3.8, 1e-13);
+  EXPECT_NEAR(b.cy, -0.75, 1e-13);
+  EXPECT_NEAR(b.kinetic, 0.5 * m * 25.0 + 0.5 * J * 0.25, 1e-13);
+  EXPECT_NEAR(b.spin, 0.5, 1e-12);
+  EXPECT_NEAR(b.K_rot, 0.5 * J * 0.25, 1e-13);
+  EXPECT_NEAR(b.K_internal(), 0.0, 1e-13);
+  EXPECT_EQ(f.of_polygon[0], 0);
+  EXPECT_EQ(f.of_polygon[1], 0);
+  EXPECT_EQ(f.of_polygon[2], 1);
+}
+
 }  // namespace
 }  // namespace fragsim
