@@ -2,9 +2,11 @@
 // from the random lattice (MODEL.md section 1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/random.hpp"
@@ -471,6 +473,71 @@ TEST(Body, RectangleByCentroidRule) {
   EXPECT_NEAR(area, Lx * Ly, 0.1 * Lx * Ly);
   expect_edges_sorted_unique(b.edges, b.cells.size());
   for (const CellEdge& e : b.edges) EXPECT_GE(e.w, l.w_min_rel * l.a);
+}
+
+/// Every kept cell of `body`, cut from the tessellation of `sites` in `box`, is the cell of
+/// its site in the same tessellation without the box's clipping (here: in a box larger by
+/// 10 cells on each side), so no kept cell touches the domain edge.
+void expect_untouched_by_the_domain(const std::vector<Vec2>& sites, const Box& box, const BodyGeometry& body, double a) {
+  const Tessellation wide = voronoi_in_box(sites, Box{box.x0 - 10 * a, box.y0 - 10 * a, box.x1 + 10 * a, box.y1 + 10 * a});
+  std::size_t matched = 0;
+  for (const Cell& c : body.cells) {
+    for (const Vec2 v : c.verts) {
+      EXPECT_GT(std::min({v.x - box.x0, box.x1 - v.x, v.y - box.y0, box.y1 - v.y}), 0.0) << "kept vertex on the domain";
+    }
+    for (const Cell& u : wide.cells) {
+      if (u.site.x != c.site.x || u.site.y != c.site.y) continue;
+      ++matched;
+      ASSERT_EQ(u.verts.size(), c.verts.size()) << "kept cell clipped by the domain";
+      for (const Vec2 v : c.verts) EXPECT_GE(find_vertex(u.verts, v, 1e-9 * a), 0) << "kept cell clipped by the domain";
+    }
+  }
+  EXPECT_EQ(matched, body.cells.size());
+}
+
+TEST(Body, DomainMarginKeepsEveryKeptCellAwayFromTheDomainEdge) {
+  // MODEL.md section 1: the lattice domain holds the body plus a margin of at least two
+  // cells, so the body's surface is the centroid rule's, never the domain's clipping. The
+  // domain of make_disc / make_rectangle is rebuilt here (geometry.hpp: three cells of margin
+  // on each side of the body's bounding box); the body cut from it is the one they return,
+  // its margin is at least 2 a, and every kept cell is a whole Voronoi cell.
+  struct DiscCase {
+    double R, a, xi;
+    std::uint64_t seed;
+  };
+  for (const DiscCase& k : {DiscCase{3.0, 0.5, 1.0, 1}, DiscCase{4.3, 0.7, 1.0, 2}, DiscCase{2.05, 0.25, 0.5, 3},
+                            DiscCase{5.0, 1.0, 1.0, 4}}) {
+    SCOPED_TRACE("disc R = " + std::to_string(k.R) + ", a = " + std::to_string(k.a));
+    LatticeDef l;
+    l.a = k.a;
+    l.xi = k.xi;
+    const int n = static_cast<int>(std::ceil(2.0 * k.R / k.a)) + 6;
+    const double half = 0.5 * n * k.a;
+    EXPECT_GE(half - k.R, 2.0 * k.a);
+    const std::vector<Vec2> sites = lattice_sites(n, n, k.a, k.xi, {-half, -half}, k.seed, kStreamA);
+    const Box box{-half, -half, half, half};
+    const BodyGeometry mine = cut_disc(voronoi_in_box(sites, box), {0, 0}, k.R, l.w_min_rel * k.a);
+    const BodyGeometry b = make_disc(l, k.R, k.seed, kStreamA);
+    ASSERT_EQ(b.cells.size(), mine.cells.size());
+    for (std::size_t c = 0; c < b.cells.size(); ++c) {
+      EXPECT_EQ(b.cells[c].site.x, mine.cells[c].site.x);
+      EXPECT_EQ(b.cells[c].site.y, mine.cells[c].site.y);
+    }
+    expect_untouched_by_the_domain(sites, box, b, k.a);
+  }
+  LatticeDef l;
+  l.a = 0.5;
+  const double Lx = 4.2, Ly = 1.3, a = l.a;
+  const int nx = static_cast<int>(std::ceil(Lx / a)) + 6, ny = static_cast<int>(std::ceil(Ly / a)) + 6;
+  const Box box{-3 * a, -3 * a, -3 * a + nx * a, -3 * a + ny * a};
+  EXPECT_GE(std::min(-box.x0, -box.y0), 2.0 * a);
+  EXPECT_GE(std::min(box.x1 - Lx, box.y1 - Ly), 2.0 * a);
+  const std::vector<Vec2> sites = lattice_sites(nx, ny, a, l.xi, {box.x0, box.y0}, 6, kStreamB);
+  const BodyGeometry mine = cut_rectangle(voronoi_in_box(sites, box), Box{0, 0, Lx, Ly}, l.w_min_rel * a);
+  const BodyGeometry b = make_rectangle(l, Lx, Ly, 6, kStreamB);
+  ASSERT_EQ(b.cells.size(), mine.cells.size());
+  for (std::size_t c = 0; c < b.cells.size(); ++c) EXPECT_EQ(b.cells[c].site.x, mine.cells[c].site.x);
+  expect_untouched_by_the_domain(sites, box, b, a);
 }
 
 TEST(Body, RejectsBadArguments) {
