@@ -403,6 +403,7 @@ TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
     const double E0 = scenes::total_energy(w);
     const int crossing = static_cast<int>(col.wave_time() / w.dt);
     double worst_p = 0.0, worst_L = 0.0, worst_E = 0.0;
+    bool finite = true;  // std::max would skip a NaN
     int after_contact = -1;
     std::vector<std::int32_t> label;
     for (int s = 0; s < 40 * crossing; ++s) {
@@ -418,6 +419,7 @@ TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
       worst_p = std::max({worst_p, std::fabs(m1.px - m0.px) / m0.scale_p, std::fabs(m1.py - m0.py) / m0.scale_p});
       worst_L = std::max(worst_L, std::fabs(m1.L - m0.L) / m0.scale_L);
       worst_E = std::max(worst_E, std::fabs(scenes::total_energy(w) - E0) / E0);
+      finite = finite && std::isfinite(m1.px + m1.py + m1.L + scenes::total_energy(w));
       if (after_contact > 2 * crossing + 200) break;
     }
     ASSERT_GT(after_contact, 2 * crossing) << k.name << ": the discs did not meet";
@@ -425,6 +427,7 @@ TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
     EXPECT_GT(w.E_diss_relax, 0.0) << k.name;
     std::printf("[momenta %s] %zu breaks; largest errors: p %.2e, L %.2e, E %.2e\n", k.name, w.breaks.size(), worst_p,
                 worst_L, worst_E);
+    EXPECT_TRUE(finite) << k.name;
     EXPECT_LT(worst_p, 1e-10) << k.name;
     EXPECT_LT(worst_L, 1e-10) << k.name;
     EXPECT_LT(worst_E, 2e-3) << k.name;

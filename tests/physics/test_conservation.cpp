@@ -116,7 +116,11 @@ TEST(Conservation, HalvingDtReducesEnergyErrorFourfold) {
 /// with L_c of an edge taken against an equal polygon, 1 / L_c = 1 / r_i, r_i = sqrt(A_i / pi);
 /// m_i = rho h A_i, J_i = rho h I_i, L0 = |c_j - c_i|, k_s = 6 Y_b I / (L0 (1 + Phi)),
 /// k_q = 2 Y_b I / L0, I = h w^3 / 12, Phi = 12 Y_b I / (G_b w h L0^2).
-double independent_dt_estimate(const BodyGeometry& g, const MaterialDef& mat) {
+struct DtParts {
+  double lin = INFINITY, rot = INFINITY;  ///< min_i sqrt(m_i / k_i) and min_i sqrt(J_i / k_rot_i)
+  [[nodiscard]] double dt() const { return std::min(lin, rot); }
+};
+DtParts independent_dt_parts(const BodyGeometry& g, const MaterialDef& mat) {
   const double h = mat.h, Y = mat.Y_b, G = Y / (2.0 * (1.0 + mat.nu_b));
   const double Yp = mat.Y_p > 0.0 ? mat.Y_p : Y;
   const std::size_t n = g.cells.size();
@@ -131,7 +135,7 @@ double independent_dt_estimate(const BodyGeometry& g, const MaterialDef& mat) {
       kr[c] += 0.5 * (k_s + k_q);
     }
   }
-  double dt = INFINITY;
+  DtParts dt;
   for (std::size_t c = 0; c < n; ++c) {
     const Cell& cell = g.cells[c];
     const double r = std::sqrt(cell.area / std::numbers::pi);
@@ -142,10 +146,12 @@ double independent_dt_estimate(const BodyGeometry& g, const MaterialDef& mat) {
       kr[c] += kc * we * we / 12.0;
     }
     const double m = mat.rho * h * cell.area, J = mat.rho * h * cell.inertia;
-    dt = std::min({dt, std::sqrt(m / k[c]), std::sqrt(J / kr[c])});
+    dt.lin = std::min(dt.lin, std::sqrt(m / k[c]));
+    dt.rot = std::min(dt.rot, std::sqrt(J / kr[c]));
   }
   return dt;
 }
+double independent_dt_estimate(const BodyGeometry& g, const MaterialDef& mat) { return independent_dt_parts(g, mat).dt(); }
 
 TEST(Stability, DtEstimateMatchesAnIndependentComputation) {
   // Non-unit scenes (rho = 2.5, h = 0.3, Y_p = 4e9 != Y_b): a row of 0.7 x 0.5 cm
@@ -155,16 +161,24 @@ TEST(Stability, DtEstimateMatchesAnIndependentComputation) {
   LatticeDef lat;
   lat.a = 0.5;
   const BodyGeometry disc = make_disc(lat, 3.0, 2, static_cast<std::uint64_t>(Stream::lattice_body_A));
-  for (const BodyGeometry* g : {&row, &disc}) {
+  // Short, wide cells (L0 = 0.2 cm, w = 1 cm) with Euler-Bernoulli beams have stiff bending:
+  // there the rotational limit sqrt(J / k_rot) is the smaller one, so both limits are tested.
+  const BodyGeometry wide = scenes::rect_row(3, 0.2, 1.0);
+  bool rotation_limited = false;
+  for (const BodyGeometry* g : {&row, &disc, &wide}) {
     for (const bool eb : {false, true}) {
       MaterialDef m = scenes::scaled_material();
       m.euler_bernoulli = eb;
       const BodyPlacement p[] = {{g, {3.0, -1.0}, {10.0, 0.0}}};
       const World w(p, m);
-      const double expected = independent_dt_estimate(*g, m);
-      EXPECT_NEAR(w.dt_estimate(), expected, 1e-12 * expected) << (g == &row ? "row" : "disc") << " eb " << eb;
+      const DtParts parts = independent_dt_parts(*g, m);
+      rotation_limited = rotation_limited || parts.rot < parts.lin;
+      const double expected = parts.dt();
+      EXPECT_NEAR(w.dt_estimate(), expected, 1e-12 * expected)
+          << (g == &row ? "row" : g == &disc ? "disc" : "wide") << " eb " << eb;
     }
   }
+  EXPECT_TRUE(rotation_limited);
   // Y_p = 0 means Y_p = Y_b: the contact stiffness follows.
   MaterialDef same = scenes::scaled_material();
   same.Y_p = 0.0;
