@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace fragsim {
@@ -40,7 +41,8 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
 }
 
 TEST(Outputs, EnergyCsvAgreesWithTheSummary) {
-  const fs::path dir = fs::temp_directory_path() / "fragsim_outputs_energy_csv";
+  // Named by the process id: another checkout's suite may run this test at the same time.
+  const fs::path dir = fs::temp_directory_path() / ("fragsim_outputs_energy_csv_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path cfg = dir / "c.toml";
