@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "dynamics/overlap.hpp"
@@ -37,8 +38,12 @@ struct Poly {
   double cx = 0.0, cy = 0.0, area = 0.0;
 };
 
-Poly make_poly(Reader& r) {
-  const double ox = 4.0 * r.unit() - 2.0, oy = 4.0 * r.unit() - 2.0;
+/// `shift` moves the polygon off the byte grid: two polygons drawn from the same bytes
+/// would otherwise share vertices exactly, where the overlap area has a kink and its
+/// gradient is only one-sided (each evaluation order returns a valid one-sided derivative,
+/// which differ; docs/RELIABILITY.md). In a run such exact coincidences have measure zero.
+Poly make_poly(Reader& r, double shift) {
+  const double ox = 4.0 * r.unit() - 2.0 + shift, oy = 4.0 * r.unit() - 2.0 + 0.5 * shift;
   const double radius = 0.05 + 2.0 * r.unit();
   const int nv = 3 + static_cast<int>(r.unit() * 9.0);  // 3 to 12 vertices
   std::vector<double> ang(static_cast<std::size_t>(nv));
@@ -49,8 +54,14 @@ Poly make_poly(Reader& r) {
   std::vector<fragsim::Vec2> v;
   for (double a : ang) v.push_back({ox + radius * std::cos(a), oy + radius * std::sin(a)});
   if (v.size() < 3) return P;
-  // Points on a circle in angle order form a convex polygon; drop degenerate ones.
-  const fragsim::PolygonMass m = fragsim::polygon_mass(v);
+  // Points on a circle in angle order form a convex polygon; drop degenerate ones
+  // (polygon_mass refuses a zero area, as documented).
+  fragsim::PolygonMass m;
+  try {
+    m = fragsim::polygon_mass(v);
+  } catch (const std::invalid_argument&) {
+    return P;
+  }
   if (!(m.area > 1e-6 * radius * radius)) return P;
   for (const auto& q : v) {
     P.x.push_back(q.x);
@@ -71,7 +82,7 @@ bool finite(const fragsim::ContactForce& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Reader r{data, size};
-  const Poly a = make_poly(r), b = make_poly(r);
+  const Poly a = make_poly(r, 0.0), b = make_poly(r, 1.234567e-5 * std::numbers::sqrt2);
   if (a.x.empty() || b.x.empty()) return 0;
   const int na = static_cast<int>(a.x.size()), nb = static_cast<int>(b.x.size());
   fragsim::Overlap ab, ba;

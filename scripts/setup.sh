@@ -6,7 +6,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libcairo2-dev libsqlite3-dev
   libopenmpi-dev openmpi-bin gnuplot-nox
-  libgtest-dev libgmock-dev libbenchmark-dev python3
+  libgtest-dev libgmock-dev libbenchmark-dev python3 clang
 )
 missing=()
 for p in "${packages[@]}"; do

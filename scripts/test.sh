@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: install, build, run the whole test suite, then check that the
-# mutation script still works (3 mutants, each of which a test must kill; docs/TESTING.md).
+# mutation script still works (3 mutants, each of which a test must kill; docs/TESTING.md),
+# then fuzz each libFuzzer target for 30 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -8,3 +9,8 @@ bash scripts/build.sh
 ctest --preset release
 python3 scripts/mutate.py --list >/dev/null
 python3 scripts/mutate.py --smoke --build-dir build/release
+# Each fuzz target for 30 s under ASan and UBSan (docs/RELIABILITY.md).
+for target in config study overlap body; do
+  echo "fuzz: ${target}"
+  bash scripts/fuzz.sh "${target}" 30
+done
