@@ -8,11 +8,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
+#include "fragsim/run.hpp"
 #include "io/config.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/parallel.hpp"
@@ -269,6 +273,107 @@ TEST_F(Study, CalibrationRunsAtCalibrationRAndGivesSumERoverSumBroken) {
   ASSERT_GT(NB, 0.0);
   EXPECT_DOUBLE_EQ(out.E_s_calibration, ER / NB);
   EXPECT_DOUBLE_EQ(std::stod(st.get_meta("E_s_calibration").value()), ER / NB);
+}
+
+TEST_F(Study, GridSpeedsComeFromEachEventsOwnBeamsAndMasses) {
+  // v0 = eta sqrt(2 N_c E_s / (M_A + M_B)) with the event's own N_c and masses and the
+  // calibrated E_s (STUDY.md section 1); the calibration events use the prior E_s at
+  // calibration_eta. The random lattices of two radii and two seeds differ in N_c and M,
+  // so a speed taken from another event's lattice (another seed or radius) fails here.
+  const std::string text = "[study]\nradii = [3.0, 4.0]\neta = [0.4, 0.8]\nn_events = 2\ncalibration_events = 1\n"
+                           "threshold_events = 0\npicture_eta = []\n";
+  const StudyDef s = parse_study(text, "speeds");
+  ResultsStore st = ResultsStore::open(dir_ / "v0.db", study_hash(s), study_to_toml(s), true);
+  run_study(s, st, {});
+  const double E_s = std::stod(st.get_meta("E_s_calibration").value());
+  const double prior = prior_E_s(s.variant_config(0));
+  ASSERT_GT(E_s, 0.0);
+  ASSERT_NE(E_s, prior);  // otherwise a speed from the prior would pass
+  std::set<std::uint32_t> N_c_per_R[2];
+  std::size_t grid = 0;
+  for (const EventRecord& e : st.load_all()) {
+    SCOPED_TRACE("R " + std::to_string(e.key.R) + " eta_index " + std::to_string(e.key.eta_index) + " seed " +
+                 std::to_string(e.key.seed));
+    ASSERT_GT(e.N_c, 0u);
+    ASSERT_GT(e.M_A, 0.0);
+    ASSERT_GT(e.M_B, 0.0);
+    const double M = e.M_A + e.M_B;
+    const bool calibration = e.key.eta_index == -1;
+    const double eta = calibration ? s.calibration_eta : s.eta.at(static_cast<std::size_t>(e.key.eta_index));
+    const double expected = eta * std::sqrt(2.0 * static_cast<double>(e.N_c) * (calibration ? prior : E_s) / M);
+    EXPECT_NEAR(e.v0, expected, 1e-12 * expected);
+    // Each disc moves at v0, so E_0 = M v0^2 / 2 and eta = sqrt(E_0 / (N_c E_s)): the
+    // inversion the analysis makes.
+    EXPECT_NEAR(e.E_0, 0.5 * M * e.v0 * e.v0, 1e-12 * e.E_0);
+    if (!calibration) {
+      ++grid;
+      EXPECT_EQ(e.eta_nominal, eta);
+      EXPECT_NEAR(std::sqrt(e.E_0 / (static_cast<double>(e.N_c) * E_s)), eta, 1e-12);
+      N_c_per_R[e.key.R == 3.0 ? 0 : 1].insert(e.N_c);
+    }
+  }
+  EXPECT_EQ(grid, 8u);
+  // Both seeds of each radius have their own lattice (else the check above could not
+  // tell one event's N_c from another's), and the radii differ.
+  EXPECT_EQ(N_c_per_R[0].size(), 2u);
+  EXPECT_EQ(N_c_per_R[1].size(), 2u);
+  EXPECT_LT(*N_c_per_R[0].rbegin(), *N_c_per_R[1].begin());
+}
+
+/// The configuration the runner builds for (R, seed): the base variant's, R_A = R,
+/// R_B = 0 (equal discs), the seed.
+RunConfig event_config(const StudyDef& s, double R, std::uint64_t seed) {
+  RunConfig c = s.variant_config(0);
+  c.collision.R_A = R;
+  c.collision.R_B = 0.0;
+  c.collision.seed = seed;
+  return c;
+}
+
+/// Whether a beam breaks in the collision of the threshold search for (R, seed) at speed
+/// v0, run until the first break as the runner does. E_0 of the collision on return.
+bool threshold_run_breaks(const StudyDef& s, double R, std::uint64_t seed, double v0, double* E_0 = nullptr) {
+  Collision col(event_config(s, R, seed));
+  col.set_speed(v0);
+  if (E_0) *E_0 = col.E_0();
+  RunHooks h;
+  h.stop_at_first_break = true;
+  const RunResult r = col.run(h);
+  return r.broken_A + r.broken_B > 0;
+}
+
+TEST_F(Study, DamageThresholdIsBracketedToItsTolerance) {
+  // The bisection on v0 (STUDY.md section 1) stops when (hi - lo) <= tol hi with a break
+  // at hi and none at lo, and stores hi and the E_0 of that run. So, rerun with the
+  // runner's configuration: a beam breaks at the stored v0 (E_0 = E_d) and above it, at
+  // v0 sqrt(1 + tol) (E_0 = E_d (1 + tol)), and none breaks at v0 (1 - tol) <= lo
+  // (E_0 = E_d (1 - tol)^2). The tolerance is on v0: E_d (1 - tol) itself, at
+  // v0 sqrt(1 - tol) > v0 (1 - tol), may lie inside the final bracket.
+  const std::string text = "[study]\nradii = [3.0]\neta = [0.5]\nn_events = 1\ncalibration_events = 1\n"
+                           "threshold_events = 2\nthreshold_tol = 0.02\npicture_eta = []\n";
+  const StudyDef s = parse_study(text, "threshold");
+  ResultsStore st = ResultsStore::open(dir_ / "th.db", study_hash(s), study_to_toml(s), true);
+  run_study(s, st, {});
+  const double tol = s.threshold_tol;
+  for (std::uint64_t seed : {std::uint64_t{1}, std::uint64_t{2}}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto meta = st.get_meta(threshold_meta_key(3.0, seed));
+    ASSERT_TRUE(meta.has_value());
+    const nlohmann::json j = nlohmann::json::parse(*meta);
+    const double v0 = j.at("v0"), E_d = j.at("E_0");
+    EXPECT_EQ(j.at("tol").get<double>(), tol);
+    const Collision probe(event_config(s, 3.0, seed));
+    EXPECT_EQ(j.at("N_c").get<std::uint32_t>(), probe.N_c());
+    EXPECT_EQ(j.at("M").get<double>(), probe.total_mass());
+    double E = 0.0;
+    EXPECT_TRUE(threshold_run_breaks(s, 3.0, seed, v0, &E)) << "no break at the stored threshold";
+    EXPECT_DOUBLE_EQ(E, E_d);
+    EXPECT_NEAR(E_d, 0.5 * probe.total_mass() * v0 * v0, 1e-12 * E_d);
+    EXPECT_TRUE(threshold_run_breaks(s, 3.0, seed, v0 * std::sqrt(1.0 + tol), &E)) << "no break at E_d (1 + tol)";
+    EXPECT_NEAR(E, E_d * (1.0 + tol), 1e-12 * E_d);
+    EXPECT_FALSE(threshold_run_breaks(s, 3.0, seed, v0 * (1.0 - tol), &E)) << "a break below the bracket";
+    EXPECT_NEAR(E, E_d * (1.0 - tol) * (1.0 - tol), 1e-12 * E_d);
+  }
 }
 
 TEST_F(Study, KilledStudyResumesToTheSameEvents) {
