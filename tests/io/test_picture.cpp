@@ -9,8 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // Through its folder: the test target has no cairo include path of its own (cairo
 // reaches it only as a link dependency of fragsim_lib).
@@ -108,6 +111,117 @@ TEST(Picture, SvgIsWritten) {
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_NE(svg.find("width=\"1400"), std::string::npos) << svg.substr(0, 400);
+  fs::remove_all(d);
+}
+
+/// One <path> of an SVG drawn by Cairo: its style, and the points of its path data.
+struct SvgPath {
+  bool filled = false;               ///< "stroke:none" with a fill colour; otherwise a stroke
+  std::array<double, 3> rgb{};       ///< fill or stroke colour, in percent
+  std::vector<std::array<double, 2>> points;  ///< M and L points in order, the closing repeat dropped
+};
+
+/// The paths drawn on the page (after <g id="surfaceN">, N counting Cairo's surfaces of
+/// the process; the glyph definitions before it are not drawings).
+std::vector<SvgPath> drawn_paths(const std::string& svg) {
+  std::vector<SvgPath> out;
+  const std::size_t page = svg.find("<g id=\"surface");
+  if (page == std::string::npos) return out;
+  const std::string body = svg.substr(page);
+  const std::regex path_re(R"re(<path style="([^"]*)" d="([^"]*)"/>)re");
+  const std::regex colour_re(R"re((fill|stroke):rgb\(([-0-9.e]+)%,([-0-9.e]+)%,([-0-9.e]+)%\))re");
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), path_re); it != std::sregex_iterator(); ++it) {
+    const std::string style = (*it)[1], d = (*it)[2];
+    SvgPath p;
+    p.filled = style.find("stroke:none") != std::string::npos;
+    for (auto c = std::sregex_iterator(style.begin(), style.end(), colour_re); c != std::sregex_iterator(); ++c) {
+      if (((*c)[1] == "fill") == p.filled) p.rgb = {std::stod((*c)[2]), std::stod((*c)[3]), std::stod((*c)[4])};
+    }
+    std::istringstream in(d);
+    std::string op;
+    bool closed = false;
+    while (in >> op) {
+      if (op == "Z") {
+        closed = true;
+        continue;
+      }
+      std::array<double, 2> xy{};
+      in >> xy[0] >> xy[1];
+      if (!closed) p.points.push_back(xy);  // after Z, Cairo repeats the first point as a move
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+TEST(Picture, SvgDrawsEveryPolygonFilledByFragmentThenOutlinesAndBeams) {
+  // The 3 x 3 squares at 700 px without a title: world [0, 3]^2 with the 4% margin, so
+  // x_px = (x + 0.12) 700 / 3.24 and y_px = (3.12 - y) 700 / 3.24 (y down). Each
+  // polygon must be one filled path through its four corners in that order, in the
+  // colour of its fragment (one colour per fragment, two fragments two colours, neither
+  // white nor grey); then one outline per polygon over the same corners; then the one
+  // beam from centroid 0 to centroid 1. An empty, mirrored or miscoloured drawing fails.
+  const fs::path d = test_dir();
+  PictureOptions opt;
+  opt.frame_pieces = false;
+  opt.width_px = 700;
+  const Snapshot s = squares();
+  write_picture_svg(s, d / "p.svg", opt);
+  const std::vector<SvgPath> paths = drawn_paths(slurp(d / "p.svg"));
+  const double scale = 700.0 / 3.24;
+  auto page = [&](double x, double y) { return std::array<double, 2>{(x + 0.12) * scale, (3.12 - y) * scale}; };
+  auto same_points = [&](const SvgPath& p, std::size_t k) {
+    const std::size_t n = s.vbeg[k + 1] - s.vbeg[k];
+    if (p.points.size() != n) return false;
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto want = page(s.vx[s.vbeg[k] + v], s.vy[s.vbeg[k] + v]);
+      // Cairo writes coordinates in fixed point with 1/256 px steps.
+      if (std::fabs(p.points[v][0] - want[0]) > 0.01 || std::fabs(p.points[v][1] - want[1]) > 0.01) return false;
+    }
+    return true;
+  };
+  std::vector<int> fills(s.size(), 0), outlines(s.size(), 0);
+  std::vector<std::array<double, 3>> colour(s.size());
+  std::size_t last_fill = 0, first_outline = paths.size();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (!same_points(paths[i], k)) continue;
+      if (paths[i].filled) {
+        ++fills[k];
+        colour[k] = paths[i].rgb;
+        last_fill = std::max(last_fill, i);
+      } else {
+        ++outlines[k];
+        first_outline = std::min(first_outline, i);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    EXPECT_EQ(fills[k], 1) << "polygon " << k;
+    EXPECT_EQ(outlines[k], 1) << "polygon " << k;
+  }
+  EXPECT_LT(last_fill, first_outline);  // fills first, outlines on top
+  auto grey_or_white = [](const std::array<double, 3>& c) {
+    return std::fabs(c[0] - c[1]) < 1.0 && std::fabs(c[1] - c[2]) < 1.0;
+  };
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    EXPECT_FALSE(grey_or_white(colour[k])) << "polygon " << k;
+    for (std::size_t j = 0; j < k; ++j) {
+      EXPECT_EQ(colour[k] == colour[j], s.fragment[k] == s.fragment[j]) << "polygons " << j << " and " << k;
+    }
+  }
+  // The beam: a stroke from the centroid of polygon 0 to that of polygon 1, drawn last.
+  int beams = 0;
+  const auto a = page(s.cx[0], s.cy[0]), b = page(s.cx[1], s.cy[1]);
+  for (const SvgPath& p : paths) {
+    if (p.filled || p.points.size() != 2) continue;
+    ++beams;
+    EXPECT_NEAR(p.points[0][0], a[0], 0.01);
+    EXPECT_NEAR(p.points[0][1], a[1], 0.01);
+    EXPECT_NEAR(p.points[1][0], b[0], 0.01);
+    EXPECT_NEAR(p.points[1][1], b[1], 0.01);
+  }
+  EXPECT_EQ(beams, 1);
   fs::remove_all(d);
 }
 
