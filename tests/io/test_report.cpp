@@ -2,6 +2,7 @@
 // turned into figures and index.html by write_report, then checked file by file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -505,6 +506,109 @@ TEST(Report, CompleteSyntheticStudy) {
                       "<td class=\"num\">2.5 × 10<sup>-6</sup></td></tr>"),
             std::string::npos);
   EXPECT_NE(html.find("<td class=\"num\">41.3</td><td class=\"num\">123456</td>"), std::string::npos);
+}
+
+/// The items of the plot command of a gnuplot script: the lines after "plot \" up to
+/// the first that does not end in ", \", each without its indent and ", \".
+std::vector<std::string> plot_items(const std::string& gp) {
+  std::vector<std::string> items;
+  std::istringstream in(gp);
+  std::string line;
+  bool in_plot = false;
+  while (std::getline(in, line)) {
+    if (!in_plot) {
+      in_plot = line == "plot \\";
+      continue;
+    }
+    const std::size_t start = line.find_first_not_of(' ');
+    const bool more = line.size() >= 3 && line.compare(line.size() - 3, 3, ", \\") == 0;
+    items.push_back(line.substr(start, line.size() - start - (more ? 3 : 0)));
+    if (!more) break;
+  }
+  return items;
+}
+
+/// The number that follows `key` in `text` (after one space), or NaN.
+double number_after(const std::string& text, const std::string& key) {
+  const std::size_t p = text.find(key);
+  if (p == std::string::npos) return std::nan("");
+  return std::stod(text.substr(p + key.size()));
+}
+
+TEST(Report, EnergyLinesAndEtaCMarksAreDrawnAtTheirValues) {
+  // Figure 2 draws E_s and E_b of analysis.json as constant lines and E_0 from the
+  // E_0_mean column of its CSV; figures 3 and 4 mark eta_c of the <eps_R> maximum
+  // (eta_c_epsR: 0.352 +- 0.0123, not eta_c_M2M1 = 0.361) by a vertical line at the value
+  // and a band of +- its error (STUDY.md section 6). The synthetic values are distinct, so
+  // a swapped or misplaced line fails.
+  const fs::path root = test_dir();
+  write_synthetic(root, {});
+  const fs::path rep = root / "report";
+  write_report(rep, root / "pictures");
+  const json a = json::parse(slurp(rep / "data" / "analysis.json"));
+  const double E_s = a.at("E_s"), E_b = a.at("E_b");
+  const double etac = a.at("eta_c_epsR").at("value"), etac_err = a.at("eta_c_epsR").at("error");
+  ASSERT_NE(E_s, E_b);
+  ASSERT_NE(etac, a.at("eta_c_M2M1").at("value").get<double>());
+
+  const std::string gp2 = slurp(rep / "fig02_energy.gp");
+  int n_Es = 0, n_Eb = 0, n_E0 = 0;
+  for (const std::string& item : plot_items(gp2)) {
+    if (item.find("title \"E_s = ") != std::string::npos) {
+      ++n_Es;
+      EXPECT_DOUBLE_EQ(std::stod(item), E_s) << item;  // a constant: the item starts with the value
+      EXPECT_NE(item.find("with lines"), std::string::npos) << item;
+    } else if (item.find("title \"E_b = ") != std::string::npos) {
+      ++n_Eb;
+      EXPECT_DOUBLE_EQ(std::stod(item), E_b) << item;
+      EXPECT_NE(item.find("with lines"), std::string::npos) << item;
+    } else if (item.find("title \"E_0\"") != std::string::npos) {
+      ++n_E0;
+      // "$dK using 1:2 with lines": datablock K must be the eta and E_0_mean columns of the CSV.
+      ASSERT_EQ(item.rfind("$d", 0), 0u) << item;
+      const std::string block = item.substr(0, item.find(' '));
+      EXPECT_NE(item.find("using 1:2 with lines"), std::string::npos) << item;
+      std::string header;
+      std::getline(std::istringstream(slurp(rep / "data" / "fig02_energy.csv")) >> std::ws, header);
+      std::vector<std::string> cols;
+      std::istringstream h(header);
+      for (std::string c; std::getline(h, c, ',');) cols.push_back(c);
+      const auto col = [&](const std::string& name) {
+        return std::to_string(std::find(cols.begin(), cols.end(), name) - cols.begin() + 1);
+      };
+      EXPECT_NE(gp2.find("set table " + block + "\nplot \"data/fig02_energy.csv\" using " + col("eta") + ":" +
+                         col("E_0_mean") + " with table\n"),
+                std::string::npos)
+          << gp2;
+    }
+  }
+  EXPECT_EQ(n_Es, 1);
+  EXPECT_EQ(n_Eb, 1);
+  EXPECT_EQ(n_E0, 1);
+
+  for (const char* name : {"fig03_epsR", "fig04_order"}) {
+    SCOPED_TRACE(name);
+    const std::string gp = slurp(rep / (std::string(name) + ".gp"));
+    // The line: from (eta_c, bottom) to (eta_c, top) of the graph.
+    const std::size_t arrow = gp.find("set arrow ");
+    ASSERT_NE(arrow, std::string::npos);
+    const std::string line = gp.substr(arrow, gp.find('\n', arrow) - arrow);
+    EXPECT_DOUBLE_EQ(number_after(line, " from "), etac) << line;
+    EXPECT_DOUBLE_EQ(number_after(line, " to "), etac) << line;
+    EXPECT_NE(line.find("nohead"), std::string::npos) << line;
+    // The band: eta_c -+ its error across the graph.
+    const std::size_t rect = gp.find("set object ");
+    ASSERT_NE(rect, std::string::npos);
+    const std::string band = gp.substr(rect, gp.find('\n', rect) - rect);
+    EXPECT_NEAR(number_after(band, " rect from "), etac - etac_err, 1e-12) << band;
+    EXPECT_NEAR(number_after(band, " to "), etac + etac_err, 1e-12) << band;
+    // Named in the key with its value.
+    bool keyed = false;
+    for (const std::string& item : plot_items(gp)) {
+      keyed = keyed || item.find("title \"η_c = 0.352 ± 0.012") != std::string::npos;
+    }
+    EXPECT_TRUE(keyed) << gp;
+  }
 }
 
 TEST(Report, OneRadiusNoFitsNoPictures) {
