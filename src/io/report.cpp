@@ -677,7 +677,7 @@ Figure fig02(const Ctx& ctx) {
   f.caption = "Energy released by breaking, E<sub>R</sub>, and the rest E<sub>0</sub> − E<sub>R</sub>, against η at " +
               ctx.largest_R_html() +
               " (mean over events ± standard error), with the impact energy E<sub>0</sub> (solid line) and the "
-              "energies E<sub>s</sub> (re-measured, dashed) and E<sub>b</sub> (dotted) for comparison; log energy axis, erg.";
+              "energies E<sub>s</sub> (calibrated, dashed) and E<sub>b</sub> (dotted) for comparison; log energy axis, erg.";
   const auto c = load(ctx, f, {"eta", "E_R_mean"});
   if (!c) return f;
   const int eta = c->col("eta"), er = c->col("E_R_mean"), ers = c->col("E_R_se"), rest = c->col("E0_minus_ER_mean"),

@@ -585,6 +585,11 @@ TEST(Report, EnergyLinesAndEtaCMarksAreDrawnAtTheirValues) {
   EXPECT_EQ(n_Es, 1);
   EXPECT_EQ(n_Eb, 1);
   EXPECT_EQ(n_E0, 1);
+  // The caption names the E_s drawn: the calibrated one, never re-measured from the grid
+  // (STUDY.md section 1).
+  const std::string html = slurp(rep / "index.html");
+  EXPECT_NE(html.find("E<sub>s</sub> (calibrated, dashed)"), std::string::npos);
+  EXPECT_EQ(html.find("re-measured"), std::string::npos);
 
   for (const char* name : {"fig03_epsR", "fig04_order"}) {
     SCOPED_TRACE(name);
