@@ -103,25 +103,43 @@ TEST_F(AtomicFileTest, FullDiskIsAnErrorAndThePreviousFileIsKept) {
   EXPECT_EQ(entries(), 1u);
 }
 
-TEST_F(AtomicFileTest, RunOnAFullDiskExitsNonZeroSayingSo) {
-  if (!mount_small_disk()) GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+/// fragsim run of two R = 3 cm discs into dir; its exit status and output.
+std::pair<int, std::string> small_run(const fs::path& dir, const std::string& extra) {
   const std::string cmd = std::string(FRAGSIM_BINARY) + " run " + FRAGSIM_SOURCE_DIR +
-                          "/examples/reference.toml --set collision.R_A=3 --set collision.v0=2000 -q --out " +
-                          (dir_ / "run").string() + " 2>&1";
+                          "/examples/reference.toml --set collision.R_A=3 --set collision.v0=2000 " + extra +
+                          " -q --out " + dir.string() + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
+  if (!p) return {-1, "popen failed"};
   std::string out;
   char buf[4096];
   for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
   const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_NE(WEXITSTATUS(status), 0) << out;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST_F(AtomicFileTest, RunOnAFullDiskExitsNonZeroSayingSo) {
+  if (!mount_small_disk()) GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  // Few energy samples, so the resource guard lets the run start; the pictures (60 kB of
+  // SVG alone) then fill the 64 KiB disk.
+  const auto [code, out] = small_run(dir_ / "run", "--set run.sample_every=1000000");
+  EXPECT_NE(code, 0) << out;
   EXPECT_THAT(out, HasSubstr("disk full"));
-  // Whatever was written is whole: no temporary is left, and a summary, if any, parses.
+  // Whatever was written is whole: no temporary is left, and the summary parses.
   for (const auto& e : fs::directory_iterator(dir_ / "run")) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   }
-  EXPECT_FALSE(fs::exists(dir_ / "run" / "summary.json")) << "the summary came before the data";
+  ASSERT_TRUE(fs::exists(dir_ / "run" / "summary.json")) << "the summary comes before the pictures";
+  std::ifstream in(dir_ / "run" / "summary.json");
+  EXPECT_FALSE(nlohmann::json::parse(in, nullptr, false).is_discarded());
+}
+
+TEST_F(AtomicFileTest, RunWhoseOutputsCannotFitIsRefusedBeforeItStarts) {
+  if (!mount_small_disk()) GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  // The default sampling to the time cap makes an energy.csv of about 0.4 MB.
+  const auto [code, out] = small_run(dir_ / "run", "");
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_THAT(out, HasSubstr("run.sample_every"));
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
 }
 
 TEST_F(AtomicFileTest, KilledRunLeavesNoSummaryOrACompleteOne) {
