@@ -18,7 +18,7 @@ option(FRAGSIM_FUZZ "Build the libFuzzer targets of fuzz/ (Clang only; with ASan
 # Reproducible floating point: no fused multiply-add contraction anywhere.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -ffp-contract=off)
 if(FRAGSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FRAGSIM_FUZZ)

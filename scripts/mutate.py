@@ -142,7 +142,7 @@ MUTANTS: list[Mutant] = [
            "contact stiffness in the time step without the edge length", "Stability.*:*Dt*"),
     Mutant("skin-lax", "src/dynamics/world.cpp",
            "const double limit2 = 0.25 * skin_ * skin_;", "const double limit2 = skin_ * skin_;",
-           "near-pair list rebuilt only after a move of a whole skin, not half", "*Broad*:*Contact*:Conservation.*"),
+           "near-pair list rebuilt only after a move of a whole skin, not half", "NearPairList.*:*Broad*:*Contact*"),
     # --- relaxation and the end of a run (MODEL.md sections 6 and 7) ---
     Mutant("relax-L-no-spin", "src/dynamics/world.cpp",
            "g_L_[g] += P.m[k] * (rx * uy - ry * ux) + P.J[k] * P.w[k];",
@@ -201,7 +201,7 @@ MUTANTS: list[Mutant] = [
     Mutant("calibration-phase1-ER", "src/study/runner.cpp",
            "      ER += e.E_R;\n      NB += e.broken;",
            "      ER += e.phase1_E_R;\n      NB += e.broken;",
-           "the calibration takes E_R of phase 1 only", "Study.Calib*"),
+           "the calibration takes E_R of phase 1 only", "Calibration.*:Study.Calib*"),
     Mutant("speed-no-2", "src/study/runner.cpp",
            "return eta * std::sqrt(2.0 * static_cast<double>(N_c) * E_s / M);",
            "return eta * std::sqrt(static_cast<double>(N_c) * E_s / M);",
@@ -214,7 +214,7 @@ MUTANTS: list[Mutant] = [
            "eta_0 without the square root", "Analyze.*"),
     Mutant("jets-lab-frame", "src/study/runner.cpp",
            "if (std::hypot(f.vx - ux, f.vy - uy) > v_jet) {", "if (std::hypot(f.vx, f.vy) > v_jet) {",
-           "jet speeds in the lab frame, not the centre-of-mass frame", "Analyze.*"),
+           "jet speeds in the lab frame, not the centre-of-mass frame", "Records.*:Analyze.*"),
 ]
 
 SMOKE = ["mass-h", "hist-no-width", "moments-one-body"]

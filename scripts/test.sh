@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: install, build, run the whole test suite, then check that the
 # mutation script still works (3 mutants, each of which a test must kill; docs/TESTING.md),
-# then fuzz each libFuzzer target for 30 s.
+# then fuzz each libFuzzer target for 30 s, soak 50 random collisions and kill a study 20 times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -14,3 +14,6 @@ for target in config study overlap body; do
   echo "fuzz: ${target}"
   bash scripts/fuzz.sh "${target}" 30
 done
+# 50 random collisions, and a study killed 20 times (docs/RELIABILITY.md).
+python3 scripts/soak.py 50
+python3 scripts/kill_campaign.py --kills 20

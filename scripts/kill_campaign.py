@@ -1,0 +1,149 @@
+#!/usr/bin/env python3
+"""Kill campaign: a study SIGKILLed at random moments and resumed each time ends with the
+same store as an uninterrupted run (docs/RELIABILITY.md).
+
+  1. Runs a small study (two radii, 24 grid events, calibration and threshold) once,
+     uninterrupted: the reference store.
+  2. Runs the same study in another folder, SIGKILLs it at KILLS random moments (each
+     resumed from what the store holds), then lets it finish.
+  3. Compares the two stores: the same events (key and every stored field except the
+     wall-clock time and the storage time), the same fragments, the same study results
+     (meta values), none lost, none duplicated.
+  4. Kills `fragsim report` on the finished store at random moments, then runs it to the
+     end, and compares the report's data/ folder with one made without a kill.
+
+  scripts/kill_campaign.py [--kills 20] [--binary build/release/fragsim] [--seed 1]
+
+Prints the figures and exits 0 when nothing was lost, duplicated or changed.
+"""
+from __future__ import annotations
+
+import argparse
+import filecmp
+import os
+import random
+import shutil
+import signal
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+STUDY = """[study]
+name = "kill"
+radii = [3.0, 4.0]
+eta = [0.3, 0.6, 1.0, 1.5]
+n_events = 3
+calibration_events = 2
+threshold_events = 1
+picture_eta = []
+"""
+
+# Columns that record when or how fast, not what: they differ between any two runs.
+TIMING = {"id", "wall", "stored_utc"}
+
+
+def events(db: Path) -> tuple[dict, int]:
+    """{key: (fields, fragments)} and the number of rows (duplicates show as rows > keys)."""
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    con.row_factory = sqlite3.Row
+    rows = con.execute("SELECT * FROM events").fetchall()
+    out = {}
+    for r in rows:
+        key = (r["config_hash"], r["variant"], r["R"], r["eta_index"], r["seed"])
+        fields = tuple((k, r[k]) for k in r.keys() if k not in TIMING)
+        frags = tuple(tuple(f) for f in con.execute(
+            "SELECT rank, body, mass, polygons, vx, vy FROM fragments WHERE event_id = ? ORDER BY rank", (r["id"],)))
+        out[key] = (fields, frags)
+    meta = dict(con.execute("SELECT key, value FROM meta").fetchall())
+    con.close()
+    return {"events": out, "meta": meta}, len(rows)
+
+
+def study(binary: str, file: Path, out: Path) -> subprocess.Popen:
+    return subprocess.Popen([binary, "study", str(file), "-q", "-j", "2", "--out", str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--kills", type=int, default=20)
+    ap.add_argument("--report-kills", type=int, default=5)
+    ap.add_argument("--binary", default=str(ROOT / "build/release/fragsim"))
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    rng = random.Random(args.seed)
+    work = Path(tempfile.mkdtemp(prefix="fragsim_kill_"))
+    try:
+        file = work / "kill.toml"
+        file.write_text(STUDY)
+        t0 = time.monotonic()
+        if study(args.binary, file, work / "ref").wait() != 0:
+            sys.exit("kill_campaign: the reference study failed")
+        t_ref = time.monotonic() - t0
+        ref, ref_rows = events(work / "ref" / "results.db")
+
+        killed = 0
+        stored = []  # events in the store after each kill: the kills fall at every stage
+        for k in range(args.kills):
+            p = study(args.binary, file, work / "cut")
+            time.sleep(rng.uniform(0.05, max(0.1, 0.5 * t_ref)))
+            if p.poll() is None:
+                p.send_signal(signal.SIGKILL)
+                killed += 1
+            p.wait()
+            db = work / "cut" / "results.db"
+            stored.append(events(db)[1] if db.exists() else 0)
+        if study(args.binary, file, work / "cut").wait() != 0:
+            sys.exit("kill_campaign: the study did not finish after the kills")
+        cut, cut_rows = events(work / "cut" / "results.db")
+
+        lost = sorted(set(ref["events"]) - set(cut["events"]))
+        extra = sorted(set(cut["events"]) - set(ref["events"]))
+        changed = [k for k in ref["events"] if k in cut["events"] and cut["events"][k] != ref["events"][k]]
+        duplicated = cut_rows - len(cut["events"])
+        meta_diff = sorted(k for k in set(ref["meta"]) | set(cut["meta"]) if ref["meta"].get(k) != cut["meta"].get(k))
+        print(f"study: {len(ref['events'])} events in {t_ref:.1f} s uninterrupted; {killed} of {args.kills} "
+              f"starts SIGKILLed before they finished; events stored after each kill: {stored}")
+        print(f"  lost {len(lost)}, duplicated {duplicated}, extra {len(extra)}, changed {len(changed)}, "
+              f"study results differing {len(meta_diff)} {meta_diff if meta_diff else ''}")
+
+        # The report: killed at random moments, then run to the end.
+        def report(out: Path) -> subprocess.Popen:
+            return subprocess.Popen([args.binary, "report", str(work / "cut" / "results.db"), "-q", "--out", str(out)],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+        t0 = time.monotonic()
+        if report(work / "report_ref").wait() != 0:
+            sys.exit("kill_campaign: the reference report failed")
+        t_rep = time.monotonic() - t0
+        rkilled = 0
+        for k in range(args.report_kills):
+            p = report(work / "report_cut")
+            time.sleep(rng.uniform(0.0, t_rep))
+            if p.poll() is None:
+                p.send_signal(signal.SIGKILL)
+                rkilled += 1
+            p.wait()
+        if report(work / "report_cut").wait() != 0:
+            sys.exit("kill_campaign: the report did not finish after the kills")
+        a, b = work / "report_ref" / "data", work / "report_cut" / "data"
+        names = sorted(f for f in os.listdir(a) if f != "analysis.json")  # analysis.json has the run's time
+        _, mismatch, errors = filecmp.cmpfiles(a, b, names, shallow=False)
+        leftovers = [f for f in os.listdir(work / "report_cut") if ".tmp-" in f] + \
+                    [f for f in os.listdir(b) if ".tmp-" in f]
+        print(f"report: {rkilled} of {args.report_kills} runs SIGKILLed; then {len(names)} data files compared: "
+              f"{len(mismatch)} differ, {len(errors)} missing; {len(leftovers)} temporaries left by the kills")
+        ok = not (lost or extra or changed or duplicated or meta_diff or mismatch or errors)
+        print("kill campaign:", "PASSED" if ok else "FAILED")
+        return 0 if ok else 1
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
