@@ -2,7 +2,7 @@
 """Kill campaign: a study SIGKILLed at random moments and resumed each time ends with the
 same store as an uninterrupted run (docs/RELIABILITY.md).
 
-  1. Runs a small study (two radii, 24 grid events, calibration and threshold) once,
+  1. Runs a small study (two radii, 60 grid events, calibration and threshold) once,
      uninterrupted: the reference store.
   2. Runs the same study in another folder, SIGKILLs it at KILLS random moments (each
      resumed from what the store holds), then lets it finish.
@@ -36,8 +36,8 @@ ROOT = Path(__file__).resolve().parent.parent
 STUDY = """[study]
 name = "kill"
 radii = [3.0, 4.0]
-eta = [0.3, 0.6, 1.0, 1.5]
-n_events = 3
+eta = [0.3, 0.5, 0.7, 1.0, 1.5]
+n_events = 6
 calibration_events = 2
 threshold_events = 1
 picture_eta = []
@@ -91,7 +91,9 @@ def main() -> int:
         stored = []  # events in the store after each kill: the kills fall at every stage
         for k in range(args.kills):
             p = study(args.binary, file, work / "cut")
-            time.sleep(rng.uniform(0.05, max(0.1, 0.5 * t_ref)))
+            # On average the kills together leave the study about its uninterrupted run
+            # time, so they fall all along it: calibration, threshold and grid.
+            time.sleep(rng.uniform(0.05, max(0.1, 2.0 * t_ref / args.kills)))
             if p.poll() is None:
                 p.send_signal(signal.SIGKILL)
                 killed += 1
