@@ -1,4 +1,6 @@
 // fragsim: the command line. A thin layer over the library: parse, check, run, write.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -6,7 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -281,6 +285,30 @@ extern "C" void on_study_interrupt(int) {
   _exit(130);
 }
 
+/// One writer per study folder: an exclusive lock on DIR/results.db.lock, held until this
+/// process ends (the kernel drops it even on SIGKILL, so a killed study resumes at once).
+/// A second `fragsim study` on the same folder is refused; readers (analyze, report) are not
+/// affected. Returns the descriptor, kept open for the life of the process.
+int lock_study_folder(const fs::path& dir) {
+  const fs::path lock = dir / "results.db.lock";
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw ConfigError("cannot create " + lock.string() + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {0};
+    const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
+    ::close(fd);
+    throw ConfigError("another fragsim study is running in " + dir.string() +
+                      (n > 0 ? " (process " + std::string(pid, static_cast<std::size_t>(n)) + ")" : std::string()) +
+                      " and writes its results.db. Wait for it to finish (it resumes the same study), stop it, "
+                      "or give this study another --out folder.");
+  }
+  const std::string me = std::to_string(static_cast<long>(::getpid()));
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) < 0) {
+    // The pid is only for the message of a second study; the lock is what matters.
+  }
+  return fd;
+}
+
 int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
               bool new_study, bool quiet, int rank, const ResourceLimits& limits) {
   if (study_path.empty() == preset.empty()) {
@@ -309,6 +337,7 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError("--out " + dir.string() + " cannot be created: " + ec.message());
   const fs::path db = dir / "results.db";
+  [[maybe_unused]] const int lock_fd = lock_study_folder(dir);
   if (new_study && fs::exists(db)) {
     // A new study was asked for: keep the old results beside it, never delete them.
     const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
