@@ -29,7 +29,8 @@ RunConfig small_collision(double R, double v0, std::uint64_t seed = 1) {
 }
 
 TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
-  // R = 5 cm discs first break a beam near v0 = 0.0027 c; at 0.0018 c they bounce off intact.
+  // R = 5 cm discs (seed 1) break no beam at v0 = 800 cm/s = 0.010 c and 3 at 1200 cm/s
+  // (fragsim run, 2026-12-17); at 0.0018 c, far below, they bounce off intact.
   // Undamped (relax = "none"), so that the rebound is the elastic one.
   // The quiet time is long enough for the rebound to finish: at this speed the rough
   // surfaces meet corner on edge and the soft contact lasts about 25 wave crossings (the
