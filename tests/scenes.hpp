@@ -10,33 +10,6 @@
 
 namespace fragsim::scenes {
 
-/// A row of n unit-free squares of side a along x, glued by beams on shared edges
-/// (hand-made, no Voronoi): cells [k a, (k+1) a] x [0, a].
-inline BodyGeometry square_row(int n, double a = 1.0) {
-  BodyGeometry g;
-  for (int k = 0; k < n; ++k) {
-    Cell c;
-    const double x0 = k * a;
-    c.verts = {{x0, 0.0}, {x0 + a, 0.0}, {x0 + a, a}, {x0, a}};
-    c.site = {x0 + 0.5 * a, 0.5 * a};
-    const PolygonMass pm = polygon_mass(c.verts);
-    c.centroid = pm.centroid;
-    c.area = pm.area;
-    c.inertia = pm.inertia;
-    g.cells.push_back(c);
-    if (k > 0) {
-      CellEdge e;
-      e.i = static_cast<std::uint32_t>(k - 1);
-      e.j = static_cast<std::uint32_t>(k);
-      e.w = a;
-      e.p = {x0, 0.0};
-      e.q = {x0, a};
-      g.edges.push_back(e);
-    }
-  }
-  return g;
-}
-
 /// A row of n rectangles of length dx along x and height dy, glued by beams on the shared
 /// edges (hand-made, no Voronoi): cells [k dx, (k+1) dx] x [0, dy]. Beams have L0 = dx and
 /// w = dy, so that a scene with dx != dy != 1 tells L0 from w from 1.
@@ -64,6 +37,10 @@ inline BodyGeometry rect_row(int n, double dx, double dy) {
   }
   return g;
 }
+
+/// A row of n unit-free squares of side a along x, glued by beams on shared edges
+/// (hand-made, no Voronoi): cells [k a, (k+1) a] x [0, a].
+inline BodyGeometry square_row(int n, double a = 1.0) { return rect_row(n, a, a); }
 
 /// The non-unit scene of the physics tests: rho = 2.5 g/cm^3, h = 0.3 cm, Y_p = 4e9 dyn/cm^2
 /// (distinct from Y_b = 6e9), so that a dropped rho, h or Y_p, or Y_b for Y_p, changes the

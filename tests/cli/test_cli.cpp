@@ -10,28 +10,15 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "run_cli.hpp"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string output;
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(FRAGSIM_BINARY) + " " + args + " 2>&1";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using fragsim::testing::CliResult;
+using fragsim::testing::run_cli;
 
 class Cli : public ::testing::Test {
  protected:
