@@ -30,7 +30,7 @@ class AtomicFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("fragsim_atomic_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("fragsim_atomic_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     if (mounted_) umount(dir_.c_str());
     fs::remove_all(dir_);
     fs::create_directories(dir_);

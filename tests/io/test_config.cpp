@@ -1,5 +1,6 @@
 // The configuration file: defaults, every key, every error case, overrides,
 // JSON and TOML output.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -155,7 +156,7 @@ TEST(Config, BoundaryValuesAreAccepted) {
 }
 
 TEST(Config, LoadConfigReadsAFileAndNamesAMissingOne) {
-  const auto dir = std::filesystem::temp_directory_path() / "fragsim_test_config";
+  const auto dir = std::filesystem::temp_directory_path() / ("fragsim_test_config_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = dir / "run.toml";
   {

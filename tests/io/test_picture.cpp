@@ -1,4 +1,5 @@
 // Pictures: SVG and PNG of a small hand-made snapshot.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 /// A fresh folder per test (tests may run in parallel processes).
 fs::path test_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_picture_") + info->name());
+  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_picture_") + std::to_string(::getpid()) + "_" + info->name());
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

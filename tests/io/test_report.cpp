@@ -1,5 +1,6 @@
 // The report: a synthetic data set (CSV files, analysis.json, pictures) made here,
 // turned into figures and index.html by write_report, then checked file by file.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +31,7 @@ using nlohmann::json;
 /// so that scripts/check_report.sh can render it.
 fs::path test_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_report_") + info->name());
+  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_report_") + std::to_string(::getpid()) + "_" + info->name());
   fs::remove_all(d);
   fs::create_directories(d / "report" / "data");
   fs::create_directories(d / "pictures");

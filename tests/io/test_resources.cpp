@@ -1,5 +1,6 @@
 // Runs that would not fit the machine are refused before anything is allocated, with a
 // message that names the key, the estimate and the limit (io/resources.hpp).
+#include <unistd.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -70,7 +71,7 @@ TEST(Resources, EachAbsurdInputIsRefusedNamingItsKey) {
 }
 
 TEST(Resources, CliRefusesBeforeMakingTheOutputFolder) {
-  const fs::path out = fs::temp_directory_path() / "fragsim_resources_cli";
+  const fs::path out = fs::temp_directory_path() / ("fragsim_resources_cli_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string cfg = std::string(FRAGSIM_SOURCE_DIR) + "/examples/reference.toml";
   auto r = testing::run_cli("run " + cfg + " --set collision.R_A=10000 --out " + out.string());

@@ -1,4 +1,5 @@
 // VTK output: a .vtp of a two-polygon snapshot and a .pvd collection.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 fs::path test_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_vtk_") + info->name());
+  const fs::path d = fs::temp_directory_path() / (std::string("fragsim_vtk_") + std::to_string(::getpid()) + "_" + info->name());
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -1,5 +1,6 @@
 // `fragsim analyze` works on the store alone: E_s is re-measured from the grid events,
 // calibration events stay out of the averages, every figure gets its data file.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,7 +36,7 @@ std::size_t rows(const fs::path& csv) {
 
 /// An empty folder of this name in the temporary directory.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

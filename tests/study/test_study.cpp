@@ -203,7 +203,7 @@ class Study : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("fragsim_study_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("fragsim_study_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
