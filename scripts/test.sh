@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: install, build, run the whole test suite, then check that the
 # mutation script still works (3 mutants, each of which a test must kill; docs/TESTING.md),
-# then fuzz each libFuzzer target for 30 s, soak 50 random collisions and kill a study 20 times.
+# then the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer, then fuzz
+# each libFuzzer target for 30 s, soak 50 random collisions and kill a study 20 times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,6 +10,10 @@ bash scripts/build.sh
 ctest --preset release
 python3 scripts/mutate.py --list >/dev/null
 python3 scripts/mutate.py --smoke --build-dir build/release
+# The whole suite under ASan, UBSan and LSan, halt_on_error (docs/RELIABILITY.md).
+cmake --preset asan >/dev/null
+cmake --build --preset asan -j "$(nproc)"
+ctest --preset asan
 # Each fuzz target for 30 s under ASan and UBSan (docs/RELIABILITY.md).
 for target in config study overlap body; do
   echo "fuzz: ${target}"

@@ -143,28 +143,42 @@ TEST_F(AtomicFileTest, RunWhoseOutputsCannotFitIsRefusedBeforeItStarts) {
 }
 
 TEST_F(AtomicFileTest, KilledRunLeavesNoSummaryOrACompleteOne) {
-  // SIGKILL at 12 moments spread over a run of about 0.25 s: before, during and after the
-  // writing of the outputs. Each time, every output under its own name is complete.
-  int with_summary = 0;
-  for (int k = 0; k < 12; ++k) {
-    const fs::path out = dir_ / ("run" + std::to_string(k));
+  // SIGKILL at 12 moments spread over 1.2 times the length of an uninterrupted run (timed
+  // first, so a slow machine or a sanitizer build moves the moments with it): before, during
+  // and after the writing of the outputs. Each time, every output under its own name is
+  // complete.
+  const std::string cfg = std::string(FRAGSIM_SOURCE_DIR) + "/examples/reference.toml";
+  const auto start = [&](const fs::path& out) {
     const pid_t child = fork();
-    ASSERT_GE(child, 0);
     if (child == 0) {
-      const std::string cfg = std::string(FRAGSIM_SOURCE_DIR) + "/examples/reference.toml";
       execl(FRAGSIM_BINARY, FRAGSIM_BINARY, "run", cfg.c_str(), "--set", "collision.R_A=3", "--set",
             "collision.v0=2000", "-q", "--out", out.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(25 * k));
+    return child;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t whole = start(dir_ / "whole");
+  ASSERT_GE(whole, 0);
+  int status = 0;
+  waitpid(whole, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const auto length = std::chrono::steady_clock::now() - t0;
+  int with_summary = 0;
+  for (int k = 0; k < 12; ++k) {
+    const fs::path out = dir_ / ("run" + std::to_string(k));
+    const pid_t child = start(out);
+    ASSERT_GE(child, 0);
+    const auto when = length * (1.2 * k / 11.0);
+    std::this_thread::sleep_for(when);
     kill(child, SIGKILL);
-    int status = 0;
     waitpid(child, &status, 0);
     if (!fs::exists(out / "summary.json")) continue;
     ++with_summary;
     std::ifstream in(out / "summary.json");
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << "torn summary after a kill at " << 25 * k << " ms";
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(when).count();
+    EXPECT_FALSE(j.is_discarded()) << "torn summary after a kill at " << ms << " ms";
     // The summary is written after the data: they are there, whole.
     EXPECT_TRUE(fs::exists(out / "energy.csv"));
     EXPECT_TRUE(fs::exists(out / "breaks.csv"));

@@ -6,6 +6,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -424,7 +425,12 @@ TEST_F(Study, MpiRanksStoreTheSameResultsAsThreads) {
   const StudyDef s = parse_study(kTiny, "tiny");
   const std::string bin = FRAGSIM_BINARY;
   ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "threads").string()).c_str()), 0);
-  const std::string mpi = "mpirun --allow-run-as-root --oversubscribe -np 2 " + bin + " study " + file +
+  // OpenMPI's plugins are dlclose()d before exit, so LeakSanitizer sees their one-time
+  // allocations as "<unknown module>" and no suppression can name them: the MPI ranks run
+  // without leak detection (the threads run above keeps it). docs/RELIABILITY.md.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string env = asan ? "ASAN_OPTIONS='" + std::string(asan) + ":detect_leaks=0' " : "";
+  const std::string mpi = env + "mpirun --allow-run-as-root --oversubscribe -np 2 " + bin + " study " + file +
                           " -q --out " + (dir_ / "mpi").string();
   ASSERT_EQ(std::system(mpi.c_str()), 0) << mpi;
   const auto a = stored_events(dir_ / "threads" / "results.db", s);
