@@ -9,8 +9,9 @@ same store as an uninterrupted run (docs/RELIABILITY.md).
   3. Compares the two stores: the same events (key and every stored field except the
      wall-clock time and the storage time), the same fragments, the same study results
      (meta values), none lost, none duplicated.
-  4. Kills `fragsim report` on the finished store at random moments, then runs it to the
-     end, and compares the report's data/ folder with one made without a kill.
+  4. Kills `fragsim analyze`, then `fragsim report`, on the finished store at random
+     moments, then runs each to the end, and compares its data/ folder with one made
+     without a kill.
 
   scripts/kill_campaign.py [--kills 20] [--binary build/release/fragsim] [--seed 1]
 
@@ -114,32 +115,40 @@ def main() -> int:
         print(f"  lost {len(lost)}, duplicated {duplicated}, extra {len(extra)}, changed {len(changed)}, "
               f"study results differing {len(meta_diff)} {meta_diff if meta_diff else ''}")
 
-        # The report: killed at random moments, then run to the end.
-        def report(out: Path) -> subprocess.Popen:
-            return subprocess.Popen([args.binary, "report", str(work / "cut" / "results.db"), "-q", "--out", str(out)],
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        # `fragsim analyze` and `fragsim report`: each killed at random moments, then run to
+        # the end, and its data/ folder compared with one made without a kill.
+        def later_stage(command: str) -> tuple[int, list[str], list[str], list[str], int]:
+            def start(out: Path) -> subprocess.Popen:
+                return subprocess.Popen([args.binary, command, str(work / "cut" / "results.db"), "-q", "--out", str(out)],
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            ref_dir, cut_dir = work / f"{command}_ref", work / f"{command}_cut"
+            t0 = time.monotonic()
+            if start(ref_dir).wait() != 0:
+                sys.exit(f"kill_campaign: the reference {command} failed")
+            t_run = time.monotonic() - t0
+            n_killed = 0
+            for _ in range(args.report_kills):
+                p = start(cut_dir)
+                time.sleep(rng.uniform(0.0, t_run))
+                if p.poll() is None:
+                    p.send_signal(signal.SIGKILL)
+                    n_killed += 1
+                p.wait()
+            if start(cut_dir).wait() != 0:
+                sys.exit(f"kill_campaign: {command} did not finish after the kills")
+            a, b = ref_dir / "data", cut_dir / "data"
+            names = sorted(f for f in os.listdir(a) if f != "analysis.json")  # analysis.json has the run's time
+            _, differ, missing = filecmp.cmpfiles(a, b, names, shallow=False)
+            temps = [f for f in os.listdir(cut_dir) if ".tmp-" in f] + [f for f in os.listdir(b) if ".tmp-" in f]
+            print(f"{command}: {n_killed} of {args.report_kills} runs SIGKILLed; then {len(names)} data files "
+                  f"compared: {len(differ)} differ, {len(missing)} missing; {len(temps)} temporaries left by the kills")
+            return n_killed, differ, missing, temps, len(names)
 
-        t0 = time.monotonic()
-        if report(work / "report_ref").wait() != 0:
-            sys.exit("kill_campaign: the reference report failed")
-        t_rep = time.monotonic() - t0
-        rkilled = 0
-        for k in range(args.report_kills):
-            p = report(work / "report_cut")
-            time.sleep(rng.uniform(0.0, t_rep))
-            if p.poll() is None:
-                p.send_signal(signal.SIGKILL)
-                rkilled += 1
-            p.wait()
-        if report(work / "report_cut").wait() != 0:
-            sys.exit("kill_campaign: the report did not finish after the kills")
-        a, b = work / "report_ref" / "data", work / "report_cut" / "data"
-        names = sorted(f for f in os.listdir(a) if f != "analysis.json")  # analysis.json has the run's time
-        _, mismatch, errors = filecmp.cmpfiles(a, b, names, shallow=False)
-        leftovers = [f for f in os.listdir(work / "report_cut") if ".tmp-" in f] + \
-                    [f for f in os.listdir(b) if ".tmp-" in f]
-        print(f"report: {rkilled} of {args.report_kills} runs SIGKILLed; then {len(names)} data files compared: "
-              f"{len(mismatch)} differ, {len(errors)} missing; {len(leftovers)} temporaries left by the kills")
+        mismatch, errors = [], []
+        for command in ("analyze", "report"):
+            _, differ, missing, _, _ = later_stage(command)
+            mismatch += differ
+            errors += missing
         ok = not (lost or extra or changed or duplicated or meta_diff or mismatch or errors)
         print("kill campaign:", "PASSED" if ok else "FAILED")
         return 0 if ok else 1

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -472,10 +473,16 @@ void run_gnuplot(const Ctx& ctx, Figure& f, const Script& script, const Csv& csv
   if (status != 0 || !outputs) {
     f.status = Figure::Status::failed;
     const std::string msg = read_head(log, 2000);
-    f.reason = "gnuplot failed (exit status " + std::to_string(status) + ") on <a href=\"" + f.name + ".gp\">" +
-               f.name + ".gp</a>; its output, kept in <a href=\"" + f.name + ".log\">" + f.name +
-               ".log</a>:<pre>" + html_escape(msg) + "</pre>";
-    std::cerr << "fragsim report: gnuplot failed on " << gp.string() << " (status " << status << "):\n" << msg << "\n";
+    std::string why = "exit status " + std::to_string(status);
+    if (status == 0) why += ", but " + f.name + ".svg or " + f.name + ".png is missing or empty";
+    const auto space = fs::space(ctx.dir, ec);
+    if (!ec && space.available < (std::uintmax_t{1} << 20))
+      why += "; the disk has " + std::to_string(space.available / 1024) +
+             " KiB free: free space and run `fragsim report` again";
+    f.reason = "gnuplot failed (" + html_escape(why) + ") on <a href=\"" + f.name + ".gp\">" + f.name +
+               ".gp</a>; its output, kept in <a href=\"" + f.name + ".log\">" + f.name + ".log</a>:<pre>" +
+               html_escape(msg) + "</pre>";
+    std::cerr << "fragsim report: gnuplot failed on " << gp.string() << " (" << why << "):\n" << msg << "\n";
     return;
   }
   fs::remove(log, ec);

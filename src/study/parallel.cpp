@@ -55,12 +55,15 @@ void run_on_threads(const std::vector<std::string>& tasks, int jobs, const TaskF
       d = std::move(finished.front());
       finished.pop_front();
     }
-    if (failed) continue;
     try {
       consume(d.index, d.result, d.error);
     } catch (...) {
-      failed = std::current_exception();  // e.g. the store failed: hand out no more tasks
+      // E.g. the store failed (a full disk): hand out no more tasks, let the workers finish
+      // the ones they hold, and stop. Waiting for every task here would wait for tasks that
+      // no worker will ever start.
+      failed = std::current_exception();
       next = tasks.size();
+      break;
     }
   }
   for (auto& t : threads) t.join();

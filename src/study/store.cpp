@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -226,7 +227,9 @@ struct Conn {
     std::string msg = "results store " + quoted(path) + ": " + std::string(doing) + " failed: ";
     msg += db ? sqlite3_errmsg(db.get()) : sqlite3_errstr(rc);
     msg += " (" + std::string(sqlite3_errstr(rc)) + "). ";
-    switch (primary) {
+    // SQLite reports some writes on a full disk (growing the -shm file, say) as I/O errors.
+    const bool no_space = primary == SQLITE_FULL || (db && sqlite3_system_errno(db.get()) == ENOSPC);
+    switch (no_space ? SQLITE_FULL : primary) {
       case SQLITE_CORRUPT:
       case SQLITE_NOTADB:
         msg += "The file is damaged: restore it from a backup, salvage what is readable with "

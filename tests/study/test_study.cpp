@@ -11,11 +11,13 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include "fragsim/run.hpp"
 #include "io/config.hpp"
@@ -416,6 +418,53 @@ TEST_F(Study, KilledStudyResumesToTheSameEvents) {
   EXPECT_LT(before, 14u);  // 2 calibration + 12 grid events when complete
   ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "cut").string()).c_str()), 0);
   expect_same(stored_events(dir_ / "cut" / "results.db", s), stored_events(dir_ / "full" / "results.db", s));
+}
+
+TEST_F(Study, FullDiskStopsTheStudyWithAClearErrorAndTheStoreResumes) {
+  // A small tmpfs fills while the events are stored (160 KiB) or while the report is drawn
+  // (400 KiB). Each time: a non-zero exit saying the disk is full, a store that passes
+  // SQLite's integrity check, and, once there is room again, a resumed study that ends
+  // with the same events as one that never ran out of space.
+  const std::string file = (dir_ / "tiny.toml").string();
+  std::ofstream(file) << kTiny;
+  const StudyDef s = parse_study(kTiny, "tiny");
+  const std::string bin = FRAGSIM_BINARY;
+  ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "whole").string()).c_str()), 0);
+  const auto whole = stored_events(dir_ / "whole" / "results.db", s);
+  ASSERT_EQ(whole.size(), 14u);
+  for (const char* size : {"size=160k", "size=400k"}) {
+    SCOPED_TRACE(size);
+    const fs::path disk = dir_ / "disk";
+    fs::create_directories(disk);
+    if (mount("tmpfs", disk.c_str(), "tmpfs", 0, size) != 0) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+    struct Unmount {
+      fs::path p;
+      ~Unmount() { umount(p.c_str()); }
+    } unmount{disk};
+    const fs::path out = disk / "s", err = dir_ / "err.txt";
+    const int rc = std::system((bin + " study " + file + " -q -j 2 --out " + out.string() + " 2> " + err.string()).c_str());
+    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) != 0) << "status " << rc;
+    std::ifstream in(err);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, ::testing::AnyOf(HasSubstr("disk is full"), HasSubstr("KiB free"))) << text;
+    {
+      sqlite3* db = nullptr;
+      ASSERT_EQ(sqlite3_open_v2((out / "results.db").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+      sqlite3_stmt* st = nullptr;
+      ASSERT_EQ(sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &st, nullptr), SQLITE_OK);
+      ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+      EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), "ok");
+      sqlite3_finalize(st);
+      sqlite3_close(db);
+    }
+    const std::size_t kept = stored_events(out / "results.db", s).size();
+    EXPECT_LE(kept, whole.size());
+    ASSERT_EQ(mount("tmpfs", disk.c_str(), "tmpfs", MS_REMOUNT, "size=32m"), 0);
+    ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + out.string()).c_str()), 0)
+        << "the study did not resume after " << kept << " stored events";
+    expect_same(stored_events(out / "results.db", s), whole);
+    EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
+  }
 }
 
 TEST_F(Study, MpiRanksStoreTheSameResultsAsThreads) {
