@@ -148,11 +148,11 @@ MUTANTS: list[Mutant] = [
            "g_L_[g] += P.m[k] * (rx * uy - ry * ux) + P.J[k] * P.w[k];",
            "g_L_[g] += P.m[k] * (rx * uy - ry * ux);",
            "relaxation forgets the polygons' own spin in L", "Relaxation.*"),
-    Mutant("quiet-ignores-breaks", "src/core/collision.cpp",
+    Mutant("quiet-ignores-breaks", "src/run/collision.cpp",
            "w.time - std::max(last_break, r.first_contact) >= t_quiet_",
            "w.time - r.first_contact >= t_quiet_",
            "quiet counted from the first contact, not from the last break", "Collision.*:Relaxation.*"),
-    Mutant("wave-time-min", "src/core/collision.cpp",
+    Mutant("wave-time-min", "src/run/collision.cpp",
            "wave_time_ = 2.0 * std::max(RA, RB) / c;", "wave_time_ = 2.0 * std::min(RA, RB) / c;",
            "wave crossing time of the smaller disc", "Collision.*:Relaxation.*"),
     # --- bodies (MODEL.md section 1) ---

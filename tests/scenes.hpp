@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/random.hpp"
+#include "base/random.hpp"
 #include "dynamics/world.hpp"
 #include "geometry/geometry.hpp"
 

@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "core/snapshot.hpp"
+#include "run/snapshot.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "fragsim/version.hpp"
-#include "io/config.hpp"
+#include "config/config.hpp"
 #include "io/picture.hpp"
 #include "io/report.hpp"
 #include "io/resources.hpp"
@@ -194,7 +194,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
                 r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_A + r.N_c_B, broken > 0 ? r.E_R / broken : 0.0);
     std::printf("fragments %zu, largest %.1f g of %.1f g; ledger error %.2e of E_0 (max %.2e)\n", r.fragments.size(),
                 r.fragments.empty() ? 0.0 : r.fragments[0].mass, r.M_A + r.M_B,
-                std::fabs(r.final_energy.error) / r.E_0, r.max_rel_error);
+                std::fabs(r.final_energy.error()) / r.E_0, r.max_rel_error);
     std::printf("wrote %s/{summary.json, energy.csv, breaks.csv, final.svg, final.png%s}\n", dir.string().c_str(),
                 vtk_files.empty() ? "" : ", states.pvd, vtk/");
   }

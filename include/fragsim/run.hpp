@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fragsim/params.hpp"
+#include "fragsim/records.hpp"
 
 namespace fragsim {
 
@@ -18,35 +19,6 @@ struct Snapshot;
 class SimulationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-/// One row of energy.csv: the ledger at one instant (unit: erg, time in s).
-struct EnergySample {
-  double time = 0.0;
-  double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_R = 0.0, E_diss = 0.0;
-  double E_diss_contact = 0.0, E_diss_relax = 0.0;  ///< the parts of E_diss: contact damping and friction, relaxation
-  double error = 0.0;       ///< E_0 - (sum of the terms)
-  std::uint32_t broken = 0; ///< beams broken so far
-};
-
-struct FragmentInfo {
-  int body = 0;                 ///< 0 = A, 1 = B
-  double mass = 0.0;            ///< (unit: g)
-  std::uint32_t polygons = 0;
-  double vx = 0.0, vy = 0.0;    ///< centre-of-mass velocity (unit: cm/s)
-  double cx = 0.0, cy = 0.0;    ///< centre of mass (unit: cm)
-  double kinetic = 0.0;         ///< kinetic energy of its polygons (unit: erg)
-  double spin = 0.0;            ///< rigid angular velocity about its centre of mass (unit: rad/s)
-  double K_rot = 0.0;           ///< rigid rotation energy about its centre of mass (unit: erg)
-};
-
-struct BreakInfo {
-  double time = 0.0;            ///< (unit: s)
-  std::uint64_t step = 0;
-  std::uint32_t beam = 0, i = 0, j = 0;
-  int body = 0;
-  double eps = 0.0, theta_i = 0.0, theta_j = 0.0;  ///< theta in rad
-  double U = 0.0;               ///< released energy (unit: erg)
 };
 
 /// Progress of a running collision, for a progress bar.
@@ -95,8 +67,8 @@ struct RunResult {
   EnergySample final_energy;
   double max_rel_error = 0.0;           ///< largest |error| / E_0 over the samples
   std::vector<EnergySample> energy;
-  std::vector<BreakInfo> breaks;
-  std::vector<FragmentInfo> fragments;  ///< heaviest first
+  std::vector<BreakRecord> breaks;
+  std::vector<Fragment> fragments;  ///< heaviest first
   double profile_beams = 0.0, profile_contacts = 0.0, profile_broad = 0.0, profile_integrate = 0.0;  ///< (unit: s)
 };
 

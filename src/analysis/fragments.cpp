@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "dynamics/world.hpp"
 
 namespace fragsim {
 
@@ -21,11 +20,10 @@ Components connected_components(std::size_t n, std::span<const std::uint32_t> ei
   return c;
 }
 
-FragmentSet find_fragments(const World& w) {
-  const Polygons& P = w.poly;
-  const Components comp = connected_components(P.size(), w.beams.i, w.beams.j);
+FragmentSet find_fragments(const PolygonsView& P) {
+  const Components comp = connected_components(P.m.size(), P.beam_i, P.beam_j);
   std::vector<Fragment> f(comp.count);
-  for (std::size_t k = 0; k < P.size(); ++k) {
+  for (std::size_t k = 0; k < P.m.size(); ++k) {
     Fragment& g = f[comp.label[k]];
     const double m = P.m[k];
     g.body = P.body[k];
@@ -46,7 +44,7 @@ FragmentSet find_fragments(const World& w) {
   // Angular momentum and moment of inertia about each centre of mass: the rigid part
   // of the rotation.
   std::vector<double> L(comp.count, 0.0), I(comp.count, 0.0);
-  for (std::size_t k = 0; k < P.size(); ++k) {
+  for (std::size_t k = 0; k < P.m.size(); ++k) {
     const std::int32_t c = comp.label[k];
     const Fragment& g = f[c];
     const double m = P.m[k], rx = P.x[k] - g.cx, ry = P.y[k] - g.cy;
@@ -68,8 +66,8 @@ FragmentSet find_fragments(const World& w) {
     rank[order[r]] = static_cast<std::int32_t>(r);
     out.fragments.push_back(f[order[r]]);
   }
-  out.of_polygon.resize(P.size());
-  for (std::size_t k = 0; k < P.size(); ++k) out.of_polygon[k] = rank[comp.label[k]];
+  out.of_polygon.resize(P.m.size());
+  for (std::size_t k = 0; k < P.m.size(); ++k) out.of_polygon[k] = rank[comp.label[k]];
   return out;
 }
 

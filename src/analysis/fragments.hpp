@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "fragsim/records.hpp"
+
 namespace fragsim {
 
 /// Union-find with path halving and union by size.
@@ -41,30 +43,22 @@ struct Components {
 };
 Components connected_components(std::size_t n, std::span<const std::uint32_t> ei, std::span<const std::uint32_t> ej);
 
-class World;
-
-struct Fragment {
-  std::uint8_t body = 0;        ///< 0 = A, 1 = B
-  double mass = 0.0;            ///< (unit: g)
-  std::uint32_t polygons = 0;
-  double cx = 0.0, cy = 0.0;    ///< centre of mass (unit: cm)
-  double vx = 0.0, vy = 0.0;    ///< velocity of the centre of mass (unit: cm/s)
-  double kinetic = 0.0;         ///< kinetic energy of its polygons, translation and rotation (unit: erg)
-  double spin = 0.0;            ///< rigid angular velocity L / I about the centre of mass (unit: rad/s)
-  double K_rot = 0.0;           ///< rigid rotation energy L^2 / (2 I) about the centre of mass (unit: erg)
-  /// Translation energy M v^2 / 2 of the centre of mass (unit: erg).
-  [[nodiscard]] double K_trans() const { return 0.5 * mass * (vx * vx + vy * vy); }
-  /// The rest of its kinetic energy: motion of its polygons relative to its rigid motion,
-  /// its internal vibration (unit: erg, >= 0 up to rounding).
-  [[nodiscard]] double K_internal() const { return kinetic - K_trans() - K_rot; }
+/// The polygons of a state as the fragment search reads them: one entry per polygon in
+/// each span, and the intact beams as the pairs (beam_i[b], beam_j[b]).
+struct PolygonsView {
+  std::span<const double> m, J;          ///< mass (unit: g), moment of inertia (unit: g cm^2)
+  std::span<const double> x, y;          ///< centroid (unit: cm)
+  std::span<const double> vx, vy, w;     ///< velocity (unit: cm/s), angular velocity (unit: rad/s)
+  std::span<const std::uint8_t> body;    ///< 0 = A, 1 = B
+  std::span<const std::uint32_t> beam_i, beam_j;
 };
 
-/// Fragments of the world's current state, ranked by mass (heaviest first; ties by
+/// Fragments of a state, ranked by mass (heaviest first; ties by
 /// smallest polygon index), and the rank of the fragment of every polygon.
 struct FragmentSet {
   std::vector<Fragment> fragments;
   std::vector<std::int32_t> of_polygon;
 };
-FragmentSet find_fragments(const World& w);
+FragmentSet find_fragments(const PolygonsView& p);
 
 }  // namespace fragsim

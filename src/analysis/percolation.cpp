@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "analysis/fragments.hpp"  // UnionFind (header-only)
-#include "core/random.hpp"
+#include "base/random.hpp"
 
 namespace fragsim::analysis {
 

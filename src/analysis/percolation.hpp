@@ -22,7 +22,7 @@
 namespace fragsim::analysis {
 
 /// Random stream of the bonds: Rng(seed, Stream(201), index), stream id 201 =
-/// percolation (reserved here; see core/random.hpp for the others).
+/// percolation (reserved here; see base/random.hpp for the others).
 inline constexpr std::uint64_t kPercolationStream = 201;
 
 /// Sizes (numbers of sites) of the clusters of one realisation, largest first.

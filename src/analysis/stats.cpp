@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/random.hpp"
+#include "base/random.hpp"
 
 namespace fragsim::analysis {
 
@@ -412,7 +412,7 @@ BootstrapResult bootstrap(std::span<const GridPoint> points,
   std::vector<GridPoint> res(points.begin(), points.end());
   std::vector<std::vector<double>> values;
   for (std::size_t r = 0; r < replicates; ++r) {
-    // Stream id 200 = bootstrap resampling (not in core/random.hpp's enum; reserved here).
+    // Stream id 200 = bootstrap resampling (not in base/random.hpp's enum; reserved here).
     Rng rng(seed, static_cast<Stream>(200), r);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::size_t n = points[i].events.size();

@@ -221,7 +221,7 @@ struct BootstrapResult {
 /// Replicate r resamples, at every grid point, as many events as it has, with
 /// replacement, and evaluates stat on the resampled points. Random stream:
 /// Rng(seed, Stream(200), r), stream id 200 = bootstrap (reserved here; see
-/// core/random.hpp for the other streams). Deterministic for a given seed.
+/// base/random.hpp for the other streams). Deterministic for a given seed.
 BootstrapResult bootstrap(std::span<const GridPoint> points,
                           const std::function<std::vector<double>(std::span<const GridPoint>)>& stat,
                           std::size_t replicates, std::uint64_t seed);

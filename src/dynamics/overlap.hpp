@@ -4,11 +4,9 @@
 // buffer lives on the stack. Called for every candidate pair of every step.
 #include <cstdint>
 
-namespace fragsim {
+#include "geometry/geometry.hpp"  // kMaxPolyVerts
 
-/// Upper bound on the vertex count of one polygon (Voronoi cells of the lattice have
-/// far fewer; the tessellation checks this bound).
-inline constexpr int kMaxPolyVerts = 24;
+namespace fragsim {
 
 /// Geometry of the overlap of polygon i with polygon j.
 struct Overlap {

@@ -486,8 +486,8 @@ double World::kinetic_energy() const {
   return K;
 }
 
-Ledger World::ledger(double E_0) const {
-  Ledger l;
+EnergySample World::ledger(double E_0) const {
+  EnergySample l;
   l.time = time;
   l.K = kinetic_energy();
   l.U_beams = U_beams;
@@ -497,6 +497,7 @@ Ledger World::ledger(double E_0) const {
   l.E_diss_contact = E_diss_contact;
   l.E_diss_relax = E_diss_relax;
   l.E_0 = E_0;
+  l.broken = static_cast<std::uint32_t>(breaks.size());
   return l;
 }
 

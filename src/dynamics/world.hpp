@@ -14,6 +14,7 @@
 #include "dynamics/state.hpp"
 #include "fracture/breaking.hpp"
 #include "fragsim/params.hpp"
+#include "fragsim/records.hpp"
 #include "fragsim/vec2.hpp"
 #include "geometry/geometry.hpp"
 
@@ -34,17 +35,6 @@ struct ContactParams {
   double v_slip = 1.0;    ///< regularisation speed of friction (unit: cm/s)
   bool potential = true;  ///< true: the potential law; false: the first version's law ("kh")
   double l_0 = 1.0;       ///< mean shared-edge length of the lattice, l_ij of non-neighbours (unit: cm)
-};
-
-/// Energy ledger terms at one instant (MODEL.md section 9), all in erg.
-struct Ledger {
-  double time = 0.0;
-  double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_R = 0.0, E_diss = 0.0;
-  double E_diss_contact = 0.0, E_diss_relax = 0.0;  ///< the two parts of E_diss
-  double E_0 = 0.0;
-  [[nodiscard]] double total() const { return K + U_beams + U_contacts + E_R + E_diss; }
-  [[nodiscard]] double error() const { return E_0 - total(); }
-  [[nodiscard]] double rel_error() const { return E_0 > 0 ? std::abs(error()) / E_0 : std::abs(error()); }
 };
 
 /// Per-stage wall time accumulated over a run (unit: s).
@@ -106,7 +96,7 @@ class World {
   /// the kinetic energy removed goes to E_diss_relax. Groups of one polygon are skipped.
   /// Allocation-free after the first call with a given count.
   void damp_internal(std::span<const std::int32_t> label, std::size_t count, double factor);
-  [[nodiscard]] Ledger ledger(double E_0) const;
+  [[nodiscard]] EnergySample ledger(double E_0) const;
 
   // The named stages of compute_forces, public so that benchmarks can time each one.
   // They add into fx, fy, tq; compute_forces zeroes those first.

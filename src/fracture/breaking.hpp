@@ -1,5 +1,5 @@
 #pragma once
-// The breaking rule of MODEL.md section 3 and the record of a break.
+// The breaking rule of MODEL.md section 3 (a break's record is fragsim/records.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -32,17 +32,6 @@ struct BreakRule {
   [[nodiscard]] double load(double eps, double theta_i, double theta_j) const {
     return stretch_term(eps) + bend_term(theta_i, theta_j);
   }
-};
-
-/// One break, as it happened.
-struct BreakRecord {
-  double time = 0.0;        ///< (unit: s)
-  std::uint64_t step = 0;   ///< step in which the beam broke
-  std::uint32_t beam = 0;   ///< original beam index
-  std::uint32_t i = 0, j = 0;
-  std::uint8_t body = 0;    ///< 0 = A, 1 = B
-  double eps = 0.0, theta_i = 0.0, theta_j = 0.0;  ///< state at the break (theta in rad)
-  double U = 0.0;           ///< elastic energy released (unit: erg)
 };
 
 }  // namespace fragsim

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/random.hpp"
+#include "base/random.hpp"
 #include "geometry/geometry.hpp"
 
 namespace fragsim {

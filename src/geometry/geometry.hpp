@@ -10,6 +10,10 @@
 
 namespace fragsim {
 
+/// Upper bound on the vertex count of one polygon (Voronoi cells of the lattice have
+/// far fewer; the tessellation checks this bound, and the contact law's buffers use it).
+inline constexpr int kMaxPolyVerts = 24;
+
 struct Box {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< corners (unit: cm)
 };

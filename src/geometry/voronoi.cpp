@@ -20,7 +20,6 @@
 #include <utility>
 #include <vector>
 
-#include "dynamics/overlap.hpp"  // kMaxPolyVerts
 #include "geometry/geometry.hpp"
 
 namespace fragsim {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io/snapshot.hpp"
+#include "fragsim/snapshot.hpp"
 
 namespace fragsim {
 

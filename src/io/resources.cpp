@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace fragsim {
 

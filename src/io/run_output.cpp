@@ -7,7 +7,7 @@
 
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace fragsim {
 
@@ -58,13 +58,13 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
                  {"E_diss_erg", e.E_diss},
                  {"E_diss_contact_erg", e.E_diss_contact},
                  {"E_diss_relax_erg", e.E_diss_relax},
-                 {"error_erg", e.error},
+                 {"error_erg", e.error()},
                  {"K_rel", rel(e.K)},
                  {"U_beams_rel", rel(e.U_beams)},
                  {"U_contacts_rel", rel(e.U_contacts)},
                  {"E_R_rel", rel(e.E_R)},
                  {"E_diss_rel", rel(e.E_diss)},
-                 {"rel_error", std::fabs(rel(e.error))},
+                 {"rel_error", std::fabs(rel(e.error()))},
                  {"max_rel_error", r.max_rel_error}};
   s["outcome"] = {{"E_R_erg", r.E_R},
                   {"eps_R", rel(r.E_R)},
@@ -74,7 +74,7 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
                   {"E_R_per_break_erg", (r.broken_A + r.broken_B) > 0 ? r.E_R / (r.broken_A + r.broken_B) : 0.0},
                   {"fragments", r.fragments.size()}};
   json frags = json::array();
-  for (const FragmentInfo& f : r.fragments) {
+  for (const Fragment& f : r.fragments) {
     frags.push_back({{"body", f.body == 0 ? "A" : "B"},
                      {"mass_g", f.mass},
                      {"polygons", f.polygons},
@@ -109,7 +109,7 @@ void write_energy_csv(const std::filesystem::path& path, const RunResult& r) {
   for (const EnergySample& e : r.energy) {
     const double total = e.K + e.U_beams + e.U_contacts + e.E_R + e.E_diss;
     out << e.time << ',' << e.K << ',' << e.U_beams << ',' << e.U_contacts << ',' << e.E_R << ',' << e.E_diss << ','
-        << e.E_diss_relax << ',' << total << ',' << e.error << ',' << (r.E_0 > 0 ? std::fabs(e.error) / r.E_0 : 0.0) << ',' << e.broken
+        << e.E_diss_relax << ',' << total << ',' << e.error() << ',' << (r.E_0 > 0 ? std::fabs(e.error()) / r.E_0 : 0.0) << ',' << e.broken
         << '\n';
   }
   file.commit();
@@ -120,7 +120,7 @@ void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
   std::ofstream& out = file.stream();
   out.precision(17);
   out << "time_s,step,beam,i,j,body,eps,theta_i_rad,theta_j_rad,U_erg\n";
-  for (const BreakInfo& b : r.breaks) {
+  for (const BreakRecord& b : r.breaks) {
     out << b.time << ',' << b.step << ',' << b.beam << ',' << b.i << ',' << b.j << ',' << (b.body == 0 ? 'A' : 'B')
         << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << '\n';
   }

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/snapshot.hpp"
+#include "fragsim/snapshot.hpp"
 
 namespace fragsim {
 

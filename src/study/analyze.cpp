@@ -7,11 +7,11 @@
 #include <map>
 #include <sstream>
 
-#include "analysis/event_adapter.hpp"
+#include "study/event_adapter.hpp"
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
-#include "io/config.hpp"
+#include "config/config.hpp"
 #include "study/event_fields.hpp"
 #include "study/runner.hpp"
 #include "study/study.hpp"

@@ -19,7 +19,7 @@
 #include "fracture/breaking.hpp"
 #include "fragsim/version.hpp"
 #include "io/picture.hpp"
-#include "io/snapshot.hpp"
+#include "fragsim/snapshot.hpp"
 #include "study/event_fields.hpp"
 #include "study/parallel.hpp"
 
@@ -64,7 +64,7 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const
   e.U_contacts = r.final_energy.U_contacts;
   e.E_diss = r.final_energy.E_diss;
   e.E_diss_relax = r.final_energy.E_diss_relax;
-  e.ledger_error = r.final_energy.error;
+  e.ledger_error = r.final_energy.error();
   e.max_rel_error = r.max_rel_error;
   e.t_sim = r.t_sim;
   e.wave_time = r.wave_time;
@@ -82,7 +82,7 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const
   e.v0 = cfg.collision.v0;
   // The split of K over the fragments, and the jets, in the centre-of-mass frame.
   double P_x = 0.0, P_y = 0.0, M = 0.0;
-  for (const FragmentInfo& f : r.fragments) {
+  for (const Fragment& f : r.fragments) {
     P_x += f.mass * f.vx;
     P_y += f.mass * f.vy;
     M += f.mass;
@@ -90,7 +90,7 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const
   const double ux = M > 0.0 ? P_x / M : 0.0, uy = M > 0.0 ? P_y / M : 0.0;
   const double v_jet = EventRecord::kJetSpeed * std::fabs(e.v0);
   double K_frag = 0.0;
-  for (const FragmentInfo& f : r.fragments) {
+  for (const Fragment& f : r.fragments) {
     e.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy});
     e.K_trans += 0.5 * f.mass * (f.vx * f.vx + f.vy * f.vy);
     e.K_rot += f.K_rot;
@@ -105,7 +105,7 @@ EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const
   // The breaking modes: the larger of the two terms of the load (MODEL.md section 3).
   const BreakRule rule =
       BreakRule::of(cfg.material.t_eps, cfg.material.t_theta_deg, cfg.material.break_in_compression);
-  for (const BreakInfo& b : r.breaks) {
+  for (const BreakRecord& b : r.breaks) {
     e.breaks_bending += rule.bend_term(b.theta_i, b.theta_j) > rule.stretch_term(b.eps) ? 1 : 0;
     e.breaks_compression += b.eps < 0.0 ? 1 : 0;
   }

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace fragsim {
 

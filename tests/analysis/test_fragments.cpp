@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "analysis/fragments.hpp"
+#include "run/snapshot.hpp"
 #include "dynamics/world.hpp"
 #include "scenes.hpp"
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis/event_adapter.hpp"
+#include "study/event_adapter.hpp"
 #include "analysis/stats.hpp"
-#include "core/random.hpp"
+#include "base/random.hpp"
 
 namespace fragsim::analysis {
 namespace {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/random.hpp"
+#include "base/random.hpp"
 #include "dynamics/broadphase.hpp"
 #include "dynamics/overlap.hpp"
 #include "dynamics/world.hpp"

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace fragsim {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
-#include "io/config.hpp"
+#include "config/config.hpp"
 #include "io/resources.hpp"
 #include "run_cli.hpp"
 

@@ -51,7 +51,7 @@ TEST(Records, JetsAreFastInTheCentreOfMassFrame) {
   RunConfig cfg;
   cfg.collision.v0 = 100.0;
   RunResult r;
-  r.fragments = {FragmentInfo{}, FragmentInfo{}, FragmentInfo{}};
+  r.fragments = {Fragment{}, Fragment{}, Fragment{}};
   const double mass[3] = {100.0, 1.0, 1.0}, vx[3] = {500.0, 750.0, 500.0};
   for (int k = 0; k < 3; ++k) {
     r.fragments[k].mass = mass[k];

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace fragsim {
 namespace {

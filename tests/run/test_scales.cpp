@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/random.hpp"
+#include "base/random.hpp"
 #include "dynamics/world.hpp"
 #include "geometry/geometry.hpp"
 #include "scenes.hpp"

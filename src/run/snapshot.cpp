@@ -1,9 +1,13 @@
-#include "core/snapshot.hpp"
+#include "run/snapshot.hpp"
 
-#include "analysis/fragments.hpp"
 #include "dynamics/world.hpp"
 
 namespace fragsim {
+
+FragmentSet find_fragments(const World& w) {
+  const Polygons& P = w.poly;
+  return find_fragments(PolygonsView{P.m, P.J, P.x, P.y, P.vx, P.vy, P.w, P.body, w.beams.i, w.beams.j});
+}
 
 Snapshot take_snapshot(const World& w) {
   const Polygons& P = w.poly;

@@ -1,5 +1,5 @@
 // Adapter from stored event records to the analysis input; see event_adapter.hpp.
-#include "analysis/event_adapter.hpp"
+#include "study/event_adapter.hpp"
 
 #include <cmath>
 

@@ -48,8 +48,8 @@ TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
   EXPECT_EQ(r.E_R, 0.0);
   ASSERT_EQ(r.fragments.size(), 2u);
   // A rebound: the two discs now move apart (relative velocity along their separation > 0).
-  const FragmentInfo& a = r.fragments[0].body == 0 ? r.fragments[0] : r.fragments[1];
-  const FragmentInfo& b = r.fragments[0].body == 0 ? r.fragments[1] : r.fragments[0];
+  const Fragment& a = r.fragments[0].body == 0 ? r.fragments[0] : r.fragments[1];
+  const Fragment& b = r.fragments[0].body == 0 ? r.fragments[1] : r.fragments[0];
   EXPECT_GT((b.vx - a.vx) * (b.cx - a.cx) + (b.vy - a.vy) * (b.cy - a.cy), 0.0);
   // Without breaking nothing leaves the mechanical energy: the ledger closes tightly.
   EXPECT_LT(r.max_rel_error, 1e-4);
@@ -123,7 +123,7 @@ TEST(Collision, FragmentingLedgerClosesAndConvergesInDt) {
   Collision col(cfg);
   const RunResult r = col.run();
   EXPECT_GT(r.broken_A + r.broken_B, 50u);
-  EXPECT_LT(std::fabs(r.final_energy.error), 2e-3 * r.E_0);
+  EXPECT_LT(std::fabs(r.final_energy.error()), 2e-3 * r.E_0);
   EXPECT_LT(r.max_rel_error, 2e-3);
   EXPECT_EQ(r.contained_contacts, 0u);
   // The same event undamped over 8 wave crossings, at dt and dt / 2.
@@ -204,17 +204,17 @@ TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
   EXPECT_GT(r.broken_A + r.broken_B, 10u);
   EXPECT_GT(r.E_R, 0.0);
   // The ledger closes to 2e-3 of E_0, at the end and at its worst.
-  EXPECT_LT(std::fabs(r.final_energy.error), 2e-3 * r.E_0);
+  EXPECT_LT(std::fabs(r.final_energy.error()), 2e-3 * r.E_0);
   EXPECT_LT(r.max_rel_error, 2e-3);
   EXPECT_TRUE(r.relaxed);
   // E_R equals the sum of the recorded breaks.
   double sum = 0.0;
-  for (const BreakInfo& b : r.breaks) sum += b.U;
+  for (const BreakRecord& b : r.breaks) sum += b.U;
   EXPECT_NEAR(sum, r.E_R, 1e-9 * r.E_R);
   // Fragment masses add up to M_A + M_B, and each body's fragments to its mass.
   double mA = 0.0, mB = 0.0;
   std::uint32_t polys = 0;
-  for (const FragmentInfo& f : r.fragments) {
+  for (const Fragment& f : r.fragments) {
     (f.body == 0 ? mA : mB) += f.mass;
     polys += f.polygons;
   }
@@ -241,7 +241,7 @@ TEST(Collision, FragmentsAreTheComponentsOfTheIntactBeams) {
     nb[w.beams.j[b]].push_back(w.beams.i[b]);
   }
   std::vector<int> seen(P.size(), 0);
-  std::vector<FragmentInfo> mine;
+  std::vector<Fragment> mine;
   for (std::uint32_t s = 0; s < P.size(); ++s) {
     if (seen[s]) continue;
     std::vector<std::uint32_t> stack{s}, members;
@@ -253,7 +253,7 @@ TEST(Collision, FragmentsAreTheComponentsOfTheIntactBeams) {
       for (const std::uint32_t j : nb[k])
         if (!seen[j]) seen[j] = 1, stack.push_back(j);
     }
-    FragmentInfo f;
+    Fragment f;
     f.body = P.body[s];
     for (const std::uint32_t k : members) {
       EXPECT_EQ(P.body[k], P.body[s]) << "a fragment mixes the bodies";
@@ -275,10 +275,10 @@ TEST(Collision, FragmentsAreTheComponentsOfTheIntactBeams) {
   for (std::size_t k = 1; k < r.fragments.size(); ++k) EXPECT_GE(r.fragments[k - 1].mass, r.fragments[k].mass);
   // Match each fragment of the result to the component with its polygon count and centre.
   std::vector<int> used(mine.size(), 0);
-  for (const FragmentInfo& f : r.fragments) {
+  for (const Fragment& f : r.fragments) {
     bool found = false;
     for (std::size_t q = 0; q < mine.size() && !found; ++q) {
-      const FragmentInfo& g = mine[q];
+      const Fragment& g = mine[q];
       if (used[q] || g.polygons != f.polygons || std::hypot(g.cx - f.cx, g.cy - f.cy) > 1e-9) continue;
       used[q] = 1;
       found = true;
@@ -335,13 +335,13 @@ TEST(Collision, LargestLedgerErrorAtGentleMildAndViolentSpeeds) {
     const RunResult r = col.run();
     EXPECT_GT(r.broken_A + r.broken_B, 0u) << k.name;
     double worst = 0.0;
-    for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.error) / r.E_0);
+    for (const EnergySample& e : r.energy) worst = std::max(worst, std::fabs(e.error()) / r.E_0);
     EXPECT_EQ(r.max_rel_error, worst) << k.name;
     EXPECT_EQ(r.energy.size(), r.steps + 1) << k.name;
     std::printf("[ledger %s] %u breaks, largest error %.3e, final %.3e\n", k.name, r.broken_A + r.broken_B, worst,
-                std::fabs(r.final_energy.error) / r.E_0);
+                std::fabs(r.final_energy.error()) / r.E_0);
     EXPECT_LT(worst, 2e-3) << k.name;
-    EXPECT_LE(std::fabs(r.final_energy.error) / r.E_0, worst) << k.name;
+    EXPECT_LE(std::fabs(r.final_energy.error()) / r.E_0, worst) << k.name;
   }
   // The violent head-on event undamped over 3 wave crossings, at c_dt 0.3 and 0.15.
   double e[2];

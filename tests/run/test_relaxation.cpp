@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/fragments.hpp"
-#include "core/random.hpp"
+#include "base/random.hpp"
 #include "dynamics/world.hpp"
 #include "scenes.hpp"
 

@@ -115,7 +115,7 @@ TEST(Dissipation, ContactAndRelaxationDampingHaveSeparateLedgerEntries) {
     EXPECT_GT(w.E_diss_contact, 0.01 * K0);
     EXPECT_EQ(w.E_diss(), w.E_diss_contact);
     EXPECT_NEAR(w.kinetic_energy() + w.U_contacts + w.E_diss_contact, K0, 2e-3 * K0);
-    const Ledger l = w.ledger(K0);
+    const EnergySample l = w.ledger(K0);
     EXPECT_EQ(l.E_diss_contact, w.E_diss_contact);
     EXPECT_EQ(l.E_diss_relax, 0.0);
   }

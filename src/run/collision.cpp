@@ -5,12 +5,12 @@
 #include <sstream>
 
 #include "analysis/fragments.hpp"
-#include "core/random.hpp"
-#include "core/snapshot.hpp"
+#include "base/random.hpp"
+#include "run/snapshot.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "geometry/geometry.hpp"
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace fragsim {
 
@@ -134,25 +134,6 @@ void Collision::set_speed(double v0) {
   E_0_ = world_->kinetic_energy();
 }
 
-namespace {
-
-EnergySample sample_of(const Ledger& l, std::uint32_t broken) {
-  EnergySample s;
-  s.time = l.time;
-  s.K = l.K;
-  s.U_beams = l.U_beams;
-  s.U_contacts = l.U_contacts;
-  s.E_R = l.E_R;
-  s.E_diss = l.E_diss;
-  s.E_diss_contact = l.E_diss_contact;
-  s.E_diss_relax = l.E_diss_relax;
-  s.error = l.error();
-  s.broken = broken;
-  return s;
-}
-
-}  // namespace
-
 RunResult Collision::run(const RunHooks& hooks) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
@@ -206,9 +187,8 @@ RunResult Collision::run(const RunHooks& hooks) {
     return e;
   };
   auto record = [&]() {
-    const Ledger l = w.ledger(E_0_);
-    const EnergySample s = sample_of(l, static_cast<std::uint32_t>(w.breaks.size()));
-    r.energy.push_back(s);
+    const EnergySample l = w.ledger(E_0_);
+    r.energy.push_back(l);
     const double rel = l.rel_error();
     r.max_rel_error = std::max(r.max_rel_error, rel);
     // Runaway energy: the terms add up to more than E_0 by more than the tolerance.
@@ -294,14 +274,9 @@ RunResult Collision::run(const RunHooks& hooks) {
   r.t_sim = w.time;
   r.E_R = w.E_R;
   r.final_energy = r.energy.back();
-  for (const BreakRecord& b : w.breaks) {
-    (b.body == 0 ? r.broken_A : r.broken_B) += 1;
-    r.breaks.push_back({b.time, b.step, b.beam, b.i, b.j, b.body, b.eps, b.theta_i, b.theta_j, b.U});
-  }
-  const FragmentSet fs = find_fragments(w);
-  for (const Fragment& f : fs.fragments) {
-    r.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy, f.cx, f.cy, f.kinetic, f.spin, f.K_rot});
-  }
+  for (const BreakRecord& b : w.breaks) (b.body == 0 ? r.broken_A : r.broken_B) += 1;
+  r.breaks = w.breaks;
+  r.fragments = find_fragments(w).fragments;
   r.profile_beams = w.profile.beams;
   r.profile_contacts = w.profile.contacts;
   r.profile_broad = w.profile.broad_phase;

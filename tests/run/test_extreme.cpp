@@ -9,7 +9,7 @@
 
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
-#include "io/config.hpp"
+#include "config/config.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {
@@ -27,7 +27,7 @@ RunResult run_and_check(const RunConfig& cfg, const std::string& what) {
   EXPECT_NEAR(m1.py, m0.py, 1e-10 * m0.scale_p) << what;
   EXPECT_NEAR(m1.L, m0.L, 1e-10 * m0.scale_L) << what;
   double mass = 0.0;
-  for (const FragmentInfo& f : r.fragments) mass += f.mass;
+  for (const Fragment& f : r.fragments) mass += f.mass;
   EXPECT_NEAR(mass, r.M_A + r.M_B, 1e-12 * (r.M_A + r.M_B)) << what;
   EXPECT_TRUE(std::isfinite(r.E_R) && std::isfinite(r.final_energy.K)) << what;
   EXPECT_LT(r.max_rel_error, 2e-3) << what;  // the documented limit (docs/MATERIAL.md)

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/random.hpp"
+#include "base/random.hpp"
 #include "dynamics/world.hpp"
 #include "scenes.hpp"
 
