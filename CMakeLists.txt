@@ -55,20 +55,36 @@ execute_process(COMMAND git describe --always --dirty --abbrev=12
 if(NOT FRAGSIM_GIT)
   set(FRAGSIM_GIT "unknown")
 endif()
-configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
+configure_file(src/base/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
-file(GLOB_RECURSE FRAGSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(fragsim_lib STATIC ${FRAGSIM_SOURCES} ${CMAKE_BINARY_DIR}/generated/version.cpp)
-target_include_directories(fragsim_lib PUBLIC include PRIVATE src)
-target_link_libraries(fragsim_lib
-  PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus PkgConfig::CAIRO SQLite::SQLite3)
+# The report's CSS, embedded at build time: src/io/report/report.css becomes the char
+# array of generated/report_css.inc (re-generated when the CSS changes), included by
+# src/io/report/page.cpp.
+include(cmake/embed_text.cmake)
+embed_text(src/io/report/report.css ${CMAKE_BINARY_DIR}/generated/report_css.inc kReportCss)
+
+# The library, one target per layer; each layer sees only the layers below it
+# (docs/ARCHITECTURE.md, "Layers"), so an #include that points up fails to build.
+include(cmake/layers.cmake)
+fragsim_layer(base SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp PUBLIC_LIBS nlohmann_json::nlohmann_json)
+fragsim_layer(config BELOW base LIBS tomlplusplus::tomlplusplus)
+fragsim_layer(geometry BELOW base LIBS CGAL::CGAL)
+fragsim_layer(fracture BELOW base)
+fragsim_layer(dynamics BELOW geometry fracture base)
+fragsim_layer(analysis BELOW base)
+fragsim_layer(run BELOW dynamics geometry fracture analysis config base)
+fragsim_layer(io BELOW config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_css.inc LIBS PkgConfig::CAIRO)
+target_include_directories(fragsim_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+fragsim_layer(study BELOW run analysis io config fracture base LIBS SQLite::SQLite3)
 if(MPI_CXX_FOUND)
-  target_link_libraries(fragsim_lib PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(fragsim_lib PUBLIC FRAGSIM_HAVE_MPI=1)
+  target_link_libraries(fragsim_study PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(fragsim_study PUBLIC FRAGSIM_HAVE_MPI=1)
 endif()
 # CGAL's default kernel needs exact predicates; keep its headers out of our warnings.
 set_source_files_properties(src/geometry/voronoi.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")
+# Everything, for the command line, the tests, the benchmarks and the fuzz targets.
+add_library(fragsim_lib INTERFACE)
+target_link_libraries(fragsim_lib INTERFACE fragsim_study)
 
 add_executable(fragsim apps/fragsim/main.cpp)
 target_link_libraries(fragsim PRIVATE fragsim_lib CLI11::CLI11)
@@ -84,6 +100,15 @@ if(FRAGSIM_BUILD_TESTS)
   target_compile_definitions(fragsim_tests PRIVATE
     FRAGSIM_BINARY="$<TARGET_FILE:fragsim>" FRAGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(fragsim_tests fragsim)
+  # The layering holds: a file of the analysis layer that includes the engine does not
+  # compile, and the same compile of a file that stays in its layer does (the control).
+  foreach(probe points_up points_down)
+    add_test(NAME Layers.AnalysisCannotIncludeTheEngine.${probe}
+      COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_BINARY_DIR}/layers/analysis
+              -I${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/tests/layers/${probe}.cc)
+  endforeach()
+  set_tests_properties(Layers.AnalysisCannotIncludeTheEngine.points_up PROPERTIES
+    PASS_REGULAR_EXPRESSION "dynamics/world.hpp: No such file or directory")
   include(GoogleTest)
   gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()

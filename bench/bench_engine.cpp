@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "run/world_access.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 
@@ -21,7 +22,7 @@ std::unique_ptr<Collision> discs_in_contact(double R) {
   c.material.t_theta_deg = 1e9;
   c.run.c_dt = 0.1;  // the same simulated time (300 steps) as before the default became 0.3
   auto col = std::make_unique<Collision>(c);
-  World& w = col->world();
+  World& w = world_of(*col);
   w.compute_forces();
   int in_contact = 0;
   while (in_contact < 300) {
@@ -39,7 +40,7 @@ void report(benchmark::State& state, const World& w) {
 
 void BM_BeamPass(benchmark::State& state) {
   auto col = discs_in_contact(static_cast<double>(state.range(0)));
-  World& w = col->world();
+  World& w = world_of(*col);
   for (auto _ : state) {
     w.beams_and_breaking();
     benchmark::ClobberMemory();
@@ -51,7 +52,7 @@ BENCHMARK(BM_BeamPass)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 void BM_ContactPass(benchmark::State& state) {
   auto col = discs_in_contact(static_cast<double>(state.range(0)));
-  World& w = col->world();
+  World& w = world_of(*col);
   w.broad_phase();
   for (auto _ : state) {
     w.contact_pass();
@@ -64,7 +65,7 @@ BENCHMARK(BM_ContactPass)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 void BM_BroadPhase(benchmark::State& state) {
   auto col = discs_in_contact(static_cast<double>(state.range(0)));
-  World& w = col->world();
+  World& w = world_of(*col);
   for (auto _ : state) {
     w.broad_phase();
     benchmark::ClobberMemory();
@@ -75,7 +76,7 @@ BENCHMARK(BM_BroadPhase)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 void BM_WholeStep(benchmark::State& state) {
   auto col = discs_in_contact(static_cast<double>(state.range(0)));
-  World& w = col->world();
+  World& w = world_of(*col);
   for (auto _ : state) w.step();
   report(state, w);
 }
@@ -85,7 +86,7 @@ void BM_DampInternal(benchmark::State& state) {
   // The relaxation phase's extra stage: one exact damping step of the whole world as one
   // fragment (the cost does not depend on how many fragments there are).
   auto col = discs_in_contact(static_cast<double>(state.range(0)));
-  World& w = col->world();
+  World& w = world_of(*col);
   const std::vector<std::int32_t> label(w.poly.size(), 0);
   for (auto _ : state) {
     w.damp_internal(label, 1, 0.999);

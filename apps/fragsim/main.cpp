@@ -21,7 +21,6 @@
 #include <vector>
 
 #include "run/snapshot.hpp"
-#include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "fragsim/version.hpp"
 #include "config/config.hpp"
@@ -138,14 +137,13 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   prepare_output_dir(dir, force);
 
   Collision col(cfg);
-  const World& w = col.world();
   if (!quiet) {
     std::fprintf(stderr,
-                 "fragsim %s: %zu polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
-                 std::string(code_version()).c_str(), w.poly.size(), w.polys_per_body[0], w.polys_per_body[1],
-                 w.n_beams_initial, w.dt, w.dt_estimate(), col.E_0());
+                 "fragsim %s: %u polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
+                 std::string(code_version()).c_str(), col.polygons(), col.polygons_of(0), col.polygons_of(1),
+                 col.N_c(), col.dt(), col.dt_estimate(), col.E_0());
   }
-  ProgressPrinter progress(w.poly.size(), quiet);
+  ProgressPrinter progress(col.polygons(), quiet);
   std::vector<std::pair<double, std::string>> vtk_files;
   if (cfg.run.snapshots > 0) fs::create_directories(dir / "vtk");
   RunHooks hooks;

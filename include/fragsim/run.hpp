@@ -89,8 +89,10 @@ class Collision {
   Collision& operator=(const Collision&) = delete;
 
   [[nodiscard]] const RunConfig& config() const { return cfg_; }
-  [[nodiscard]] const World& world() const { return *world_; }
-  [[nodiscard]] World& world() { return *world_; }
+  [[nodiscard]] std::uint32_t polygons() const;                   ///< both discs
+  [[nodiscard]] std::uint32_t polygons_of(int body) const;        ///< of disc A (0) or B (1)
+  [[nodiscard]] double dt() const;                                ///< the time step of the run (unit: s)
+  [[nodiscard]] double dt_estimate() const;                       ///< the largest stable time step (unit: s)
   [[nodiscard]] double E_0() const { return E_0_; }
   [[nodiscard]] double wave_time() const { return wave_time_; }
   [[nodiscard]] double t_quiet() const { return t_quiet_; }
@@ -107,8 +109,9 @@ class Collision {
   RunResult run(const RunHooks& hooks = {});
 
  private:
+  friend World& world_of(Collision& c);  // the engine's state, for the tests (src/run/world_access.hpp)
   RunConfig cfg_;
-  std::unique_ptr<World> world_;
+  std::unique_ptr<World> world_;  // the engine (private to the library)
   double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0, t_1_ = 0.0, gamma_ = 0.0;
 };
 

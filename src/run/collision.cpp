@@ -119,6 +119,13 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
 
 Collision::~Collision() = default;
 
+World& world_of(Collision& c) { return *c.world_; }
+
+std::uint32_t Collision::polygons() const { return static_cast<std::uint32_t>(world_->poly.size()); }
+std::uint32_t Collision::polygons_of(int body) const { return world_->polys_per_body[body == 0 ? 0 : 1]; }
+double Collision::dt() const { return world_->dt; }
+double Collision::dt_estimate() const { return world_->dt_estimate(); }
+
 std::uint32_t Collision::N_c() const { return world_->n_beams_initial; }
 double Collision::total_mass() const { return world_->mass_per_body[0] + world_->mass_per_body[1]; }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "run/world_access.hpp"
 #include "base/random.hpp"
 #include "dynamics/broadphase.hpp"
 #include "dynamics/overlap.hpp"
@@ -53,7 +54,7 @@ TEST(NearPairList, ContactsEqualBruteForceThroughoutACollision) {
   c.collision.R_A = 4.0;
   c.collision.v0 = 2000.0;
   Collision col(c);
-  World& w = col.world();
+  World& w = world_of(col);
   w.compute_forces();
   const Polygons& P = w.poly;
   for (int check = 0; check < 6; ++check) {

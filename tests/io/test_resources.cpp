@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <string>
 
-#include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "config/config.hpp"
 #include "io/resources.hpp"
@@ -28,14 +27,14 @@ TEST(Resources, EstimateMatchesTheBuiltCollision) {
     c.collision.R_B = 0.6 * R;
     const ResourceEstimate e = estimate_resources(c);
     const Collision col(c);
-    const double polygons = static_cast<double>(col.world().poly.size());
+    const double polygons = static_cast<double>(col.polygons());
     // A Voronoi cell of the lattice has mean area a^2 exactly, so the disc holds pi R^2 / a^2
     // cells up to the centroid rule's fluctuation along the rim, O(R / a) cells.
     EXPECT_NEAR(e.polygons, polygons, 2.0 * 2.0 * std::numbers::pi * (R + 0.6 * R)) << "R " << R;
     // The time step is estimated on the safe side (more steps, more time): at or below the
     // real one, which the smallest cell sets, and within the factor 2 a guard needs.
-    EXPECT_LE(e.dt, col.world().dt) << "R " << R;
-    EXPECT_GE(e.dt, 0.5 * col.world().dt) << "R " << R;
+    EXPECT_LE(e.dt, col.dt()) << "R " << R;
+    EXPECT_GE(e.dt, 0.5 * col.dt()) << "R " << R;
     EXPECT_DOUBLE_EQ(e.t_cap, 40.0 * 2.0 * R / std::sqrt(c.material.Y_b / c.material.rho));
     EXPECT_DOUBLE_EQ(e.steps, e.t_cap / e.dt);
   }

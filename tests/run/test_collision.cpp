@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "run/world_access.hpp"
 #include "analysis/fragments.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
@@ -65,8 +66,8 @@ TEST(Collision, DampedGentleCollisionEndsWhileTheDiscsStillTouch) {
   EXPECT_EQ(r.end.rule, "relaxed");
   EXPECT_LT(r.t_sim, 0.25 * r.t_cap);
   EXPECT_GT(r.final_energy.E_diss_relax, 0.0);
-  EXPECT_TRUE(col.world().bodies_touch);  // the discs are pressed together at the end
-  EXPECT_LT(col.world().U_beams + col.world().U_contacts, 1e-3 * r.E_0);
+  EXPECT_TRUE(world_of(col).bodies_touch);  // the discs are pressed together at the end
+  EXPECT_LT(world_of(col).U_beams + world_of(col).U_contacts, 1e-3 * r.E_0);
   EXPECT_LT(r.max_rel_error, 1e-4);
 }
 
@@ -152,9 +153,9 @@ TEST(Collision, MomentaOfOffCentreUnequalBreakingCollisions) {
     cfg.collision.R_B = 3.5;
     cfg.collision.b = b;
     Collision col(cfg);
-    const scenes::Momenta m0 = scenes::momenta(col.world());
+    const scenes::Momenta m0 = scenes::momenta(world_of(col));
     const RunResult r = col.run();
-    const scenes::Momenta m1 = scenes::momenta(col.world());
+    const scenes::Momenta m1 = scenes::momenta(world_of(col));
     EXPECT_GT(r.broken_A + r.broken_B, 0u) << b;
     EXPECT_GT(r.final_energy.E_diss_relax, 0.0) << b;
     EXPECT_NEAR(m1.px, m0.px, 1e-10 * m0.scale_p) << b;
@@ -232,7 +233,7 @@ TEST(Collision, FragmentsAreTheComponentsOfTheIntactBeams) {
   // energy, and they come heaviest first.
   Collision col(small_collision(5.0, 0.05 * wave_speed(), 4));
   const RunResult r = col.run();
-  const World& w = col.world();
+  const World& w = world_of(col);
   const Polygons& P = w.poly;
   ASSERT_GT(r.fragments.size(), 5u);
   std::vector<std::vector<std::uint32_t>> nb(P.size());
@@ -301,7 +302,7 @@ TEST(Collision, EveryPolygonStartsWithoutSpinAtItsDiscsVelocity) {
   Collision col(cfg);
   for (const double v0 : {700.0, 1300.0}) {
     if (v0 != 700.0) col.set_speed(v0);
-    const Polygons& P = col.world().poly;
+    const Polygons& P = world_of(col).poly;
     for (std::size_t k = 0; k < P.size(); ++k) {
       EXPECT_EQ(P.w[k], 0.0) << k;
       EXPECT_EQ(P.phi[k], 0.0) << k;
@@ -396,7 +397,7 @@ TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
     cfg.collision.R_B = 3.5;
     cfg.collision.b = k.b;
     Collision col(cfg);
-    World& w = col.world();
+    World& w = world_of(col);
     const double omega[2] = {k.omega_A * v0 / 5.0, k.omega_B * v0 / 5.0};
     spin_bodies(w, omega);
     w.compute_forces();
@@ -457,7 +458,7 @@ TEST(Collision, DiscsStartAtTheRequestedGapWithTheImpactParameter) {
   c.collision.R_B = 4.0;
   c.collision.gap_rel = 0.2;
   Collision col(c);
-  const World& w = col.world();
+  const World& w = world_of(col);
   const Polygons& P = w.poly;
   // Smallest horizontal distance from a vertex of A to an edge of B along +x (and back).
   double best = INFINITY;
@@ -502,8 +503,8 @@ TEST(Collision, GlancingImpactStartsApartAndTouches) {
   RunConfig c = small_collision(4.0, 0.02 * wave_speed());
   c.collision.b = 6.5;
   Collision col(c);
-  col.world().compute_forces();
-  EXPECT_FALSE(col.world().bodies_touch);
+  world_of(col).compute_forces();
+  EXPECT_FALSE(world_of(col).bodies_touch);
   RunHooks h;
   const RunResult r = col.run(h);
   EXPECT_GE(r.first_contact, 0.0);  // they do meet

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "run/world_access.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "config/config.hpp"
@@ -20,9 +21,9 @@ double wave_speed() { return std::sqrt(MaterialDef{}.Y_b / MaterialDef{}.rho); }
 /// Runs cfg and checks the laws every run must keep; returns the result.
 RunResult run_and_check(const RunConfig& cfg, const std::string& what) {
   Collision col(cfg);
-  const scenes::Momenta m0 = scenes::momenta(col.world());
+  const scenes::Momenta m0 = scenes::momenta(world_of(col));
   const RunResult r = col.run();
-  const scenes::Momenta m1 = scenes::momenta(col.world());
+  const scenes::Momenta m1 = scenes::momenta(world_of(col));
   EXPECT_NEAR(m1.px, m0.px, 1e-10 * m0.scale_p) << what;
   EXPECT_NEAR(m1.py, m0.py, 1e-10 * m0.scale_p) << what;
   EXPECT_NEAR(m1.L, m0.L, 1e-10 * m0.scale_L) << what;
@@ -50,7 +51,7 @@ TEST(Extreme, DiscsOfAFewPolygons) {
   c.collision.R_A = 1.2;  // a handful of cells of a = 1 cm
   c.collision.v0 = 0.02 * wave_speed();
   Collision probe(c);
-  EXPECT_LE(probe.world().poly.size(), 20u);
+  EXPECT_LE(world_of(probe).poly.size(), 20u);
   run_and_check(c, "R = 1.2 cm");
 }
 

@@ -1,0 +1,188 @@
+#include "io/report/data.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+
+namespace fragsim::report_detail {
+
+// ---------------------------------------------------------------- JSON access
+
+const json* member(const json& j, const char* key) {
+  if (!j.is_object()) return nullptr;
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return nullptr;
+  return &*it;
+}
+
+double num_or_nan(const json* j) { return (j != nullptr && j->is_number()) ? j->get<double>() : kNaN; }
+double num(const json& j, const char* key) { return num_or_nan(member(j, key)); }
+
+std::optional<ValErr> val_err(const json* j) {
+  if (j == nullptr) return std::nullopt;
+  ValErr r;
+  if (j->is_number()) {
+    r.value = j->get<double>();
+  } else if (j->is_object()) {
+    r.value = num(*j, "value");
+    r.error = num(*j, "error");
+    if (std::isnan(r.error)) r.error = num(*j, "se");
+  } else if (j->is_array() && !j->empty()) {
+    r.value = num_or_nan(&(*j)[0]);
+    if (j->size() > 1) r.error = num_or_nan(&(*j)[1]);
+  } else {
+    return std::nullopt;
+  }
+  if (!std::isfinite(r.value)) return std::nullopt;
+  return r;
+}
+
+std::optional<ValErr> slope_of(const json* fit) {
+  if (fit == nullptr) return std::nullopt;
+  auto v = val_err(member(*fit, "slope"));
+  if (v && std::isnan(v->error)) v->error = num(*fit, "error");
+  return v;
+}
+
+std::string fmt_ve(const std::optional<ValErr>& v, Style st) {
+  return v ? fmt_pm(v->value, v->error, st) : missing_text(st);
+}
+
+std::string ve_html(const json& j, const char* key) { return fmt_ve(val_err(member(j, key)), Style::html); }
+
+std::optional<std::pair<double, double>> range_of(const json* j) {
+  if (j == nullptr || !j->is_array() || j->size() < 2) return std::nullopt;
+  const double lo = num_or_nan(&(*j)[0]);
+  const double hi = num_or_nan(&(*j)[1]);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return std::nullopt;
+  return std::pair{lo, hi};
+}
+
+std::string json_html(const json& j) {
+  if (j.is_null()) return "—";
+  if (j.is_string()) return html_escape(j.get<std::string>());
+  if (j.is_boolean()) return j.get<bool>() ? "yes" : "no";
+  if (j.is_number_integer() || j.is_number_unsigned()) return html_escape(j.dump());
+  if (j.is_number()) return fmt_num(j.get<double>(), 6, Style::html);
+  if (j.is_array()) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < j.size(); ++i) s += (i ? ", " : "") + json_html(j[i]);
+    return s + "]";
+  }
+  return html_escape(j.dump());
+}
+
+double scalar_for_largest_R(const json* j, const char* key) {
+  if (j == nullptr) return kNaN;
+  if (j->is_number()) return j->get<double>();
+  if (j->is_object() && member(*j, "value") != nullptr) return num(*j, "value");
+  double best_R = -std::numeric_limits<double>::infinity();
+  double best = kNaN;
+  if (j->is_array()) {
+    for (const auto& e : *j) {
+      const double R = num(e, "R");
+      double v = num(e, "value");
+      if (std::isnan(v)) v = num(e, key);
+      if (std::isfinite(R) && R > best_R && std::isfinite(v)) best_R = R, best = v;
+    }
+  } else if (j->is_object()) {
+    for (const auto& [k, e] : j->items()) {
+      char* end = nullptr;
+      const double R = std::strtod(k.c_str(), &end);
+      if (end != k.c_str() && e.is_number() && R > best_R) best_R = R, best = e.get<double>();
+    }
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------- CSV
+
+namespace {
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t\r\n\"");
+  const auto e = s.find_last_not_of(" \t\r\n\"");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(trim(field));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+Csv read_csv(const fs::path& path) {
+  Csv c;
+  std::ifstream in(path);
+  if (!in) return c;
+  c.exists = true;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (trim(line).empty()) continue;
+    const auto fields = split_commas(line);
+    if (header) {
+      c.columns = fields;
+      header = false;
+      continue;
+    }
+    std::vector<double> row;
+    row.reserve(fields.size());
+    for (const auto& f : fields) {
+      char* end = nullptr;
+      const double v = std::strtod(f.c_str(), &end);
+      row.push_back((end != f.c_str() && *end == '\0') ? v : kNaN);
+    }
+    c.rows.push_back(std::move(row));
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------- context
+
+std::string Ctx::largest_R_html() const {
+  return std::isfinite(R_max) ? "R = " + fmt_num(R_max, 4, Style::html) + " cm (the largest R)" : "the largest R";
+}
+
+Ctx read_context(const fs::path& report_dir, const fs::path& pictures_dir) {
+  Ctx ctx;
+  ctx.dir = report_dir;
+  ctx.pictures_dir = pictures_dir;
+  const fs::path json_path = report_dir / "data" / "analysis.json";
+  {
+    std::ifstream in(json_path);
+    if (!in) throw std::runtime_error("report: cannot read " + json_path.string() + " (run the analysis first)");
+    try {
+      ctx.a = json::parse(in);
+    } catch (const json::exception& e) {
+      throw std::runtime_error("report: " + json_path.string() + " is not valid JSON: " + e.what());
+    }
+  }
+  if (!ctx.a.is_object()) throw std::runtime_error("report: " + json_path.string() + " is not a JSON object");
+  if (const json* radii = member(ctx.a, "radii"); radii && radii->is_array()) {
+    for (const auto& r : *radii) {
+      if (r.is_number() && !(r.get<double>() <= ctx.R_max)) ctx.R_max = r.get<double>();
+    }
+  }
+  ctx.etac = val_err(member(ctx.a, "eta_c_epsR"));
+  ctx.etac_m2 = val_err(member(ctx.a, "eta_c_M2M1"));
+  return ctx;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  try {
+    write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("report: ") + e.what());
+  }
+}
+
+}  // namespace fragsim::report_detail

@@ -1,0 +1,183 @@
+// The figures of means against eta: energies (2), one mean at the largest R (3, 4), one
+// mean per R (5, 8, 14, 16), the split of E_0 (15) and the variants (17).
+#include <cmath>
+#include <iterator>
+
+#include "io/report/figure_parts.hpp"
+#include "io/report/figures.hpp"
+
+namespace fragsim::report_detail {
+
+// ---- figure 2: energies
+
+namespace {
+
+/// The horizontal lines of E_s and E_b, or a note for each one that is not given.
+void energy_lines(const Ctx& ctx, Figure& f, Script& s) {
+  const double Es = scalar_for_largest_R(member(ctx.a, "E_s"), "E_s");
+  double Eb = scalar_for_largest_R(member(ctx.a, "E_b"), "E_b");
+  if (!std::isfinite(Eb)) {
+    if (const json* m = member(ctx.a, "material")) Eb = scalar_for_largest_R(member(*m, "E_b"), "E_b");
+  }
+  if (finite_pos(Es)) {
+    s.items.push_back(g17(Es) + " with lines dt 2 lw 2 lc rgb \"" + std::string(kMarkColor) + "\" title " +
+                      gp_quote("E_s = " + fmt_num(Es, 3, Style::gnuplot) + " erg"));
+  } else {
+    f.notes.push_back("E<sub>s</sub> is not given (or not positive) in analysis.json: no E<sub>s</sub> line.");
+  }
+  if (finite_pos(Eb)) {
+    s.items.push_back(g17(Eb) + " with lines dt 3 lw 2 lc rgb \"#762a83\" title " +
+                      gp_quote("E_b = " + fmt_num(Eb, 3, Style::gnuplot) + " erg"));
+  } else {
+    f.notes.push_back("E<sub>b</sub> is not given (or not positive) in analysis.json: no E<sub>b</sub> line.");
+  }
+}
+
+}  // namespace
+
+void draw_energies(const Ctx& ctx, Figure& f) {
+  f.caption =
+      "Energy released by breaking, E<sub>R</sub>, and the rest E<sub>0</sub> − E<sub>R</sub>, against η at " +
+      ctx.largest_R_html() +
+      " (mean over events ± standard error), with the impact energy E<sub>0</sub> (solid line) and the "
+      "energies E<sub>s</sub> (calibrated, dashed) and E<sub>b</sub> (dotted) for comparison; log energy axis, erg.";
+  plot_csv(ctx, f, {"eta", "E_R_mean"}, [&](Script& s, const Csv& c) {
+    const int eta = c.col("eta"), er = c.col("E_R_mean"), ers = c.col("E_R_se"), rest = c.col("E0_minus_ER_mean"),
+              rests = c.col("E0_minus_ER_se"), e0 = c.col("E_0_mean");
+    auto any_pos = [&](int col) {
+      if (!col) return false;
+      for (std::size_t r = 0; r < c.rows.size(); ++r) {
+        if (std::isfinite(c.at(r, eta)) && finite_pos(c.at(r, col))) return true;
+      }
+      return false;
+    };
+    if (any_pos(er)) s.items.push_back(mean_item(s, eta, er, ers, "", 0, "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"", "E_R"));
+    if (any_pos(rest))
+      s.items.push_back(mean_item(s, eta, rest, rests, "", 0, "lw 2 pt 5 ps 0.9 lc rgb \"#1b7837\"", "E_0 − E_R"));
+    if (any_pos(e0)) {
+      const std::string b = s.block({eta, e0});
+      s.items.push_back(b + " using 1:2 with lines lw 2 lc rgb \"#222222\" title \"E_0\"");
+    }
+    if (s.items.empty()) {
+      f.reason = "no positive energies to draw on a log axis.";
+      return false;
+    }
+    energy_lines(ctx, f, s);
+    s.settings << "set logscale y\nset format y \"10^{%L}\"\n"
+               << "set xlabel \"η\"\nset ylabel \"energy (erg)\"\n"
+               << "set key outside right top\n"
+               << "set title \"Energies against η\"\n";
+    return true;
+  });
+}
+
+// ---- figures 3 and 4: one mean against eta, eta_c marked
+
+void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel) {
+  f.caption = caption + " at " + ctx.largest_R_html() + ", mean over events ± standard error." +
+              etac_caption(ctx.etac, "maximum of ⟨ε<sub>R</sub>⟩");
+  plot_csv(ctx, f, {"eta", "mean"}, [&](Script& s, const Csv& c) {
+    s.items.push_back(
+        mean_item(s, c.col("eta"), c.col("mean"), c.col("se"), "", 0, "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"",
+                  std::isfinite(ctx.R_max) ? "R = " + fmt_num(ctx.R_max, 4, Style::gnuplot) + " cm" : "largest R"));
+    mark_etac(s, ctx.etac, "η_c", 1);
+    eta_axes(s, ylabel, "0.25", ylabel + " against η");
+    return true;
+  });
+}
+
+// ---- figures 5, 8, 14 and 16: one mean against eta per R
+
+void draw_mean_by_R(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel,
+                    const std::optional<ValErr>& etac, const char* etac_how) {
+  f.caption = caption + ", one curve per R (mean over events ± standard error)." +
+              (etac ? " Dashed line and band: η<sub>c</sub> = " + fmt_pm(etac->value, etac->error, Style::html) + " (" +
+                          etac_how + ") of " + ctx.largest_R_html() + "."
+                    : std::string());
+  plot_csv(ctx, f, {"R", "eta", "mean"}, [&](Script& s, const Csv& c) {
+    const int R = c.col("R"), eta = c.col("eta"), mean = c.col("mean"), se = c.col("se");
+    const auto Rs =
+        groups(c, R, [&](std::size_t r) { return std::isfinite(c.at(r, eta)) && std::isfinite(c.at(r, mean)); });
+    if (Rs.empty()) {
+      f.reason = "no finite values to plot.";
+      return false;
+    }
+    for (std::size_t i = 0; i < Rs.size(); ++i) {
+      const std::string style = "lw 2 " + point_style(i, "0.8", seq_color(i, Rs.size()));
+      s.items.push_back(mean_item(s, eta, mean, se, eq_filter(R, Rs[i]), R, style,
+                                  "R = " + fmt_num(Rs[i], 4, Style::gnuplot) + " cm"));
+    }
+    mark_etac(s, etac, "η_c", 1);
+    eta_axes(s, ylabel, "0.3", ylabel + " against η for every R");
+    return true;
+  });
+}
+
+// ---- figure 15: where E_0 went, at the largest R
+
+void draw_energy_split(const Ctx& ctx, Figure& f) {
+  f.caption = "The split of E<sub>0</sub> at the end of the run at " + ctx.largest_R_html() +
+              ", mean over events ± standard error: released by breaking (E<sub>R</sub>), translation and rigid "
+              "rotation of the fragments, their internal vibration, elastic energy still stored in beams and "
+              "contacts, and dissipation (contact damping, friction, relaxation damping). The parts sum to 1 "
+              "up to the ledger error.";
+  plot_csv(ctx, f, {"R", "eta", "E_R", "K_trans", "K_rot", "K_internal", "U_stored", "E_diss"},
+           [&](Script& s, const Csv& c) {
+             const int R = c.col("R"), eta = c.col("eta");
+             const std::string filter = eq_filter(R, ctx.R_max);
+             const char* parts[][2] = {{"E_R", "E_R (breaking)"},      {"K_trans", "fragment translation"},
+                                       {"K_rot", "fragment rotation"}, {"K_internal", "internal vibration"},
+                                       {"U_stored", "stored elastic"}, {"E_diss", "dissipated"}};
+             for (std::size_t i = 0; i < std::size(parts); ++i) {
+               const std::string col = parts[i][0];
+               const std::string style = "lw 2 " + point_style(i, "0.8", seq_color(i, std::size(parts)));
+               // The filtered column must be among the columns read (gnuplot evaluates only those).
+               s.items.push_back(mean_item(s, eta, c.col(col), c.col(col + "_se"), filter, R, style, parts[i][1]));
+             }
+             mark_etac(s, ctx.etac, "η_c", 1);
+             s.settings << "set xlabel \"η\"\nset ylabel \"fraction of E_0\"\n"
+                        << "set key outside bottom center horizontal maxcols 3\n"
+                        << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, graph 0.3, 0\nset yrange [0:*]\n"
+                        << "set title \"Where E_0 went\"\n";
+             return true;
+           });
+}
+
+// ---- figure 17: <eps_R> of every variant
+
+bool has_variants(const Ctx& ctx) {
+  const json* v = member(ctx.a, "variants");
+  return v && v->is_array() && v->size() > 1;
+}
+
+void draw_variants(const Ctx& ctx, Figure& f) {
+  f.caption = "⟨ε<sub>R</sub>⟩ against η at " + ctx.largest_R_html() +
+              " for every variant of [study.vary], each on the η axis of its own calibrated E<sub>s</sub> "
+              "(mean over events ± standard error).";
+  if (!has_variants(ctx)) {
+    f.reason = "the study has no variants.";
+    return;
+  }
+  const json& names = *member(ctx.a, "variants");
+  plot_csv(ctx, f, {"variant", "eta", "mean"}, [&](Script& s, const Csv& c) {
+    const int v = c.col("variant"), eta = c.col("eta"), mean = c.col("mean"), se = c.col("se");
+    const auto vs = groups(c, v, [&](std::size_t r) { return std::isfinite(c.at(r, mean)); });
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const auto k = static_cast<std::size_t>(vs[i]);
+      const std::string name = k < names.size() ? names[k].value("name", std::string("?")) : std::string("?");
+      const std::string style = std::string(k == 0 ? "lw 3 dt 1" : "lw 1.5") + " " +
+                                point_style(i, "0.7", k == 0 ? std::string("#000000") : seq_color(i, vs.size()));
+      // Key names hold underscores: no enhanced-text subscripts in them.
+      s.items.push_back(mean_item(s, eta, mean, se, eq_filter(v, vs[i]), v, style, name) + " noenhanced");
+    }
+    s.settings
+        << "set xlabel \"η\"\nset ylabel \"<ε_R>\"\nset key outside bottom center horizontal maxcols 3 font \",11\"\n"
+        << "set bmargin " << 4 + 1.2 * static_cast<double>((vs.size() + 2) / 3) << "   # room for the key\n"
+        << "set autoscale xfix\n"
+        << "set offsets graph 0.03, graph 0.03, graph 0.1, 0\nset yrange [0:*]\n"
+        << "set title \"<ε_R> against η for every variant\"\n";
+    return true;
+  });
+}
+
+}  // namespace fragsim::report_detail

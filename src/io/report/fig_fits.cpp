@@ -1,0 +1,231 @@
+// The log-log figures and their fits: the mass distributions F(m) (6, 7, with the tau
+// fit), the moment scatter (9) and the exponent fits against |eta - eta_c| (10, 11).
+#include <cmath>
+#include <utility>
+
+#include "io/report/figure_parts.hpp"
+#include "io/report/figures.hpp"
+
+namespace fragsim::report_detail {
+
+// ---- figures 6 and 7: F(m), log-log
+
+namespace {
+
+/// The groups (column `gname`) of an F(m) CSV that have a positive (m, F) pair; when
+/// there are none, the figure's reason says so.
+std::vector<double> positive_F_groups(const Csv& c, const char* gname, Figure& f) {
+  const int g = c.col(gname), m = c.col("m"), F = c.col("F");
+  auto gs = groups(c, g, [&](std::size_t r) { return finite_pos(c.at(r, m)) && finite_pos(c.at(r, F)); });
+  if (gs.empty()) f.reason = "no positive (m, F) pairs to draw on log axes.";
+  return gs;
+}
+
+void loglog_F_settings(Script& s) {
+  s.settings << kLogLogAxes << "set xlabel \"fragment mass m (g)\"\nset ylabel \"F(m)\"\n";
+}
+
+/// The colour and key suffix of the i-th of the sorted `etas`, `n_below` of them at or
+/// below eta_c: blues below eta_c, reds above, darker away from it; without eta_c the
+/// sequential colours and no suffix.
+std::pair<std::string, std::string> eta_side(const Ctx& ctx, const std::vector<double>& etas, std::size_t n_below,
+                                             std::size_t i) {
+  static constexpr double blue_far[3] = {8, 48, 107}, blue_near[3] = {107, 174, 214};
+  static constexpr double red_near[3] = {244, 109, 67}, red_far[3] = {103, 0, 13};
+  const std::size_t n_above = etas.size() - n_below;
+  if (!ctx.etac) return {seq_color(i, etas.size()), ""};
+  if (etas[i] <= ctx.etac->value) {
+    const std::size_t j = i;
+    return {mix(blue_far, blue_near, n_below <= 1 ? 1.0 : static_cast<double>(j) / static_cast<double>(n_below - 1)),
+            " (< η_c)"};
+  }
+  const std::size_t j = i - n_below;
+  return {mix(red_near, red_far, n_above <= 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(n_above - 1)),
+          " (> η_c)"};
+}
+
+/// The tau fit line of figure 7 over its window, or a note and a label that there is none.
+void tau_fit_line(const Ctx& ctx, Figure& f, Script& s) {
+  const json* tau = member(ctx.a, "tau");
+  const auto tv = val_err(tau);
+  const auto win = tau ? range_of(member(*tau, "window")) : std::nullopt;
+  const double b0 = tau ? num(*tau, "intercept") : kNaN;
+  if (tv && win && std::isfinite(b0)) {
+    const double n = num(*tau, "n");
+    s.settings << "tau = " << g17(tv->value) << "\nb_tau = " << g17(b0) << "\n"
+               << power_law("ftau", win->first, win->second, "b_tau", "-tau");
+    s.items.push_back("ftau(x) with lines lw 3 dt 1 lc rgb \"" + std::string(kFitColor) + "\" title " +
+                      fit_key("fit: τ = ", *tv, n));
+    f.caption += " Line: the fitted power law F = e<sup>b</sup> m<sup>−τ</sup> of " + ctx.largest_R_html() +
+                 " over its window m = " + fmt_num(win->first, 3, Style::html) + " … " +
+                 fmt_num(win->second, 3, Style::html) + " g, τ = " + fmt_pm(tv->value, tv->error, Style::html) + ".";
+  } else {
+    f.notes.push_back(fit_note_missing("τ"));
+    label_no_fit(s, "no τ fit could be made");
+  }
+}
+
+}  // namespace
+
+void draw_F_eta(const Ctx& ctx, Figure& f) {
+  f.caption = "Fragment mass distribution F(m; η) at " + ctx.largest_R_html() +
+              " for several η below (blue) and above (red) η<sub>c</sub>: fragments of all events at one η pooled, "
+              "counts in logarithmic bins divided by the bin width and the number of fragments; log-log.";
+  plot_csv(ctx, f, {"eta", "m", "F"}, [&](Script& s, const Csv& c) {
+    const auto etas = positive_F_groups(c, "eta", f);
+    if (etas.empty()) return false;
+    const int eta = c.col("eta"), m = c.col("m"), F = c.col("F");
+    std::size_t n_below = 0;
+    for (const double e : etas) n_below += (ctx.etac && e > ctx.etac->value) ? 0 : 1;
+    for (std::size_t i = 0; i < etas.size(); ++i) {
+      const auto [color, side] = eta_side(ctx, etas, n_below, i);
+      const std::string b = s.block({m, F, eta}, eq_filter(eta, etas[i]));
+      s.items.push_back(b + " using 1:2 with linespoints lw 1.6 " + point_style(i, "0.6", color) + " title " +
+                        gp_quote("η = " + fmt_num(etas[i], 3, Style::gnuplot) + side));
+    }
+    if (!ctx.etac) f.notes.push_back("η<sub>c</sub> is not available: the curves are not labelled below or above it.");
+    loglog_F_settings(s);
+    s.settings << "set key top right\nset title \"F(m; η)\"\n";
+    return true;
+  });
+}
+
+void draw_F_etac_by_R(const Ctx& ctx, Figure& f) {
+  f.caption =
+      "Fragment mass distribution at η<sub>c</sub> (the grid point nearest η<sub>c</sub>), one curve per R; "
+      "log-log.";
+  plot_csv(ctx, f, {"R", "m", "F"}, [&](Script& s, const Csv& c) {
+    const auto Rs = positive_F_groups(c, "R", f);
+    if (Rs.empty()) return false;
+    const int R = c.col("R"), m = c.col("m"), F = c.col("F");
+    for (std::size_t i = 0; i < Rs.size(); ++i) {
+      const std::string b = s.block({m, F, R}, eq_filter(R, Rs[i]));
+      s.items.push_back(b + " using 1:2 with linespoints lw 1.6 " + point_style(i, "0.6", seq_color(i, Rs.size())) +
+                        " title " + gp_quote("R = " + fmt_num(Rs[i], 4, Style::gnuplot) + " cm"));
+    }
+    tau_fit_line(ctx, f, s);
+    loglog_F_settings(s);
+    s.settings << "set key top right\nset title \"F(m; η_c) for every R\"\n";
+    return true;
+  });
+}
+
+// ---- figure 9: moment scatter
+
+namespace {
+
+/// The fitted line of the moment k = kv (the i-th k, drawn in `color`) from its threshold to the
+/// largest M2/M1 of its points, or a note that there is no fit.
+void moment_fit_line(Figure& f, Script& s, const Csv& c, const json* moments, std::size_t i, double kv,
+                     const std::string& color) {
+  const json* fit = moments ? member(*moments, fmt_num(kv, 3, Style::html).c_str()) : nullptr;
+  const auto slope = slope_of(fit);
+  const double b0 = fit ? num(*fit, "intercept") : kNaN;
+  if (slope && std::isfinite(b0)) {
+    double thr = num(*fit, "threshold");
+    if (!std::isfinite(thr)) thr = 0.0;
+    const int k = c.col("k"), x = c.col("x");
+    const auto xs = span(c, x, [&](std::size_t r) { return c.at(r, k) == kv; });
+    const std::string fn = "fm" + std::to_string(i);
+    s.settings << power_law(fn, thr, xs.second, g17(b0), g17(slope->value));
+    const double n = num(*fit, "n");
+    s.items.push_back(fn + "(x) with lines lw 2.5 lc rgb \"" + color + "\" title " + fit_key("slope ", *slope, n));
+    f.caption += " k = " + fmt_num(kv, 3, Style::html) + ": slope " + fmt_pm(slope->value, slope->error, Style::html) +
+                 " for M<sub>2</sub>/M<sub>1</sub> ≥ " + fmt_num(thr, 3, Style::html) + ".";
+  } else {
+    f.notes.push_back("No moment fit for k = " + fmt_num(kv, 3, Style::html) +
+                      " could be made (analysis.json gives none), so no line is drawn for it.");
+  }
+}
+
+}  // namespace
+
+void draw_moments(const Ctx& ctx, Figure& f) {
+  f.caption =
+      "Single-event moments M<sub>k</sub>/M<sub>1</sub> against M<sub>2</sub>/M<sub>1</sub> for k = 3 and 5 "
+      "(one point per event, largest fragment of each body excluded), log-log, with the least-squares lines "
+      "fitted above the stated threshold of M<sub>2</sub>/M<sub>1</sub>; their slopes estimate "
+      "μ<sub>k</sub>/μ<sub>2</sub>.";
+  plot_csv(ctx, f, {"k", "x", "y"}, [&](Script& s, const Csv& c) {
+    const int k = c.col("k"), x = c.col("x"), y = c.col("y");
+    const auto ks = groups(c, k, [&](std::size_t r) { return finite_pos(c.at(r, x)) && finite_pos(c.at(r, y)); });
+    if (ks.empty()) {
+      f.reason = "no positive (x, y) pairs to draw on log axes.";
+      return false;
+    }
+    const json* moments = member(ctx.a, "moments");
+    static const char* colors[] = {"#2166ac", "#1b7837", "#762a83", "#8c510a"};
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const std::string color = colors[i % 4];
+      const std::string b = s.block({x, y, k}, eq_filter(k, ks[i]));
+      s.items.push_back(b + " using 1:2 with points " + point_style(i, "0.55", color) + " title " +
+                        gp_quote("k = " + fmt_num(ks[i], 3, Style::gnuplot)));
+      moment_fit_line(f, s, c, moments, i, ks[i], color);
+    }
+    s.settings << kLogLogAxes << "set xlabel \"M_2/M_1\"\nset ylabel \"M_k/M_1\"\nset key top left font \",13\"\n"
+               << "set title \"Moment scatter\"\n";
+    return true;
+  });
+}
+
+// ---- figures 10 and 11: exponent fits against |eta - eta_c|
+
+namespace {
+
+/// The fit line of analysis.json member `key` over its window, or a note and a label that there is none.
+void exponent_fit_line(const Ctx& ctx, Figure& f, Script& s, const char* key, const std::string& sym_html,
+                       const std::string& sym_gp, double sign) {
+  const json* fit = member(ctx.a, key);
+  const auto v = val_err(fit);
+  const auto win = fit ? range_of(member(*fit, "window")) : std::nullopt;
+  const double b0 = fit ? num(*fit, "intercept") : kNaN;
+  if (v && win && std::isfinite(b0)) {
+    const double n = num(*fit, "n");
+    s.settings << power_law("fexp", win->first, win->second, g17(b0), g17(sign * v->value));
+    s.items.push_back("fexp(x) with lines lw 3 lc rgb \"" + std::string(kFitColor) + "\" title " +
+                      fit_key("fit: " + sym_gp + " = ", *v, n));
+    f.caption += " Line: the fit over |η − η<sub>c</sub>| = " + fmt_num(win->first, 3, Style::html) + " … " +
+                 fmt_num(win->second, 3, Style::html) + ", " + sym_html + " = " +
+                 fmt_pm(v->value, v->error, Style::html) +
+                 (std::isfinite(n) ? " (" + fmt_num(n, 6, Style::html) + " points)" : "") + ".";
+  } else {
+    f.notes.push_back(fit_note_missing(sym_html.c_str()));
+    label_no_fit(s, "no " + sym_gp + " fit could be made");
+  }
+}
+
+}  // namespace
+
+void draw_exponent_fit(const Ctx& ctx, Figure& f, const char* key, const std::string& sym_html,
+                       const std::string& sym_gp, double sign, const std::string& ylabel, const std::string& caption) {
+  f.caption = caption;
+  plot_csv(ctx, f, {"d", "y", "used"}, [&](Script& s, const Csv& c) {
+    const int d = c.col("d"), y = c.col("y"), used = c.col("used");
+    auto ok = [&](std::size_t r) { return finite_pos(c.at(r, d)) && finite_pos(c.at(r, y)); };
+    bool any_in = false, any_out = false;
+    for (std::size_t r = 0; r < c.rows.size(); ++r) {
+      if (!ok(r)) continue;
+      (c.at(r, used) == 1.0 ? any_in : any_out) = true;
+    }
+    if (!any_in && !any_out) {
+      f.reason = "no positive (d, y) pairs to draw on log axes.";
+      return false;
+    }
+    if (any_in) {
+      const std::string b = s.block({d, y, used}, eq_filter(used, 1.0));
+      s.items.push_back(b + " using 1:2 with points pt 7 ps 1.1 lc rgb \"#2166ac\" title \"in the fit window\"");
+    }
+    if (any_out) {
+      const std::string b = s.block({d, y, used}, "!(" + eq_filter(used, 1.0) + ")");
+      s.items.push_back(b + " using 1:2 with points pt 6 ps 1.1 lc rgb \"#777777\" title \"outside the window\"");
+    }
+    exponent_fit_line(ctx, f, s, key, sym_html, sym_gp, sign);
+    s.settings << kLogLogAxes << log_tics("x", span(c, d, ok).first, span(c, d, ok).second)
+               << log_tics("y", span(c, y, ok).first, span(c, y, ok).second) << "set xlabel \"|η − η_c|\"\nset ylabel "
+               << gp_quote(ylabel) << "\nset key bottom left\n"
+               << "set title " << gp_quote("The " + sym_gp + " fit") << "\n";
+    return true;
+  });
+}
+
+}  // namespace fragsim::report_detail

@@ -1,0 +1,408 @@
+#include "io/report/tables.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace fragsim::report_detail {
+
+std::string row(std::initializer_list<std::string> cells, bool header) {
+  std::string s = "<tr>";
+  bool first = true;
+  for (const auto& c : cells) {
+    const char* tag = header ? "th" : (first ? "th" : "td");
+    s += std::string("<") + tag + (header || first ? "" : " class=\"num\"") + ">" + c + "</" + tag + ">";
+    first = false;
+  }
+  return s + "</tr>\n";
+}
+
+std::string kv_table(const json* obj) {
+  if (obj == nullptr || !obj->is_object() || obj->empty()) return "<p class=\"note\">Not given in analysis.json.</p>\n";
+  std::string s = "<table>\n";
+  for (const auto& [k, v] : obj->items()) s += row({html_escape(k), json_html(v)});
+  return s + "</table>\n";
+}
+
+namespace {
+
+/// ", R = 20 cm" when the analysis names the radius of the calibration (older analyses do not).
+std::string calibration_radius_text(const json& a) {
+  const double R = num(a, "calibration_R");
+  return std::isfinite(R) ? ", R = " + fmt_num(R, 4, Style::html) + " cm" : "";
+}
+
+/// "lo … hi" of a window, "—" when there is none.
+std::string range_html(const std::optional<std::pair<double, double>>& w, const char* unit = "") {
+  if (!w) return "—";
+  return fmt_num(w->first, 3, Style::html) + " … " + fmt_num(w->second, 3, Style::html) + unit;
+}
+
+/// "value ± error" of a fit {"value", "error"}, "—" when there is none.
+std::string fit_value_html(const json* fit) {
+  return fit && !fit->is_null() ? fmt_pm(num(*fit, "value"), num(*fit, "error"), Style::html) : "—";
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- results at a glance
+
+namespace {
+
+/// The rows of E_s, eta_0, eta_c per R and its extrapolations.
+std::string transition_rows(const json& a) {
+  std::string s = row({"E<sub>s</sub> (calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
+                           calibration_radius_text(a) + ", erg)",
+                       fmt_num(num(a, "E_s_calibration"), 4, Style::html)});
+  if (const json* thr = member(a, "threshold"); thr && thr->is_array()) {
+    for (const auto& t : *thr)
+      s += row({"η<sub>0</sub> at R = " + fmt_num(num(t, "R"), 4, Style::html) + " cm",
+                fmt_pm(num(t, "eta_0"), num(t, "eta_0_error"), Style::html)});
+  }
+  if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) {
+    for (const auto& r : *per) {
+      s += row({"η<sub>c</sub> at R = " + fmt_num(num(r, "R"), 4, Style::html) +
+                    " cm: max ⟨ε<sub>R</sub>⟩ / max ⟨M<sub>2</sub>/M<sub>1</sub>⟩",
+                ve_html(r, "eta_c_epsR") + " / " + ve_html(r, "eta_c_M2M1")});
+    }
+  }
+  if (const json* ex = member(a, "eta_c_extrapolation"); ex && ex->is_object()) {
+    for (const auto& [est, forms] : ex->items()) {
+      for (const auto& [form, fit] : forms.items()) {
+        if (fit.is_null()) continue;
+        s += row({"η<sub>c</sub>(R → ∞), " + html_escape(est) + ", fitted a + b " + html_escape(form),
+                  fmt_pm(num(fit, "intercept"), num(fit, "intercept_error"), Style::html)});
+      }
+    }
+  }
+  return s;
+}
+
+/// The rows of beta, gamma, tau and the moment ratios mu_3/mu_2, mu_5/mu_2.
+std::string exponent_rows(const json& a) {
+  std::string s;
+  for (const char* k : {"beta", "gamma", "tau"}) {
+    const json* fit = member(a, k);
+    s += row({k, fit && !fit->is_null() ? fmt_pm(num(*fit, "value"), num(*fit, "error"), Style::html) +
+                                              " (n = " + fmt_num(num(*fit, "n"), 4, Style::html) + ")"
+                                        : "not measurable"});
+  }
+  if (const json* m = member(a, "moments"); m && m->is_object()) {
+    for (const char* k : {"3", "5"}) {
+      const json* f = member(*m, k);
+      s += row(
+          {std::string("μ<sub>") + k + "</sub>/μ<sub>2</sub> (gap scaling: " +
+               (f && !f->is_null() ? fmt_pm(num(*f, "prediction"), num(*f, "prediction_error"), Style::html) : "—") +
+               ")",
+           f && !f->is_null() ? fmt_pm(num(*f, "slope"), num(*f, "error"), Style::html) : "not measurable"});
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string at_a_glance(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s = "<section id=\"glance\" class=\"table\">\n<h2>Results at a glance</h2>\n<div class=\"tables\">\n";
+  s += "<div><h3>Material and transition</h3>\n<table>\n";
+  s += transition_rows(a);
+  s += "</table>\n</div>\n<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
+  s += exponent_rows(a);
+  s += "</table>\n<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
+       "<a href=\"#run-checks\">Run checks</a> (" +
+       fmt_num(num(a, "capped_events"), 6, Style::html) + " capped grid events).</p>\n</div>\n</div>\n</section>\n";
+  return s;
+}
+
+// ---------------------------------------------------------------- table 12
+
+namespace {
+
+std::string energy_per_break_table(const json& a) {
+  std::string s = "<div><h3>Energy per broken beam E<sub>s</sub></h3>\n<table>\n";
+  const auto cal = val_err(member(a, "E_s_calibration"));
+  const auto pooled = val_err(member(a, "E_s_pooled"));
+  s += row({"E<sub>s</sub> from the calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
+                calibration_radius_text(a) + " (erg): fixes the η axis",
+            fmt_ve(cal, Style::html)});
+  s += row({"mean energy per break of all grid events, pooled (erg): a diagnostic, see Figure 14",
+            fmt_ve(pooled, Style::html)});
+  const double rel = num(a, "E_s_pooled_relative_change");
+  s += row({"relative difference (pooled − calibration) / calibration",
+            std::isfinite(rel) ? fmt_num(100.0 * rel, 3, Style::html) + " %" : "—"});
+  double Eb = scalar_for_largest_R(member(a, "E_b"), "E_b");
+  if (std::isfinite(Eb)) s += row({"E<sub>b</sub>, breaking energy of one beam (erg)", fmt_num(Eb, 4, Style::html)});
+  s += "</table>\n</div>\n";
+  return s;
+}
+
+std::string threshold_table(const json& a) {
+  std::string s = "<div><h3>Damage threshold</h3>\n";
+  const json* thr = member(a, "threshold");
+  if (thr != nullptr && thr->is_array() && !thr->empty()) {
+    s += "<table>\n" +
+         row({"R (cm)", "E<sub>d</sub> (erg)", "η<sub>0</sub> = (E<sub>d</sub>/E<sub>b</sub>)<sup>1/2</sup>", "events"},
+             true);
+    for (const auto& t : *thr) {
+      const double Ed = num(t, "E_d"), Ede = num(t, "E_d_error"), eta0 = num(t, "eta_0");
+      double eta0e = num(t, "eta_0_error");
+      // eta_0 = sqrt(E_d / E_b): its relative error is half that of E_d.
+      if (!std::isfinite(eta0e) && std::isfinite(Ede) && finite_pos(Ed)) eta0e = 0.5 * eta0 * Ede / Ed;
+      s += row({fmt_num(num(t, "R"), 4, Style::html), fmt_pm(Ed, Ede, Style::html), fmt_pm(eta0, eta0e, Style::html),
+                fmt_num(num(t, "n"), 6, Style::html)});
+    }
+    s += "</table>\n";
+  } else {
+    s += "<p class=\"note\">Not given in analysis.json.</p>\n";
+  }
+  s += "</div>\n";
+  return s;
+}
+
+}  // namespace
+
+std::string table12(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s =
+      "<section id=\"table12\" class=\"table\">\n<h2>Table 12. Material, lattice and measured energies</h2>\n"
+      "<div class=\"tables\">\n";
+  s += "<div><h3>Material</h3>\n" + kv_table(member(a, "material")) + "</div>\n";
+  s += "<div><h3>Lattice</h3>\n" + kv_table(member(a, "lattice")) + "</div>\n";
+  s += energy_per_break_table(a);
+  s += threshold_table(a);
+  s += "<div><h3>Impact velocities</h3>\n<table>\n";
+  const auto v0 = range_of(member(a, "v0_range"));
+  s += row({"v<sub>0</sub> range (cm/s)",
+            v0 ? fmt_num(v0->first, 4, Style::html) + " … " + fmt_num(v0->second, 4, Style::html) : "—"});
+  if (const json* radii = member(a, "radii")) s += row({"radii R (cm)", json_html(*radii)});
+  if (const json* ev = member(a, "events")) s += row({"events", json_html(*ev)});
+  s += "</table>\n</div>\n</div>\n</section>\n";
+  return s;
+}
+
+// ---------------------------------------------------------------- table 13
+
+namespace {
+
+std::string window_text(const json* fit, const char* unit) {
+  if (fit == nullptr) return "—";
+  return range_html(range_of(member(*fit, "window")), unit);
+}
+
+/// The rows of the moment-scatter slopes, each with the gap-scaling prediction from tau.
+std::string moment_rows(const json& a) {
+  std::string s;
+  const auto tau = val_err(member(a, "tau"));
+  const json* moments = member(a, "moments");
+  if (!moments || !moments->is_object()) return s;
+  for (const auto& [k, fit] : moments->items()) {
+    const auto slope = slope_of(&fit);
+    const double kk = std::strtod(k.c_str(), nullptr);
+    std::string label =
+        "μ<sub>" + html_escape(k) + "</sub>/μ<sub>2</sub>: slope of the k = " + html_escape(k) + " moment scatter";
+    std::string value = slope ? fmt_ve(slope, Style::html) : "— (the fit could not be made)";
+    // Gap scaling: mu_k / mu_2 = (1 + k - tau) / (3 - tau); d/dtau = (k - 2) / (3 - tau)^2.
+    if (tau && tau->value != 3.0) {
+      const double q = 3.0 - tau->value;
+      const double pred = (1.0 + kk - tau->value) / q;
+      const double pe = std::fabs(kk - 2.0) / (q * q) * tau->error;
+      value += "<br><span class=\"sub\">from τ: (1 + k − τ)/(3 − τ) = " + fmt_pm(pred, pe, Style::html) + "</span>";
+    }
+    const double thr = num(fit, "threshold");
+    s += row({label, value, std::isfinite(thr) ? "M<sub>2</sub>/M<sub>1</sub> ≥ " + fmt_num(thr, 3, Style::html) : "—",
+              fmt_num(num(fit, "n"), 6, Style::html)});
+  }
+  return s;
+}
+
+std::string measured_table(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s =
+      "<div><h3>Measured</h3>\n<table>\n" + row({"quantity", "value ± error", "fit window", "points"}, true);
+  struct Exp {
+    const char* key;
+    const char* label;
+    const char* unit;
+  };
+  static const Exp exps[] = {
+      {"tau", "τ: −slope of log F(m; η<sub>c</sub>) against log m (largest R)", " g"},
+      {"beta",
+       "β: slope of log ⟨M<sub>max</sub>/M<sub>tot</sub>⟩ against log |η − η<sub>c</sub>|, η &lt; η<sub>c</sub>", ""},
+      {"gamma", "γ: −slope of log ⟨M<sub>2</sub>/M<sub>1</sub>⟩ against log |η − η<sub>c</sub>|, η &gt; η<sub>c</sub>",
+       ""},
+  };
+  for (const auto& e : exps) {
+    const json* fit = member(a, e.key);
+    const auto v = val_err(fit);
+    s += row({e.label, v ? fmt_ve(v, Style::html) : "— (the fit could not be made)", window_text(fit, e.unit),
+              fit ? fmt_num(num(*fit, "n"), 6, Style::html) : "—"});
+  }
+  s += row({"η<sub>c</sub> from the maximum of ⟨ε<sub>R</sub>⟩", fmt_ve(ctx.etac, Style::html), "", ""});
+  s += row(
+      {"η<sub>c</sub> from the maximum of ⟨M<sub>2</sub>/M<sub>1</sub>⟩", fmt_ve(ctx.etac_m2, Style::html), "", ""});
+  s += moment_rows(a);
+  s += "</table>\n</div>\n";
+  return s;
+}
+
+std::string scaling_table(const json& a) {
+  std::string s =
+      "<div><h3>Scaling relations</h3>\n<p class=\"sub\">Each row derives the other exponents from the pair it "
+      "names (STUDY.md section 4), with propagated errors.</p>\n";
+  const json* sc = member(a, "scaling");
+  const json* exact = member(a, "exact_percolation");
+  const bool rows = sc && sc->is_array() && !sc->empty();
+  if (!rows && !exact) return s + "<p class=\"note\">No scaling relations in analysis.json.</p>\n</div>\n";
+  bool with_dev = false;
+  if (rows) {
+    for (const auto& r : *sc) with_dev = with_dev || member(r, "deviation") != nullptr;
+  }
+  s += "<table>\n<tr><th>from</th><th>σ</th><th>τ</th><th>β</th><th>γ</th><th>α</th>" +
+       std::string(with_dev ? "<th>deviation (σ units)</th>" : "") + "</tr>\n";
+  auto cells = [&](const json& r) {
+    std::string t;
+    for (const char* k : {"sigma", "tau", "beta", "gamma", "alpha"})
+      t += "<td class=\"num\">" + fmt_ve(val_err(member(r, k)), Style::html) + "</td>";
+    return t;
+  };
+  if (rows) {
+    for (const auto& r : *sc) {
+      const json* from = member(r, "from");
+      s += "<tr><th>" + (from ? json_html(*from) : std::string("—")) + "</th>" + cells(r);
+      if (with_dev) s += "<td class=\"num\">" + fmt_num(num(r, "deviation"), 3, Style::html) + "</td>";
+      s += "</tr>\n";
+    }
+  }
+  if (exact) {
+    s += "<tr class=\"exact\"><th>exact, 2D percolation</th>" + cells(*exact) + (with_dev ? "<td></td>" : "") +
+         "</tr>\n";
+  }
+  return s + "</table>\n</div>\n";
+}
+
+}  // namespace
+
+std::string table13(const Ctx& ctx) {
+  std::string s =
+      "<section id=\"table13\" class=\"table\">\n<h2>Table 13. Exponents and scaling relations</h2>\n"
+      "<div class=\"tables single\">\n";
+  s += measured_table(ctx);
+  s += scaling_table(ctx.a);
+  s += "</div>\n";
+  if (const json* perc = member(ctx.a, "percolation")) {
+    s += "<details><summary>Reference: bond percolation on square lattices (analysis.json <code>percolation</code>)"
+         "</summary>\n<pre>" +
+         html_escape(perc->dump(2)) + "</pre>\n</details>\n";
+  }
+  s += "</section>\n";
+  return s;
+}
+
+// ---------------------------------------------------------------- finite size
+
+namespace {
+
+/// eta_c, the <M_2/M_1> peak and tau by R, with the power laws of the peak in R.
+std::string by_radius_tables(const json& per, const json& a) {
+  std::string s =
+      "<div><h3>By radius</h3>\n<table>\n" +
+      row({"R (cm)", "η<sub>c</sub> (max ⟨ε<sub>R</sub>⟩)", "η<sub>c</sub> (max ⟨M<sub>2</sub>/M<sub>1</sub>⟩)",
+           "max ⟨ε<sub>R</sub>⟩", "peak ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (g)", "peak width (FWHM in η)",
+           "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>", "τ", "τ window (g)"},
+          true);
+  for (const auto& r : per) {
+    const json* tau = member(r, "tau");
+    const auto win = tau && !tau->is_null() ? range_of(member(*tau, "window")) : std::nullopt;
+    s += row({fmt_num(num(r, "R"), 4, Style::html), ve_html(r, "eta_c_epsR"), ve_html(r, "eta_c_M2M1"),
+              fmt_num(num(r, "epsR_max"), 3, Style::html), fmt_num(num(r, "M2M1_peak_height"), 3, Style::html),
+              fmt_num(num(r, "M2M1_peak_width"), 3, Style::html), ve_html(r, "order_at_eta_c"), fit_value_html(tau),
+              range_html(win)});
+  }
+  s += "</table>\n";
+  if (const json* ps = member(a, "M2M1_peak_scaling"); ps && ps->is_object()) {
+    s += "<table>\n" + row({"power law in R", "exponent", "points"}, true);
+    for (const auto& [k, fit] : ps->items()) {
+      if (fit.is_null()) continue;
+      s += row({html_escape(k), fmt_pm(num(fit, "slope"), num(fit, "slope_error"), Style::html),
+                fmt_num(num(fit, "n"), 3, Style::html)});
+    }
+    s += "</table>\n";
+  }
+  return s + "</div>\n";
+}
+
+std::string tau_window_table(const Ctx& ctx, const json& tw) {
+  std::string s =
+      "<div><h3>τ against its window (" + ctx.largest_R_html() +
+      ")</h3>\n<p class=\"sub\">Lower edge in mean "
+      "polygon masses, upper edge in units of the cut-off mass m<sub>ξ</sub> = ⟨M<sub>3</sub>/M<sub>2</sub>⟩ = " +
+      fmt_num(num(ctx.a, "tau_cutoff_mass"), 3, Style::html) +
+      " g at the grid point of F(m; η<sub>c</sub>).</p>\n<table>\n" +
+      row({"lower (polygons)", "upper (× m<sub>ξ</sub>)", "window (g)", "τ", "bins"}, true);
+  for (const auto& w : tw) {
+    s += row({fmt_num(num(w, "lo_polygons"), 3, Style::html), fmt_num(num(w, "hi_cutoff"), 3, Style::html),
+              range_html(range_of(member(w, "window"))), fmt_pm(num(w, "tau"), num(w, "error"), Style::html),
+              fmt_num(num(w, "n"), 3, Style::html)});
+  }
+  return s + "</table>\n</div>\n";
+}
+
+std::string moment_threshold_table(const Ctx& ctx, const json& mt) {
+  std::string s =
+      "<div><h3>Moment-scatter slopes against the threshold</h3>\n<p class=\"sub\">Events with "
+      "M<sub>2</sub>/M<sub>1</sub> at least the fraction of the largest one at " +
+      ctx.largest_R_html() + ".</p>\n<table>\n" +
+      row({"fraction", "threshold (g)", "μ<sub>3</sub>/μ<sub>2</sub>", "μ<sub>5</sub>/μ<sub>2</sub>", "events"}, true);
+  for (const auto& t : mt) {
+    s += row({fmt_num(num(t, "fraction"), 3, Style::html), fmt_num(num(t, "threshold"), 3, Style::html),
+              ve_html(t, "mu3_mu2"), ve_html(t, "mu5_mu2"), fmt_num(num(t, "n"), 4, Style::html)});
+  }
+  return s + "</table>\n</div>\n";
+}
+
+}  // namespace
+
+std::string finite_size_tables(const Ctx& ctx) {
+  const json& a = ctx.a;
+  std::string s =
+      "<section id=\"finite-size\" class=\"table\">\n<h2>Finite size and the fit windows</h2>\n"
+      "<div class=\"tables\">\n";
+  if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) s += by_radius_tables(*per, a);
+  if (const json* tw = member(a, "tau_windows"); tw && tw->is_array() && !tw->empty()) s += tau_window_table(ctx, *tw);
+  if (const json* mt = member(a, "moment_thresholds"); mt && mt->is_array() && !mt->empty())
+    s += moment_threshold_table(ctx, *mt);
+  s += "</div>\n</section>\n";
+  return s;
+}
+
+// ---------------------------------------------------------------- variants
+
+std::string variants_table(const Ctx& ctx) {
+  const json* v = member(ctx.a, "variants");
+  if (!v || !v->is_array() || v->size() < 2) return {};
+  std::string s =
+      "<section id=\"variants\" class=\"table\">\n<h2>Variants</h2>\n<p class=\"sub\">One key changed at a "
+      "time from the base configuration; each variant has its own calibration of E<sub>s</sub> and its "
+      "own η axis. At " +
+      ctx.largest_R_html() + "; errors are bootstrap (η<sub>c</sub>) or standard errors.</p>\n<table>\n";
+  s += row({"variant", "events", "E<sub>s</sub> (erg)", "η<sub>0</sub>", "η<sub>c</sub> (ε<sub>R</sub>)",
+            "η<sub>c</sub> (M<sub>2</sub>/M<sub>1</sub>)", "max ⟨ε<sub>R</sub>⟩",
+            "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>", "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η = 1.5", "τ",
+            "jet share of E<sub>0</sub> at η = 1", "bending-dominated breaks", "breaks under compression", "capped"},
+           true);
+  for (const auto& r : *v) {
+    auto share = [&](const char* k) {
+      const double x = num(r, k);
+      return std::isfinite(x) ? fmt_num(100.0 * x, 3, Style::html) + " %" : std::string("—");
+    };
+    s += row({html_escape(r.value("name", std::string("?"))), fmt_num(num(r, "events"), 5, Style::html),
+              fmt_num(num(r, "E_s"), 4, Style::html), ve_html(r, "eta_0"), ve_html(r, "eta_c_epsR"),
+              ve_html(r, "eta_c_M2M1"), fmt_num(num(r, "epsR_max"), 3, Style::html), ve_html(r, "order_at_eta_c"),
+              ve_html(r, "order_at_1.5"), fit_value_html(member(r, "tau")), ve_html(r, "jet_fraction_at_1"),
+              share("bending_share"), share("compression_share"), fmt_num(num(r, "capped"), 4, Style::html)});
+  }
+  s += "</table>\n</section>\n";
+  return s;
+}
+
+}  // namespace fragsim::report_detail
