@@ -400,7 +400,6 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
   return o.events_failed > 0 ? kExitRuntime : 0;
 }
 
-}  // namespace
 
 /// Every rank leaves MPI the same way, whatever path main takes.
 struct MpiSession {
@@ -409,101 +408,99 @@ struct MpiSession {
   ~MpiSession() { mpi_finish(); }
 };
 
-int main(int argc, char** argv) {
-  MpiSession mpi(&argc, &argv);
-  CLI::App app{
-      "fragsim: impact fracture and fragmentation of brittle discs (the 2-d discrete element model of Kun and "
-      "Herrmann).\n\nStart with:\n  fragsim run examples/reference.toml --out runs/reference\n  fragsim defaults   "
-      "(every key with its default)\n"};
-  app.set_version_flag("--version", std::string("fragsim ") + std::string(code_version()));
-  app.require_subcommand(1);
-
-  auto* run = app.add_subcommand("run", "Run one collision of two discs and write its results to --out.");
-  std::string config_path, out_dir;
+/// Everything the command line sets, and the subcommands it chose.
+struct Cli {
+  std::string config_path, out_dir;          // run
   std::vector<std::string> overrides;
   bool force = false, quiet = false;
-  run->add_option("CONFIG", config_path, "configuration file (TOML); see README.md for every key")
-      ->required()
-      ->check(CLI::ExistingFile);
-  run->add_option("--set", overrides, "override a key: --set collision.v0=800 (repeatable)");
-  run->add_option("--out", out_dir, "output folder (default runs/<config name>); must not hold files")
-      ->type_name("DIR");
-  run->add_flag("--force", force, "write into an output folder that already holds files");
-  ResourceLimits limits;
-  auto add_limits = [&limits](CLI::App* cmd) {
-    cmd->add_option("--max-polygons", limits.max_polygons,
-                    "allow runs of up to N polygons (default: what fits half of this machine's memory)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--max-cpu-hours", limits.max_cpu_hours,
-                    "allow runs estimated at up to H CPU hours to their time cap (default 720)")
-        ->check(CLI::PositiveNumber);
-  };
-  add_limits(run);
-  run->add_flag("-q,--quiet", quiet, "no progress, no summary on the terminal");
-
-  auto* study = app.add_subcommand(
-      "study", "Run a damage-to-fragmentation study (STUDY.md): calibration, threshold, the grid of events.\n"
-               "Resumable: run the same command again and it continues where it stopped.");
-  std::string study_path, preset, study_out;
+  ResourceLimits limits;                     // run and study
+  std::string study_path, preset, study_out; // study
   int jobs = 0;
   bool new_study = false;
-  study->add_option("STUDY", study_path, "study file (TOML): a [study] section plus material, lattice, run");
-  study->add_option("--preset", preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 2.5 hours), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
-  study->add_option("-j,--jobs", jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
-  study->add_option("--out", study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
-      ->type_name("DIR");
-  study->add_flag("--new-study", new_study,
-                  "start a new store in DIR; an existing DIR/results.db is kept, renamed results-<time>.db");
-  study->add_flag("-q,--quiet", quiet, "no progress, no summary");
-  add_limits(study);
-
-  auto* analyze = app.add_subcommand("analyze", "Analyse a study's results store (STUDY.md sections 2-5) into CSV and JSON.");
-  std::string db_path, analyze_out;
-  analyze->add_option("DB", db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
-  analyze->add_option("--out", analyze_out, "report folder (default: report/ beside DB); data/ goes inside")
-      ->type_name("DIR");
-  analyze->add_flag("-q,--quiet", quiet, "print nothing");
+  std::string db_path, analyze_out;          // analyze and report
   double bins_per_decade = analysis::AnalysisParams{}.bins_per_decade;
-  analyze->add_option("--bins-per-decade", bins_per_decade,
-                      "bins per decade of mass of F(m) (default 5; 8-10 suit R = 20-30 cm)")
-      ->check(CLI::Range(1.0, 50.0));
-
-  auto* perc = app.add_subcommand("percolation",
-                                   "Bond percolation on L x L lattices through the study's analysis (STUDY.md 7):\n"
-                                   "the exponents it recovers next to the exact 2-d values.");
-  int perc_L = 128, perc_n = 100;
+  int perc_L = 128, perc_n = 100;            // percolation
   std::uint64_t perc_seed = 1;
-  perc->add_option("-L,--size", perc_L, "lattice side (sites)")->check(CLI::Range(8, 4096));
-  perc->add_option("-n,--realisations", perc_n, "realisations per value of p")->check(CLI::Range(2, 100000));
-  perc->add_option("--seed", perc_seed, "seed");
+  CLI::App *run = nullptr, *study = nullptr, *analyze = nullptr, *report = nullptr, *perc = nullptr,
+           *defaults = nullptr, *reference = nullptr;
+};
 
-  auto* report = app.add_subcommand("report", "Analyse a study's results store and draw its report (figures, index.html).");
-  report->add_option("DB", db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
-  report->add_option("--out", analyze_out, "report folder (default: report/ beside DB)")->type_name("DIR");
-  report->add_flag("-q,--quiet", quiet, "print nothing but errors");
-  report->add_option("--bins-per-decade", bins_per_decade, "bins per decade of mass of F(m) (default 5)")
+void add_limits(CLI::App* cmd, ResourceLimits& limits) {
+  cmd->add_option("--max-polygons", limits.max_polygons,
+                  "allow runs of up to N polygons (default: what fits half of this machine's memory)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-cpu-hours", limits.max_cpu_hours,
+                  "allow runs estimated at up to H CPU hours to their time cap (default 720)")
+      ->check(CLI::PositiveNumber);
+}
+
+void add_run_command(CLI::App& app, Cli& c) {
+  c.run = app.add_subcommand("run", "Run one collision of two discs and write its results to --out.");
+  c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); see README.md for every key")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c.run->add_option("--set", c.overrides, "override a key: --set collision.v0=800 (repeatable)");
+  c.run->add_option("--out", c.out_dir, "output folder (default runs/<config name>); must not hold files")
+      ->type_name("DIR");
+  c.run->add_flag("--force", c.force, "write into an output folder that already holds files");
+  add_limits(c.run, c.limits);
+  c.run->add_flag("-q,--quiet", c.quiet, "no progress, no summary on the terminal");
+}
+
+void add_study_command(CLI::App& app, Cli& c) {
+  c.study = app.add_subcommand(
+      "study", "Run a damage-to-fragmentation study (STUDY.md): calibration, threshold, the grid of events.\n"
+               "Resumable: run the same command again and it continues where it stopped.");
+  c.study->add_option("STUDY", c.study_path, "study file (TOML): a [study] section plus material, lattice, run");
+  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 2.5 hours), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
+  c.study->add_option("-j,--jobs", c.jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
+  c.study->add_option("--out", c.study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
+      ->type_name("DIR");
+  c.study->add_flag("--new-study", c.new_study,
+                    "start a new store in DIR; an existing DIR/results.db is kept, renamed results-<time>.db");
+  c.study->add_flag("-q,--quiet", c.quiet, "no progress, no summary");
+  add_limits(c.study, c.limits);
+}
+
+void add_analysis_commands(CLI::App& app, Cli& c) {
+  c.analyze = app.add_subcommand("analyze", "Analyse a study's results store (STUDY.md sections 2-5) into CSV and JSON.");
+  c.analyze->add_option("DB", c.db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
+  c.analyze->add_option("--out", c.analyze_out, "report folder (default: report/ beside DB); data/ goes inside")
+      ->type_name("DIR");
+  c.analyze->add_flag("-q,--quiet", c.quiet, "print nothing");
+  c.analyze->add_option("--bins-per-decade", c.bins_per_decade,
+                        "bins per decade of mass of F(m) (default 5; 8-10 suit R = 20-30 cm)")
       ->check(CLI::Range(1.0, 50.0));
 
-  auto* defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
-  auto* reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
+  c.perc = app.add_subcommand("percolation",
+                              "Bond percolation on L x L lattices through the study's analysis (STUDY.md 7):\n"
+                              "the exponents it recovers next to the exact 2-d values.");
+  c.perc->add_option("-L,--size", c.perc_L, "lattice side (sites)")->check(CLI::Range(8, 4096));
+  c.perc->add_option("-n,--realisations", c.perc_n, "realisations per value of p")->check(CLI::Range(2, 100000));
+  c.perc->add_option("--seed", c.perc_seed, "seed");
 
+  c.report = app.add_subcommand("report", "Analyse a study's results store and draw its report (figures, index.html).");
+  c.report->add_option("DB", c.db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
+  c.report->add_option("--out", c.analyze_out, "report folder (default: report/ beside DB)")->type_name("DIR");
+  c.report->add_flag("-q,--quiet", c.quiet, "print nothing but errors");
+  c.report->add_option("--bins-per-decade", c.bins_per_decade, "bins per decade of mass of F(m) (default 5)")
+      ->check(CLI::Range(1.0, 50.0));
+}
+
+/// Runs the chosen subcommand; each kind of failure has its own message and exit status.
+int dispatch(const Cli& c, int rank) {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    if (*run) return cmd_run(config_path, overrides, out_dir, force, quiet, limits);
-    if (*study) return cmd_study(study_path, preset, jobs, study_out, new_study, quiet, mpi.rank, limits);
-    if (mpi.rank > 0) return 0;  // only studies use the other ranks
-    if (*analyze) return cmd_analyze(db_path, analyze_out, quiet, false, bins_per_decade);
-    if (*report) return cmd_analyze(db_path, analyze_out, quiet, true, bins_per_decade);
-    if (*perc) return cmd_percolation(perc_L, perc_n, perc_seed);
-    if (*defaults) {
+    if (*c.run) return cmd_run(c.config_path, c.overrides, c.out_dir, c.force, c.quiet, c.limits);
+    if (*c.study) return cmd_study(c.study_path, c.preset, c.jobs, c.study_out, c.new_study, c.quiet, rank, c.limits);
+    if (rank > 0) return 0;  // only studies use the other ranks
+    if (*c.analyze) return cmd_analyze(c.db_path, c.analyze_out, c.quiet, false, c.bins_per_decade);
+    if (*c.report) return cmd_analyze(c.db_path, c.analyze_out, c.quiet, true, c.bins_per_decade);
+    if (*c.perc) return cmd_percolation(c.perc_L, c.perc_n, c.perc_seed);
+    if (*c.defaults) {
       std::cout << config_to_toml(RunConfig{});
       return 0;
     }
-    if (*reference) {
+    if (*c.reference) {
       std::cout << config_reference_markdown();
       return 0;
     }
@@ -521,4 +518,28 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MpiSession mpi(&argc, &argv);
+  CLI::App app{
+      "fragsim: impact fracture and fragmentation of brittle discs (the 2-d discrete element model of Kun and "
+      "Herrmann).\n\nStart with:\n  fragsim run examples/reference.toml --out runs/reference\n  fragsim defaults   "
+      "(every key with its default)\n"};
+  app.set_version_flag("--version", std::string("fragsim ") + std::string(code_version()));
+  app.require_subcommand(1);
+  Cli c;
+  add_run_command(app, c);
+  add_study_command(app, c);
+  add_analysis_commands(app, c);
+  c.defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
+  c.reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return dispatch(c, mpi.rank);
 }

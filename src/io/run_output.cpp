@@ -1,6 +1,7 @@
 #include "io/run_output.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -11,26 +12,29 @@
 
 namespace fragsim {
 
-nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time) {
-  using nlohmann::json;
-  json s;
-  s["code_version"] = std::string(code_version());
-  s["inputs"] = config_to_json(cfg);
-  const double M = r.M_A + r.M_B;
-  s["derived"] = {
+namespace {
+
+using nlohmann::json;
+
+json derived_json(const RunResult& r) {
+  return {
       {"polygons_A", r.polygons_A},   {"polygons_B", r.polygons_B},
       {"N_c_A", r.N_c_A},             {"N_c_B", r.N_c_B},
       {"N_c", r.N_c_A + r.N_c_B},     {"M_A_g", r.M_A},
-      {"M_B_g", r.M_B},               {"M_tot_g", M},
+      {"M_B_g", r.M_B},               {"M_tot_g", r.M_A + r.M_B},
       {"E_0_erg", r.E_0},             {"dt_s", r.dt},
       {"dt_estimate_s", r.dt_estimate}, {"wave_time_s", r.wave_time},
       {"t_quiet_s", r.t_quiet},       {"t_cap_s", r.t_cap},
       {"t_1_s", r.t_1},               {"gamma_per_s", r.gamma},
   };
-  const auto phase_json = [](const PhaseEnd& p) {
-    return json{{"time_s", p.time}, {"rule", p.rule}, {"E_R_erg", p.E_R}, {"broken", p.broken},
-                {"fragments", p.fragments}};
-  };
+}
+
+json phase_json(const PhaseEnd& p) {
+  return json{{"time_s", p.time}, {"rule", p.rule}, {"E_R_erg", p.E_R}, {"broken", p.broken},
+              {"fragments", p.fragments}};
+}
+
+json run_json(const RunResult& r, bool include_wall_time) {
   json run = {{"steps", r.steps},
               {"t_sim_s", r.t_sim},
               {"relax", r.relax},
@@ -47,45 +51,66 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
     run["wall_s"] = r.wall;
     run["polygon_steps_per_s"] = r.wall > 0 ? static_cast<double>(r.steps) * (r.polygons_A + r.polygons_B) / r.wall : 0.0;
   }
-  s["run"] = run;
+  return run;
+}
+
+json ledger_json(const RunResult& r) {
   const EnergySample& e = r.final_energy;
   const auto rel = [&](double x) { return r.E_0 > 0 ? x / r.E_0 : 0.0; };
-  s["ledger"] = {{"E_0_erg", r.E_0},
-                 {"K_erg", e.K},
-                 {"U_beams_erg", e.U_beams},
-                 {"U_contacts_erg", e.U_contacts},
-                 {"E_R_erg", e.E_R},
-                 {"E_diss_erg", e.E_diss},
-                 {"E_diss_contact_erg", e.E_diss_contact},
-                 {"E_diss_relax_erg", e.E_diss_relax},
-                 {"error_erg", e.error()},
-                 {"K_rel", rel(e.K)},
-                 {"U_beams_rel", rel(e.U_beams)},
-                 {"U_contacts_rel", rel(e.U_contacts)},
-                 {"E_R_rel", rel(e.E_R)},
-                 {"E_diss_rel", rel(e.E_diss)},
-                 {"rel_error", std::fabs(rel(e.error()))},
-                 {"max_rel_error", r.max_rel_error}};
-  s["outcome"] = {{"E_R_erg", r.E_R},
-                  {"eps_R", rel(r.E_R)},
-                  {"broken", r.broken_A + r.broken_B},
-                  {"broken_A", r.broken_A},
-                  {"broken_B", r.broken_B},
-                  {"E_R_per_break_erg", (r.broken_A + r.broken_B) > 0 ? r.E_R / (r.broken_A + r.broken_B) : 0.0},
-                  {"fragments", r.fragments.size()}};
+  return {{"E_0_erg", r.E_0},
+          {"K_erg", e.K},
+          {"U_beams_erg", e.U_beams},
+          {"U_contacts_erg", e.U_contacts},
+          {"E_R_erg", e.E_R},
+          {"E_diss_erg", e.E_diss},
+          {"E_diss_contact_erg", e.E_diss_contact},
+          {"E_diss_relax_erg", e.E_diss_relax},
+          {"error_erg", e.error()},
+          {"K_rel", rel(e.K)},
+          {"U_beams_rel", rel(e.U_beams)},
+          {"U_contacts_rel", rel(e.U_contacts)},
+          {"E_R_rel", rel(e.E_R)},
+          {"E_diss_rel", rel(e.E_diss)},
+          {"rel_error", std::fabs(rel(e.error()))},
+          {"max_rel_error", r.max_rel_error}};
+}
+
+json outcome_json(const RunResult& r) {
+  const std::uint32_t broken = r.broken_A + r.broken_B;
+  return {{"E_R_erg", r.E_R},
+          {"eps_R", r.E_0 > 0 ? r.E_R / r.E_0 : 0.0},
+          {"broken", broken},
+          {"broken_A", r.broken_A},
+          {"broken_B", r.broken_B},
+          {"E_R_per_break_erg", broken > 0 ? r.E_R / broken : 0.0},
+          {"fragments", r.fragments.size()}};
+}
+
+json fragment_json(const Fragment& f) {
+  return {{"body", f.body == 0 ? "A" : "B"},
+          {"mass_g", f.mass},
+          {"polygons", f.polygons},
+          {"vx_cm_s", f.vx},
+          {"vy_cm_s", f.vy},
+          {"cx_cm", f.cx},
+          {"cy_cm", f.cy},
+          {"kinetic_erg", f.kinetic},
+          {"spin_rad_s", f.spin},
+          {"K_rot_erg", f.K_rot}};
+}
+
+}  // namespace
+
+nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time) {
+  json s;
+  s["code_version"] = std::string(code_version());
+  s["inputs"] = config_to_json(cfg);
+  s["derived"] = derived_json(r);
+  s["run"] = run_json(r, include_wall_time);
+  s["ledger"] = ledger_json(r);
+  s["outcome"] = outcome_json(r);
   json frags = json::array();
-  for (const Fragment& f : r.fragments) {
-    frags.push_back({{"body", f.body == 0 ? "A" : "B"},
-                     {"mass_g", f.mass},
-                     {"polygons", f.polygons},
-                     {"vx_cm_s", f.vx},
-                     {"vy_cm_s", f.vy},
-                     {"cx_cm", f.cx},
-                     {"cy_cm", f.cy},
-                     {"kinetic_erg", f.kinetic},
-                     {"spin_rad_s", f.spin},
-                     {"K_rot_erg", f.K_rot}});
-  }
+  for (const Fragment& f : r.fragments) frags.push_back(fragment_json(f));
   s["fragments"] = frags;
   if (include_wall_time) {
     s["profile_s"] = {{"beams", r.profile_beams},

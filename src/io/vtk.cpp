@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 
@@ -75,14 +76,43 @@ void newline_every(std::string& out, std::size_t k, std::size_t n) {
     out += (k + 1) % kPerLine == 0 ? "\n" : " ";
 }
 
-}  // namespace
+/// One DataArray of `count` scalars, kPerLine to a line; put_value(out, k) writes element k.
+template <class PutValue>
+void scalar_array(std::string& o, const char* type, const char* name, std::size_t count, PutValue put_value) {
+  o += "        <DataArray type=\"";
+  o += type;
+  o += "\" Name=\"";
+  o += name;
+  o += "\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < count; ++k) {
+    put_value(o, k);
+    newline_every(o, k, count);
+  }
+  o += "        </DataArray>\n";
+}
 
-void write_vtp(const Snapshot& s, const std::filesystem::path& path) {
-  const char* what = "write_vtp";
-  const std::size_t n = s.vbeg.empty() ? 0 : s.vbeg.size() - 1;
-  const std::size_t np = s.vx.size();
+/// One DataArray of plane vectors (x[k], y[k]) as VTK's 3-component tuples, z = 0, one to a line.
+void vector_array(std::string& o, const char* name, const std::vector<double>& x, const std::vector<double>& y) {
+  o += "        <DataArray type=\"Float64\" Name=\"";
+  o += name;
+  o += "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    put(o, x[k]);
+    o += ' ';
+    put(o, y[k]);
+    o += " 0\n";
+  }
+  o += "        </DataArray>\n";
+}
+
+/// Polygons of a snapshot, by its vertex index (vbeg has one entry more).
+std::size_t cells(const Snapshot& s) { return s.vbeg.empty() ? 0 : s.vbeg.size() - 1; }
+
+/// Refuses a snapshot whose arrays do not describe n polygons over np vertices.
+void check_snapshot(const Snapshot& s, const std::filesystem::path& path) {
+  const std::size_t n = cells(s), np = s.vx.size();
   auto require = [&](bool ok, const std::string& why) {
-    if (!ok) fail(what, path, "inconsistent snapshot: " + why);
+    if (!ok) fail("write_vtp", path, "inconsistent snapshot: " + why);
   };
   require(s.vy.size() == np, "vx and vy differ in size");
   require(n == 0 || (s.vbeg.front() == 0 && s.vbeg.back() == np), "vbeg does not span the vertex arrays");
@@ -90,7 +120,13 @@ void write_vtp(const Snapshot& s, const std::filesystem::path& path) {
   require(s.fragment.size() == n && s.body.size() == n && s.ux.size() == n && s.uy.size() == n &&
               s.omega.size() == n,
           "fragment, body, ux, uy and omega must have one entry per polygon (" + std::to_string(n) + ")");
+}
 
+}  // namespace
+
+void write_vtp(const Snapshot& s, const std::filesystem::path& path) {
+  check_snapshot(s, path);
+  const std::size_t n = cells(s), np = s.vx.size();
   std::string o;
   o.reserve(np * 48 + n * 64 + 1024);
   o += "<?xml version=\"1.0\"?>\n";
@@ -104,65 +140,24 @@ void write_vtp(const Snapshot& s, const std::filesystem::path& path) {
   o += "    <Piece NumberOfPoints=\"" + std::to_string(np) +
        "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(n) +
        "\">\n";
-
   o += "      <Points>\n";
-  o += "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t v = 0; v < np; ++v) {
-    put(o, s.vx[v]);
-    o += ' ';
-    put(o, s.vy[v]);
-    o += " 0\n";
-  }
-  o += "        </DataArray>\n";
+  vector_array(o, "Points", s.vx, s.vy);
   o += "      </Points>\n";
-
   o += "      <Polys>\n";
-  o += "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t v = 0; v < np; ++v) {
-    put_int(o, v);
-    newline_every(o, v, np);
-  }
-  o += "        </DataArray>\n";
-  o += "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) {
-    put_int(o, s.vbeg[k + 1]);
-    newline_every(o, k, n);
-  }
-  o += "        </DataArray>\n";
+  scalar_array(o, "Int64", "connectivity", np, [](std::string& t, std::size_t v) { put_int(t, v); });
+  scalar_array(o, "Int64", "offsets", n, [&](std::string& t, std::size_t k) { put_int(t, s.vbeg[k + 1]); });
   o += "      </Polys>\n";
-
   o += "      <CellData Scalars=\"fragment\" Vectors=\"velocity\">\n";
-  o += "        <DataArray type=\"Int32\" Name=\"fragment\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) {
-    put_int(o, s.fragment[k]);
-    newline_every(o, k, n);
-  }
-  o += "        </DataArray>\n";
-  o += "        <DataArray type=\"UInt8\" Name=\"body\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) {
-    put_int(o, static_cast<unsigned>(s.body[k]));
-    newline_every(o, k, n);
-  }
-  o += "        </DataArray>\n";
-  o += "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) {
-    put(o, s.ux[k]);
-    o += ' ';
-    put(o, s.uy[k]);
-    o += " 0\n";
-  }
-  o += "        </DataArray>\n";
-  o += "        <DataArray type=\"Float64\" Name=\"omega\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) {
-    put(o, s.omega[k]);
-    newline_every(o, k, n);
-  }
-  o += "        </DataArray>\n";
+  scalar_array(o, "Int32", "fragment", n, [&](std::string& t, std::size_t k) { put_int(t, s.fragment[k]); });
+  scalar_array(o, "UInt8", "body", n,
+               [&](std::string& t, std::size_t k) { put_int(t, static_cast<unsigned>(s.body[k])); });
+  vector_array(o, "velocity", s.ux, s.uy);
+  scalar_array(o, "Float64", "omega", n, [&](std::string& t, std::size_t k) { put(t, s.omega[k]); });
   o += "      </CellData>\n";
   o += "    </Piece>\n";
   o += "  </PolyData>\n";
   o += "</VTKFile>\n";
-  write_file(what, path, o);
+  write_file("write_vtp", path, o);
 }
 
 void write_pvd(const std::vector<std::pair<double, std::string>>& entries, const std::filesystem::path& path) {
