@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -307,16 +309,9 @@ int lock_study_folder(const fs::path& dir) {
   return fd;
 }
 
-int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
-              bool new_study, bool quiet, int rank, const ResourceLimits& limits) {
-  if (study_path.empty() == preset.empty()) {
-    std::string names;
-    for (const std::string& n : study_preset_names()) names += (names.empty() ? "" : ", ") + n;
-    throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (" + names + ")");
-  }
-  const StudyDef def = preset.empty() ? load_study(study_path) : study_preset(preset);
-  // The largest events of every variant must fit the machine (the study writes no
-  // per-event files, so only memory and time are checked).
+/// Refuses a study whose largest events would not fit the machine (the study writes no
+/// per-event files, so only memory and time are checked).
+void check_study_resources(const StudyDef& def, const ResourceLimits& limits) {
   for (std::size_t v = 0; v < def.variants.size(); ++v) {
     RunConfig c = def.variant_config(static_cast<int>(v));
     c.collision.R_A = *std::max_element(def.radii.begin(), def.radii.end());
@@ -325,6 +320,72 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
     std::snprintf(what, sizeof what, "an event of the study at R = %g cm", c.collision.R_A);
     check_resources(c, limits, what);
   }
+}
+
+/// --new-study on a folder with results: keeps them beside the new store, renamed with
+/// the time, never deleted.
+void set_aside_previous_results(const fs::path& dir, const fs::path& db, bool quiet) {
+  const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+  const fs::path kept = dir / ("results-" + std::string(stamp) + ".db");
+  fs::rename(db, kept);
+  for (const char* ext : {"-wal", "-shm"}) {
+    if (fs::exists(db.string() + ext)) fs::rename(db.string() + ext, kept.string() + ext);
+  }
+  if (fs::exists(dir / "pictures")) fs::rename(dir / "pictures", dir / ("pictures-" + std::string(stamp)));
+  if (!quiet) std::fprintf(stderr, "--new-study: the previous results are kept as %s\n", kept.string().c_str());
+}
+
+void print_study_header(const StudyDef& def, const ResultsStore& store, std::size_t stored) {
+  std::fprintf(stderr, "fragsim %s: study '%s', %zu variant%s x %zu radii x %zu %s x %s%d events = %zu events; store %s holds %zu\n",
+               std::string(code_version()).c_str(), def.name.c_str(), def.variants.size(),
+               def.variants.size() == 1 ? "" : "s", def.radii.size(), def.n_values(),
+               def.in_v0() ? "speeds" : "eta values", def.n_events_at.empty() ? "" : "up to ", def.n_events,
+               def.n_grid_events(), store.path().string().c_str(), stored);
+  if (mpi_size() > 1) {
+    std::fprintf(stderr, "MPI: %d ranks, rank 0 writes the store and %d compute\n", mpi_size(), mpi_size() - 1);
+  } else if (!mpi_built()) {
+    std::fprintf(stderr, "(built without MPI: this study uses the threads of this machine only)\n");
+  }
+}
+
+/// The study's progress line: rewritten in place on a terminal, else one line every 10 s
+/// and at each new stage.
+std::function<void(const StudyProgress&)> study_progress_printer(bool quiet) {
+  struct State {
+    bool tty = false;
+    double last_line = -1e300;
+    std::string last_stage;
+  };
+  auto st = std::make_shared<State>();
+  st->tty = isatty(STDERR_FILENO) && !std::getenv("CI");
+  return [quiet, st](const StudyProgress& p) {
+    if (quiet) return;
+    const bool finished = p.done + p.failed == p.total;
+    if (!st->tty && !finished && p.wall - st->last_line < 10.0 && p.stage == st->last_stage) return;
+    st->last_line = p.wall;
+    st->last_stage = p.stage;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%-11s %zu/%zu done, %zu failed | %.1f per minute | ETA %s", p.stage.c_str(),
+                  p.done, p.total, p.failed, p.per_minute, human_seconds(p.eta_seconds).c_str());
+    if (st->tty) {
+      std::fprintf(stderr, "\r\033[K%s%s", buf, finished ? "\n" : "");
+    } else {
+      std::fprintf(stderr, "%s\n", buf);
+    }
+  };
+}
+
+int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
+              bool new_study, bool quiet, int rank, const ResourceLimits& limits) {
+  if (study_path.empty() == preset.empty()) {
+    std::string names;
+    for (const std::string& n : study_preset_names()) names += (names.empty() ? "" : ", ") + n;
+    throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (" + names + ")");
+  }
+  const StudyDef def = preset.empty() ? load_study(study_path) : study_preset(preset);
+  check_study_resources(def, limits);
   if (rank > 0) {  // an MPI worker: compute what rank 0 hands out
     mpi_serve([&def](const std::string& task) { return execute_study_task(def, task); });
     return 0;
@@ -336,56 +397,15 @@ int cmd_study(const std::string& study_path, const std::string& preset, int jobs
   if (ec) throw ConfigError("--out " + dir.string() + " cannot be created: " + ec.message());
   const fs::path db = dir / "results.db";
   [[maybe_unused]] const int lock_fd = lock_study_folder(dir);
-  if (new_study && fs::exists(db)) {
-    // A new study was asked for: keep the old results beside it, never delete them.
-    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    char stamp[32];
-    std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
-    const fs::path kept = dir / ("results-" + std::string(stamp) + ".db");
-    fs::rename(db, kept);
-    for (const char* ext : {"-wal", "-shm"}) {
-      if (fs::exists(db.string() + ext)) fs::rename(db.string() + ext, kept.string() + ext);
-    }
-    if (fs::exists(dir / "pictures")) fs::rename(dir / "pictures", dir / ("pictures-" + std::string(stamp)));
-    if (!quiet) std::fprintf(stderr, "--new-study: the previous results are kept as %s\n", kept.string().c_str());
-  }
+  if (new_study && fs::exists(db)) set_aside_previous_results(dir, db, quiet);
   ResultsStore store = ResultsStore::open(db, study_hash(def), study_to_toml(def), new_study);
   std::signal(SIGINT, on_study_interrupt);
   std::signal(SIGTERM, on_study_interrupt);
-  const std::size_t stored = store.size();
-  if (!quiet) {
-    std::fprintf(stderr, "fragsim %s: study '%s', %zu variant%s x %zu radii x %zu %s x %s%d events = %zu events; store %s holds %zu\n",
-                 std::string(code_version()).c_str(), def.name.c_str(), def.variants.size(),
-                 def.variants.size() == 1 ? "" : "s", def.radii.size(), def.n_values(),
-                 def.in_v0() ? "speeds" : "eta values", def.n_events_at.empty() ? "" : "up to ", def.n_events,
-                 def.n_grid_events(), store.path().string().c_str(), stored);
-    if (mpi_size() > 1) {
-      std::fprintf(stderr, "MPI: %d ranks, rank 0 writes the store and %d compute\n", mpi_size(), mpi_size() - 1);
-    } else if (!mpi_built()) {
-      std::fprintf(stderr, "(built without MPI: this study uses the threads of this machine only)\n");
-    }
-  }
-  const bool tty = isatty(STDERR_FILENO) && !std::getenv("CI");
-  double last_line = -1e300;
-  std::string last_stage;
+  if (!quiet) print_study_header(def, store, store.size());
   StudyOptions opt;
   opt.jobs = jobs;
   opt.pictures_dir = dir / "pictures";
-  opt.on_progress = [&](const StudyProgress& p) {
-    if (quiet) return;
-    const bool finished = p.done + p.failed == p.total;
-    if (!tty && !finished && p.wall - last_line < 10.0 && p.stage == last_stage) return;
-    last_line = p.wall;
-    last_stage = p.stage;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%-11s %zu/%zu done, %zu failed | %.1f per minute | ETA %s", p.stage.c_str(),
-                  p.done, p.total, p.failed, p.per_minute, human_seconds(p.eta_seconds).c_str());
-    if (tty) {
-      std::fprintf(stderr, "\r\033[K%s%s", buf, finished ? "\n" : "");
-    } else {
-      std::fprintf(stderr, "%s\n", buf);
-    }
-  };
+  opt.on_progress = study_progress_printer(quiet);
   const StudyOutcome o = run_study(def, store, opt);
   if (!quiet) {
     std::printf("E_s (calibration) = %.4e erg; events run %zu, already stored %zu, failed %zu\n", o.E_s_calibration,

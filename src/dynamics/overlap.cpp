@@ -161,6 +161,10 @@ inline double twice_area(const double* x, const double* y, int n, double rx, dou
 
 }  // namespace
 
+// Kept in one piece (about 200 lines, four numbered steps): this is the engine's hottest
+// function, called for every candidate pair of every step, and its steps share the stack
+// buffers and the clip state (which buffer holds the current polygon, the edge tags, the
+// SAT's side table); split into functions they would pass all of it by pointer.
 bool convex_overlap(const double* xi, const double* yi, int ni, double cix, double ciy,
                     const double* xj, const double* yj, int nj, double cjx, double cjy,
                     Overlap& out) {

@@ -32,13 +32,89 @@ inline void add_pair(double* fx, double* fy, double* tq, std::uint32_t i, std::u
   tq[j] += tq_j;
 }
 
+/// What the set-up collects while it adds the bodies: per polygon, the stiffness of the
+/// time-step estimate; the tessellation neighbours with their shared edge w (for l_ij);
+/// and the sum and count of the shared edges (for l_0).
+struct SetupScratch {
+  std::vector<double> k_lin, k_rot;
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> nbrs;
+  double w_sum = 0.0;
+  std::size_t w_count = 0;
+};
+
+/// Appends the polygons of one placed body (index bi) to P; returns the body's mass.
+double add_polygons(Polygons& P, const BodyPlacement& body, std::size_t bi, const MaterialDef& mat) {
+  const BodyGeometry& g = *body.geometry;
+  const Vec2 off = body.offset, vel = body.velocity;
+  double body_mass = 0.0;
+  for (const Cell& c : g.cells) {
+    const double m = mat.rho * mat.h * c.area;
+    const double J = mat.rho * mat.h * c.inertia;
+    P.x.push_back(c.centroid.x + off.x);
+    P.y.push_back(c.centroid.y + off.y);
+    P.phi.push_back(0.0);
+    P.vx.push_back(vel.x);
+    P.vy.push_back(vel.y);
+    P.w.push_back(0.0);
+    P.fx.push_back(0.0);
+    P.fy.push_back(0.0);
+    P.tq.push_back(0.0);
+    P.m.push_back(m);
+    P.J.push_back(J);
+    P.inv_m.push_back(1.0 / m);
+    P.inv_J.push_back(1.0 / J);
+    P.area.push_back(c.area);
+    P.inv_r.push_back(1.0 / std::sqrt(c.area / std::numbers::pi));
+    P.body.push_back(static_cast<std::uint8_t>(bi));
+    double rb = 0.0;
+    for (const Vec2& v : c.verts) {
+      P.lx.push_back(v.x - c.centroid.x);
+      P.ly.push_back(v.y - c.centroid.y);
+      rb = std::max(rb, norm(v - c.centroid));
+    }
+    P.r_bound.push_back(rb);
+    P.vbeg.push_back(static_cast<std::uint32_t>(P.lx.size()));
+    body_mass += m;
+  }
+  return body_mass;
+}
+
+/// Appends a beam for every shared edge of one body, whose first polygon is `base`, and
+/// numbers them from beam_id on.
+void add_beams(Beams& beams, const Polygons& P, const BodyGeometry& g, std::uint32_t base, std::uint32_t& beam_id,
+               const MaterialDef& mat, SetupScratch& acc) {
+  const double G_b = mat.shear_modulus();
+  for (const CellEdge& e : g.edges) {
+    const std::uint32_t i = base + e.i, j = base + e.j;
+    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+    const double L0 = std::sqrt(dx * dx + dy * dy);
+    BeamConst bc = beam_constants(L0, e.w, mat.h, mat.Y_b, G_b, mat.euler_bernoulli);
+    beams.id.push_back(beam_id++);
+    beams.i.push_back(i);
+    beams.j.push_back(j);
+    beams.L0.push_back(L0);
+    beams.alpha0.push_back(std::atan2(dy, dx));
+    beams.phi_i0.push_back(0.0);
+    beams.phi_j0.push_back(0.0);
+    beams.k_a.push_back(bc.k_a);
+    beams.k_s.push_back(bc.k_s);
+    beams.k_q.push_back(bc.k_q);
+    acc.nbrs[i].emplace_back(j, e.w);
+    acc.nbrs[j].emplace_back(i, e.w);
+    acc.w_sum += e.w;
+    ++acc.w_count;
+    const double k_rot_beam = 0.5 * (bc.k_s + bc.k_q);  // dM_i/dtheta_i
+    acc.k_lin[i] += bc.k_a;
+    acc.k_lin[j] += bc.k_a;
+    acc.k_rot[i] += k_rot_beam;
+    acc.k_rot[j] += k_rot_beam;
+  }
+}
+
 }  // namespace
 
 World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
-  const double h = mat.h;
-  const double Y_b = mat.Y_b;
-  const double G_b = mat.shear_modulus();
-  contact.yh = mat.polygon_modulus() * h;
+  contact.yh = mat.polygon_modulus() * mat.h;
   contact.gamma_n = mat.gamma_n;
   contact.mu = mat.mu;
   contact.v_slip = mat.v_slip;
@@ -54,74 +130,15 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   }
   P.vbeg.reserve(n + 1);
   P.vbeg.push_back(0);
-
-  // Stiffness per polygon for the time-step estimate: beams plus contact stiffness of edges.
-  std::vector<double> k_lin(n, 0.0), k_rot(n, 0.0);
-
-  // Tessellation neighbours (pairs that share an edge with w >= w_min), for l_ij.
-  std::vector<std::vector<std::pair<std::uint32_t, double>>> nbrs(n);
-  double w_sum = 0.0;
-  std::size_t w_count = 0;
-  std::uint32_t base = 0;
-  std::uint32_t beam_id = 0;
+  SetupScratch acc;
+  acc.k_lin.assign(n, 0.0);
+  acc.k_rot.assign(n, 0.0);
+  acc.nbrs.resize(n);
+  std::uint32_t base = 0, beam_id = 0;
   for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
     const BodyGeometry& g = *bodies[bi].geometry;
-    const Vec2 off = bodies[bi].offset, vel = bodies[bi].velocity;
-    double body_mass = 0.0;
-    for (const Cell& c : g.cells) {
-      const double m = mat.rho * h * c.area;
-      const double J = mat.rho * h * c.inertia;
-      P.x.push_back(c.centroid.x + off.x);
-      P.y.push_back(c.centroid.y + off.y);
-      P.phi.push_back(0.0);
-      P.vx.push_back(vel.x);
-      P.vy.push_back(vel.y);
-      P.w.push_back(0.0);
-      P.fx.push_back(0.0);
-      P.fy.push_back(0.0);
-      P.tq.push_back(0.0);
-      P.m.push_back(m);
-      P.J.push_back(J);
-      P.inv_m.push_back(1.0 / m);
-      P.inv_J.push_back(1.0 / J);
-      P.area.push_back(c.area);
-      P.inv_r.push_back(1.0 / std::sqrt(c.area / std::numbers::pi));
-      P.body.push_back(static_cast<std::uint8_t>(bi));
-      double rb = 0.0;
-      for (const Vec2& v : c.verts) {
-        P.lx.push_back(v.x - c.centroid.x);
-        P.ly.push_back(v.y - c.centroid.y);
-        rb = std::max(rb, norm(v - c.centroid));
-      }
-      P.r_bound.push_back(rb);
-      P.vbeg.push_back(static_cast<std::uint32_t>(P.lx.size()));
-      body_mass += m;
-    }
-    for (const CellEdge& e : g.edges) {
-      const std::uint32_t i = base + e.i, j = base + e.j;
-      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-      const double L0 = std::sqrt(dx * dx + dy * dy);
-      BeamConst bc = beam_constants(L0, e.w, h, Y_b, G_b, mat.euler_bernoulli);
-      beams.id.push_back(beam_id++);
-      beams.i.push_back(i);
-      beams.j.push_back(j);
-      beams.L0.push_back(L0);
-      beams.alpha0.push_back(std::atan2(dy, dx));
-      beams.phi_i0.push_back(0.0);
-      beams.phi_j0.push_back(0.0);
-      beams.k_a.push_back(bc.k_a);
-      beams.k_s.push_back(bc.k_s);
-      beams.k_q.push_back(bc.k_q);
-      nbrs[i].emplace_back(j, e.w);
-      nbrs[j].emplace_back(i, e.w);
-      w_sum += e.w;
-      ++w_count;
-      const double k_rot_beam = 0.5 * (bc.k_s + bc.k_q);  // dM_i/dtheta_i
-      k_lin[i] += bc.k_a;
-      k_lin[j] += bc.k_a;
-      k_rot[i] += k_rot_beam;
-      k_rot[j] += k_rot_beam;
-    }
+    const double body_mass = add_polygons(P, bodies[bi], bi, mat);
+    add_beams(beams, P, g, base, beam_id, mat, acc);
     polys_per_body.push_back(static_cast<std::uint32_t>(g.cells.size()));
     beams_per_body.push_back(static_cast<std::uint32_t>(g.edges.size()));
     mass_per_body.push_back(body_mass);
@@ -130,7 +147,16 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   n_beams_initial = beam_id;
   // l_0, the mean shared-edge length, is l_ij of every pair that is not a neighbour; a
   // neighbour pair uses its own edge length w, floored at l_0 / 4 (MODEL.md section 4).
-  contact.l_0 = w_count > 0 ? w_sum / static_cast<double>(w_count) : 1.0;
+  contact.l_0 = acc.w_count > 0 ? acc.w_sum / static_cast<double>(acc.w_count) : 1.0;
+  build_neighbour_table(acc.nbrs);
+  P.wx.assign(P.lx.size(), 0.0);
+  P.wy.assign(P.ly.size(), 0.0);
+  const double r_max = estimate_time_step(acc.k_lin, acc.k_rot);
+  init_near_list(r_max);
+  update_vertices();
+}
+
+void World::build_neighbour_table(std::vector<std::vector<std::pair<std::uint32_t, double>>>& nbrs) {
   nb_beg_.assign(1, 0);
   for (auto& v : nbrs) {
     std::sort(v.begin(), v.end());
@@ -140,14 +166,15 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
     }
     nb_beg_.push_back(static_cast<std::uint32_t>(nb_j_.size()));
   }
-  P.wx.assign(P.lx.size(), 0.0);
-  P.wy.assign(P.ly.size(), 0.0);
+}
 
+double World::estimate_time_step(std::vector<double>& k_lin, std::vector<double>& k_rot) {
   // Contact stiffness of every edge: Y_p h w / L_c, taking the polygon against an equal one
   // (1/L_c = 1/r_i); its rotational part is that of a spring spread along the edge, k w^2 / 12.
+  const Polygons& P = poly;
   double r_max = 0.0;
   dt_estimate_ = INFINITY;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < P.size(); ++k) {
     const std::uint32_t b0 = P.vbeg[k], b1 = P.vbeg[k + 1];
     for (std::uint32_t v = b0; v < b1; ++v) {
       const std::uint32_t u = (v + 1 < b1) ? v + 1 : b0;
@@ -160,6 +187,12 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
     dt_estimate_ = std::min(dt_estimate_, std::sqrt(P.J[k] / k_rot[k]));
     r_max = std::max(r_max, P.r_bound[k]);
   }
+  return r_max;
+}
+
+void World::init_near_list(double r_max) {
+  const Polygons& P = poly;
+  const std::size_t n = P.size();
   // Skin of the near-pair list: a tenth of the mean polygon size. Larger means fewer
   // rebuilds but more pairs to scan each step.
   double mean_area = 0.0;
@@ -176,7 +209,6 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   released_.reserve(beams.size());
   contacts.reserve(8 * n);
   breaks.reserve(beams.size());
-  update_vertices();
 }
 
 void World::update_vertices() {

@@ -132,6 +132,10 @@ class World {
   std::uint64_t near_list_builds = 0;  ///< how often the near-pair list was rebuilt
 
  private:
+  // Set-up steps of the constructor.
+  void build_neighbour_table(std::vector<std::vector<std::pair<std::uint32_t, double>>>& nbrs);
+  double estimate_time_step(std::vector<double>& k_lin, std::vector<double>& k_rot);  // returns the largest r_bound
+  void init_near_list(double r_max);
   void apply_breaks();
   void compute_forces_keep_released();  // forces of the state, breaking beams' included
   void drop_released_forces();          // removes the forces of the beams that broke

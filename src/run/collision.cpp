@@ -141,12 +141,10 @@ void Collision::set_speed(double v0) {
   E_0_ = world_->kinetic_energy();
 }
 
-RunResult Collision::run(const RunHooks& hooks) {
-  using Clock = std::chrono::steady_clock;
-  const auto wall0 = Clock::now();
-  World& w = *world_;
-  const RunDef& rd = cfg_.run;
-  const bool damped = rd.relax != "none";
+namespace {
+
+/// The derived quantities of a run's result, known before it starts.
+RunResult result_before_run(const World& w, const Collision& c, bool damped) {
   RunResult r;
   r.polygons_A = w.polys_per_body[0];
   r.polygons_B = w.polys_per_body[1];
@@ -154,15 +152,78 @@ RunResult Collision::run(const RunHooks& hooks) {
   r.N_c_B = w.beams_per_body[1];
   r.M_A = w.mass_per_body[0];
   r.M_B = w.mass_per_body[1];
-  r.E_0 = E_0_;
+  r.E_0 = c.E_0();
   r.dt = w.dt;
   r.dt_estimate = w.dt_estimate();
-  r.wave_time = wave_time_;
-  r.t_quiet = t_quiet_;
-  r.t_cap = t_cap_;
+  r.wave_time = c.wave_time();
+  r.t_quiet = c.t_quiet();
+  r.t_cap = c.t_cap();
   r.relax = damped ? "damped" : "none";
-  r.t_1 = t_1_;
-  r.gamma = gamma_;
+  r.t_1 = c.t_1();
+  r.gamma = c.gamma();
+  return r;
+}
+
+/// Throws SimulationError, with what to change, when a ledger sample shows a blow-up:
+/// a term that is not a number, or terms adding up to more than E_0 by more than the tolerance.
+void check_blow_up(const EnergySample& l, const World& w, const RunDef& rd, double E_0) {
+  const double excess = E_0 > 0 ? (l.total() - E_0) / E_0 : 0.0;
+  if (std::isfinite(l.K) && std::isfinite(l.total()) && excess <= rd.ledger_tol) return;
+  std::ostringstream m;
+  m.precision(4);
+  m << "the simulation blew up at t = " << w.time << " s (step " << w.steps << "): ";
+  if (!std::isfinite(l.K)) {
+    m << "the kinetic energy is not a number";
+  } else {
+    m << "the energy has grown by " << 100.0 * excess << "% of E_0, past run.ledger_tol = " << rd.ledger_tol;
+  }
+  m << ". The time step dt = " << w.dt << " s is probably too large for this state: reduce run.c_dt (now "
+    << rd.c_dt << "), e.g. --set run.c_dt=" << rd.c_dt / 2.0 << (rd.dt > 0 ? ", or remove run.dt" : "") << ".";
+  throw SimulationError(m.str());
+}
+
+/// The outcome of a finished run: counts, breaks, fragments and the stage profile.
+void finish_result(RunResult& r, const World& w) {
+  r.relaxed = r.end.rule == "relaxed" || r.end.rule == "quiet";
+  r.contained_contacts = w.contained_contacts;
+  r.steps = w.steps;
+  r.t_sim = w.time;
+  r.E_R = w.E_R;
+  r.final_energy = r.energy.back();
+  for (const BreakRecord& b : w.breaks) (b.body == 0 ? r.broken_A : r.broken_B) += 1;
+  r.breaks = w.breaks;
+  r.fragments = find_fragments(w).fragments;
+  r.profile_beams = w.profile.beams;
+  r.profile_contacts = w.profile.contacts;
+  r.profile_broad = w.profile.broad_phase;
+  r.profile_integrate = w.profile.integrate;
+}
+
+Progress progress_of(const World& w, int phase, double t_cap, double earliest_end, double wall) {
+  Progress p;
+  p.time = w.time;
+  p.t_cap = t_cap;
+  p.earliest_end = earliest_end;
+  p.steps = w.steps;
+  p.broken = static_cast<std::uint32_t>(w.breaks.size());
+  p.phase = phase;
+  p.wall = wall;
+  p.steps_per_second = static_cast<double>(w.steps) / std::max(p.wall, 1e-9);
+  return p;
+}
+
+}  // namespace
+
+// The run loop is kept in one piece (about 100 lines): the end-of-run rule of MODEL.md
+// section 7 (first contact, quiet, t_1, relaxed, the cap) reads as one sequence over
+// the same few counters, and splitting it would pass them all around.
+RunResult Collision::run(const RunHooks& hooks) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall0 = Clock::now();
+  World& w = *world_;
+  const RunDef& rd = cfg_.run;
+  const bool damped = rd.relax != "none";
+  RunResult r = result_before_run(w, *this, damped);
 
   const auto sample_every = static_cast<std::uint64_t>(
       rd.sample_every > 0 ? rd.sample_every : std::max(1.0, std::round(wave_time_ / 50.0 / w.dt)));
@@ -198,21 +259,7 @@ RunResult Collision::run(const RunHooks& hooks) {
     r.energy.push_back(l);
     const double rel = l.rel_error();
     r.max_rel_error = std::max(r.max_rel_error, rel);
-    // Runaway energy: the terms add up to more than E_0 by more than the tolerance.
-    const double excess = E_0_ > 0 ? (l.total() - E_0_) / E_0_ : 0.0;
-    if (!std::isfinite(l.K) || !std::isfinite(l.total()) || excess > rd.ledger_tol) {
-      std::ostringstream m;
-      m.precision(4);
-      m << "the simulation blew up at t = " << w.time << " s (step " << w.steps << "): ";
-      if (!std::isfinite(l.K)) {
-        m << "the kinetic energy is not a number";
-      } else {
-        m << "the energy has grown by " << 100.0 * excess << "% of E_0, past run.ledger_tol = " << rd.ledger_tol;
-      }
-      m << ". The time step dt = " << w.dt << " s is probably too large for this state: reduce run.c_dt (now "
-        << rd.c_dt << "), e.g. --set run.c_dt=" << rd.c_dt / 2.0 << (rd.dt > 0 ? ", or remove run.dt" : "") << ".";
-      throw SimulationError(m.str());
-    }
+    check_blow_up(l, w, rd, E_0_);
   };
   record();
   if (hooks.on_snapshot && snapshot_interval > 0.0) {
@@ -261,33 +308,14 @@ RunResult Collision::run(const RunHooks& hooks) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_progress).count() >= 0.5) {
         last_progress = now;
-        Progress p;
-        p.time = w.time;
-        p.t_cap = t_cap_;
-        p.earliest_end = std::max(last_break, std::max(r.first_contact, 0.0)) + t_quiet_;
-        p.steps = w.steps;
-        p.broken = static_cast<std::uint32_t>(w.breaks.size());
-        p.phase = phase;
-        p.wall = std::chrono::duration<double>(now - wall0).count();
-        p.steps_per_second = static_cast<double>(w.steps) / std::max(p.wall, 1e-9);
-        hooks.on_progress(p);
+        const double wall = std::chrono::duration<double>(now - wall0).count();
+        hooks.on_progress(progress_of(w, phase, t_cap_, std::max(last_break, std::max(r.first_contact, 0.0)) + t_quiet_,
+                                      wall));
       }
     }
   }
   if (w.steps % sample_every != 0) record();
-  r.relaxed = r.end.rule == "relaxed" || r.end.rule == "quiet";
-  r.contained_contacts = w.contained_contacts;
-  r.steps = w.steps;
-  r.t_sim = w.time;
-  r.E_R = w.E_R;
-  r.final_energy = r.energy.back();
-  for (const BreakRecord& b : w.breaks) (b.body == 0 ? r.broken_A : r.broken_B) += 1;
-  r.breaks = w.breaks;
-  r.fragments = find_fragments(w).fragments;
-  r.profile_beams = w.profile.beams;
-  r.profile_contacts = w.profile.contacts;
-  r.profile_broad = w.profile.broad_phase;
-  r.profile_integrate = w.profile.integrate;
+  finish_result(r, w);
   if (hooks.on_final) hooks.on_final(take_snapshot(w));
   r.wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   return r;
