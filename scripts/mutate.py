@@ -51,10 +51,10 @@ class Mutant:
 MUTANTS: list[Mutant] = [
     # --- polygons and beams (MODEL.md sections 1 and 2) ---
     Mutant("mass-h", "src/dynamics/world.cpp",
-           "const double m = mat.rho * h * c.area;", "const double m = mat.rho * c.area;",
+           "const double m = mat.rho * mat.h * c.area;", "const double m = mat.rho * c.area;",
            "polygon mass without the thickness h", "*Beam*:*Scene*:*NonUnit*:*Mass*"),
     Mutant("inertia-rho", "src/dynamics/world.cpp",
-           "const double J = mat.rho * h * c.inertia;", "const double J = h * c.inertia;",
+           "const double J = mat.rho * mat.h * c.inertia;", "const double J = mat.h * c.inertia;",
            "moment of inertia without the density rho", "*NonUnit*:*Inertia*:*Conservation*"),
     Mutant("polygon-inertia-centroid", "src/geometry/polygon.cpp",
            "m.inertia = (sxx + syy) / 12.0 - m.area * dot(c_local, c_local);",
@@ -199,8 +199,8 @@ MUTANTS: list[Mutant] = [
            "slope error of a line fit with n instead of n - 2 degrees of freedom", "AnalysisFit.*"),
     # --- the study (STUDY.md section 1) ---
     Mutant("calibration-phase1-ER", "src/study/runner.cpp",
-           "      ER += e.E_R;\n      NB += e.broken;",
-           "      ER += e.phase1_E_R;\n      NB += e.broken;",
+           "    ER += e.E_R;\n    NB += e.broken;",
+           "    ER += e.phase1_E_R;\n    NB += e.broken;",
            "the calibration takes E_R of phase 1 only", "Calibration.*:Study.Calib*"),
     Mutant("speed-no-2", "src/study/runner.cpp",
            "return eta * std::sqrt(2.0 * static_cast<double>(N_c) * E_s / M);",

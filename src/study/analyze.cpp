@@ -205,12 +205,17 @@ VariantAnalysis analyse_variant(std::vector<EventRecord> grid, double E_s_cal, c
   return v;
 }
 
-/// Energy per broken beam over the events of a grid point: sum E_R / sum N_broken.
-double energy_per_break(const std::vector<const EventRecord*>& evs) {
+const EventRecord& as_record(const EventRecord& e) { return e; }
+const EventRecord& as_record(const EventRecord* e) { return *e; }
+
+/// Energy per broken beam over some events (records or pointers to them): sum E_R / sum N_broken.
+template <class Events>
+double energy_per_break(const Events& evs) {
   double ER = 0.0, NB = 0.0;
-  for (const EventRecord* e : evs) {
-    ER += e->E_R;
-    NB += e->broken;
+  for (const auto& x : evs) {
+    const EventRecord& e = as_record(x);
+    ER += e.E_R;
+    NB += e.broken;
   }
   return NB > 0.0 ? ER / NB : NAN;
 }
@@ -300,182 +305,202 @@ void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, 
   fr_file.commit();
 }
 
-}  // namespace
+// ------------------------------------------------------------------ the stored events
 
-json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
-  const fs::path data = report_dir / "data";
-  fs::create_directories(data);
-  const StudyDef def = parse_study(store.info().config_text, store.path().string());
-  const std::vector<EventRecord> all = store.load_all();
-  const std::size_t n_var = def.variants.size();
-  std::vector<std::vector<EventRecord>> grids(n_var);
-  double cpu = 0.0;
-  std::size_t capped_calibration = 0;
+/// The stored events sorted out for the analysis.
+struct StoredEvents {
+  std::vector<std::vector<EventRecord>> grids;  ///< the grid events of each variant, in store order
+  double cpu = 0.0;                             ///< wall time of every stored event (unit: s)
+  std::size_t capped_calibration = 0;           ///< calibration events that reached the cap
+};
+
+StoredEvents sort_stored_events(const std::vector<EventRecord>& all, std::size_t n_var) {
+  StoredEvents s;
+  s.grids.resize(n_var);
   for (const EventRecord& e : all) {
-    cpu += e.wall;
+    s.cpu += e.wall;
     if (e.key.variant < 0 || static_cast<std::size_t>(e.key.variant) >= n_var) continue;
     if (e.key.eta_index >= 0) {
-      grids[static_cast<std::size_t>(e.key.variant)].push_back(e);
+      s.grids[static_cast<std::size_t>(e.key.variant)].push_back(e);
     } else if (e.capped()) {
-      ++capped_calibration;
+      ++s.capped_calibration;
     }
   }
-  if (grids.front().empty())
-    throw std::runtime_error("the store " + store.path().string() + " holds no grid events yet: run fragsim study first");
+  return s;
+}
+
+/// Every variant analysed on the eta axis of its own calibrated E_s (NaN when none is stored).
+std::vector<VariantAnalysis> analyse_variants(ResultsStore& store, std::vector<std::vector<EventRecord>> grids,
+                                              const an::AnalysisParams& params) {
   std::vector<VariantAnalysis> var;
-  var.reserve(n_var);
-  for (std::size_t v = 0; v < n_var; ++v) {
+  var.reserve(grids.size());
+  for (std::size_t v = 0; v < grids.size(); ++v) {
     const double E_s_cal =
         std::stod(store.get_meta(calibration_meta_key(static_cast<int>(v))).value_or("nan"));
     var.push_back(analyse_variant(std::move(grids[v]), E_s_cal, params));
   }
-  const VariantAnalysis& V = var.front();  // the base configuration: every figure
-  const std::vector<EventRecord>& grid = V.grid;
-  const double E_s_cal = V.E_s_cal;
-  // The mean energy per break of all grid events pooled: a diagnostic of how E_s moves
-  // with eta, never the axis.
-  double ER = 0.0, NB = 0.0;
-  for (const EventRecord& e : grid) {
-    ER += e.E_R;
-    NB += e.broken;
+  return var;
+}
+
+// ------------------------------------------------------------------ the figures' data
+
+/// Figure 2: energies against eta, largest R.
+void write_energy_figure(const an::SeriesAnalysis& A, const ByPoint& by_point, double R_max, const fs::path& data) {
+  Csv c(data / "fig02_energy.csv", "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean");
+  for (const an::PointSummary& p : A.points) {
+    std::vector<double> er, rest, e0;
+    for (const EventRecord* e : events_at(by_point, R_max, p.index)) {
+      er.push_back(e->E_R);
+      rest.push_back(e->E_0 - e->E_R);
+      e0.push_back(e->E_0);
+    }
+    c.row(p.eta, mean_of(er), se_of(er), mean_of(rest), se_of(rest), mean_of(e0));
   }
-  const double E_s_pooled = NB > 0 ? ER / NB : NAN;
-  const double E_s = E_s_cal;
-  const std::vector<an::SeriesAnalysis>& res = V.res;
-  const an::Series& S = V.series.back();  // the largest radius
-  const an::SeriesAnalysis& A = res.back();
+}
+
+/// Figures 3 and 4: <eps_R> and the order parameter against eta, largest R.
+void write_order_figures(const an::SeriesAnalysis& A, const fs::path& data) {
+  Csv c3(data / "fig03_epsR.csv", "eta,mean,se");
+  Csv c4(data / "fig04_order.csv", "eta,mean,se");
+  for (const an::PointSummary& p : A.points) {
+    c3.row(p.eta, p.eps_R.value, p.eps_R.se);
+    c4.row(p.eta, p.order.value, p.order.se);
+  }
+}
+
+/// Figures 5, 7 and 8: <eps_R>, F(m) at eta_c and <M_2/M_1>, every R.
+void write_figures_by_R(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
+  Csv c5(data / "fig05_epsR_by_R.csv", "R,eta,mean,se");
+  Csv c8(data / "fig08_M2M1_by_R.csv", "R,eta,mean,se");
+  Csv c7(data / "fig07_F_etac_by_R.csv", "R,m,F,count");
+  for (const an::SeriesAnalysis& a : res) {
+    for (const an::PointSummary& p : a.points) {
+      c5.row(a.R, p.eta, p.eps_R.value, p.eps_R.se);
+      c8.row(a.R, p.eta, p.mean_size.value, p.mean_size.se);
+    }
+    // Empty bins are written with F = 0, so that a curve breaks there on log axes
+    // instead of bridging the gap between the small- and the large-fragment peak.
+    for (std::size_t b = 0; b < a.F_c.F.size(); ++b) {
+      if (std::isfinite(a.F_c.F[b])) c7.row(a.R, a.F_c.centre[b], a.F_c.F[b], a.F_c.count[b]);
+    }
+  }
+}
+
+/// Figure 6: F(m) at up to six eta of the largest R, spread over the grid.
+void write_F_eta_figure(const an::Series& S, const an::AnalysisParams& params, const fs::path& data) {
+  Csv c(data / "fig06_F_eta.csv", "eta,m,F,count");
+  const std::size_t n = S.points.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + 5) / 6);
+  for (std::size_t i = 0; i < n; i += stride) {
+    const an::LogHistogram h = an::log_histogram(S.pooled[i], params.bins_per_decade);
+    for (std::size_t b = 0; b < h.F.size(); ++b) c.row(S.points[i].eta, h.centre[b], h.F[b], h.count[b]);
+  }
+}
+
+/// Figure 9: moment scatter, every event of the largest R.
+void write_moment_figure(const an::Series& S, const an::SeriesAnalysis& A, const fs::path& data) {
+  Csv c(data / "fig09_moments.csv", "k,x,y,used");
+  for (int k : {3, 5}) {
+    for (const an::GridPoint& g : S.points) {
+      for (const an::EventStats& e : g.events) {
+        if (!e.mean_size || !(e.M[1] > 0.0)) continue;
+        c.row(k, *e.mean_size, e.M[static_cast<std::size_t>(k)] / e.M[1], int(*e.mean_size >= A.scatter_threshold));
+      }
+    }
+  }
+}
+
+/// Figures 10 and 11: the beta and gamma fits.
+void write_exponent_figures(const an::SeriesAnalysis& A, const an::AnalysisParams& params, const fs::path& data) {
   const double eta_c = A.eta_c;
-  const ByPoint& by_point = V.by_point;
-  const double R_max = S.R;
-  double Nc_max = 0.0, n_max = 0.0;
-  for (const EventRecord& e : grid) {
-    if (e.key.R == R_max) {
-      Nc_max += e.N_c;
-      n_max += 1.0;
+  Csv c10(data / "fig10_beta.csv", "d,y,used");
+  Csv c11(data / "fig11_gamma.csv", "d,y,used");
+  for (const an::PointSummary& p : A.points) {
+    const double d = std::fabs(p.eta - eta_c), t = d / std::fabs(eta_c);
+    if (!(d > 0.0)) continue;
+    if (p.eta < eta_c && p.order.value > 0) {
+      c10.row(d, p.order.value, int(t >= params.beta_t_min && t <= params.beta_t_max));
+    }
+    if (p.eta > eta_c && p.mean_size.value > 0) {
+      c11.row(d, p.mean_size.value, int(t >= params.gamma_t_min && t <= params.gamma_t_max));
     }
   }
-  const double E_b = E_s * Nc_max / std::max(n_max, 1.0);
+}
 
-  {  // Figure 2: energies against eta, largest R.
-    Csv c(data / "fig02_energy.csv", "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean");
-    for (const an::PointSummary& p : A.points) {
-      std::vector<double> er, rest, e0;
-      for (const EventRecord* e : events_at(by_point, R_max, p.index)) {
-        er.push_back(e->E_R);
-        rest.push_back(e->E_0 - e->E_R);
-        e0.push_back(e->E_0);
-      }
-      c.row(p.eta, mean_of(er), se_of(er), mean_of(rest), se_of(rest), mean_of(e0));
+/// Figure 14: E_s(eta), the mean energy per break at every grid point, by R.
+void write_Es_eta_figure(const VariantAnalysis& V, const fs::path& data) {
+  Csv c(data / "fig14_Es_eta.csv", "R,eta,E_per_break,mean,se,E_s_calibration");
+  for (const an::SeriesAnalysis& a : V.res) {
+    for (const an::PointSummary& p : a.points) {
+      const auto& evs = events_at(V.by_point, a.R, p.index);
+      const an::Mean m = over(evs, [](const EventRecord& e) { return e.broken > 0 ? e.E_R / e.broken : NAN; });
+      c.row(a.R, p.eta, energy_per_break(evs), m.value, m.se, V.E_s_cal);
     }
   }
-  {
-    Csv c3(data / "fig03_epsR.csv", "eta,mean,se");
-    Csv c4(data / "fig04_order.csv", "eta,mean,se");
-    for (const an::PointSummary& p : A.points) {
-      c3.row(p.eta, p.eps_R.value, p.eps_R.se);
-      c4.row(p.eta, p.order.value, p.order.se);
-    }
-  }
-  {
-    Csv c5(data / "fig05_epsR_by_R.csv", "R,eta,mean,se");
-    Csv c8(data / "fig08_M2M1_by_R.csv", "R,eta,mean,se");
-    Csv c7(data / "fig07_F_etac_by_R.csv", "R,m,F,count");
-    for (const an::SeriesAnalysis& a : res) {
-      for (const an::PointSummary& p : a.points) {
-        c5.row(a.R, p.eta, p.eps_R.value, p.eps_R.se);
-        c8.row(a.R, p.eta, p.mean_size.value, p.mean_size.se);
-      }
-      // Empty bins are written with F = 0, so that a curve breaks there on log axes
-      // instead of bridging the gap between the small- and the large-fragment peak.
-      for (std::size_t b = 0; b < a.F_c.F.size(); ++b) {
-        if (std::isfinite(a.F_c.F[b])) c7.row(a.R, a.F_c.centre[b], a.F_c.F[b], a.F_c.count[b]);
-      }
-    }
-  }
-  {  // Figure 6: F(m) at up to six eta of the largest R, spread over the grid.
-    Csv c(data / "fig06_F_eta.csv", "eta,m,F,count");
-    const std::size_t n = S.points.size();
-    const std::size_t stride = std::max<std::size_t>(1, (n + 5) / 6);
-    for (std::size_t i = 0; i < n; i += stride) {
-      const an::LogHistogram h = an::log_histogram(S.pooled[i], params.bins_per_decade);
-      for (std::size_t b = 0; b < h.F.size(); ++b) c.row(S.points[i].eta, h.centre[b], h.F[b], h.count[b]);
-    }
-  }
-  {  // Figure 9: moment scatter, every event of the largest R.
-    Csv c(data / "fig09_moments.csv", "k,x,y,used");
-    for (int k : {3, 5}) {
-      for (const an::GridPoint& g : S.points) {
-        for (const an::EventStats& e : g.events) {
-          if (!e.mean_size || !(e.M[1] > 0.0)) continue;
-          c.row(k, *e.mean_size, e.M[static_cast<std::size_t>(k)] / e.M[1], int(*e.mean_size >= A.scatter_threshold));
-        }
-      }
-    }
-  }
-  {  // Figures 10 and 11: the beta and gamma fits.
-    Csv c10(data / "fig10_beta.csv", "d,y,used");
-    Csv c11(data / "fig11_gamma.csv", "d,y,used");
-    for (const an::PointSummary& p : A.points) {
-      const double d = std::fabs(p.eta - eta_c), t = d / std::fabs(eta_c);
-      if (!(d > 0.0)) continue;
-      if (p.eta < eta_c && p.order.value > 0) {
-        c10.row(d, p.order.value, int(t >= params.beta_t_min && t <= params.beta_t_max));
-      }
-      if (p.eta > eta_c && p.mean_size.value > 0) {
-        c11.row(d, p.mean_size.value, int(t >= params.gamma_t_min && t <= params.gamma_t_max));
-      }
-    }
-  }
-  {  // Figure 14: E_s(eta), the mean energy per break at every grid point, by R.
-    Csv c(data / "fig14_Es_eta.csv", "R,eta,E_per_break,mean,se,E_s_calibration");
-    for (const an::SeriesAnalysis& a : res) {
-      for (const an::PointSummary& p : a.points) {
-        const auto& evs = events_at(by_point, a.R, p.index);
-        const an::Mean m = over(evs, [](const EventRecord& e) { return e.broken > 0 ? e.E_R / e.broken : NAN; });
-        c.row(a.R, p.eta, energy_per_break(evs), m.value, m.se, E_s_cal);
-      }
-    }
-  }
-  {  // Figure 15: where E_0 went at the end; figure 16: the jets.
-    Csv c(data / "fig15_energy_split.csv",
-          "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
-          "E_diss_se,ledger_error");
-    Csv j(data / "fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments");
-    for (const an::SeriesAnalysis& a : res) {
-      for (const an::PointSummary& p : a.points) {
-        const auto& evs = events_at(by_point, a.R, p.index);
-        auto frac = [&](auto f) { return over(evs, [&](const EventRecord& e) { return f(e) / e.E_0; }); };
-        const an::Mean er = frac([](const EventRecord& e) { return e.E_R; });
-        const an::Mean kt = frac([](const EventRecord& e) { return e.K_trans; });
-        const an::Mean kr = frac([](const EventRecord& e) { return e.K_rot; });
-        const an::Mean ki = frac([](const EventRecord& e) { return e.K_internal; });
-        const an::Mean us = frac([](const EventRecord& e) { return e.U_beams + e.U_contacts; });
-        const an::Mean ed = frac([](const EventRecord& e) { return e.E_diss; });
-        const an::Mean le = frac([](const EventRecord& e) { return e.ledger_error; });
-        c.row(a.R, p.eta, er.value, er.se, kt.value, kt.se, kr.value, kr.se, ki.value, ki.se, us.value, us.se, ed.value,
-              ed.se, le.value);
-        const an::Mean jk = frac([](const EventRecord& e) { return e.jet_K; });
-        const an::Mean jm = over(evs, [](const EventRecord& e) { return e.jet_mass / e.M_tot; });
-        const an::Mean jn = over(evs, [](const EventRecord& e) { return static_cast<double>(e.jet_fragments); });
-        j.row(a.R, p.eta, jk.value, jk.se, jm.value, jm.se, jn.value);
-      }
-    }
-  }
-  {  // How tau moves with its window, and the scatter slopes with their threshold.
-    Csv c(data / "tau_windows.csv", "R,lo_polygons,hi_cutoff,m_xi,m_lo,m_hi,tau,se,n");
-    Csv d(data / "scatter_thresholds.csv", "R,fraction,threshold,k,slope,se,n");
-    for (std::size_t r = 0; r < res.size(); ++r) {
-      const an::SeriesAnalysis& a = res[r];
-      for (const an::TauWindow& w : a.tau_scan)
-        c.row(a.R, w.lo_units, w.hi_cutoff, a.tau_cutoff_mass, w.fit.window_lo, w.fit.window_hi, w.fit.value, w.fit.se, w.fit.n());
-      for (const an::ScatterThreshold& t : a.scatter_scan) {
-        d.row(a.R, t.fraction, t.threshold, 3, t.fit3.value, t.fit3.se, t.fit3.n());
-        d.row(a.R, t.fraction, t.threshold, 5, t.fit5.value, t.fit5.se, t.fit5.n());
-      }
-    }
-  }
+}
 
-  // Damage threshold per R (meta written by the study).
+/// Figure 15: where E_0 went at the end; figure 16: the jets.
+void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_point,
+                                const fs::path& data) {
+  Csv c(data / "fig15_energy_split.csv",
+        "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
+        "E_diss_se,ledger_error");
+  Csv j(data / "fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments");
+  for (const an::SeriesAnalysis& a : res) {
+    for (const an::PointSummary& p : a.points) {
+      const auto& evs = events_at(by_point, a.R, p.index);
+      auto frac = [&](auto f) { return over(evs, [&](const EventRecord& e) { return f(e) / e.E_0; }); };
+      const an::Mean er = frac([](const EventRecord& e) { return e.E_R; });
+      const an::Mean kt = frac([](const EventRecord& e) { return e.K_trans; });
+      const an::Mean kr = frac([](const EventRecord& e) { return e.K_rot; });
+      const an::Mean ki = frac([](const EventRecord& e) { return e.K_internal; });
+      const an::Mean us = frac([](const EventRecord& e) { return e.U_beams + e.U_contacts; });
+      const an::Mean ed = frac([](const EventRecord& e) { return e.E_diss; });
+      const an::Mean le = frac([](const EventRecord& e) { return e.ledger_error; });
+      c.row(a.R, p.eta, er.value, er.se, kt.value, kt.se, kr.value, kr.se, ki.value, ki.se, us.value, us.se, ed.value,
+            ed.se, le.value);
+      const an::Mean jk = frac([](const EventRecord& e) { return e.jet_K; });
+      const an::Mean jm = over(evs, [](const EventRecord& e) { return e.jet_mass / e.M_tot; });
+      const an::Mean jn = over(evs, [](const EventRecord& e) { return static_cast<double>(e.jet_fragments); });
+      j.row(a.R, p.eta, jk.value, jk.se, jm.value, jm.se, jn.value);
+    }
+  }
+}
+
+/// How tau moves with its window, and the scatter slopes with their threshold.
+void write_window_scans(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
+  Csv c(data / "tau_windows.csv", "R,lo_polygons,hi_cutoff,m_xi,m_lo,m_hi,tau,se,n");
+  Csv d(data / "scatter_thresholds.csv", "R,fraction,threshold,k,slope,se,n");
+  for (const an::SeriesAnalysis& a : res) {
+    for (const an::TauWindow& w : a.tau_scan)
+      c.row(a.R, w.lo_units, w.hi_cutoff, a.tau_cutoff_mass, w.fit.window_lo, w.fit.window_hi, w.fit.value, w.fit.se,
+            w.fit.n());
+    for (const an::ScatterThreshold& t : a.scatter_scan) {
+      d.row(a.R, t.fraction, t.threshold, 3, t.fit3.value, t.fit3.se, t.fit3.n());
+      d.row(a.R, t.fraction, t.threshold, 5, t.fit5.value, t.fit5.se, t.fit5.n());
+    }
+  }
+}
+
+/// The data of every figure of the base variant, in data/.
+void write_figures(const VariantAnalysis& V, const an::AnalysisParams& params, const fs::path& data) {
+  const an::Series& S = V.series.back();  // the largest radius
+  const an::SeriesAnalysis& A = V.res.back();
+  write_energy_figure(A, V.by_point, S.R, data);
+  write_order_figures(A, data);
+  write_figures_by_R(V.res, data);
+  write_F_eta_figure(S, params, data);
+  write_moment_figure(S, A, data);
+  write_exponent_figures(A, params, data);
+  write_Es_eta_figure(V, data);
+  write_energy_split_figures(V.res, V.by_point, data);
+  write_window_scans(V.res, data);
+}
+
+// ------------------------------------------------------------------ analysis.json
+
+/// The damage threshold of the base configuration per R (meta written by the study), for the radii that have one.
+json thresholds_json(ResultsStore& store, const StudyDef& def, double E_s) {
   json thresholds = json::array();
   for (double R : def.radii) {
     const ThresholdAt t = threshold_at(store, def, 0, R, E_s);
@@ -488,12 +513,11 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
                           {"eta_0_error", or_null(t.eta_0_error)},
                           {"n", t.E_d.n}});
   }
+  return thresholds;
+}
 
-  double v_lo = INFINITY, v_hi = 0.0;
-  for (const EventRecord& e : grid) {
-    v_lo = std::min(v_lo, e.v0);
-    v_hi = std::max(v_hi, e.v0);
-  }
+/// The exponent relations (scaling table) from the measured tau, beta and gamma.
+json scaling_json(const an::SeriesAnalysis& A) {
   const an::ScalingTable table = an::scaling_table({A.tau.value, A.tau.se}, {A.beta.value, fit_error(A.beta)},
                                                    {A.gamma.value, fit_error(A.gamma)});
   json scaling = json::array();
@@ -508,31 +532,108 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
                        {"alpha", ve(r.alpha)},
                        {"deviation", or_null(r.deviation)}});
   }
+  return scaling;
+}
 
-  // Finite size (STUDY.md section 5): eta_c(R) by both estimators, its extrapolation, and
-  // the height and width of the <M_2/M_1> peak against R.
-  json per_R = json::array();
-  std::vector<double> invR, invR34, ec_eps, ec_eps_e, ec_size, ec_size_e, logR, log_height, log_width;
-  for (const an::SeriesAnalysis& a : res) {
-    std::vector<double> x, y;
-    for (const an::PointSummary& p : a.points) {
-      x.push_back(p.eta);
-      y.push_back(p.mean_size.value);
+/// The moment-scatter slopes mu_3/mu_2 and mu_5/mu_2 with their predictions from tau; null when not fitted.
+json moments_json(const an::SeriesAnalysis& A) {
+  json moments = json::object();
+  for (const an::MomentScatter* m : {&A.scatter3, &A.scatter5}) {
+    if (!m->fit.ok()) {
+      moments[std::to_string(m->k)] = nullptr;
+      continue;
     }
-    const double height = a.eta_c_size.fit.y_max, width = half_width(x, y);
-    const an::PointSummary& pc = a.points[a.tau_point];
-    per_R.push_back({{"R", a.R},
-                     {"eta_c_epsR", value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd)},
-                     {"eta_c_M2M1", value_error(a.eta_c_size.value, a.eta_c_size.boot_sd)},
-                     {"epsR_max", or_null(a.eta_c_eps.fit.y_max)},
-                     {"M2M1_peak_height", or_null(height)},
-                     {"M2M1_peak_width", or_null(width)},
-                     {"tau", fit_json(a.tau, -1.0, 1.0)},
-                     {"tau_eta", or_null(pc.eta)},
-                     {"order_at_eta_c", value_error(pc.order.value, pc.order.se)},
-                     {"unit_mass", or_null(V.series[&a - res.data()].unit_mass)},
-                     {"tau_cutoff_mass", or_null(a.tau_cutoff_mass)},
-                     {"scatter_threshold", or_null(a.scatter_threshold)}});
+    moments[std::to_string(m->k)] = {{"slope", m->fit.line.slope},
+                                     {"error", fit_error(m->fit)},
+                                     {"intercept", m->fit.line.intercept},
+                                     {"threshold", m->fit.window_lo},
+                                     {"n", m->fit.n()},
+                                     {"prediction", m->prediction},
+                                     {"prediction_error", m->prediction_se}};
+  }
+  return moments;
+}
+
+/// tau for every choice of window edges.
+json tau_windows_json(const an::SeriesAnalysis& A) {
+  json tau_scan = json::array();
+  for (const an::TauWindow& w : A.tau_scan) {
+    tau_scan.push_back({{"lo_polygons", w.lo_units},
+                        {"hi_cutoff", w.hi_cutoff},
+                        {"window", {or_null(w.fit.window_lo), or_null(w.fit.window_hi)}},
+                        {"tau", or_null(w.fit.value)},
+                        {"error", or_null(w.fit.se)},
+                        {"n", w.fit.n()}});
+  }
+  return tau_scan;
+}
+
+/// The moment-scatter slopes for every threshold.
+json moment_thresholds_json(const an::SeriesAnalysis& A) {
+  json scatter_scan = json::array();
+  for (const an::ScatterThreshold& t : A.scatter_scan) {
+    scatter_scan.push_back({{"fraction", t.fraction},
+                            {"threshold", or_null(t.threshold)},
+                            {"mu3_mu2", value_error(t.fit3.value, t.fit3.se)},
+                            {"mu5_mu2", value_error(t.fit5.value, t.fit5.se)},
+                            {"n", t.fit3.n()}});
+  }
+  return scatter_scan;
+}
+
+/// The critical point and the exponents of the base configuration at the largest R, into the analysis.json
+/// members "eta_c_epsR", "eta_c_M2M1", "beta", "gamma", "tau", "tau_eta", "tau_windows", "tau_cutoff_mass",
+/// "unit_mass", "moments", "moment_thresholds" and "scaling".
+void add_critical_point(const VariantAnalysis& V, json& out) {
+  const an::SeriesAnalysis& A = V.res.back();
+  const double eta_c = A.eta_c;
+  out["eta_c_epsR"] = value_error(A.eta_c_eps.value, A.eta_c_eps.boot_sd);
+  out["eta_c_M2M1"] = value_error(A.eta_c_size.value, A.eta_c_size.boot_sd);
+  out["beta"] = fit_json(A.beta, 1.0, std::fabs(eta_c));
+  out["gamma"] = fit_json(A.gamma, -1.0, std::fabs(eta_c));
+  out["tau"] = fit_json(A.tau, -1.0, 1.0);
+  out["tau_eta"] = A.points.empty() ? json(nullptr) : json(A.points[A.tau_point].eta);
+  out["tau_windows"] = tau_windows_json(A);
+  out["tau_cutoff_mass"] = or_null(A.tau_cutoff_mass);
+  out["unit_mass"] = or_null(V.series.back().unit_mass);
+  out["moments"] = moments_json(A);
+  out["moment_thresholds"] = moment_thresholds_json(A);
+  out["scaling"] = scaling_json(A);
+}
+
+/// Full width at half maximum of <M_2/M_1> against eta of one series.
+double peak_width(const an::SeriesAnalysis& a) {
+  std::vector<double> x, y;
+  for (const an::PointSummary& p : a.points) {
+    x.push_back(p.eta);
+    y.push_back(p.mean_size.value);
+  }
+  return half_width(x, y);
+}
+
+/// One R of the finite-size analysis: eta_c by both estimators, the <M_2/M_1> peak, tau and its grid point.
+json radius_json(const an::SeriesAnalysis& a, double unit_mass, double height, double width) {
+  const an::PointSummary& pc = a.points[a.tau_point];
+  return {{"R", a.R},
+          {"eta_c_epsR", value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd)},
+          {"eta_c_M2M1", value_error(a.eta_c_size.value, a.eta_c_size.boot_sd)},
+          {"epsR_max", or_null(a.eta_c_eps.fit.y_max)},
+          {"M2M1_peak_height", or_null(height)},
+          {"M2M1_peak_width", or_null(width)},
+          {"tau", fit_json(a.tau, -1.0, 1.0)},
+          {"tau_eta", or_null(pc.eta)},
+          {"order_at_eta_c", value_error(pc.order.value, pc.order.se)},
+          {"unit_mass", or_null(unit_mass)},
+          {"tau_cutoff_mass", or_null(a.tau_cutoff_mass)},
+          {"scatter_threshold", or_null(a.scatter_threshold)}};
+}
+
+/// What the finite-size fits take from every R: 1/R and R^-3/4; eta_c of each estimator where it has an error;
+/// log R and the logs of the <M_2/M_1> peak's height and width where both are positive.
+struct FiniteSizePoints {
+  std::vector<double> invR, invR34, ec_eps, ec_eps_e, ec_size, ec_size_e, logR, log_height, log_width;
+
+  void add(const an::SeriesAnalysis& a, double height, double width) {
     if (std::isfinite(a.eta_c_eps.value) && a.eta_c_eps.boot_sd > 0) {
       ec_eps.push_back(a.eta_c_eps.value);
       ec_eps_e.push_back(a.eta_c_eps.boot_sd);
@@ -549,143 +650,198 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
       log_width.push_back(std::log(width));
     }
   }
+};
+
+/// eta_c(R) of each estimator extrapolated in 1/R and in R^-3/4, for the estimators that have an eta_c with an
+/// error at every one of the `n_radii` radii (at least 3).
+json extrapolation_json(const FiniteSizePoints& f, std::size_t n_radii) {
   json extrapolation = json::object();
   auto extrapolate = [&](const std::vector<double>& y, const std::vector<double>& e, const std::string& est) {
-    if (y.size() != res.size() || y.size() < 3) return;  // every R needs an eta_c with an error
-    extrapolation[est] = {{"1/R", line_json(invR, y, e)}, {"R^-3/4", line_json(invR34, y, e)}};
+    if (y.size() != n_radii || y.size() < 3) return;  // every R needs an eta_c with an error
+    extrapolation[est] = {{"1/R", line_json(f.invR, y, e)}, {"R^-3/4", line_json(f.invR34, y, e)}};
   };
-  extrapolate(ec_eps, ec_eps_e, "epsR");
-  extrapolate(ec_size, ec_size_e, "M2M1");
+  extrapolate(f.ec_eps, f.ec_eps_e, "epsR");
+  extrapolate(f.ec_size, f.ec_size_e, "M2M1");
+  return extrapolation;
+}
+
+/// Finite size (STUDY.md section 5): eta_c(R) by both estimators, its extrapolation, and
+/// the height and width of the <M_2/M_1> peak against R, into the analysis.json members
+/// "eta_c_by_R", "eta_c_extrapolation" and "M2M1_peak_scaling".
+void add_finite_size(const VariantAnalysis& V, json& out) {
+  json per_R = json::array();
+  FiniteSizePoints f;
+  for (std::size_t r = 0; r < V.res.size(); ++r) {
+    const an::SeriesAnalysis& a = V.res[r];
+    const double height = a.eta_c_size.fit.y_max, width = peak_width(a);
+    per_R.push_back(radius_json(a, V.series[r].unit_mass, height, width));
+    f.add(a, height, width);
+  }
   json peak_scaling = nullptr;
-  if (logR.size() >= 2) {
-    peak_scaling = {{"log_height_vs_log_R", line_json(logR, log_height, {})},
-                    {"log_width_vs_log_R", line_json(logR, log_width, {})}};
+  if (f.logR.size() >= 2) {
+    peak_scaling = {{"log_height_vs_log_R", line_json(f.logR, f.log_height, {})},
+                    {"log_width_vs_log_R", line_json(f.logR, f.log_width, {})}};
   }
+  out["eta_c_by_R"] = per_R;
+  out["eta_c_extrapolation"] = extrapolation_json(f, V.res.size());
+  out["M2M1_peak_scaling"] = peak_scaling;
+}
 
-  json moments = json::object();
-  for (const an::MomentScatter* m : {&A.scatter3, &A.scatter5}) {
-    if (!m->fit.ok()) {
-      moments[std::to_string(m->k)] = nullptr;
-      continue;
-    }
-    moments[std::to_string(m->k)] = {{"slope", m->fit.line.slope},
-                                     {"error", fit_error(m->fit)},
-                                     {"intercept", m->fit.line.intercept},
-                                     {"threshold", m->fit.window_lo},
-                                     {"n", m->fit.n()},
-                                     {"prediction", m->prediction},
-                                     {"prediction_error", m->prediction_se}};
-  }
-  json tau_scan = json::array(), scatter_scan = json::array();
-  for (const an::TauWindow& w : A.tau_scan) {
-    tau_scan.push_back({{"lo_polygons", w.lo_units},
-                        {"hi_cutoff", w.hi_cutoff},
-                        {"window", {or_null(w.fit.window_lo), or_null(w.fit.window_hi)}},
-                        {"tau", or_null(w.fit.value)},
-                        {"error", or_null(w.fit.se)},
-                        {"n", w.fit.n()}});
-  }
-  for (const an::ScatterThreshold& t : A.scatter_scan) {
-    scatter_scan.push_back({{"fraction", t.fraction},
-                            {"threshold", or_null(t.threshold)},
-                            {"mu3_mu2", value_error(t.fit3.value, t.fit3.se)},
-                            {"mu5_mu2", value_error(t.fit5.value, t.fit5.se)},
-                            {"n", t.fit3.n()}});
-  }
+/// A mean at a grid point, with the grid point's eta.
+json mean_at(double eta, const an::Mean& m) {
+  return {{"eta", eta}, {"value", or_null(m.value)}, {"error", or_null(m.se)}};
+}
 
-  // The variants side by side, at the largest R (docs/STUDY.md section 9).
+/// The breaks and the capped events of a variant's events at one R.
+struct BreakCounts {
+  double broken = 0.0, bending = 0.0, compression = 0.0;
+  std::size_t capped = 0;
+};
+
+BreakCounts break_counts(const std::vector<EventRecord>& grid, double R) {
+  BreakCounts b;
+  for (const EventRecord& e : grid) {
+    if (e.key.R != R) continue;
+    b.broken += e.broken;
+    b.bending += e.breaks_bending;
+    b.compression += e.breaks_compression;
+    b.capped += e.capped() ? 1 : 0;
+  }
+  return b;
+}
+
+/// The members of a variant's row in "variants" that are measured at its largest R, and that R's <eps_R>
+/// into data/variants_epsR.csv.
+void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::size_t v, const VariantAnalysis& W,
+                              Csv& c, json& row) {
+  const an::SeriesAnalysis& a = W.res.back();
+  for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
+  const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
+  const an::PointSummary& pc = a.points[a.tau_point];
+  const an::PointSummary& p15 = a.points[nearest_point(a.points, 1.5)];
+  const an::PointSummary& p10 = a.points[nearest_point(a.points, 1.0)];
+  const an::Mean jet =
+      over(events_at(W.by_point, a.R, p10.index), [](const EventRecord& e) { return e.jet_K / e.E_0; });
+  const BreakCounts b = break_counts(W.grid, a.R);
+  row["R"] = a.R;
+  row["eta_0"] = value_error(t.eta_0, t.eta_0_error);
+  row["eta_c_epsR"] = value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd);
+  row["eta_c_M2M1"] = value_error(a.eta_c_size.value, a.eta_c_size.boot_sd);
+  row["epsR_max"] = or_null(a.eta_c_eps.fit.y_max);
+  row["order_at_eta_c"] = mean_at(pc.eta, pc.order);
+  row["order_at_1.5"] = mean_at(p15.eta, p15.order);
+  row["tau"] = fit_json(a.tau, -1.0, 1.0);
+  row["jet_fraction_at_1"] = mean_at(p10.eta, jet);
+  row["bending_share"] = or_null(b.broken > 0 ? b.bending / b.broken : NAN);
+  row["compression_share"] = or_null(b.broken > 0 ? b.compression / b.broken : NAN);
+  row["capped"] = b.capped;
+}
+
+/// The variants side by side, at the largest R (docs/STUDY.md section 9): the analysis.json member "variants"
+/// and data/variants_epsR.csv.
+json variants_json(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
+                   const fs::path& data) {
   json variants = json::array();
-  {
-    Csv c(data / "variants_epsR.csv", "variant,eta,mean,se");
-    for (std::size_t v = 0; v < var.size(); ++v) {
-      const VariantAnalysis& W = var[v];
-      json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
-      row["E_s"] = or_null(W.E_s_cal);
-      if (W.res.empty()) {
-        variants.push_back(row);
-        continue;
-      }
-      const an::SeriesAnalysis& a = W.res.back();
-      for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
-      const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
-      const an::PointSummary& pc = a.points[a.tau_point];
-      const an::PointSummary& p15 = a.points[nearest_point(a.points, 1.5)];
-      const an::PointSummary& p10 = a.points[nearest_point(a.points, 1.0)];
-      const an::Mean jet = over(events_at(W.by_point, a.R, p10.index), [](const EventRecord& e) { return e.jet_K / e.E_0; });
-      double broken = 0.0, bending = 0.0, compression = 0.0;
-      std::size_t capped = 0;
-      for (const EventRecord& e : W.grid) {
-        if (e.key.R != a.R) continue;
-        broken += e.broken;
-        bending += e.breaks_bending;
-        compression += e.breaks_compression;
-        capped += e.capped() ? 1 : 0;
-      }
-      row["R"] = a.R;
-      row["eta_0"] = value_error(t.eta_0, t.eta_0_error);
-      row["eta_c_epsR"] = value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd);
-      row["eta_c_M2M1"] = value_error(a.eta_c_size.value, a.eta_c_size.boot_sd);
-      row["epsR_max"] = or_null(a.eta_c_eps.fit.y_max);
-      row["order_at_eta_c"] = {{"eta", pc.eta}, {"value", or_null(pc.order.value)}, {"error", or_null(pc.order.se)}};
-      row["order_at_1.5"] = {{"eta", p15.eta}, {"value", or_null(p15.order.value)}, {"error", or_null(p15.order.se)}};
-      row["tau"] = fit_json(a.tau, -1.0, 1.0);
-      row["jet_fraction_at_1"] = {{"eta", p10.eta}, {"value", or_null(jet.value)}, {"error", or_null(jet.se)}};
-      row["bending_share"] = or_null(broken > 0 ? bending / broken : NAN);
-      row["compression_share"] = or_null(broken > 0 ? compression / broken : NAN);
-      row["capped"] = capped;
-      variants.push_back(row);
+  Csv c(data / "variants_epsR.csv", "variant,eta,mean,se");
+  for (std::size_t v = 0; v < var.size(); ++v) {
+    const VariantAnalysis& W = var[v];
+    json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
+    row["E_s"] = or_null(W.E_s_cal);
+    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, c, row);
+    variants.push_back(row);
+  }
+  return variants;
+}
+
+/// E_b = E_s <N_c>, the energy that breaks every beam, with <N_c> over the base configuration's events at the
+/// largest R.
+double energy_to_break_all(const VariantAnalysis& V) {
+  const double R_max = V.series.back().R;
+  double Nc_max = 0.0, n_max = 0.0;
+  for (const EventRecord& e : V.grid) {
+    if (e.key.R == R_max) {
+      Nc_max += e.N_c;
+      n_max += 1.0;
     }
   }
+  return V.E_s_cal * Nc_max / std::max(n_max, 1.0);
+}
 
+/// The smallest and the largest v0 of the grid events.
+json v0_range_json(const std::vector<EventRecord>& grid) {
+  double v_lo = INFINITY, v_hi = 0.0;
+  for (const EventRecord& e : grid) {
+    v_lo = std::min(v_lo, e.v0);
+    v_hi = std::max(v_hi, e.v0);
+  }
+  return {v_lo, v_hi};
+}
+
+/// What was analysed and the energy scale of the base configuration, into the analysis.json members "study",
+/// "code_version", "configuration", "events", "grid_events", "cpu_seconds", "radii", "material", "lattice",
+/// "E_s*", "calibration_*", "E_b" and "v0_range".
+void add_study(const StudyDef& def, const std::string& config_text, std::size_t n_events, double cpu,
+               const VariantAnalysis& V, json& out) {
+  const double E_s_cal = V.E_s_cal;
+  // The mean energy per break of all grid events pooled: a diagnostic of how E_s moves
+  // with eta, never the axis.
+  const double E_s_pooled = energy_per_break(V.grid);
   const json cfg = config_to_json(def.base);
-  json out = {
-      {"study", def.name},
-      {"code_version", std::string(code_version())},
-      {"configuration", store.info().config_text},
-      {"events", all.size()},
-      {"grid_events", grid.size()},
-      {"cpu_seconds", cpu},
-      {"radii", def.radii},
-      {"material", cfg.at("material")},
-      {"lattice", cfg.at("lattice")},
-      {"E_s_calibration", E_s_cal},
-      {"calibration_eta", def.calibration_eta},
-      {"calibration_R", def.calibration_radius()},
-      {"E_s", E_s},
-      {"E_s_pooled", or_null(E_s_pooled)},
-      {"E_s_pooled_relative_change", or_null((E_s_pooled - E_s_cal) / E_s_cal)},
-      {"E_b", E_b},
-      {"threshold", thresholds},
-      {"v0_range", {v_lo, v_hi}},
-      {"eta_c_epsR", value_error(A.eta_c_eps.value, A.eta_c_eps.boot_sd)},
-      {"eta_c_M2M1", value_error(A.eta_c_size.value, A.eta_c_size.boot_sd)},
-      {"eta_c_by_R", per_R},
-      {"eta_c_extrapolation", extrapolation},
-      {"M2M1_peak_scaling", peak_scaling},
-      {"beta", fit_json(A.beta, 1.0, std::fabs(eta_c))},
-      {"gamma", fit_json(A.gamma, -1.0, std::fabs(eta_c))},
-      {"tau", fit_json(A.tau, -1.0, 1.0)},
-      {"tau_eta", A.points.empty() ? json(nullptr) : json(A.points[A.tau_point].eta)},
-      {"tau_windows", tau_scan},
-      {"tau_cutoff_mass", or_null(A.tau_cutoff_mass)},
-      {"unit_mass", or_null(S.unit_mass)},
-      {"moments", moments},
-      {"moment_thresholds", scatter_scan},
-      {"scaling", scaling},
-      {"variants", variants},
-      {"windows",
-       {{"bins_per_decade", params.bins_per_decade},
-        {"parabola_half_window", params.parabola_half_window},
-        {"bootstrap_replicates", params.bootstrap_replicates},
-        {"beta_t (relative distance from eta_c)", {params.beta_t_min, params.beta_t_max}},
-        {"gamma_t (relative distance from eta_c)", {params.gamma_t_min, params.gamma_t_max}},
-        {"tau (from tau_lo_units polygon masses to tau_hi_cutoff times m_xi = <M3/M2>)",
-         {params.tau_lo_units, params.tau_hi_cutoff}},
-        {"scatter_fraction (of the largest M2/M1 of the series)", params.scatter_fraction},
-        {"min_fit_points", params.min_fit_points}}},
-  };
-  run_checks(res, by_point, data, out);
-  out["capped_calibration_events"] = capped_calibration;
+  out["study"] = def.name;
+  out["code_version"] = std::string(code_version());
+  out["configuration"] = config_text;
+  out["events"] = n_events;
+  out["grid_events"] = V.grid.size();
+  out["cpu_seconds"] = cpu;
+  out["radii"] = def.radii;
+  out["material"] = cfg.at("material");
+  out["lattice"] = cfg.at("lattice");
+  out["E_s_calibration"] = E_s_cal;
+  out["calibration_eta"] = def.calibration_eta;
+  out["calibration_R"] = def.calibration_radius();
+  out["E_s"] = E_s_cal;  // the calibrated E_s is the study's E_s
+  out["E_s_pooled"] = or_null(E_s_pooled);
+  out["E_s_pooled_relative_change"] = or_null((E_s_pooled - E_s_cal) / E_s_cal);
+  out["E_b"] = energy_to_break_all(V);
+  out["v0_range"] = v0_range_json(V.grid);
+}
+
+/// The analysis parameters, into the analysis.json member "windows".
+json windows_json(const an::AnalysisParams& params) {
+  return {{"bins_per_decade", params.bins_per_decade},
+          {"parabola_half_window", params.parabola_half_window},
+          {"bootstrap_replicates", params.bootstrap_replicates},
+          {"beta_t (relative distance from eta_c)", {params.beta_t_min, params.beta_t_max}},
+          {"gamma_t (relative distance from eta_c)", {params.gamma_t_min, params.gamma_t_max}},
+          {"tau (from tau_lo_units polygon masses to tau_hi_cutoff times m_xi = <M3/M2>)",
+           {params.tau_lo_units, params.tau_hi_cutoff}},
+          {"scatter_fraction (of the largest M2/M1 of the series)", params.scatter_fraction},
+          {"min_fit_points", params.min_fit_points}};
+}
+
+}  // namespace
+
+json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
+  const fs::path data = report_dir / "data";
+  fs::create_directories(data);
+  const StudyDef def = parse_study(store.info().config_text, store.path().string());
+  const std::vector<EventRecord> all = store.load_all();
+  StoredEvents stored = sort_stored_events(all, def.variants.size());
+  if (stored.grids.front().empty())
+    throw std::runtime_error("the store " + store.path().string() +
+                             " holds no grid events yet: run fragsim study first");
+  const std::vector<VariantAnalysis> var = analyse_variants(store, std::move(stored.grids), params);
+  const VariantAnalysis& V = var.front();  // the base configuration: every figure
+  write_figures(V, params, data);
+  json out = json::object();
+  out["threshold"] = thresholds_json(store, def, V.E_s_cal);
+  add_critical_point(V, out);
+  add_finite_size(V, out);
+  out["variants"] = variants_json(store, def, var, data);
+  add_study(def, store.info().config_text, all.size(), stored.cpu, V, out);
+  out["windows"] = windows_json(params);
+  run_checks(V.res, V.by_point, data, out);
+  out["capped_calibration_events"] = stored.capped_calibration;
   write_events_csv(all, def, data);
   write_file_atomically(data / "analysis.json", out.dump(2) + '\n');
   return out;

@@ -348,19 +348,14 @@ std::string execute_study_task(const StudyDef& def, const std::string& task) {
   throw std::runtime_error("unknown study task '" + kind + "'");
 }
 
-StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt) {
-  StudyOutcome out;
-  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::string hash = store.info().config_hash;
-  const double R_cal = def.calibration_radius();
-  auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
+namespace {
 
-  const int n_var = static_cast<int>(def.variants.size());
-  // 1. Calibration of E_s per variant at study.calibration_R (the largest radius unless set; STUDY.md section 1), at
-  // eta = calibration_eta of the prior E_s. The calibrated E_s then fixes the variant's
-  // eta axis for the whole study.
+/// The calibration events still to run: those of every variant whose E_s is not stored yet, at
+/// study.calibration_R and eta = calibration_eta of the prior E_s, that the store does not hold.
+std::vector<std::string> calibration_tasks(const StudyDef& def, ResultsStore& store, const std::string& hash) {
+  const double R_cal = def.calibration_radius();
   std::vector<std::string> cal_tasks;
-  for (int var = 0; var < n_var; ++var) {
+  for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
     if (store.get_meta(calibration_meta_key(var))) continue;
     const double prior = prior_E_s(def.variant_config(var));
     for (int j = 0; j < def.calibration_events; ++j) {
@@ -368,7 +363,31 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
       if (!store.has(k)) cal_tasks.push_back(event_task(k, def.calibration_eta, 0.0, prior));
     }
   }
-  run_stage("calibration", cal_tasks, jobs, def, opt, out, put_event);
+  return cal_tasks;
+}
+
+/// E_s of one variant from its stored calibration events, sum E_R / sum N_broken, stored in the meta table.
+double measure_E_s(const StudyDef& def, ResultsStore& store, const std::vector<EventRecord>& stored, int var) {
+  double ER = 0.0, NB = 0.0;
+  for (const EventRecord& e : stored) {
+    if (e.key.eta_index != -1 || e.key.variant != var) continue;
+    ER += e.E_R;
+    NB += e.broken;
+  }
+  if (NB == 0.0) {
+    throw std::runtime_error("the calibration of variant '" + def.variants[static_cast<std::size_t>(var)].name +
+                             "' broke no beam, so E_s cannot be measured: raise study.calibration_eta");
+  }
+  std::ostringstream s;
+  s.precision(17);
+  s << ER / NB;
+  store.put_meta(calibration_meta_key(var), s.str());
+  return ER / NB;
+}
+
+/// The calibrated E_s of every variant: the stored one, else measured from the calibration events.
+std::vector<double> calibrated_E_s(const StudyDef& def, ResultsStore& store) {
+  const int n_var = static_cast<int>(def.variants.size());
   std::vector<double> E_s(static_cast<std::size_t>(n_var), 0.0);
   const std::vector<EventRecord> stored = store.load_all();
   for (int var = 0; var < n_var; ++var) {
@@ -376,61 +395,46 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
       E_s[static_cast<std::size_t>(var)] = std::stod(*m);
       continue;
     }
-    double ER = 0.0, NB = 0.0;
-    for (const EventRecord& e : stored) {
-      if (e.key.eta_index != -1 || e.key.variant != var) continue;
-      ER += e.E_R;
-      NB += e.broken;
-    }
-    if (NB == 0.0) {
-      throw std::runtime_error("the calibration of variant '" + def.variants[static_cast<std::size_t>(var)].name +
-                               "' broke no beam, so E_s cannot be measured: raise study.calibration_eta");
-    }
-    E_s[static_cast<std::size_t>(var)] = ER / NB;
-    std::ostringstream s;
-    s.precision(17);
-    s << ER / NB;
-    store.put_meta(calibration_meta_key(var), s.str());
+    E_s[static_cast<std::size_t>(var)] = measure_E_s(def, store, stored, var);
   }
-  out.E_s_calibration = E_s.front();
-  out.E_s_variants = E_s;
+  return E_s;
+}
 
-  // 2. Damage threshold per variant, radius and seed: bisection on v0.
-  if (def.threshold_events > 0) {
-    std::vector<std::string> tasks;
-    for (int var = 0; var < n_var; ++var) {
-      for (double R : def.radii) {
-        for (int j = 0; j < def.threshold_events; ++j) {
-          const std::uint64_t seed = def.seed + static_cast<std::uint64_t>(j);
-          if (!store.get_meta(threshold_meta_key(R, seed, var))) {
-            tasks.push_back(nlohmann::json{{"kind", "threshold"},
-                                           {"variant", var},
-                                           {"R", R},
-                                           {"seed", seed},
-                                           {"E_s", E_s[static_cast<std::size_t>(var)]}}
-                                .dump());
-          }
+/// The damage-threshold searches of every variant, radius and seed that the store does not hold yet.
+std::vector<std::string> threshold_tasks(const StudyDef& def, ResultsStore& store, const std::vector<double>& E_s) {
+  std::vector<std::string> tasks;
+  for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
+    for (double R : def.radii) {
+      for (int j = 0; j < def.threshold_events; ++j) {
+        const std::uint64_t seed = def.seed + static_cast<std::uint64_t>(j);
+        if (!store.get_meta(threshold_meta_key(R, seed, var))) {
+          tasks.push_back(nlohmann::json{{"kind", "threshold"},
+                                         {"variant", var},
+                                         {"R", R},
+                                         {"seed", seed},
+                                         {"E_s", E_s[static_cast<std::size_t>(var)]}}
+                              .dump());
         }
       }
     }
-    run_stage("threshold", tasks, jobs, def, opt, out, [&](const std::string& r) {
-      const nlohmann::json j = nlohmann::json::parse(r);
-      store.put_meta(threshold_meta_key(j.at("R"), j.at("seed"), j.at("variant")), r);
-    });
   }
+  return tasks;
+}
 
-  // 3. The grid.
+/// The grid events that the store does not hold yet; `skipped` counts those it holds.
+std::vector<std::string> grid_tasks(const StudyDef& def, ResultsStore& store, const std::string& hash,
+                                    const std::vector<double>& E_s, std::size_t& skipped) {
   // Largest radii and values first: the longest events start early, so the last minutes
   // of a study are not one long event on one core. The order changes no result.
   std::vector<std::string> tasks;
   for (auto Rit = def.radii.rbegin(); Rit != def.radii.rend(); ++Rit) {
     const double R = *Rit;
     for (int i = static_cast<int>(def.n_values()) - 1; i >= 0; --i) {
-      for (int var = 0; var < n_var; ++var) {
+      for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
         for (int j = 0; j < def.events_at(static_cast<std::size_t>(i)); ++j) {
           const EventKey k{hash, var, R, i, def.seed + static_cast<std::uint64_t>(j)};
           if (store.has(k)) {
-            ++out.events_skipped;
+            ++skipped;
             continue;
           }
           const double x = grid_value(def, i), Es = E_s[static_cast<std::size_t>(var)];
@@ -439,6 +443,50 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
       }
     }
   }
+  return tasks;
+}
+
+/// The final-state pictures not yet in `dir` (which is created), at the radius nearest study.picture_R.
+std::vector<std::string> picture_tasks(const StudyDef& def, const std::filesystem::path& dir, double E_s) {
+  const double R_pic = picture_radius(def);
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> pics;
+  for (double eta : def.picture_eta) {
+    const auto png = picture_path(dir, R_pic, eta);
+    if (!std::filesystem::exists(png)) {
+      pics.push_back(
+          nlohmann::json{{"kind", "picture"}, {"R", R_pic}, {"eta", eta}, {"E_s", E_s}, {"png", png.string()}}.dump());
+    }
+  }
+  return pics;
+}
+
+}  // namespace
+
+StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt) {
+  StudyOutcome out;
+  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::string hash = store.info().config_hash;
+  auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
+
+  // 1. Calibration of E_s per variant at study.calibration_R (the largest radius unless set; STUDY.md section 1), at
+  // eta = calibration_eta of the prior E_s. The calibrated E_s then fixes the variant's
+  // eta axis for the whole study.
+  run_stage("calibration", calibration_tasks(def, store, hash), jobs, def, opt, out, put_event);
+  const std::vector<double> E_s = calibrated_E_s(def, store);
+  out.E_s_calibration = E_s.front();
+  out.E_s_variants = E_s;
+
+  // 2. Damage threshold per variant, radius and seed: bisection on v0.
+  if (def.threshold_events > 0) {
+    run_stage("threshold", threshold_tasks(def, store, E_s), jobs, def, opt, out, [&](const std::string& r) {
+      const nlohmann::json j = nlohmann::json::parse(r);
+      store.put_meta(threshold_meta_key(j.at("R"), j.at("seed"), j.at("variant")), r);
+    });
+  }
+
+  // 3. The grid.
+  const std::vector<std::string> tasks = grid_tasks(def, store, hash, E_s, out.events_skipped);
   run_stage("events", tasks, jobs, def, opt, out, [&](const std::string& r) {
     put_event(r);
     ++out.events_run;
@@ -447,18 +495,8 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
 
   // 4. Final-state pictures (report figure 1), here: they write files of this machine.
   if (!opt.pictures_dir.empty() && !def.picture_eta.empty()) {
-    const double R_pic = picture_radius(def);
-    std::filesystem::create_directories(opt.pictures_dir);
-    std::vector<std::string> pics;
-    for (double eta : def.picture_eta) {
-      const auto png = picture_path(opt.pictures_dir, R_pic, eta);
-      if (!std::filesystem::exists(png)) {
-        pics.push_back(
-            nlohmann::json{{"kind", "picture"}, {"R", R_pic}, {"eta", eta}, {"E_s", E_s.front()}, {"png", png.string()}}
-                .dump());
-      }
-    }
-    run_stage("pictures", pics, jobs, def, opt, out, [](const std::string&) {}, true);
+    run_stage("pictures", picture_tasks(def, opt.pictures_dir, E_s.front()), jobs, def, opt, out,
+              [](const std::string&) {}, true);
   }
   return out;
 }

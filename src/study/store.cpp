@@ -379,6 +379,222 @@ std::int64_t pragma_int(const Conn& impl, const char* pragma) {
 
 const char* const kLeftUnchanged = " The file was left unchanged.";
 
+/// The number of rows of a table.
+std::int64_t row_count(const Conn& c, const std::string& table, std::string doing) {
+  auto s = c.prepare("SELECT count(*) FROM " + table);
+  Use u(c, s, std::move(doing));
+  return u.step() ? u.i64(0) : 0;
+}
+
+// ------------------------------------------------------------------ the steps of open()
+
+/// What is on disk at the store's path, checked before SQLite touches it.
+struct OnDisk {
+  bool exists = false;     ///< something is at the path (then a regular file)
+  bool has_bytes = false;  ///< a file that is not empty (then it starts with the SQLite header)
+};
+
+/// Looks at the file before SQLite opens it: refuses a directory, a missing directory, an
+/// unreadable file and a file that is not SQLite.
+OnDisk inspect_file(const fs::path& db, const std::string& where) {
+  std::error_code ec;
+  const auto st = fs::status(db, ec);
+  const bool exists = fs::exists(st);
+  if (exists && !fs::is_regular_file(st))
+    throw StoreError(where + " is not a regular file (a directory?). Give the path of a "
+                     "results file, e.g. studies/quick/results.db.");
+  if (!exists) {
+    const fs::path dir = db.parent_path();
+    if (!dir.empty() && !fs::is_directory(dir, ec))
+      throw StoreError("cannot create " + where + ": directory " + quoted(dir) +
+                       " does not exist. Create it, or use another study folder (fragsim study --out DIR).");
+  }
+  const bool has_bytes = exists && fs::file_size(db, ec) > 0;
+  if (has_bytes) {
+    // A SQLite file starts with this 16-byte string; anything else is not ours to open
+    // (SQLite itself would only notice at the first query).
+    static constexpr char kMagic[] = "SQLite format 3";  // + its terminating NUL
+    const auto head = read_prefix(db, sizeof kMagic);
+    if (!head)
+      throw StoreError(where + " exists but cannot be read. Check its permissions, or use "
+                       "another study folder (fragsim study --out DIR).");
+    if (*head != std::string(kMagic, sizeof kMagic))
+      throw StoreError(where + " is not a SQLite database (it does not start with the SQLite "
+                       "header), so it is not a fragsim results store." + kLeftUnchanged +
+                       " Use another study folder (fragsim study --out DIR), or move that file away.");
+  }
+  return {exists, has_bytes};
+}
+
+/// Opens the connection to c.path (creating the file only when none `exists`), with extended
+/// result codes, the busy timeout and foreign keys.
+void open_connection(Conn& c, bool exists) {
+  sqlite3* raw = nullptr;
+  const int flags = SQLITE_OPEN_READWRITE | (exists ? 0 : SQLITE_OPEN_CREATE);
+  const int orc = sqlite3_open_v2(c.path.c_str(), &raw, flags, nullptr);
+  c.db.reset(raw);  // even a failed open returns a handle that must be closed
+  if (orc != SQLITE_OK) c.fail(orc, "opening");
+  sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, static_cast<int>(std::min<std::chrono::milliseconds::rep>(
+                                c.timeout.count(), std::numeric_limits<int>::max())));
+  c.exec("PRAGMA foreign_keys = ON", "enabling foreign keys");
+}
+
+/// Refuses a corrupt file (PRAGMA quick_check), reading only.
+void refuse_corrupt(const Conn& c, const std::string& where) {
+  sqlite3* raw = c.db.get();
+  std::string problems;
+  int qrc = SQLITE_OK;
+  {
+    sqlite3_stmt* s = nullptr;
+    qrc = sqlite3_prepare_v2(raw, "PRAGMA quick_check(10)", -1, &s, nullptr);
+    StmtHandle h(s);
+    while (qrc == SQLITE_OK) {
+      const int r = sqlite3_step(s);
+      if (r == SQLITE_DONE) break;
+      if (r != SQLITE_ROW) {
+        qrc = r;
+        break;
+      }
+      const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+      const std::string line = t ? t : "";
+      if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
+    }
+  }
+  const int p = qrc & 0xff;
+  if (p == SQLITE_BUSY || p == SQLITE_LOCKED) throw StoreError(c.locked_message());
+  if (qrc != SQLITE_OK && p != SQLITE_CORRUPT && p != SQLITE_NOTADB) c.fail(qrc, "checking the file");
+  if (qrc != SQLITE_OK) problems = sqlite3_errmsg(raw);
+  if (!problems.empty())
+    throw StoreError(where + " is corrupt (PRAGMA quick_check: " + problems + ")." +
+                     kLeftUnchanged +
+                     " Restore it from a backup, salvage what is readable with `sqlite3 " +
+                     c.path.string() + " .recover`, or use another study folder (fragsim study --out DIR) "
+                     "to start the study afresh.");
+}
+
+std::int64_t schema_objects(const Conn& c) { return row_count(c, "sqlite_schema", "reading the schema"); }
+
+/// An empty database (a new file, a 0-byte file, or a SQLite file without tables)
+/// holds nothing to lose: makes it a store of this study. The check is repeated
+/// under the write lock in case another process is creating the same file.
+void create_if_empty(const Conn& c, const std::string& config_hash, const std::string& config_text) {
+  if (schema_objects(c) != 0 || pragma_int(c, "user_version") != 0) return;
+  c.transaction("BEGIN IMMEDIATE", "creating the store", [&] {
+    if (schema_objects(c) != 0) return;
+    c.exec(schema_sql().c_str(), "creating the tables");
+    c.exec(("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
+           "writing the application id");
+    c.exec(("PRAGMA user_version = " + std::to_string(ResultsStore::schema_version)).c_str(),
+           "writing the schema version");
+    auto s = c.prepare(
+        "INSERT INTO study (id, config_hash, config_text, code_version, created_utc, "
+        "schema_version) VALUES (1, ?, ?, ?, ?, ?)");
+    Use u(c, s, "recording the study");
+    u.bind(1, config_hash);
+    u.bind(2, config_text);
+    u.bind(3, std::string(code_version()));
+    u.bind(4, now_utc());
+    u.bind(5, std::int64_t{ResultsStore::schema_version});
+    u.step();
+  });
+}
+
+/// Refuses a store of another schema version, naming the fragsim that wrote it when it can.
+void refuse_other_schema(const Conn& c, const std::string& where) {
+  constexpr int schema_version = ResultsStore::schema_version;
+  const auto v = pragma_int(c, "user_version");
+  if (v == schema_version) return;
+  std::string writer;
+  try {
+    auto s = c.prepare("SELECT code_version FROM study WHERE id = 1");
+    Use u(c, s, "reading the study");
+    if (u.step()) writer = " (" + u.text(0) + ")";
+  } catch (const StoreError&) {
+    // The version hint is a courtesy; the refusal below is what matters.
+  }
+  // An older store lacks columns that cannot be filled in afterwards (they need the
+  // events re-run), so there is no migration; a newer one may hold what this code drops.
+  const std::string why =
+      v < schema_version
+          ? std::string(" Its events lack fields this fragsim stores (") +
+                (v < 2 ? "schema 2 added the two-phase end of a run: end rule, phase-1 state, breaks in "
+                         "phase 2, E_diss_relax, contained contacts; "
+                       : "") +
+                "schema 3 added variants, the split of the final kinetic energy, the jets and the "
+                "breaking modes), which only re-running them can give."
+          : " It was written by a newer fragsim.";
+  throw StoreError(where + " has schema version " + std::to_string(v) + ", but this fragsim (" +
+                   std::string(code_version()) + ") reads schema version " +
+                   std::to_string(schema_version) + "." + why + kLeftUnchanged +
+                   " Use the fragsim version that wrote it" + writer +
+                   " to analyse or resume it, or use another study folder (fragsim study --out DIR) to run the study "
+                   "afresh (fragsim study --new-study keeps the old results.db beside the new one).");
+}
+
+/// The `study` row; a store without one is refused as damaged.
+StoreInfo read_study_record(const Conn& c, const std::string& where) {
+  auto s = c.prepare(
+      "SELECT config_hash, config_text, code_version, created_utc FROM study WHERE id = 1");
+  Use u(c, s, "reading the study");
+  if (!u.step())
+    throw StoreError(where + " has no study record, so it is damaged." + kLeftUnchanged +
+                     " Restore it from a backup, or use another study folder (fragsim study --out DIR).");
+  return {u.text(0), u.text(1), u.text(2), u.text(3)};
+}
+
+/// The refusal of a store that holds another study (`stored`, with `n_events` events) than
+/// the given configuration, with the configuration lines that differ.
+std::string another_study_message(const std::string& where, const StoreInfo& stored, std::int64_t n_events,
+                                  const std::string& config_hash, const std::string& config_text, bool new_study) {
+  const auto diff = line_diff(stored.config_text, config_text);
+  std::string msg = where + " holds another study: configuration hash " + stored.config_hash +
+                    " (" + count_of(n_events, "event") + ", created " + stored.created_utc +
+                    " by fragsim " + stored.code_version +
+                    "), while the given configuration has hash " + config_hash + ".\n";
+  if (diff.empty())
+    msg += "The two configuration texts are identical line by line, so the hashes differ "
+           "for another reason (e.g. another code version or preset).\n";
+  else
+    msg += "Configuration lines that differ (- stored, + given):\n" + format_diff(diff);
+  if (new_study)
+    msg += "--new-study never reuses an existing results store: use another store path (or "
+           "delete that file yourself if its results are not needed).";
+  else
+    msg += "To resume the stored study, run it with its own configuration; to run the given "
+           "configuration as a new study, run fragsim study with --new-study (it keeps the old "
+           "results.db beside the new one) or with another --out folder.";
+  msg += kLeftUnchanged;
+  return msg;
+}
+
+/// --new-study: refuses a store of this configuration that already holds events or meta entries.
+void refuse_reuse(const Conn& c, const std::string& where, std::int64_t n_events) {
+  const std::int64_t n_meta = row_count(c, "meta", "counting the stored results");
+  if (n_events > 0 || n_meta > 0)
+    throw StoreError(where + " already holds " + count_of(n_events, "event") + " and " +
+                     count_of(n_meta, "study result") + " of this configuration, and "
+                     "--new-study refuses to reuse a store so that no result is overwritten." +
+                     kLeftUnchanged +
+                     " Use another store path, drop --new-study to resume this study, or delete "
+                     "that file yourself if its results are not needed.");
+}
+
+/// WAL lets readers (a report) run beside the writer; with it, synchronous=NORMAL keeps
+/// every commit across a process crash.
+void switch_to_wal(const Conn& c, const std::string& where) {
+  {
+    auto s = c.prepare("PRAGMA journal_mode = WAL");
+    Use u(c, s, "switching to WAL");
+    const std::string mode = u.step() ? u.text(0) : "";
+    if (mode != "wal")
+      throw StoreError(where + ": the file system does not support SQLite's WAL mode (journal "
+                       "mode is '" + mode + "'); a network file system is the usual cause. "
+                       "Use a study folder on a local disk (fragsim study --out DIR).");
+  }
+  c.exec("PRAGMA synchronous = NORMAL", "setting synchronous");
+}
+
 }  // namespace
 
 // The base holds the connection, so the statements below are finalized before it closes.
@@ -386,6 +602,25 @@ struct ResultsStore::Impl : Conn {
   StoreInfo info;
   std::mutex mutex;
   StmtHandle has_stmt, insert_event, insert_fragment, put_meta_stmt, get_meta_stmt;
+
+  /// Prepares the statements that every call reuses.
+  void prepare_statements() {
+    std::string ins = "INSERT INTO events (" + event_columns() + ", n_fragments, stored_utc) VALUES (?";
+    for (std::size_t k = 1; k < 5 + std::size(kEventFields) + 2; ++k) ins += ", ?";
+    ins += ")";
+    insert_event = prepare(ins, true);
+    insert_fragment = prepare(
+        "INSERT INTO fragments (event_id, rank, body, mass, polygons, vx, vy) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?)",
+        true);
+    has_stmt = prepare(
+        "SELECT 1 FROM events WHERE config_hash = ? AND variant = ? AND R = ? AND eta_index = ? AND seed = ?", true);
+    put_meta_stmt = prepare(
+        "INSERT INTO meta (key, value, updated_utc) VALUES (?, ?, ?) "
+        "ON CONFLICT (key) DO UPDATE SET value = excluded.value, updated_utc = excluded.updated_utc",
+        true);
+    get_meta_stmt = prepare("SELECT value FROM meta WHERE key = ?", true);
+  }
 };
 
 // ------------------------------------------------------------------ open
@@ -439,212 +674,26 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
   const std::string where = "results store " + quoted(db);
 
   // What is on disk decides everything else; look before SQLite touches it.
-  std::error_code ec;
-  const auto st = fs::status(db, ec);
-  const bool exists = fs::exists(st);
-  if (exists && !fs::is_regular_file(st))
-    throw StoreError(where + " is not a regular file (a directory?). Give the path of a "
-                     "results file, e.g. studies/quick/results.db.");
-  if (!exists) {
-    const fs::path dir = db.parent_path();
-    if (!dir.empty() && !fs::is_directory(dir, ec))
-      throw StoreError("cannot create " + where + ": directory " + quoted(dir) +
-                       " does not exist. Create it, or use another study folder (fragsim study --out DIR).");
-  }
-  const bool has_bytes = exists && fs::file_size(db, ec) > 0;
-  if (has_bytes) {
-    // A SQLite file starts with this 16-byte string; anything else is not ours to open
-    // (SQLite itself would only notice at the first query).
-    static constexpr char kMagic[] = "SQLite format 3";  // + its terminating NUL
-    const auto head = read_prefix(db, sizeof kMagic);
-    if (!head)
-      throw StoreError(where + " exists but cannot be read. Check its permissions, or use "
-                       "another study folder (fragsim study --out DIR).");
-    if (*head != std::string(kMagic, sizeof kMagic))
-      throw StoreError(where + " is not a SQLite database (it does not start with the SQLite "
-                       "header), so it is not a fragsim results store." + kLeftUnchanged +
-                       " Use another study folder (fragsim study --out DIR), or move that file away.");
-  }
-
-  sqlite3* raw = nullptr;
-  const int flags = SQLITE_OPEN_READWRITE | (exists ? 0 : SQLITE_OPEN_CREATE);
-  const int orc = sqlite3_open_v2(db.c_str(), &raw, flags, nullptr);
-  I.db.reset(raw);  // even a failed open returns a handle that must be closed
-  if (orc != SQLITE_OK) I.fail(orc, "opening");
-  sqlite3_extended_result_codes(raw, 1);
-  sqlite3_busy_timeout(raw, static_cast<int>(std::min<std::chrono::milliseconds::rep>(
-                                busy_timeout.count(), std::numeric_limits<int>::max())));
-  I.exec("PRAGMA foreign_keys = ON", "enabling foreign keys");
-
-  if (has_bytes) {
-    // Only reads until the file is known to be a sound store of this study.
-    std::string problems;
-    int qrc = SQLITE_OK;
-    {
-      sqlite3_stmt* s = nullptr;
-      qrc = sqlite3_prepare_v2(raw, "PRAGMA quick_check(10)", -1, &s, nullptr);
-      StmtHandle h(s);
-      while (qrc == SQLITE_OK) {
-        const int r = sqlite3_step(s);
-        if (r == SQLITE_DONE) break;
-        if (r != SQLITE_ROW) {
-          qrc = r;
-          break;
-        }
-        const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
-        const std::string line = t ? t : "";
-        if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
-      }
-    }
-    const int p = qrc & 0xff;
-    if (p == SQLITE_BUSY || p == SQLITE_LOCKED) throw StoreError(I.locked_message());
-    if (qrc != SQLITE_OK && p != SQLITE_CORRUPT && p != SQLITE_NOTADB) I.fail(qrc, "checking the file");
-    if (qrc != SQLITE_OK) problems = sqlite3_errmsg(raw);
-    if (!problems.empty())
-      throw StoreError(where + " is corrupt (PRAGMA quick_check: " + problems + ")." +
-                       kLeftUnchanged +
-                       " Restore it from a backup, salvage what is readable with `sqlite3 " +
-                       db.string() + " .recover`, or use another study folder (fragsim study --out DIR) "
-                       "to start the study afresh.");
-  }
-
-  auto schema_objects = [&] {
-    auto s = I.prepare("SELECT count(*) FROM sqlite_schema");
-    Use u(I, s, "reading the schema");
-    return u.step() ? u.i64(0) : 0;
-  };
-  auto user_version = [&] { return pragma_int(I, "user_version"); };
-
-  // An empty database (a new file, a 0-byte file, or a SQLite file without tables)
-  // holds nothing to lose: make it a store of this study. The check is repeated
-  // under the write lock in case another process is creating the same file.
-  if (schema_objects() == 0 && user_version() == 0) {
-    I.transaction("BEGIN IMMEDIATE", "creating the store", [&] {
-      if (schema_objects() != 0) return;
-      I.exec(schema_sql().c_str(), "creating the tables");
-      I.exec(("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
-             "writing the application id");
-      I.exec(("PRAGMA user_version = " + std::to_string(schema_version)).c_str(),
-             "writing the schema version");
-      auto s = I.prepare(
-          "INSERT INTO study (id, config_hash, config_text, code_version, created_utc, "
-          "schema_version) VALUES (1, ?, ?, ?, ?, ?)");
-      Use u(I, s, "recording the study");
-      u.bind(1, config_hash);
-      u.bind(2, config_text);
-      u.bind(3, std::string(code_version()));
-      u.bind(4, now_utc());
-      u.bind(5, std::int64_t{schema_version});
-      u.step();
-    });
-  }
+  const OnDisk disk = inspect_file(db, where);
+  open_connection(I, disk.exists);
+  // Only reads until the file is known to be a sound store of this study.
+  if (disk.has_bytes) refuse_corrupt(I, where);
+  create_if_empty(I, config_hash, config_text);
 
   // A file with data: accept it only if it is a store of this schema and study.
   if (pragma_int(I, "application_id") != kApplicationId)
     throw StoreError(where + " is a SQLite database of another application, not a fragsim "
                      "results store." + kLeftUnchanged + " Use another study folder (fragsim study --out DIR).");
-  if (const auto v = user_version(); v != schema_version) {
-    std::string writer;
-    try {
-      auto s = I.prepare("SELECT code_version FROM study WHERE id = 1");
-      Use u(I, s, "reading the study");
-      if (u.step()) writer = " (" + u.text(0) + ")";
-    } catch (const StoreError&) {
-      // The version hint is a courtesy; the refusal below is what matters.
-    }
-    // An older store lacks columns that cannot be filled in afterwards (they need the
-    // events re-run), so there is no migration; a newer one may hold what this code drops.
-    const std::string why =
-        v < schema_version
-            ? std::string(" Its events lack fields this fragsim stores (") +
-                  (v < 2 ? "schema 2 added the two-phase end of a run: end rule, phase-1 state, breaks in "
-                           "phase 2, E_diss_relax, contained contacts; "
-                         : "") +
-                  "schema 3 added variants, the split of the final kinetic energy, the jets and the "
-                  "breaking modes), which only re-running them can give."
-            : " It was written by a newer fragsim.";
-    throw StoreError(where + " has schema version " + std::to_string(v) + ", but this fragsim (" +
-                     std::string(code_version()) + ") reads schema version " +
-                     std::to_string(schema_version) + "." + why + kLeftUnchanged +
-                     " Use the fragsim version that wrote it" + writer +
-                     " to analyse or resume it, or use another study folder (fragsim study --out DIR) to run the study afresh "
-                     "(fragsim study --new-study keeps the old results.db beside the new one).");
-  }
-  {
-    auto s = I.prepare(
-        "SELECT config_hash, config_text, code_version, created_utc FROM study WHERE id = 1");
-    Use u(I, s, "reading the study");
-    if (!u.step())
-      throw StoreError(where + " has no study record, so it is damaged." + kLeftUnchanged +
-                       " Restore it from a backup, or use another study folder (fragsim study --out DIR).");
-    I.info = {u.text(0), u.text(1), u.text(2), u.text(3)};
-  }
-  auto count = [&](const char* table) {
-    auto s = I.prepare(std::string("SELECT count(*) FROM ") + table);
-    Use u(I, s, "counting the stored results");
-    return u.step() ? u.i64(0) : 0;
-  };
-  const std::int64_t n_events = count("events");
-  if (I.info.config_hash != config_hash) {
-    const auto diff = line_diff(I.info.config_text, config_text);
-    std::string msg = where + " holds another study: configuration hash " + I.info.config_hash +
-                      " (" + count_of(n_events, "event") + ", created " + I.info.created_utc +
-                      " by fragsim " + I.info.code_version +
-                      "), while the given configuration has hash " + config_hash + ".\n";
-    if (diff.empty())
-      msg += "The two configuration texts are identical line by line, so the hashes differ "
-             "for another reason (e.g. another code version or preset).\n";
-    else
-      msg += "Configuration lines that differ (- stored, + given):\n" + format_diff(diff);
-    if (new_study)
-      msg += "--new-study never reuses an existing results store: use another store path (or "
-             "delete that file yourself if its results are not needed).";
-    else
-      msg += "To resume the stored study, run it with its own configuration; to run the given "
-             "configuration as a new study, run fragsim study with --new-study (it keeps the old "
-             "results.db beside the new one) or with another --out folder.";
-    msg += kLeftUnchanged;
-    throw StoreError(msg);
-  }
-  if (new_study) {
-    const std::int64_t n_meta = count("meta");
-    if (n_events > 0 || n_meta > 0)
-      throw StoreError(where + " already holds " + count_of(n_events, "event") + " and " +
-                       count_of(n_meta, "study result") + " of this configuration, and "
-                       "--new-study refuses to reuse a store so that no result is overwritten." +
-                       kLeftUnchanged +
-                       " Use another store path, drop --new-study to resume this study, or delete "
-                       "that file yourself if its results are not needed.");
-  }
+  refuse_other_schema(I, where);
+  I.info = read_study_record(I, where);
+  const std::int64_t n_events = row_count(I, "events", "counting the stored results");
+  if (I.info.config_hash != config_hash)
+    throw StoreError(another_study_message(where, I.info, n_events, config_hash, config_text, new_study));
+  if (new_study) refuse_reuse(I, where, n_events);
 
-  // Only now may the file be changed. WAL lets readers (a report) run beside the
-  // writer; with it, synchronous=NORMAL keeps every commit across a process crash.
-  {
-    auto s = I.prepare("PRAGMA journal_mode = WAL");
-    Use u(I, s, "switching to WAL");
-    const std::string mode = u.step() ? u.text(0) : "";
-    if (mode != "wal")
-      throw StoreError(where + ": the file system does not support SQLite's WAL mode (journal "
-                       "mode is '" + mode + "'); a network file system is the usual cause. "
-                       "Use a study folder on a local disk (fragsim study --out DIR).");
-  }
-  I.exec("PRAGMA synchronous = NORMAL", "setting synchronous");
-
-  std::string ins = "INSERT INTO events (" + event_columns() + ", n_fragments, stored_utc) VALUES (?";
-  for (std::size_t k = 1; k < 5 + std::size(kEventFields) + 2; ++k) ins += ", ?";
-  ins += ")";
-  I.insert_event = I.prepare(ins, true);
-  I.insert_fragment = I.prepare(
-      "INSERT INTO fragments (event_id, rank, body, mass, polygons, vx, vy) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?)",
-      true);
-  I.has_stmt = I.prepare(
-      "SELECT 1 FROM events WHERE config_hash = ? AND variant = ? AND R = ? AND eta_index = ? AND seed = ?", true);
-  I.put_meta_stmt = I.prepare(
-      "INSERT INTO meta (key, value, updated_utc) VALUES (?, ?, ?) "
-      "ON CONFLICT (key) DO UPDATE SET value = excluded.value, updated_utc = excluded.updated_utc",
-      true);
-  I.get_meta_stmt = I.prepare("SELECT value FROM meta WHERE key = ?", true);
+  // Only now may the file be changed.
+  switch_to_wal(I, where);
+  I.prepare_statements();
   return ResultsStore(std::move(impl));
 }
 
@@ -666,9 +715,7 @@ bool ResultsStore::has(const EventKey& key) {
 std::size_t ResultsStore::size() {
   Impl& I = *impl_;
   std::lock_guard lock(I.mutex);
-  auto s = I.prepare("SELECT count(*) FROM events");
-  Use u(I, s, "counting events");
-  return u.step() ? static_cast<std::size_t>(u.i64(0)) : 0;
+  return static_cast<std::size_t>(row_count(I, "events", "counting events"));
 }
 
 std::vector<EventKey> ResultsStore::keys() {
