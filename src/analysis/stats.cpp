@@ -534,46 +534,35 @@ std::vector<PointSummary> summarise_all(std::span<const GridPoint> points) {
   return s;
 }
 
-}  // namespace
+/// eta_c from the chosen maximum (p.critical_from), falling back to the <M_2/M_1> peak
+/// when the <eps_R> parabola failed; `source` says which one was used.
+double choose_critical(const AnalysisParams& p, const ParabolaMax& eps, const ParabolaMax& size, CriticalFrom& source) {
+  source = p.critical_from;
+  if (source == CriticalFrom::eps_R && !eps.ok()) source = CriticalFrom::mean_size;
+  return source == CriticalFrom::eps_R ? eps.x_max : size.x_max;
+}
 
-SeriesAnalysis analyse(const Series& s, const AnalysisParams& p) {
-  SeriesAnalysis a;
-  a.R = s.R;
-  a.points = summarise_all(s.points);
-
-  // eta_c from both maxima, and the one the fits use.
-  auto choose = [&p](const ParabolaMax& eps, const ParabolaMax& size, CriticalFrom& source) {
-    source = p.critical_from;
-    if (source == CriticalFrom::eps_R && !eps.ok()) source = CriticalFrom::mean_size;
-    return source == CriticalFrom::eps_R ? eps.x_max : size.x_max;
-  };
-  a.eta_c_eps.fit = critical_point(a.points, CriticalFrom::eps_R, p.parabola_half_window);
-  a.eta_c_eps.value = a.eta_c_eps.fit.x_max;
-  a.eta_c_size.fit = critical_point(a.points, CriticalFrom::mean_size, p.parabola_half_window);
-  a.eta_c_size.value = a.eta_c_size.fit.x_max;
-  a.eta_c = choose(a.eta_c_eps.fit, a.eta_c_size.fit, a.eta_c_source);
-
-  a.beta = fit_beta(a.points, a.eta_c, p);
-  a.gamma = fit_gamma(a.points, a.eta_c, p);
-
-  // tau from F at the grid point nearest eta_c.
-  if (!s.points.empty() && finite(a.eta_c)) {
-    for (std::size_t i = 1; i < s.points.size(); ++i) {
-      if (std::fabs(s.points[i].eta - a.eta_c) < std::fabs(s.points[a.tau_point].eta - a.eta_c)) a.tau_point = i;
-    }
-    if (a.tau_point < s.pooled.size()) a.F_c = log_histogram(s.pooled[a.tau_point], p.bins_per_decade, s.mass_quantum);
-    std::vector<double> m32;
-    for (const EventStats& e : s.points[a.tau_point].events) m32.push_back(e.M[2] > 0.0 ? e.M[3] / e.M[2] : kNaN);
-    a.tau_cutoff_mass = mean_se(m32).value;
-    a.tau = fit_tau(a.F_c, p.tau_lo_units * s.unit_mass, p.tau_hi_cutoff * a.tau_cutoff_mass, p);
-    for (double lo : p.tau_lo_scan) {
-      for (double hi : p.tau_hi_scan) {
-        a.tau_scan.push_back({lo, hi, fit_tau(a.F_c, lo * s.unit_mass, hi * a.tau_cutoff_mass, p)});
-      }
+/// tau from F at the grid point nearest eta_c, and its scan over the window's edges.
+void fit_tau_near_critical(const Series& s, const AnalysisParams& p, SeriesAnalysis& a) {
+  if (s.points.empty() || !finite(a.eta_c)) return;
+  for (std::size_t i = 1; i < s.points.size(); ++i) {
+    if (std::fabs(s.points[i].eta - a.eta_c) < std::fabs(s.points[a.tau_point].eta - a.eta_c)) a.tau_point = i;
+  }
+  if (a.tau_point < s.pooled.size()) a.F_c = log_histogram(s.pooled[a.tau_point], p.bins_per_decade, s.mass_quantum);
+  std::vector<double> m32;
+  for (const EventStats& e : s.points[a.tau_point].events) m32.push_back(e.M[2] > 0.0 ? e.M[3] / e.M[2] : kNaN);
+  a.tau_cutoff_mass = mean_se(m32).value;
+  a.tau = fit_tau(a.F_c, p.tau_lo_units * s.unit_mass, p.tau_hi_cutoff * a.tau_cutoff_mass, p);
+  for (double lo : p.tau_lo_scan) {
+    for (double hi : p.tau_hi_scan) {
+      a.tau_scan.push_back({lo, hi, fit_tau(a.F_c, lo * s.unit_mass, hi * a.tau_cutoff_mass, p)});
     }
   }
+}
 
-  // Moment scatter: the events whose M_2 / M_1 is a fraction of the largest one.
+/// Moment scatter: the events whose M_2 / M_1 is a fraction of the largest one; the
+/// slopes at the chosen threshold, their scan over it, and tau's predictions.
+void fit_moment_scatters(const Series& s, const AnalysisParams& p, SeriesAnalysis& a) {
   for (const GridPoint& g : s.points) {
     for (const EventStats& e : g.events) {
       if (e.mean_size && !(a.max_mean_size >= *e.mean_size)) a.max_mean_size = *e.mean_size;
@@ -596,36 +585,56 @@ SeriesAnalysis analyse(const Series& s, const AnalysisParams& p) {
   };
   a.scatter3 = scatter(3);
   a.scatter5 = scatter(5);
+}
 
-  // Bootstrap over events: both eta_c, beta and gamma (with eta_c re-located in every
-  // replicate) and the scatter slopes. tau is not resampled (the pooled masses are
-  // not kept per event); its error is the fit's.
-  if (p.bootstrap_replicates > 0) {
-    auto stat = [&](std::span<const GridPoint> pts) {
-      const std::vector<PointSummary> sm = summarise_all(pts);
-      const ParabolaMax e = critical_point(sm, CriticalFrom::eps_R, p.parabola_half_window);
-      const ParabolaMax z = critical_point(sm, CriticalFrom::mean_size, p.parabola_half_window);
-      CriticalFrom src;
-      const double ec = choose(e, z, src);
-      return std::vector<double>{e.x_max,
-                                 z.x_max,
-                                 fit_beta(sm, ec, p).value,
-                                 fit_gamma(sm, ec, p).value,
-                                 fit_moment_scatter(pts, 3, threshold, p).value,
-                                 fit_moment_scatter(pts, 5, threshold, p).value};
-    };
-    const BootstrapResult b = bootstrap(s.points, stat, p.bootstrap_replicates, p.bootstrap_seed);
-    auto set = [&](double& mean, double& sd, std::size_t c) {
-      mean = b.mean[c];
-      sd = b.sd[c];
-    };
-    set(a.eta_c_eps.boot_mean, a.eta_c_eps.boot_sd, 0);
-    set(a.eta_c_size.boot_mean, a.eta_c_size.boot_sd, 1);
-    set(a.beta.boot_mean, a.beta.boot_sd, 2);
-    set(a.gamma.boot_mean, a.gamma.boot_sd, 3);
-    set(a.scatter3.fit.boot_mean, a.scatter3.fit.boot_sd, 4);
-    set(a.scatter5.fit.boot_mean, a.scatter5.fit.boot_sd, 5);
-  }
+/// Bootstrap over events: both eta_c, beta and gamma (with eta_c re-located in every
+/// replicate) and the scatter slopes. tau is not resampled (the pooled masses are
+/// not kept per event); its error is the fit's.
+void bootstrap_errors(const Series& s, const AnalysisParams& p, SeriesAnalysis& a) {
+  const double threshold = a.scatter_threshold;
+  auto stat = [&](std::span<const GridPoint> pts) {
+    const std::vector<PointSummary> sm = summarise_all(pts);
+    const ParabolaMax e = critical_point(sm, CriticalFrom::eps_R, p.parabola_half_window);
+    const ParabolaMax z = critical_point(sm, CriticalFrom::mean_size, p.parabola_half_window);
+    CriticalFrom src;
+    const double ec = choose_critical(p, e, z, src);
+    return std::vector<double>{e.x_max,
+                               z.x_max,
+                               fit_beta(sm, ec, p).value,
+                               fit_gamma(sm, ec, p).value,
+                               fit_moment_scatter(pts, 3, threshold, p).value,
+                               fit_moment_scatter(pts, 5, threshold, p).value};
+  };
+  const BootstrapResult b = bootstrap(s.points, stat, p.bootstrap_replicates, p.bootstrap_seed);
+  auto set = [&](double& mean, double& sd, std::size_t c) {
+    mean = b.mean[c];
+    sd = b.sd[c];
+  };
+  set(a.eta_c_eps.boot_mean, a.eta_c_eps.boot_sd, 0);
+  set(a.eta_c_size.boot_mean, a.eta_c_size.boot_sd, 1);
+  set(a.beta.boot_mean, a.beta.boot_sd, 2);
+  set(a.gamma.boot_mean, a.gamma.boot_sd, 3);
+  set(a.scatter3.fit.boot_mean, a.scatter3.fit.boot_sd, 4);
+  set(a.scatter5.fit.boot_mean, a.scatter5.fit.boot_sd, 5);
+}
+
+}  // namespace
+
+SeriesAnalysis analyse(const Series& s, const AnalysisParams& p) {
+  SeriesAnalysis a;
+  a.R = s.R;
+  a.points = summarise_all(s.points);
+  // eta_c from both maxima, and the one the fits use.
+  a.eta_c_eps.fit = critical_point(a.points, CriticalFrom::eps_R, p.parabola_half_window);
+  a.eta_c_eps.value = a.eta_c_eps.fit.x_max;
+  a.eta_c_size.fit = critical_point(a.points, CriticalFrom::mean_size, p.parabola_half_window);
+  a.eta_c_size.value = a.eta_c_size.fit.x_max;
+  a.eta_c = choose_critical(p, a.eta_c_eps.fit, a.eta_c_size.fit, a.eta_c_source);
+  a.beta = fit_beta(a.points, a.eta_c, p);
+  a.gamma = fit_gamma(a.points, a.eta_c, p);
+  fit_tau_near_critical(s, p, a);
+  fit_moment_scatters(s, p, a);
+  if (p.bootstrap_replicates > 0) bootstrap_errors(s, p, a);
   return a;
 }
 
