@@ -3,6 +3,11 @@
 //
 // - beam_law.csv is the beam law of MODEL.md section 2 computed independently, by
 //   scripts/golden_beam.py (plain Python from the model's formulas, not from this code).
+// - study_tiny.json holds every stored event and study result of a small study (two
+//   radii, calibration, threshold, grid), all but the wall-clock times and the code
+//   version. It was made by the code before the restructuring of the layers and records
+//   (FRAGSIM_GOLDEN_BINARY names the binary that runs the study; default, this build's),
+//   so it shows that the restructuring changed no result.
 // - collision_small.json is the summary of one small collision (unequal discs, off centre,
 //   with breaking). It has no independent derivation; it pins today's behaviour. After a
 //   deliberate change of the physics, regenerate it with
@@ -10,19 +15,26 @@
 //   and commit the diff with the change that caused it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "dynamics/beam.hpp"
 #include "fragsim/run.hpp"
 #include "io/run_output.hpp"
+#include "study/runner.hpp"
+#include "study/store.hpp"
+#include "study/study.hpp"
 
 namespace fragsim {
 namespace {
@@ -128,6 +140,49 @@ TEST(Golden, SmallCollisionSummaryIsUnchanged) {
   ASSERT_TRUE(in) << "missing " << file << ": run with FRAGSIM_UPDATE_GOLDEN=1 to create it";
   const json want = json::parse(in);
   expect_same_json(s, want, "summary");
+}
+
+TEST(Golden, SmallStudyStoreIsUnchanged) {
+  const char* text = "[study]\nname = \"tiny\"\nradii = [3.0, 4.0]\neta = [0.2, 0.5, 1.0]\nn_events = 2\n"
+                     "calibration_events = 2\nthreshold_events = 1\npicture_eta = []\n";
+  const fs::path dir = fs::temp_directory_path() / ("fragsim_golden_study_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "tiny.toml") << text;
+  const char* other = std::getenv("FRAGSIM_GOLDEN_BINARY");
+  const std::string bin = other ? other : FRAGSIM_BINARY;
+  const std::string cmd = bin + " study " + (dir / "tiny.toml").string() + " -q -j 2 --out " + (dir / "s").string() +
+                          " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const StudyDef def = parse_study(text, "tiny");
+  ResultsStore store = ResultsStore::open(dir / "s" / "results.db", study_hash(def), study_to_toml(def), false);
+  std::vector<EventRecord> events = store.load_all();
+  std::sort(events.begin(), events.end(), [](const EventRecord& a, const EventRecord& b) {
+    return std::tie(a.key.variant, a.key.R, a.key.eta_index, a.key.seed) <
+           std::tie(b.key.variant, b.key.R, b.key.eta_index, b.key.seed);
+  });
+  json got = {{"events", json::array()}, {"meta", json::object()}};
+  for (const EventRecord& e : events) {
+    json j = json::parse(event_to_json(e));
+    j.erase("wall");
+    j.erase("code_version");
+    got["events"].push_back(j);
+  }
+  for (const std::string& k : {calibration_meta_key(), threshold_meta_key(3.0, 1), threshold_meta_key(4.0, 1)}) {
+    const auto v = store.get_meta(k);
+    ASSERT_TRUE(v.has_value()) << k;
+    got["meta"][k] = json::parse(*v);  // a number, or an object of numbers
+  }
+  fs::remove_all(dir);
+  ASSERT_EQ(got["events"].size(), 14u);  // 2 calibration + 12 grid events
+  const fs::path file = golden_dir() / "study_tiny.json";
+  if (std::getenv("FRAGSIM_UPDATE_GOLDEN")) {
+    std::ofstream(file) << got.dump(1) << "\n";
+    GTEST_SKIP() << "wrote " << file << " with " << bin;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << "missing " << file << ": run with FRAGSIM_UPDATE_GOLDEN=1 to create it";
+  expect_same_json(got, json::parse(in), "study");
 }
 
 }  // namespace
