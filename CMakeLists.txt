@@ -109,6 +109,15 @@ if(FRAGSIM_BUILD_TESTS)
   endforeach()
   set_tests_properties(Layers.AnalysisCannotIncludeTheEngine.points_up PROPERTIES
     PASS_REGULAR_EXPRESSION "dynamics/world.hpp: No such file or directory")
+  # examples/embed.cpp sees the public headers alone (include/), as a program that
+  # embeds the engine would; the test runs it on a small collision.
+  add_executable(fragsim_embed_example examples/embed.cpp)
+  target_link_libraries(fragsim_embed_example PRIVATE fragsim_lib)
+  add_test(NAME Example.EmbedRunsACollision
+    COMMAND fragsim_embed_example ${CMAKE_SOURCE_DIR}/examples/reference.toml ${CMAKE_BINARY_DIR}/embed_out
+            collision.R_A=3 collision.v0=1500)
+  set_tests_properties(Example.EmbedRunsACollision PROPERTIES
+    PASS_REGULAR_EXPRESSION "ended by \"relaxed\".*fragments.*wrote")
   include(GoogleTest)
   gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()

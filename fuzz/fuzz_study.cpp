@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 #include "study/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

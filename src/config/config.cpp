@@ -1,7 +1,7 @@
 // The configuration file: one table of key descriptors drives parsing, overrides,
 // validation, JSON and TOML output and the markdown reference, so that every key,
 // range, unit and meaning is written exactly once.
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 #include <algorithm>
 #include <array>

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 namespace fragsim {
 

@@ -1,4 +1,4 @@
-#include "io/run_output.hpp"
+#include "fragsim/outputs.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -8,7 +8,7 @@
 
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 namespace fragsim {
 

@@ -10,7 +10,7 @@
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "geometry/geometry.hpp"
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 namespace fragsim {
 

@@ -11,7 +11,7 @@
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 #include "study/event_fields.hpp"
 #include "study/runner.hpp"
 #include "study/study.hpp"

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 namespace fragsim {
 

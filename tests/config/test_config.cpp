@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 namespace fragsim {
 namespace {

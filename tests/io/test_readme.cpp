@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 
 namespace fragsim {
 namespace {

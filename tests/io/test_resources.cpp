@@ -10,7 +10,7 @@
 #include <string>
 
 #include "fragsim/run.hpp"
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 #include "io/resources.hpp"
 #include "run_cli.hpp"
 

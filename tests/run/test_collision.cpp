@@ -11,7 +11,7 @@
 #include "analysis/fragments.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
-#include "io/run_output.hpp"
+#include "fragsim/outputs.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {

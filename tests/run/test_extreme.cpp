@@ -10,7 +10,7 @@
 #include "run/world_access.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {

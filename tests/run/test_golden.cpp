@@ -31,7 +31,7 @@
 
 #include "dynamics/beam.hpp"
 #include "fragsim/run.hpp"
-#include "io/run_output.hpp"
+#include "fragsim/outputs.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"

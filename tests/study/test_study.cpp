@@ -20,7 +20,7 @@
 #include <sqlite3.h>
 
 #include "fragsim/run.hpp"
-#include "config/config.hpp"
+#include "fragsim/config.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/parallel.hpp"
 #include "study/runner.hpp"
