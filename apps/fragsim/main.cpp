@@ -472,7 +472,7 @@ void add_study_command(CLI::App& app, Cli& c) {
       "study", "Run a damage-to-fragmentation study (STUDY.md): calibration, threshold, the grid of events.\n"
                "Resumable: run the same command again and it continues where it stopped.");
   c.study->add_option("STUDY", c.study_path, "study file (TOML): a [study] section plus material, lattice, run");
-  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 2.5 hours), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
+  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 8 CPU hours: 4 hours on 2 cores), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
   c.study->add_option("-j,--jobs", c.jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
   c.study->add_option("--out", c.study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
       ->type_name("DIR");

@@ -34,7 +34,7 @@ plot \
   $d2 using 1:2:3 with yerrorlines lw 2 pt 5 ps 0.9 lc rgb "#1b7837" title "E_0 − E_R", \
   $d3 using 1:2 with lines lw 2 lc rgb "#222222" title "E_0", \
   1438384.4413568338 with lines dt 2 lw 2 lc rgb "#b2182b" title "E_s = 1.44×10^{6} erg", \
-  10472824493.698082 with lines dt 3 lw 2 lc rgb "#762a83" title "E_b = 1.05×10^{10} erg"
+  23820032256.890022 with lines dt 3 lw 2 lc rgb "#762a83" title "E_b = 2.38×10^{10} erg"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig02_energy.png"
 replot

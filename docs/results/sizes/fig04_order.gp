@@ -17,8 +17,8 @@ set key box lc rgb "#bbbbbb" opaque samplen 2.5 spacing 1.1
 set samples 500
 set mxtics
 set mytics
-set object 1 rect from 0.47969646998027821, graph 0 to 0.56128423703766683, graph 1 behind fillcolor rgb "#f4a582" fillstyle solid 0.30 noborder
-set arrow 1 from 0.52049035350897255, graph 0 to 0.52049035350897255, graph 1 nohead dt 2 lw 1.5 lc rgb "#b2182b" front
+set object 1 rect from 0.43615551451707202, graph 0 to 0.45871615243498731, graph 1 behind fillcolor rgb "#f4a582" fillstyle solid 0.30 noborder
+set arrow 1 from 0.44743583347602967, graph 0 to 0.44743583347602967, graph 1 nohead dt 2 lw 1.5 lc rgb "#b2182b" front
 set xlabel "η"
 set ylabel "<M_{max}/M_{tot}>"
 set key top right
@@ -29,8 +29,8 @@ set title "<M_{max}/M_{tot}> against η"
 set terminal svg size 900,600 font "sans,16" enhanced background "#ffffff"
 set output "fig04_order.svg"
 plot \
-  $d1 using 1:2:3 with yerrorlines lw 2 pt 7 ps 0.9 lc rgb "#2166ac" title "R = 20 cm", \
-  NaN with lines dt 2 lw 1.5 lc rgb "#b2182b" title "η_c = 0.520 ± 0.041 (band: ± error)"
+  $d1 using 1:2:3 with yerrorlines lw 2 pt 7 ps 0.9 lc rgb "#2166ac" title "R = 30 cm", \
+  NaN with lines dt 2 lw 1.5 lc rgb "#b2182b" title "η_c = 0.447 ± 0.011 (band: ± error)"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig04_order.png"
 replot

@@ -12,6 +12,8 @@ set table $d2
 plot "data/fig07_F_etac_by_R.csv" using 2:3:1 with table if (abs($1 - (15)) <= 1e-9 * abs(15) + 1e-300)
 set table $d3
 plot "data/fig07_F_etac_by_R.csv" using 2:3:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+set table $d4
+plot "data/fig07_F_etac_by_R.csv" using 2:3:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 unset table
 set datafile separator whitespace
 set datafile nocolumnheaders
@@ -21,9 +23,9 @@ set key box lc rgb "#bbbbbb" opaque samplen 2.5 spacing 1.1
 set samples 500
 set mxtics
 set mytics
-tau = 2.4018039344839872
-b_tau = -1.2780344945515063
-ftau(x) = (x >= 3.9973634505238156 && x <= 30.546390477485808) ? exp(b_tau) * x**(-tau) : NaN
+tau = 1.1050104636037139
+b_tau = -4.942819293603856
+ftau(x) = (x >= 4.0012948560627697 && x <= 63.70484846218109) ? exp(b_tau) * x**(-tau) : NaN
 set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"
@@ -35,9 +37,10 @@ set terminal svg size 900,600 font "sans,16" enhanced background "#ffffff"
 set output "fig07_F_etac_by_R.svg"
 plot \
   $d1 using 1:2 with linespoints lw 1.6 pt 7 ps 0.6 lc rgb "#440154" title "R = 10 cm", \
-  $d2 using 1:2 with linespoints lw 1.6 pt 5 ps 0.6 lc rgb "#297e8c" title "R = 15 cm", \
-  $d3 using 1:2 with linespoints lw 1.6 pt 9 ps 0.6 lc rgb "#7cd14f" title "R = 20 cm", \
-  ftau(x) with lines lw 3 dt 1 lc rgb "#d6604d" title "fit: τ = 2.40 ± 0.23 (n = 4)"
+  $d2 using 1:2 with linespoints lw 1.6 pt 5 ps 0.6 lc rgb "#385a8b" title "R = 15 cm", \
+  $d3 using 1:2 with linespoints lw 1.6 pt 9 ps 0.6 lc rgb "#31a081" title "R = 20 cm", \
+  $d4 using 1:2 with linespoints lw 1.6 pt 11 ps 0.6 lc rgb "#7cd14f" title "R = 30 cm", \
+  ftau(x) with lines lw 3 dt 1 lc rgb "#d6604d" title "fit: τ = 1.11 ± 0.22 (n = 5)"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig07_F_etac_by_R.png"
 replot

@@ -19,8 +19,8 @@ set key box lc rgb "#bbbbbb" opaque samplen 2.5 spacing 1.1
 set samples 500
 set mxtics
 set mytics
-fm0(x) = (x >= 51.094836242543266 && x <= 510.94836240000001) ? exp(1.4699494236928761) * x**(1.793907139986453) : NaN
-fm1(x) = (x >= 51.094836242543266 && x <= 510.94836240000001) ? exp(4.8217338304272062) * x**(3.3277892056106038) : NaN
+fm0(x) = (x >= 103.74748329889908 && x <= 1037.474833) ? exp(1.7977257361731986) * x**(1.7653929593065683) : NaN
+fm1(x) = (x >= 103.74748329889908 && x <= 1037.474833) ? exp(6.0035249274787077) * x**(3.2204509579103897) : NaN
 set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"
@@ -32,9 +32,9 @@ set terminal svg size 900,600 font "sans,16" enhanced background "#ffffff"
 set output "fig09_moments.svg"
 plot \
   $d1 using 1:2 with points pt 7 ps 0.55 lc rgb "#2166ac" title "k = 3", \
-  fm0(x) with lines lw 2.5 lc rgb "#2166ac" title "slope 1.794 ± 0.026 (n = 72)", \
+  fm0(x) with lines lw 2.5 lc rgb "#2166ac" title "slope 1.765 ± 0.020 (n = 73)", \
   $d2 using 1:2 with points pt 5 ps 0.55 lc rgb "#1b7837" title "k = 5", \
-  fm1(x) with lines lw 2.5 lc rgb "#1b7837" title "slope 3.328 ± 0.098 (n = 72)"
+  fm1(x) with lines lw 2.5 lc rgb "#1b7837" title "slope 3.220 ± 0.065 (n = 73)"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig09_moments.png"
 replot

@@ -19,12 +19,12 @@ set key box lc rgb "#bbbbbb" opaque samplen 2.5 spacing 1.1
 set samples 500
 set mxtics
 set mytics
-fexp(x) = (x >= 0.020819614140358902 && x <= 0.20819614140358902) ? exp(5.6967023295196082) * x**(-0.013761549156527345) : NaN
+fexp(x) = (x >= 0.017897433339041188 && x <= 0.17897433339041188) ? exp(6.2769237651993715) * x**(-0.085037231881902597) : NaN
 set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"
-set xtics ("0.02" 0.02, "0.05" 0.050000000000000003, "0.1" 0.10000000000000001, "0.2" 0.20000000000000001, "0.5" 0.5, "1" 1)
-set ytics ("70" 70, "80" 80, "90" 90, "100" 100, "200" 200, "300" 300, "400" 400)
+set xtics ("0.05" 0.050000000000000003, "0.1" 0.10000000000000001, "0.2" 0.20000000000000001, "0.5" 0.5, "1" 1)
+set ytics ("200" 200, "300" 300, "400" 400, "500" 500, "600" 600, "700" 700, "800" 800, "900" 900, "1000" 1000)
 set xlabel "|η − η_c|"
 set ylabel "<M_2/M_1>"
 set key bottom left
@@ -34,7 +34,7 @@ set output "fig11_gamma.svg"
 plot \
   $d1 using 1:2 with points pt 7 ps 1.1 lc rgb "#2166ac" title "in the fit window", \
   $d2 using 1:2 with points pt 6 ps 1.1 lc rgb "#777777" title "outside the window", \
-  fexp(x) with lines lw 3 lc rgb "#d6604d" title "fit: γ = 0.01 ± 0.13 (n = 4)"
+  fexp(x) with lines lw 3 lc rgb "#d6604d" title "fit: γ = 0.09 ± 0.13 (n = 3)"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig11_gamma.png"
 replot

@@ -7,17 +7,17 @@ set datafile separator comma
 set datafile columnheaders
 # one datablock per curve, picked from the CSV
 set table $d1
-plot "data/fig15_energy_split.csv" using 2:3:4:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+plot "data/fig15_energy_split.csv" using 2:3:4:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 set table $d2
-plot "data/fig15_energy_split.csv" using 2:5:6:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+plot "data/fig15_energy_split.csv" using 2:5:6:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 set table $d3
-plot "data/fig15_energy_split.csv" using 2:7:8:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+plot "data/fig15_energy_split.csv" using 2:7:8:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 set table $d4
-plot "data/fig15_energy_split.csv" using 2:9:10:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+plot "data/fig15_energy_split.csv" using 2:9:10:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 set table $d5
-plot "data/fig15_energy_split.csv" using 2:11:12:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+plot "data/fig15_energy_split.csv" using 2:11:12:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 set table $d6
-plot "data/fig15_energy_split.csv" using 2:13:14:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+plot "data/fig15_energy_split.csv" using 2:13:14:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 unset table
 set datafile separator whitespace
 set datafile nocolumnheaders
@@ -27,8 +27,8 @@ set key box lc rgb "#bbbbbb" opaque samplen 2.5 spacing 1.1
 set samples 500
 set mxtics
 set mytics
-set object 1 rect from 0.47969646998027821, graph 0 to 0.56128423703766683, graph 1 behind fillcolor rgb "#f4a582" fillstyle solid 0.30 noborder
-set arrow 1 from 0.52049035350897255, graph 0 to 0.52049035350897255, graph 1 nohead dt 2 lw 1.5 lc rgb "#b2182b" front
+set object 1 rect from 0.43615551451707202, graph 0 to 0.45871615243498731, graph 1 behind fillcolor rgb "#f4a582" fillstyle solid 0.30 noborder
+set arrow 1 from 0.44743583347602967, graph 0 to 0.44743583347602967, graph 1 nohead dt 2 lw 1.5 lc rgb "#b2182b" front
 set xlabel "η"
 set ylabel "fraction of E_0"
 set key outside bottom center horizontal maxcols 3
@@ -45,7 +45,7 @@ plot \
   $d4 using 1:2:3 with yerrorlines lw 2 pt 11 ps 0.8 lc rgb "#23938a" title "internal vibration", \
   $d5 using 1:2:3 with yerrorlines lw 2 pt 13 ps 0.8 lc rgb "#4db96e" title "stored elastic", \
   $d6 using 1:2:3 with yerrorlines lw 2 pt 7 ps 0.8 lc rgb "#7cd14f" title "dissipated", \
-  NaN with lines dt 2 lw 1.5 lc rgb "#b2182b" title "η_c = 0.520 ± 0.041 (band: ± error)"
+  NaN with lines dt 2 lw 1.5 lc rgb "#b2182b" title "η_c = 0.447 ± 0.011 (band: ± error)"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig15_energy_split.png"
 replot

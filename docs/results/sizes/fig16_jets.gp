@@ -12,6 +12,8 @@ set table $d2
 plot "data/fig16_jets.csv" using 2:3:4:1 with table if (abs($1 - (15)) <= 1e-9 * abs(15) + 1e-300)
 set table $d3
 plot "data/fig16_jets.csv" using 2:3:4:1 with table if (abs($1 - (20)) <= 1e-9 * abs(20) + 1e-300)
+set table $d4
+plot "data/fig16_jets.csv" using 2:3:4:1 with table if (abs($1 - (30)) <= 1e-9 * abs(30) + 1e-300)
 unset table
 set datafile separator whitespace
 set datafile nocolumnheaders
@@ -21,8 +23,8 @@ set key box lc rgb "#bbbbbb" opaque samplen 2.5 spacing 1.1
 set samples 500
 set mxtics
 set mytics
-set object 1 rect from 0.47969646998027821, graph 0 to 0.56128423703766683, graph 1 behind fillcolor rgb "#f4a582" fillstyle solid 0.30 noborder
-set arrow 1 from 0.52049035350897255, graph 0 to 0.52049035350897255, graph 1 nohead dt 2 lw 1.5 lc rgb "#b2182b" front
+set object 1 rect from 0.43615551451707202, graph 0 to 0.45871615243498731, graph 1 behind fillcolor rgb "#f4a582" fillstyle solid 0.30 noborder
+set arrow 1 from 0.44743583347602967, graph 0 to 0.44743583347602967, graph 1 nohead dt 2 lw 1.5 lc rgb "#b2182b" front
 set xlabel "η"
 set ylabel "jet kinetic energy / E_0"
 set key top right
@@ -34,9 +36,10 @@ set terminal svg size 900,600 font "sans,16" enhanced background "#ffffff"
 set output "fig16_jets.svg"
 plot \
   $d1 using 1:2:3 with yerrorlines lw 2 pt 7 ps 0.8 lc rgb "#440154" title "R = 10 cm", \
-  $d2 using 1:2:3 with yerrorlines lw 2 pt 5 ps 0.8 lc rgb "#297e8c" title "R = 15 cm", \
-  $d3 using 1:2:3 with yerrorlines lw 2 pt 9 ps 0.8 lc rgb "#7cd14f" title "R = 20 cm", \
-  NaN with lines dt 2 lw 1.5 lc rgb "#b2182b" title "η_c = 0.520 ± 0.041 (band: ± error)"
+  $d2 using 1:2:3 with yerrorlines lw 2 pt 5 ps 0.8 lc rgb "#385a8b" title "R = 15 cm", \
+  $d3 using 1:2:3 with yerrorlines lw 2 pt 9 ps 0.8 lc rgb "#31a081" title "R = 20 cm", \
+  $d4 using 1:2:3 with yerrorlines lw 2 pt 11 ps 0.8 lc rgb "#7cd14f" title "R = 30 cm", \
+  NaN with lines dt 2 lw 1.5 lc rgb "#b2182b" title "η_c = 0.447 ± 0.011 (band: ± error)"
 set terminal pngcairo size 900,600 font "sans,15" enhanced background "#ffffff"
 set output "fig16_jets.png"
 replot
