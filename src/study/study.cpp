@@ -261,8 +261,8 @@ picture_R = 20.0
     return parse_study(text, "preset paper");
   }
   if (name == "sizes") {
-    // The transition at R = 10, 15, 20 and 30 cm, 8 events per value near it: about 8 CPU hours
-    // on two cores (docs/STUDY.md section 8; docs/results/sizes/). E_s is calibrated at
+    // The transition at R = 10, 15, 20 and 30 cm, 8 events per value near it: about 8 CPU
+    // hours, 6 of them at R = 30 (docs/STUDY.md section 8; docs/results/sizes/). E_s is calibrated at
     // R = 20 cm, so the smaller radii keep the events of the earlier R = 10-20 study.
     std::string text = R"([study]
 name = "sizes"
