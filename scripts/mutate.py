@@ -198,7 +198,7 @@ MUTANTS: list[Mutant] = [
            "const double s2 = rss / (nn - 2.0);", "const double s2 = rss / nn;",
            "slope error of a line fit with n instead of n - 2 degrees of freedom", "AnalysisFit.*"),
     # --- the study (STUDY.md section 1) ---
-    Mutant("calibration-phase1-ER", "src/study/runner.cpp",
+    Mutant("calibration-phase1-ER", "src/study/event.hpp",
            "    ER += e.E_R;\n    NB += e.broken;",
            "    ER += e.phase1_E_R;\n    NB += e.broken;",
            "the calibration takes E_R of phase 1 only", "Calibration.*:Study.Calib*"),

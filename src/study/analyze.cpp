@@ -205,19 +205,10 @@ VariantAnalysis analyse_variant(std::vector<EventRecord> grid, double E_s_cal, c
   return v;
 }
 
-const EventRecord& as_record(const EventRecord& e) { return e; }
-const EventRecord& as_record(const EventRecord* e) { return *e; }
-
-/// Energy per broken beam over some events (records or pointers to them): sum E_R / sum N_broken.
+/// Energy per broken beam over all the given events (records or pointers to them).
 template <class Events>
 double energy_per_break(const Events& evs) {
-  double ER = 0.0, NB = 0.0;
-  for (const auto& x : evs) {
-    const EventRecord& e = as_record(x);
-    ER += e.E_R;
-    NB += e.broken;
-  }
-  return NB > 0.0 ? ER / NB : NAN;
+  return fragsim::energy_per_break(evs, [](const EventRecord&) { return true; });
 }
 
 /// A straight-line fit y = a + b x with the standard errors of a and b, as JSON.

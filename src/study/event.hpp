@@ -1,6 +1,7 @@
 #pragma once
 // One event of a study (STUDY.md sections 1 and 2): what is stored per collision.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -72,5 +73,23 @@ struct EventRecord {
   static constexpr const char* kTimeCapRule = "time cap";  ///< PhaseEnd::rule of a capped run
   static constexpr double kJetSpeed = 2.0;  ///< jet threshold in units of v0 (unit: -)
 };
+
+inline const EventRecord& record_ref(const EventRecord& e) { return e; }
+inline const EventRecord& record_ref(const EventRecord* e) { return *e; }
+
+/// The energy per broken beam of a set of events, sum E_R / sum N_broken over those that
+/// `keep` accepts (STUDY.md section 1: the calibration's E_s, or a diagnostic of the grid)
+/// (unit: erg); NaN when none of them broke a beam. `events` holds records or pointers.
+template <class Events, class Keep>
+double energy_per_break(const Events& events, Keep keep) {
+  double ER = 0.0, NB = 0.0;
+  for (const auto& x : events) {
+    const EventRecord& e = record_ref(x);
+    if (!keep(e)) continue;
+    ER += e.E_R;
+    NB += e.broken;
+  }
+  return NB > 0.0 ? ER / NB : std::numeric_limits<double>::quiet_NaN();
+}
 
 }  // namespace fragsim

@@ -1,6 +1,8 @@
 // Adapter from stored event records to the analysis input; see event_adapter.hpp.
 #include "study/event_adapter.hpp"
 
+#include "study/runner.hpp"
+
 #include <cmath>
 
 namespace fragsim::analysis {
@@ -15,7 +17,7 @@ std::vector<Event> events_from_records(std::span<const EventRecord> records, std
     e.eta = r.eta_nominal;
     const double M = r.M_A + r.M_B;
     if (E_s && *E_s > 0.0 && r.v0 > 0.0 && r.N_c > 0 && M > 0.0) {
-      e.eta = r.v0 / std::sqrt(2.0 * static_cast<double>(r.N_c) * *E_s / M);
+      e.eta = eta_for(r.v0, r.N_c, M, *E_s);
     }
     e.E_0 = r.E_0;
     e.E_R = r.E_R;

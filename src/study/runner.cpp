@@ -47,6 +47,10 @@ double speed_for(double eta, std::uint32_t N_c, double M, double E_s) {
   return eta * std::sqrt(2.0 * static_cast<double>(N_c) * E_s / M);
 }
 
+double eta_for(double v0, std::uint32_t N_c, double M, double E_s) {
+  return v0 / std::sqrt(2.0 * static_cast<double>(N_c) * E_s / M);
+}
+
 EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const RunConfig& cfg) {
   EventRecord e;
   e.key = key;
@@ -368,21 +372,17 @@ std::vector<std::string> calibration_tasks(const StudyDef& def, ResultsStore& st
 
 /// E_s of one variant from its stored calibration events, sum E_R / sum N_broken, stored in the meta table.
 double measure_E_s(const StudyDef& def, ResultsStore& store, const std::vector<EventRecord>& stored, int var) {
-  double ER = 0.0, NB = 0.0;
-  for (const EventRecord& e : stored) {
-    if (e.key.eta_index != -1 || e.key.variant != var) continue;
-    ER += e.E_R;
-    NB += e.broken;
-  }
-  if (NB == 0.0) {
+  const double E_s = energy_per_break(
+      stored, [var](const EventRecord& e) { return e.key.eta_index == -1 && e.key.variant == var; });
+  if (std::isnan(E_s)) {
     throw std::runtime_error("the calibration of variant '" + def.variants[static_cast<std::size_t>(var)].name +
                              "' broke no beam, so E_s cannot be measured: raise study.calibration_eta");
   }
   std::ostringstream s;
   s.precision(17);
-  s << ER / NB;
+  s << E_s;
   store.put_meta(calibration_meta_key(var), s.str());
-  return ER / NB;
+  return E_s;
 }
 
 /// The calibrated E_s of every variant: the stored one, else measured from the calibration events.

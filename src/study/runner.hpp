@@ -48,6 +48,8 @@ EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, doub
 /// v0 = eta sqrt(2 N_c E_s / M): the speed of each disc at control value eta (STUDY.md
 /// section 1), from the event's own beam count N_c and total mass M (unit: cm/s).
 double speed_for(double eta, std::uint32_t N_c, double M, double E_s);
+/// Its inverse: the eta of an event that ran at v0 (eta = v0 / sqrt(2 N_c E_s / M)).
+double eta_for(double v0, std::uint32_t N_c, double M, double E_s);
 
 /// The per-event quantities of a run: the record that the store keeps.
 EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const RunConfig& cfg);
