@@ -86,9 +86,10 @@ set_source_files_properties(src/geometry/voronoi.cpp PROPERTIES COMPILE_OPTIONS 
 add_library(fragsim_lib INTERFACE)
 target_link_libraries(fragsim_lib INTERFACE fragsim_study)
 
+# The command line sees the public headers alone (include/, through fragsim_lib), as a
+# program that embeds the engine would: an #include of src/ fails to build.
 add_executable(fragsim apps/fragsim/main.cpp)
 target_link_libraries(fragsim PRIVATE fragsim_lib CLI11::CLI11)
-target_include_directories(fragsim PRIVATE src)
 
 if(FRAGSIM_BUILD_TESTS)
   enable_testing()

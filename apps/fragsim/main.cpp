@@ -22,22 +22,18 @@
 #include <string>
 #include <vector>
 
-#include "run/snapshot.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/version.hpp"
+// The public API alone (include/fragsim/): the build gives this file no other include root.
 #include "fragsim/config.hpp"
-#include "io/picture.hpp"
-#include "io/report.hpp"
-#include "io/resources.hpp"
 #include "fragsim/outputs.hpp"
-#include "io/vtk.hpp"
-#include "analysis/percolation.hpp"
-#include "analysis/scaling.hpp"
-#include "study/analyze.hpp"
-#include "study/parallel.hpp"
-#include "study/runner.hpp"
-#include "study/store.hpp"
-#include "study/study.hpp"
+#include "fragsim/percolation.hpp"
+#include "fragsim/picture.hpp"
+#include "fragsim/report.hpp"
+#include "fragsim/resources.hpp"
+#include "fragsim/run.hpp"
+#include "fragsim/snapshot.hpp"
+#include "fragsim/study.hpp"
+#include "fragsim/version.hpp"
+#include "fragsim/vtk.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragsim;
@@ -225,11 +221,8 @@ void print_analysis(const nlohmann::json& a) {
 }
 
 int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {
-  ResultsStore store = ResultsStore::open_existing(db);
   if (out_dir.empty()) out_dir = (fs::path(db).parent_path() / "report").string();
-  analysis::AnalysisParams params;
-  params.bins_per_decade = bins_per_decade;
-  const nlohmann::json a = analyze_study(store, out_dir, params);
+  const nlohmann::json a = analyze_study_store(db, out_dir, bins_per_decade);
   if (!quiet) print_analysis(a);
   if (draw) {
     write_report(out_dir, fs::path(db).parent_path() / "pictures");
@@ -242,35 +235,18 @@ int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool dra
 
 /// STUDY.md section 7: bond percolation through the same analysis, next to the exact values.
 int cmd_percolation(int L, int realisations, std::uint64_t seed) {
-  namespace an = analysis;
-  an::PercolationStudy st;
-  st.L = L;
-  st.realisations = realisations;
-  st.seed = seed;
-  for (double d : {0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.055, 0.075, 0.1, 0.13, 0.17}) {
-    st.p.push_back(0.5 + d);
-    if (d > 0.0) st.p.push_back(0.5 - d);
-  }
-  std::fprintf(stderr, "bond percolation: L = %d, %zu values of p, %d realisations each...\n", L, st.p.size(),
-               realisations);
-  const an::SeriesAnalysis a = an::analyse(an::percolation_series(st));
-  using X = an::PercolationExact;
-  auto row = [](const char* name, double v, double e, double exact) {
-    std::printf("%-10s %10.4f +- %-8.4f exact %8.4f   (%+.1f sigma)\n", name, v, e, exact, (v - exact) / e);
-  };
-  auto err = [](const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; };
+  std::fprintf(stderr, "bond percolation: L = %d, %zu values of p, %d realisations each...\n", L,
+               percolation_check_p().size(), realisations);
+  const PercolationCheck c = percolation_check(L, realisations, seed);
   std::printf("quantity        measured            exact\n");
-  row("p_c", 1.0 - a.eta_c, a.eta_c_size.boot_sd, X::p_c);
-  row("tau", a.tau.value, a.tau.se, X::tau);
-  row("beta", a.beta.value, err(a.beta), X::beta);
-  row("gamma", a.gamma.value, err(a.gamma), X::gamma);
-  const an::ScalingTable t = an::scaling_table({a.tau.value, a.tau.se}, {a.beta.value, err(a.beta)},
-                                               {a.gamma.value, err(a.gamma)});
-  row("sigma", t.rows[2].sigma.value, t.rows[2].sigma.se, X::sigma);
-  std::printf("mu3/mu2    %10.4f +- %-8.4f gap scaling %.4f\n", a.scatter3.fit.value, err(a.scatter3.fit),
-              (4.0 - X::tau) / (3.0 - X::tau));
-  std::printf("mu5/mu2    %10.4f +- %-8.4f gap scaling %.4f\n", a.scatter5.fit.value, err(a.scatter5.fit),
-              (6.0 - X::tau) / (3.0 - X::tau));
+  for (const PercolationCheckRow& r : c.rows) {
+    if (r.exact) {
+      std::printf("%-10s %10.4f +- %-8.4f exact %8.4f   (%+.1f sigma)\n", r.name.c_str(), r.measured, r.error,
+                  r.reference, (r.measured - r.reference) / r.error);
+    } else {
+      std::printf("%-10s %10.4f +- %-8.4f gap scaling %.4f\n", r.name.c_str(), r.measured, r.error, r.reference);
+    }
+  }
   std::printf("Finite L biases beta, gamma and the moment slopes low; see tests/analysis/test_percolation.cpp.\n");
   return 0;
 }
@@ -285,91 +261,20 @@ extern "C" void on_study_interrupt(int) {
   _exit(130);
 }
 
-/// One writer per study folder: an exclusive lock on DIR/results.db.lock, held until this
-/// process ends (the kernel drops it even on SIGKILL, so a killed study resumes at once).
-/// A second `fragsim study` on the same folder is refused; readers (analyze, report) are not
-/// affected. Returns the descriptor, kept open for the life of the process.
-int lock_study_folder(const fs::path& dir) {
-  const fs::path lock = dir / "results.db.lock";
-  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw ConfigError("cannot create " + lock.string() + ": " + std::strerror(errno));
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    char pid[32] = {0};
-    const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
-    ::close(fd);
-    throw ConfigError("another fragsim study is running in " + dir.string() +
-                      (n > 0 ? " (process " + std::string(pid, static_cast<std::size_t>(n)) + ")" : std::string()) +
-                      " and writes its results.db. Wait for it to finish (it resumes the same study), stop it, "
-                      "or give this study another --out folder.");
-  }
-  const std::string me = std::to_string(static_cast<long>(::getpid()));
-  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) < 0) {
-    // The pid is only for the message of a second study; the lock is what matters.
-  }
-  return fd;
-}
-
-/// Refuses a study whose largest events would not fit the machine (the study writes no
-/// per-event files, so only memory and time are checked).
-void check_study_resources(const StudyDef& def, const ResourceLimits& limits) {
-  for (std::size_t v = 0; v < def.variants.size(); ++v) {
-    RunConfig c = def.variant_config(static_cast<int>(v));
-    c.collision.R_A = *std::max_element(def.radii.begin(), def.radii.end());
-    c.collision.R_B = 0.0;
-    char what[96];
-    std::snprintf(what, sizeof what, "an event of the study at R = %g cm", c.collision.R_A);
-    check_resources(c, limits, what);
-  }
-}
-
-/// --new-study on a folder with results: keeps them beside the new store, renamed with
-/// the time, never deleted.
-void set_aside_previous_results(const fs::path& dir, const fs::path& db, bool quiet) {
-  const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
-  const fs::path kept = dir / ("results-" + std::string(stamp) + ".db");
-  fs::rename(db, kept);
-  for (const char* ext : {"-wal", "-shm"}) {
-    if (fs::exists(db.string() + ext)) fs::rename(db.string() + ext, kept.string() + ext);
-  }
-  if (fs::exists(dir / "pictures")) fs::rename(dir / "pictures", dir / ("pictures-" + std::string(stamp)));
-  if (!quiet) std::fprintf(stderr, "--new-study: the previous results are kept as %s\n", kept.string().c_str());
-}
-
-void print_study_header(const StudyDef& def, const ResultsStore& store, std::size_t stored) {
-  std::fprintf(stderr, "fragsim %s: study '%s', %zu variant%s x %zu radii x %zu %s x %s%d events = %zu events; store %s holds %zu\n",
-               std::string(code_version()).c_str(), def.name.c_str(), def.variants.size(),
-               def.variants.size() == 1 ? "" : "s", def.radii.size(), def.n_values(),
-               def.in_v0() ? "speeds" : "eta values", def.n_events_at.empty() ? "" : "up to ", def.n_events,
-               def.n_grid_events(), store.path().string().c_str(), stored);
-  if (mpi_size() > 1) {
-    std::fprintf(stderr, "MPI: %d ranks, rank 0 writes the store and %d compute\n", mpi_size(), mpi_size() - 1);
-  } else if (!mpi_built()) {
-    std::fprintf(stderr, "(built without MPI: this study uses the threads of this machine only)\n");
-  }
-}
-
 /// The study's progress line: rewritten in place on a terminal, else one line every 10 s
 /// and at each new stage.
 std::function<void(const StudyProgress&)> study_progress_printer(bool quiet) {
-  struct State {
-    bool tty = false;
-    double last_line = -1e300;
-    std::string last_stage;
-  };
-  auto st = std::make_shared<State>();
-  st->tty = isatty(STDERR_FILENO) && !std::getenv("CI");
-  return [quiet, st](const StudyProgress& p) {
+  const bool tty = isatty(STDERR_FILENO) && !std::getenv("CI");
+  return [quiet, tty, last_line = -1e300, last_stage = std::string()](const StudyProgress& p) mutable {
     if (quiet) return;
     const bool finished = p.done + p.failed == p.total;
-    if (!st->tty && !finished && p.wall - st->last_line < 10.0 && p.stage == st->last_stage) return;
-    st->last_line = p.wall;
-    st->last_stage = p.stage;
+    if (!tty && !finished && p.wall - last_line < 10.0 && p.stage == last_stage) return;
+    last_line = p.wall;
+    last_stage = p.stage;
     char buf[256];
     std::snprintf(buf, sizeof buf, "%-11s %zu/%zu done, %zu failed | %.1f per minute | ETA %s", p.stage.c_str(),
                   p.done, p.total, p.failed, p.per_minute, human_seconds(p.eta_seconds).c_str());
-    if (st->tty) {
+    if (tty) {
       std::fprintf(stderr, "\r\033[K%s%s", buf, finished ? "\n" : "");
     } else {
       std::fprintf(stderr, "%s\n", buf);
@@ -377,46 +282,24 @@ std::function<void(const StudyProgress&)> study_progress_printer(bool quiet) {
   };
 }
 
-int cmd_study(const std::string& study_path, const std::string& preset, int jobs, std::string out_dir,
-              bool new_study, bool quiet, int rank, const ResourceLimits& limits) {
-  if (study_path.empty() == preset.empty()) {
-    std::string names;
-    for (const std::string& n : study_preset_names()) names += (names.empty() ? "" : ", ") + n;
-    throw ConfigError("give either a study file (fragsim study STUDY.toml) or --preset NAME (" + names + ")");
-  }
-  const StudyDef def = preset.empty() ? load_study(study_path) : study_preset(preset);
-  check_study_resources(def, limits);
+int cmd_study(StudyRequest rq, bool quiet, int rank) {
   if (rank > 0) {  // an MPI worker: compute what rank 0 hands out
-    mpi_serve([&def](const std::string& task) { return execute_study_task(def, task); });
+    serve_study(rq);
     return 0;
   }
-  if (out_dir.empty()) out_dir = (fs::path("studies") / def.name).string();
-  const fs::path dir(out_dir);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw ConfigError("--out " + dir.string() + " cannot be created: " + ec.message());
-  const fs::path db = dir / "results.db";
-  [[maybe_unused]] const int lock_fd = lock_study_folder(dir);
-  if (new_study && fs::exists(db)) set_aside_previous_results(dir, db, quiet);
-  ResultsStore store = ResultsStore::open(db, study_hash(def), study_to_toml(def), new_study);
+  rq.on_progress = study_progress_printer(quiet);
+  if (!quiet) rq.on_note = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   std::signal(SIGINT, on_study_interrupt);
   std::signal(SIGTERM, on_study_interrupt);
-  if (!quiet) print_study_header(def, store, store.size());
-  StudyOptions opt;
-  opt.jobs = jobs;
-  opt.pictures_dir = dir / "pictures";
-  opt.on_progress = study_progress_printer(quiet);
-  const StudyOutcome o = run_study(def, store, opt);
+  const StudyResult o = run_study_folder(rq);
   if (!quiet) {
     std::printf("E_s (calibration) = %.4e erg; events run %zu, already stored %zu, failed %zu\n", o.E_s_calibration,
                 o.events_run, o.events_skipped, o.events_failed);
     if (!o.first_failure.empty()) std::printf("first failure: %s\n", o.first_failure.c_str());
-    std::printf("results in %s\n", store.path().string().c_str());
+    std::printf("results in %s\n", o.db.string().c_str());
+    print_analysis(o.analysis);
   }
-  const nlohmann::json a = analyze_study(store, dir / "report");
-  if (!quiet) print_analysis(a);
-  write_report(dir / "report", dir / "pictures");
-  std::printf("report: %s\n", (fs::absolute(dir) / "report" / "index.html").string().c_str());
+  std::printf("report: %s\n", (fs::absolute(o.report_dir) / "index.html").string().c_str());
   return o.events_failed > 0 ? kExitRuntime : 0;
 }
 
@@ -438,7 +321,7 @@ struct Cli {
   int jobs = 0;
   bool new_study = false;
   std::string db_path, analyze_out;          // analyze and report
-  double bins_per_decade = analysis::AnalysisParams{}.bins_per_decade;
+  double bins_per_decade = 5.0;             // analyze_study_store's default
   int perc_L = 128, perc_n = 100;            // percolation
   std::uint64_t perc_seed = 1;
   CLI::App *run = nullptr, *study = nullptr, *analyze = nullptr, *report = nullptr, *perc = nullptr,
@@ -511,7 +394,16 @@ void add_analysis_commands(CLI::App& app, Cli& c) {
 int dispatch(const Cli& c, int rank) {
   try {
     if (*c.run) return cmd_run(c.config_path, c.overrides, c.out_dir, c.force, c.quiet, c.limits);
-    if (*c.study) return cmd_study(c.study_path, c.preset, c.jobs, c.study_out, c.new_study, c.quiet, rank, c.limits);
+    if (*c.study) {
+      StudyRequest rq;
+      rq.study_file = c.study_path;
+      rq.preset = c.preset;
+      rq.out_dir = c.study_out;
+      rq.jobs = c.jobs;
+      rq.new_study = c.new_study;
+      rq.limits = c.limits;
+      return cmd_study(rq, c.quiet, rank);
+    }
     if (rank > 0) return 0;  // only studies use the other ranks
     if (*c.analyze) return cmd_analyze(c.db_path, c.analyze_out, c.quiet, false, c.bins_per_decade);
     if (*c.report) return cmd_analyze(c.db_path, c.analyze_out, c.quiet, true, c.bins_per_decade);

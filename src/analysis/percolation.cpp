@@ -2,10 +2,14 @@
 #include "analysis/percolation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "analysis/fragments.hpp"  // UnionFind (header-only)
+#include "analysis/scaling.hpp"
+#include "analysis/stats.hpp"
 #include "base/random.hpp"
+#include "fragsim/percolation.hpp"
 
 namespace fragsim::analysis {
 
@@ -60,3 +64,44 @@ Series percolation_series(const PercolationStudy& st) {
 }
 
 }  // namespace fragsim::analysis
+
+namespace fragsim {
+
+std::vector<double> percolation_check_p() {
+  std::vector<double> p;
+  for (double d : {0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.055, 0.075, 0.1, 0.13, 0.17}) {
+    p.push_back(0.5 + d);
+    if (d > 0.0) p.push_back(0.5 - d);
+  }
+  return p;
+}
+
+PercolationCheck percolation_check(int L, int realisations, std::uint64_t seed) {
+  namespace an = analysis;
+  an::PercolationStudy st;
+  st.L = L;
+  st.realisations = realisations;
+  st.seed = seed;
+  st.p = percolation_check_p();
+  const an::SeriesAnalysis a = an::analyse(an::percolation_series(st));
+  using X = an::PercolationExact;
+  auto err = [](const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; };
+  const an::ScalingTable t = an::scaling_table({a.tau.value, a.tau.se}, {a.beta.value, err(a.beta)},
+                                               {a.gamma.value, err(a.gamma)});
+  PercolationCheck c;
+  c.L = L;
+  c.realisations = realisations;
+  c.n_p = st.p.size();
+  c.rows = {
+      {"p_c", 1.0 - a.eta_c, a.eta_c_size.boot_sd, X::p_c, true},
+      {"tau", a.tau.value, a.tau.se, X::tau, true},
+      {"beta", a.beta.value, err(a.beta), X::beta, true},
+      {"gamma", a.gamma.value, err(a.gamma), X::gamma, true},
+      {"sigma", t.rows[2].sigma.value, t.rows[2].sigma.se, X::sigma, true},
+      {"mu3/mu2", a.scatter3.fit.value, err(a.scatter3.fit), (4.0 - X::tau) / (3.0 - X::tau), false},
+      {"mu5/mu2", a.scatter5.fit.value, err(a.scatter5.fit), (6.0 - X::tau) / (3.0 - X::tau), false},
+  };
+  return c;
+}
+
+}  // namespace fragsim

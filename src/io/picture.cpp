@@ -3,7 +3,7 @@
 // vertices with a 4% margin. Colours: the twelve heaviest fragments in a
 // qualitative palette, one-polygon fragments light grey, other small fragments in
 // mid greys varying with their id.
-#include "io/picture.hpp"
+#include "fragsim/picture.hpp"
 
 #include <algorithm>
 #include <array>
@@ -51,6 +51,24 @@ constexpr Rgb kSingle = hex(0xD9D9D9);   // fragments of one polygon
 constexpr Rgb kOutline = hex(0x3C3C3C);  // polygon edges
 constexpr Rgb kBeam = hex(0x141414);     // intact beams
 constexpr Rgb kText = hex(0x202020);
+
+/// Viridis at nine stops, for speeds (the viewer, src/io/viewer/viewer.js, uses the same).
+constexpr std::array<Rgb, 9> kViridis{hex(0x440154), hex(0x472C7A), hex(0x3B518B), hex(0x2C718E), hex(0x21908D),
+                                      hex(0x27AD81), hex(0x5CC863), hex(0xAADC32), hex(0xFDE725)};
+
+/// u in 0 .. 1 (clamped) on the viridis scale.
+Rgb viridis(double u) {
+  u = std::clamp(std::isfinite(u) ? u : 0.0, 0.0, 1.0) * static_cast<double>(kViridis.size() - 1);
+  const std::size_t i = std::min(kViridis.size() - 2, static_cast<std::size_t>(u));
+  const double w = u - static_cast<double>(i);
+  const Rgb a = kViridis[i], b = kViridis[i + 1];
+  return {a.r + w * (b.r - a.r), a.g + w * (b.g - a.g), a.b + w * (b.b - a.b)};
+}
+
+Rgb speed_colour(const Snapshot& s, std::size_t k, double speed_max) {
+  const double ux = k < s.ux.size() ? s.ux[k] : 0.0, uy = k < s.uy.size() ? s.uy[k] : 0.0;
+  return viridis(std::hypot(ux, uy) / std::max(speed_max, 1e-300));
+}
 
 Rgb fragment_colour(const Snapshot& s, std::size_t k) {
   if (k >= s.fragment.size()) {  // no fragment data: colour by body
@@ -128,10 +146,18 @@ Layout make_layout(const Snapshot& s, const PictureOptions& opt, const char* wha
   };
   const bool can_frame = opt.frame_pieces && s.fragment.size() + 1 == s.vbeg.size();
   bool pieces_only = false;
-  if (can_frame) {
+  if (can_frame && !opt.fixed_box) {
     for (std::size_t k = 0; k < s.fragment.size() && !pieces_only; ++k) pieces_only = in_frame(k, true);
   }
-  for (std::size_t k = 0; k + 1 < s.vbeg.size(); ++k) {
+  if (opt.fixed_box) {
+    if (!(opt.box_x0 < opt.box_x1 && opt.box_y0 < opt.box_y1))
+      fail(what, path, "the fixed world box is empty");
+    xmin = opt.box_x0;
+    xmax = opt.box_x1;
+    ymin = opt.box_y0;
+    ymax = opt.box_y1;
+  }
+  for (std::size_t k = 0; k + 1 < s.vbeg.size() && !opt.fixed_box; ++k) {
     if (can_frame && !in_frame(k, pieces_only)) continue;
     for (std::size_t v = s.vbeg[k]; v < s.vbeg[k + 1] && v < s.vx.size() && v < s.vy.size(); ++v) {
       if (!std::isfinite(s.vx[v]) || !std::isfinite(s.vy[v])) continue;
@@ -175,6 +201,7 @@ Layout make_layout(const Snapshot& s, const PictureOptions& opt, const char* wha
   L.margin_px = margin * L.scale;
   L.bottom = std::ceil(std::max(0.0, 2.4 * bar_font(L) - L.margin_px));
   L.height = std::ceil(L.top + (wy + 2 * margin) * L.scale + L.bottom);
+  if (opt.even_size && std::fmod(L.height, 2.0) != 0.0) L.height += 1.0;
   if (L.height > 32767) fail(what, path, "the picture would be taller than 32767 px; give a smaller width");
 
   // Mean polygon size from the shoelace areas.
@@ -236,7 +263,7 @@ void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions&
   // Fills first, then all outlines on top, so shared edges look the same everywhere.
   for (std::size_t k = 0; k < npoly; ++k) {
     if (!polygon_path(k)) continue;
-    set(cr, fragment_colour(s, k));
+    set(cr, opt.color_by_speed ? speed_colour(s, k, opt.speed_max) : fragment_colour(s, k));
     cairo_fill(cr);
   }
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -287,6 +314,30 @@ void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions&
   cairo_fill(cr);
   cairo_move_to(cr, x + bar + 0.5 * fs - te.x_bearing, ymid - (te.y_bearing + 0.5 * te.height));
   cairo_show_text(cr, label.c_str());
+
+  // By speed: a colour bar in the lower-right corner, 0 on its left, speed_max on its right.
+  if (opt.color_by_speed) {
+    char top[64];
+    std::snprintf(top, sizeof top, "%.3g cm/s", opt.speed_max);
+    cairo_text_extents(cr, top, &te);
+    const double bw = 0.22 * L.width, bh = std::max(4.0, 0.6 * fs);
+    const double bx = L.width - L.margin_px - te.x_advance - 0.5 * fs - bw;
+    cairo_pattern_t* grad = cairo_pattern_create_linear(bx, 0, bx + bw, 0);
+    for (std::size_t i = 0; i < kViridis.size(); ++i)
+      cairo_pattern_add_color_stop_rgb(grad, static_cast<double>(i) / static_cast<double>(kViridis.size() - 1),
+                                       kViridis[i].r, kViridis[i].g, kViridis[i].b);
+    cairo_new_path(cr);
+    cairo_rectangle(cr, bx, ymid - 0.5 * bh, bw, bh);
+    cairo_set_source(cr, grad);
+    cairo_fill(cr);
+    cairo_pattern_destroy(grad);
+    set(cr, kText);
+    cairo_move_to(cr, bx + bw + 0.5 * fs - te.x_bearing, ymid - (te.y_bearing + 0.5 * te.height));
+    cairo_show_text(cr, top);
+    cairo_text_extents(cr, "0", &te);
+    cairo_move_to(cr, bx - 0.4 * fs - te.x_advance, ymid - (te.y_bearing + 0.5 * te.height));
+    cairo_show_text(cr, "0");
+  }
 }
 
 }  // namespace
@@ -311,6 +362,28 @@ void write_picture_svg(const Snapshot& s, const std::filesystem::path& path, con
     check(cairo_surface_status(surf.get()), what, path);
   }
   file.commit();
+}
+
+PictureImage render_picture(const Snapshot& s, const PictureOptions& opt) {
+  const char* what = "render_picture";
+  const std::filesystem::path none("(memory)");
+  const Layout L = make_layout(s, opt, what, none);
+  PictureImage img;
+  img.width = static_cast<int>(L.width);
+  img.height = static_cast<int>(L.height);
+  img.stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, img.width);
+  img.pixels.assign(static_cast<std::size_t>(img.stride) * static_cast<std::size_t>(img.height), 0);
+  Surface surf(cairo_image_surface_create_for_data(img.pixels.data(), CAIRO_FORMAT_RGB24, img.width, img.height,
+                                                   img.stride));
+  check(cairo_surface_status(surf.get()), what, none);
+  {
+    Context cr(cairo_create(surf.get()));
+    check(cairo_status(cr.get()), what, none);
+    draw(cr.get(), s, L, opt);
+    check(cairo_status(cr.get()), what, none);
+  }
+  cairo_surface_flush(surf.get());
+  return img;
 }
 
 void write_picture_png(const Snapshot& s, const std::filesystem::path& path, const PictureOptions& opt) {

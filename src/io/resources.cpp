@@ -1,4 +1,4 @@
-#include "io/resources.hpp"
+#include "fragsim/resources.hpp"
 
 #include <sys/statvfs.h>
 #include <unistd.h>

@@ -2,7 +2,7 @@
 // is one cell with its own points (the polygons are rigid and separate, so no
 // points are shared). Floating-point numbers are written as the shortest text
 // that reads back to the same double (std::to_chars), i.e. at full precision.
-#include "io/vtk.hpp"
+#include "fragsim/vtk.hpp"
 
 #include <array>
 #include <charconv>

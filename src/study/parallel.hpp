@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace fragsim {
+#include "fragsim/study.hpp"
 
-struct StudyProgress;
+namespace fragsim {
 
 /// Computes one task (JSON text) into its result (JSON text); the same on every rank.
 using TaskFn = std::function<std::string(const std::string& task)>;
@@ -23,16 +23,9 @@ void run_tasks(const std::vector<std::string>& tasks, int jobs, const TaskFn& wo
 /// Runs every task on `jobs` threads of this process, MPI or not.
 void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume);
 
-// --- MPI (all no-ops in a build without MPI) ---
-/// True when fragsim was built with MPI support.
-bool mpi_built();
-/// Initialises MPI when the process was started by mpirun; returns the rank (0 otherwise).
-int mpi_init(int* argc, char*** argv);
-/// Number of ranks (1 without MPI).
-int mpi_size();
+// --- MPI (all no-ops in a build without MPI; mpi_built, mpi_init, mpi_size and mpi_finish
+// are declared in fragsim/study.hpp) ---
 /// On ranks > 0: serves tasks from rank 0 until it says stop.
 void mpi_serve(const TaskFn& work);
-/// On rank 0: tells every worker to stop. Then finalises MPI (every rank calls mpi_finish).
-void mpi_finish();
 
 }  // namespace fragsim

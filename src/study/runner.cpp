@@ -18,7 +18,7 @@
 #include "fragsim/run.hpp"
 #include "fracture/breaking.hpp"
 #include "fragsim/version.hpp"
-#include "io/picture.hpp"
+#include "fragsim/picture.hpp"
 #include "fragsim/snapshot.hpp"
 #include "study/event_fields.hpp"
 #include "study/parallel.hpp"

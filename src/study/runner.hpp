@@ -10,19 +10,12 @@
 #include <vector>
 
 #include "fragsim/run.hpp"
+#include "fragsim/study.hpp"
 #include "study/event.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
 
 namespace fragsim {
-
-struct StudyProgress {
-  std::string stage;          ///< "calibration", "threshold", "events", "pictures"
-  std::size_t done = 0, total = 0, failed = 0, skipped = 0;
-  double wall = 0.0;          ///< seconds in this stage
-  double per_minute = 0.0;    ///< tasks finished per minute in this stage
-  double eta_seconds = 0.0;   ///< estimated time left in this stage
-};
 
 struct StudyOptions {
   int jobs = 0;                                   ///< worker threads; 0 means every core

@@ -50,17 +50,13 @@
 #include <string>
 #include <vector>
 
+#include "fragsim/study.hpp"
 #include "study/event.hpp"
 
 namespace fragsim {
 
 /// A results store that cannot be used as asked. what() is a complete message for
 /// the user: it names the file and says what to do.
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// The `study` row: what the store was created for.
 struct StoreInfo {
   std::string config_hash;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fragsim/params.hpp"
+#include "fragsim/study.hpp"
 
 namespace fragsim {
 
@@ -67,7 +68,7 @@ StudyDef load_study(const std::filesystem::path& path);
 /// The built-in presets: "quick", "sizes", "paper" and "sensitivity" (STUDY.md section 8).
 /// Unknown: ConfigError.
 StudyDef study_preset(const std::string& name);
-std::vector<std::string> study_preset_names();
+// study_preset_names() is declared in fragsim/study.hpp.
 /// The study as TOML text (every key, after defaults); parse_study reads it back.
 std::string study_to_toml(const StudyDef& s);
 /// Hash of the canonical TOML text without its comments and blank lines (64-bit FNV-1a,

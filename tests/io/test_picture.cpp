@@ -20,7 +20,7 @@
 // reaches it only as a link dependency of fragsim_lib).
 #include <cairo/cairo.h>
 
-#include "io/picture.hpp"
+#include "fragsim/picture.hpp"
 
 namespace fragsim {
 namespace {

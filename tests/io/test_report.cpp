@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/report.hpp"
+#include "fragsim/report.hpp"
 
 namespace fragsim {
 namespace {

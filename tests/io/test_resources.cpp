@@ -1,5 +1,5 @@
 // Runs that would not fit the machine are refused before anything is allocated, with a
-// message that names the key, the estimate and the limit (io/resources.hpp).
+// message that names the key, the estimate and the limit (fragsim/resources.hpp).
 #include <unistd.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 
 #include "fragsim/run.hpp"
 #include "fragsim/config.hpp"
-#include "io/resources.hpp"
+#include "fragsim/resources.hpp"
 #include "run_cli.hpp"
 
 namespace fs = std::filesystem;

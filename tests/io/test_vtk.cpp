@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/vtk.hpp"
+#include "fragsim/vtk.hpp"
 
 namespace fragsim {
 namespace {

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "io/report.hpp"
+#include "fragsim/report.hpp"
 #include "study/analyze.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/runner.hpp"

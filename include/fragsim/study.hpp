@@ -1,0 +1,82 @@
+#pragma once
+// A study of the transition from damage to fragmentation (docs/STUDY.md), run in a study
+// folder: DIR/results.db (the SQLite store, one transaction per event), DIR/pictures/ and
+// DIR/report/ (the analysis data, the figures and index.html). A study is resumable: the
+// same request on the same folder runs only what the store does not hold yet.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fragsim/resources.hpp"
+
+namespace fragsim {
+
+/// A results store that cannot be used as asked (another study, corrupt, locked, not
+/// SQLite, another schema, a full disk). The file is left unchanged; what() says what to do.
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Progress of one stage of a study, for a progress line.
+struct StudyProgress {
+  std::string stage;          ///< "calibration", "threshold", "events", "pictures"
+  std::size_t done = 0, total = 0, failed = 0, skipped = 0;
+  double wall = 0.0;          ///< time in this stage (unit: s)
+  double per_minute = 0.0;    ///< tasks finished per minute in this stage (unit: 1/min)
+  double eta_seconds = 0.0;   ///< estimated time left in this stage (unit: s)
+};
+
+/// What to run and where.
+struct StudyRequest {
+  std::filesystem::path study_file;  ///< a study file (TOML), or
+  std::string preset;                ///< the name of a built-in study (study_preset_names()): exactly one of the two
+  std::filesystem::path out_dir;     ///< the study folder; empty: studies/<the study's name>
+  int jobs = 0;                      ///< events run at once on this machine; 0: every core
+  bool new_study = false;            ///< start a new store; an existing results.db is kept, renamed results-<time>.db
+  ResourceLimits limits;             ///< refuse a study whose largest event would not fit (out is ignored)
+  bool report = true;                ///< draw the report (gnuplot) after the analysis
+  std::function<void(const StudyProgress&)> on_progress;  ///< called from the calling thread
+  std::function<void(const std::string&)> on_note;        ///< one line each: the study, the store, MPI
+};
+
+/// What a study request did.
+struct StudyResult {
+  std::filesystem::path dir, db;     ///< the study folder and its results.db
+  std::filesystem::path report_dir;  ///< DIR/report: data/analysis.json, the figures, index.html
+  double E_s_calibration = 0.0;      ///< the energy per broken beam that fixes the eta axis (unit: erg)
+  std::size_t events_run = 0, events_skipped = 0, events_failed = 0;  ///< skipped: already stored
+  std::string first_failure;         ///< the message of the first failed event, if any
+  nlohmann::json analysis;           ///< the content of data/analysis.json
+};
+
+/// Runs (or resumes) the study of `request` in its folder, then analyses the store and,
+/// with request.report, draws the report. One writer per folder: a second request on a
+/// folder whose study is running is refused. Bad input: ConfigError; an unusable store:
+/// StoreError; a failed event is counted in events_failed, not thrown.
+StudyResult run_study_folder(const StudyRequest& request);
+
+/// The names of the built-in studies ("quick", "sizes", "sensitivity", "paper").
+std::vector<std::string> study_preset_names();
+
+/// Analyses the store at `db` into `report_dir`/data (analysis.json and the CSV of every
+/// figure) and returns analysis.json. `bins_per_decade`: bins per decade of mass of F(m) (unit: -).
+nlohmann::json analyze_study_store(const std::filesystem::path& db, const std::filesystem::path& report_dir,
+                                   double bins_per_decade = 5.0);
+
+/// MPI (docs/ARCHITECTURE.md, "Studies"): a study started under mpirun runs its events on
+/// every rank but 0, which writes the store. Every process calls mpi_init first and
+/// mpi_finish last; the ranks > 0 call serve_study instead of run_study_folder.
+bool mpi_built();                      ///< fragsim was built with MPI
+int mpi_init(int* argc, char*** argv);  ///< returns this process's rank (0 without MPI)
+int mpi_size();                        ///< the number of ranks (1 without MPI)
+void mpi_finish();
+/// A rank > 0: runs the events that rank 0 hands out, until it says the study is done.
+void serve_study(const StudyRequest& request);
+
+}  // namespace fragsim
