@@ -212,9 +212,9 @@ MUTANTS: list[Mutant] = [
     Mutant("eta0-no-sqrt", "src/study/analyze.cpp",
            "t.eta_0 = std::sqrt(t.E_d.value / (t.N_c * E_s));", "t.eta_0 = t.E_d.value / (t.N_c * E_s);",
            "eta_0 without the square root", "Analyze.*"),
-    Mutant("jets-lab-frame", "src/study/runner.cpp",
+    Mutant("jets-lab-frame", "src/run/event_record.cpp",
            "if (std::hypot(f.vx - ux, f.vy - uy) > v_jet) {", "if (std::hypot(f.vx, f.vy) > v_jet) {",
-           "jet speeds in the lab frame, not the centre-of-mass frame", "Records.*:Analyze.*"),
+           "jet speeds in the lab frame, not the centre-of-mass frame", "Records.*:Analyze.*:*EventRecord*"),
 ]
 
 SMOKE = ["mass-h", "hist-no-width", "moments-one-body"]

@@ -288,7 +288,7 @@ void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, 
     }
     ev << '\n';
     for (std::size_t r = 0; r < e.fragments.size(); ++r) {
-      const EventFragment& g = e.fragments[r];
+      const Fragment& g = e.fragments[r];
       fr << k << ',' << r << ',' << g.body << ',' << g.mass << ',' << g.polygons << ',' << g.vx << ',' << g.vy << '\n';
     }
   }

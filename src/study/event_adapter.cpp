@@ -24,7 +24,7 @@ std::vector<Event> events_from_records(std::span<const EventRecord> records, std
     e.M_tot = r.M_tot;
     e.fragments.reserve(r.fragments.size());
     double polygons = 0.0;
-    for (const EventFragment& f : r.fragments) {
+    for (const Fragment& f : r.fragments) {
       e.fragments.push_back(Piece{f.body, f.mass});
       polygons += f.polygons;
     }

@@ -1,10 +1,12 @@
 #pragma once
-// The scalar fields of EventRecord besides the key, in one table with the name each
-// is stored under. It drives the results store's schema, INSERT and SELECT (store.cpp)
-// and the event's JSON between threads and MPI ranks (runner.cpp), so a field cannot be
-// written under one name and read from another, nor be stored but lost in transit.
-// Changing it changes the store's schema: bump ResultsStore::schema_version.
+// The scalar fields of EventRecord besides the key, and the fields of a Fragment that the
+// study keeps, each in one table with the name each is stored under. The tables drive the
+// results store's schema, INSERT and SELECT (store.cpp) and the event's JSON between
+// threads and MPI ranks (runner.cpp), so a field cannot be written under one name and read
+// from another, nor be stored but lost in transit.
+// Changing them changes the store's schema: bump ResultsStore::schema_version.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <variant>
 
@@ -12,14 +14,19 @@
 
 namespace fragsim {
 
-using EventMember = std::variant<double EventRecord::*, std::uint32_t EventRecord::*,
-                                 std::uint64_t EventRecord::*, bool EventRecord::*,
-                                 std::string EventRecord::*>;
+/// A member of a record, of one of the types a store column or a JSON value holds.
+template <class Record>
+using FieldMember = std::variant<double Record::*, std::uint32_t Record::*, std::uint64_t Record::*,
+                                 bool Record::*, std::string Record::*, int Record::*>;
 
-struct EventField {
+template <class Record>
+struct Field {
   const char* column;   ///< SQL column and JSON key
-  EventMember member;
+  FieldMember<Record> member;
 };
+
+using EventField = Field<EventRecord>;
+using FragmentField = Field<Fragment>;
 
 inline const EventField kEventFields[] = {
     {"eta_nominal", &EventRecord::eta_nominal},
@@ -61,5 +68,24 @@ inline const EventField kEventFields[] = {
     {"breaks_bending", &EventRecord::breaks_bending},
     {"breaks_compression", &EventRecord::breaks_compression},
 };
+
+/// The fields of each fragment in the store's `fragments` table (after event_id and rank)
+/// and, in this order, in the array of each fragment of an event's JSON. The others
+/// (cx, cy, kinetic, spin, K_rot) stay with the run's own outputs (summary.json).
+inline const FragmentField kStoredFragmentFields[] = {
+    {"body", &Fragment::body},
+    {"mass", &Fragment::mass},
+    {"polygons", &Fragment::polygons},
+    {"vx", &Fragment::vx},
+    {"vy", &Fragment::vy},
+};
+
+/// A fragment with only the stored fields known: the others are NaN until they are read.
+inline Fragment unstored_fragment() {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  Fragment f;
+  f.cx = f.cy = f.kinetic = f.spin = f.K_rot = nan;
+  return f;
+}
 
 }  // namespace fragsim

@@ -16,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include "fragsim/run.hpp"
-#include "fracture/breaking.hpp"
 #include "fragsim/version.hpp"
 #include "fragsim/picture.hpp"
 #include "fragsim/snapshot.hpp"
@@ -52,67 +51,9 @@ double eta_for(double v0, std::uint32_t N_c, double M, double E_s) {
 }
 
 EventRecord record_of(const EventKey& key, double eta, const RunResult& r, const RunConfig& cfg) {
-  EventRecord e;
+  EventRecord e = event_record(cfg, r);
   e.key = key;
   e.eta_nominal = eta;
-  e.code_version = std::string(code_version());
-  e.N_c = r.N_c_A + r.N_c_B;
-  e.M_A = r.M_A;
-  e.M_B = r.M_B;
-  e.M_tot = r.M_A + r.M_B;
-  e.E_0 = r.E_0;
-  e.E_R = r.E_R;
-  e.broken = r.broken_A + r.broken_B;
-  e.K = r.final_energy.K;
-  e.U_beams = r.final_energy.U_beams;
-  e.U_contacts = r.final_energy.U_contacts;
-  e.E_diss = r.final_energy.E_diss;
-  e.E_diss_relax = r.final_energy.E_diss_relax;
-  e.ledger_error = r.final_energy.error();
-  e.max_rel_error = r.max_rel_error;
-  e.t_sim = r.t_sim;
-  e.wave_time = r.wave_time;
-  e.steps = r.steps;
-  e.wall = r.wall;
-  e.relaxed = r.relaxed;
-  e.end_rule = r.end.rule;
-  e.phase1_time = r.phase1.time;
-  e.phase1_rule = r.phase1.rule;
-  e.phase1_E_R = r.phase1.E_R;
-  e.phase1_broken = r.phase1.broken;
-  e.phase1_fragments = r.phase1.fragments;
-  e.breaks_phase2 = r.breaks_phase2;
-  e.contained_contacts = r.contained_contacts;
-  e.v0 = cfg.collision.v0;
-  // The split of K over the fragments, and the jets, in the centre-of-mass frame.
-  double P_x = 0.0, P_y = 0.0, M = 0.0;
-  for (const Fragment& f : r.fragments) {
-    P_x += f.mass * f.vx;
-    P_y += f.mass * f.vy;
-    M += f.mass;
-  }
-  const double ux = M > 0.0 ? P_x / M : 0.0, uy = M > 0.0 ? P_y / M : 0.0;
-  const double v_jet = EventRecord::kJetSpeed * std::fabs(e.v0);
-  double K_frag = 0.0;
-  for (const Fragment& f : r.fragments) {
-    e.fragments.push_back({f.body, f.mass, f.polygons, f.vx, f.vy});
-    e.K_trans += 0.5 * f.mass * (f.vx * f.vx + f.vy * f.vy);
-    e.K_rot += f.K_rot;
-    K_frag += f.kinetic;
-    if (std::hypot(f.vx - ux, f.vy - uy) > v_jet) {
-      ++e.jet_fragments;
-      e.jet_mass += f.mass;
-      e.jet_K += f.kinetic;
-    }
-  }
-  e.K_internal = K_frag - e.K_trans - e.K_rot;
-  // The breaking modes: the larger of the two terms of the load (MODEL.md section 3).
-  const BreakRule rule =
-      BreakRule::of(cfg.material.t_eps, cfg.material.t_theta_deg, cfg.material.break_in_compression);
-  for (const BreakRecord& b : r.breaks) {
-    e.breaks_bending += rule.bend_term(b.theta_i, b.theta_j) > rule.stretch_term(b.eps) ? 1 : 0;
-    e.breaks_compression += b.eps < 0.0 ? 1 : 0;
-  }
   return e;
 }
 
@@ -206,23 +147,45 @@ double double_of(const nlohmann::json& j) {
 
 }  // namespace
 
+namespace {
+
+/// One field of a record as JSON (doubles through double_json: NaN and infinities survive).
+template <class Record>
+nlohmann::json field_json(const Record& r, const FieldMember<Record>& member) {
+  return std::visit(
+      [&](auto m) -> nlohmann::json {
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(r.*m)>, double>) {
+          return double_json(r.*m);
+        } else {
+          return r.*m;
+        }
+      },
+      member);
+}
+
+template <class Record>
+void field_from_json(Record& r, const FieldMember<Record>& member, const nlohmann::json& j) {
+  std::visit(
+      [&](auto m) {
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(r.*m)>, double>) {
+          r.*m = double_of(j);
+        } else {
+          j.get_to(r.*m);
+        }
+      },
+      member);
+}
+
+}  // namespace
+
 std::string event_to_json(const EventRecord& e) {
   nlohmann::json j = {{"hash", e.key.config_hash}, {"variant", e.key.variant}, {"R", double_json(e.key.R)},
                       {"eta_index", e.key.eta_index}, {"seed", e.key.seed}};
-  for (const EventField& f : kEventFields) {
-    std::visit(
-        [&](auto m) {
-          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(e.*m)>, double>) {
-            j[f.column] = double_json(e.*m);
-          } else {
-            j[f.column] = e.*m;
-          }
-        },
-        f.member);
-  }
+  for (const EventField& f : kEventFields) j[f.column] = field_json(e, f.member);
   nlohmann::json& frags = j["fragments"] = nlohmann::json::array();
-  for (const EventFragment& g : e.fragments) {
-    frags.push_back({g.body, double_json(g.mass), g.polygons, double_json(g.vx), double_json(g.vy)});
+  for (const Fragment& g : e.fragments) {
+    nlohmann::json& row = frags.emplace_back(nlohmann::json::array());
+    for (const FragmentField& f : kStoredFragmentFields) row.push_back(field_json(g, f.member));
   }
   return j.dump();
 }
@@ -231,19 +194,11 @@ EventRecord event_from_json(const std::string& text) {
   const nlohmann::json j = nlohmann::json::parse(text);
   EventRecord e;
   e.key = {j.at("hash"), j.at("variant"), double_of(j.at("R")), j.at("eta_index"), j.at("seed")};
-  for (const EventField& f : kEventFields) {
-    std::visit(
-        [&](auto m) {
-          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(e.*m)>, double>) {
-            e.*m = double_of(j.at(f.column));
-          } else {
-            j.at(f.column).get_to(e.*m);
-          }
-        },
-        f.member);
-  }
+  for (const EventField& f : kEventFields) field_from_json(e, f.member, j.at(f.column));
   for (const auto& g : j.at("fragments")) {
-    e.fragments.push_back({g.at(0), double_of(g.at(1)), g.at(2), double_of(g.at(3)), double_of(g.at(4))});
+    Fragment& frag = e.fragments.emplace_back(unstored_fragment());
+    std::size_t k = 0;
+    for (const FragmentField& f : kStoredFragmentFields) field_from_json(frag, f.member, g.at(k++));
   }
   return e;
 }

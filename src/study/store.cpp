@@ -74,15 +74,25 @@ std::string double_column(const std::string& c) {
   return c + " CHECK (typeof(" + c + ") IN ('real', 'null'))";
 }
 
-std::string column_ddl(const EventField& f) {
+/// The column of a field, by the type of its member (the order of FieldMember).
+template <class Record>
+std::string column_ddl(const Field<Record>& f) {
   const std::string c = f.column;
   switch (f.member.index()) {
     case 0: return double_column(c);
     case 1: return c + " INTEGER NOT NULL CHECK (" + c + " BETWEEN 0 AND 4294967295)";
     case 2: return c + " INTEGER NOT NULL";  // uint64 as the int64 with the same bits
     case 3: return c + " INTEGER NOT NULL CHECK (" + c + " IN (0, 1))";
-    default: return c + " TEXT NOT NULL";
+    case 4: return c + " TEXT NOT NULL";
+    default: return c + " INTEGER NOT NULL";  // int
   }
+}
+
+template <class Record, std::size_t N>
+std::string column_list(const Field<Record> (&fields)[N]) {
+  std::string s;
+  for (const Field<Record>& f : fields) s += std::string(", ") + f.column;
+  return s;
 }
 
 std::string schema_sql() {
@@ -100,6 +110,14 @@ std::string schema_sql() {
       "  stored_utc TEXT NOT NULL,\n"
       "  UNIQUE (config_hash, variant, R, eta_index, seed)\n"
       ");\n";
+  std::string fragments =
+      "CREATE TABLE fragments (\n"
+      "  event_id INTEGER NOT NULL REFERENCES events(id) ON DELETE CASCADE,\n"
+      "  rank INTEGER NOT NULL CHECK (rank >= 0),\n";
+  for (const FragmentField& f : kStoredFragmentFields) fragments += "  " + column_ddl(f) + ",\n";
+  fragments +=
+      "  PRIMARY KEY (event_id, rank)\n"
+      ") WITHOUT ROWID;\n";
   return "CREATE TABLE study (\n"
          "  id INTEGER PRIMARY KEY CHECK (id = 1),\n"
          "  config_hash TEXT NOT NULL UNIQUE,\n"
@@ -109,16 +127,7 @@ std::string schema_sql() {
          "  schema_version INTEGER NOT NULL\n"
          ");\n" +
          events +
-         "CREATE TABLE fragments (\n"
-         "  event_id INTEGER NOT NULL REFERENCES events(id) ON DELETE CASCADE,\n"
-         "  rank INTEGER NOT NULL CHECK (rank >= 0),\n"
-         "  body INTEGER NOT NULL,\n"
-         "  " + double_column("mass") + ",\n"
-         "  polygons INTEGER NOT NULL CHECK (polygons BETWEEN 0 AND 4294967295),\n"
-         "  " + double_column("vx") + ",\n"
-         "  " + double_column("vy") + ",\n"
-         "  PRIMARY KEY (event_id, rank)\n"
-         ") WITHOUT ROWID;\n"
+         fragments +
          "CREATE TABLE meta (\n"
          "  key TEXT PRIMARY KEY,\n"
          "  value TEXT NOT NULL,\n"
@@ -126,11 +135,7 @@ std::string schema_sql() {
          ");\n";
 }
 
-std::string event_columns() {
-  std::string s = "config_hash, variant, R, eta_index, seed";
-  for (const EventField& f : kEventFields) s += std::string(", ") + f.column;
-  return s;
-}
+std::string event_columns() { return "config_hash, variant, R, eta_index, seed" + column_list(kEventFields); }
 
 // Seeds are int64 in SQL; ordering by (seed < 0, seed) is the uint64 order.
 constexpr const char* kEventOrder = " ORDER BY variant, R, eta_index, seed < 0, seed";
@@ -598,6 +603,44 @@ void switch_to_wal(const Conn& c, const std::string& where) {
 }  // namespace
 
 // The base holds the connection, so the statements below are finalized before it closes.
+/// Binds the fields of `r` from parameter `c` on, in the order of `fields`; c ends past them.
+template <class Record, std::size_t N>
+void bind_fields(Use& u, int& c, const Record& r, const Field<Record> (&fields)[N]) {
+  for (const Field<Record>& f : fields) {
+    std::visit(
+        [&](auto m) {
+          using T = std::remove_cvref_t<decltype(r.*m)>;
+          if constexpr (std::is_same_v<T, bool>)
+            u.bind(c, std::int64_t{r.*m ? 1 : 0});
+          else if constexpr (std::is_same_v<T, std::uint32_t> || std::is_same_v<T, int>)
+            u.bind(c, std::int64_t{r.*m});
+          else
+            u.bind(c, r.*m);
+        },
+        f.member);
+    ++c;
+  }
+}
+
+/// Reads the fields of `r` from column `c` on, in the order of `fields`; c ends past them.
+template <class Record, std::size_t N>
+void read_fields(const Use& u, int& c, Record& r, const Field<Record> (&fields)[N]) {
+  for (const Field<Record>& f : fields) {
+    std::visit(
+        [&](auto m) {
+          using T = std::remove_cvref_t<decltype(r.*m)>;
+          if constexpr (std::is_same_v<T, double>) r.*m = u.real(c);
+          else if constexpr (std::is_same_v<T, bool>) r.*m = u.i64(c) != 0;
+          else if constexpr (std::is_same_v<T, std::uint32_t>) r.*m = static_cast<std::uint32_t>(u.i64(c));
+          else if constexpr (std::is_same_v<T, int>) r.*m = static_cast<int>(u.i64(c));
+          else if constexpr (std::is_same_v<T, std::uint64_t>) r.*m = u.u64(c);
+          else r.*m = u.text(c);
+        },
+        f.member);
+    ++c;
+  }
+}
+
 struct ResultsStore::Impl : Conn {
   StoreInfo info;
   std::mutex mutex;
@@ -609,10 +652,9 @@ struct ResultsStore::Impl : Conn {
     for (std::size_t k = 1; k < 5 + std::size(kEventFields) + 2; ++k) ins += ", ?";
     ins += ")";
     insert_event = prepare(ins, true);
-    insert_fragment = prepare(
-        "INSERT INTO fragments (event_id, rank, body, mass, polygons, vx, vy) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?)",
-        true);
+    std::string frag = "INSERT INTO fragments (event_id, rank" + column_list(kStoredFragmentFields) + ") VALUES (?, ?";
+    for (std::size_t k = 0; k < std::size(kStoredFragmentFields); ++k) frag += ", ?";
+    insert_fragment = prepare(frag + ")", true);
     has_stmt = prepare(
         "SELECT 1 FROM events WHERE config_hash = ? AND variant = ? AND R = ? AND eta_index = ? AND seed = ?", true);
     put_meta_stmt = prepare(
@@ -760,35 +802,18 @@ void ResultsStore::put(const EventRecord& r) {
       u.bind(c++, r.key.R);
       u.bind(c++, std::int64_t{r.key.eta_index});
       u.bind(c++, r.key.seed);
-      for (const EventField& f : kEventFields) {
-        std::visit(
-            [&](auto m) {
-              using T = std::remove_cvref_t<decltype(r.*m)>;
-              if constexpr (std::is_same_v<T, bool>)
-                u.bind(c, std::int64_t{r.*m ? 1 : 0});
-              else if constexpr (std::is_same_v<T, std::uint32_t>)
-                u.bind(c, std::int64_t{r.*m});
-              else
-                u.bind(c, r.*m);
-            },
-            f.member);
-        ++c;
-      }
+      bind_fields(u, c, r, kEventFields);
       u.bind(c++, static_cast<std::int64_t>(r.fragments.size()));
       u.bind(c++, now_utc());
       u.step();
     }
     const std::int64_t id = sqlite3_last_insert_rowid(I.db.get());
     for (std::size_t k = 0; k < r.fragments.size(); ++k) {
-      const EventFragment& f = r.fragments[k];
       Use u(I, I.insert_fragment, "storing a fragment");
       u.bind(1, id);
       u.bind(2, static_cast<std::int64_t>(k));
-      u.bind(3, std::int64_t{f.body});
-      u.bind(4, f.mass);
-      u.bind(5, std::int64_t{f.polygons});
-      u.bind(6, f.vx);
-      u.bind(7, f.vy);
+      int c = 3;
+      bind_fields(u, c, r.fragments[k], kStoredFragmentFields);
       u.step();
     }
   });
@@ -809,19 +834,7 @@ std::vector<EventRecord> ResultsStore::load_all() {
         EventRecord r;
         r.key = {u.text(1), static_cast<int>(u.i64(2)), u.real(3), static_cast<int>(u.i64(4)), u.u64(5)};
         int c = 6;
-        for (const EventField& f : kEventFields) {
-          std::visit(
-              [&](auto m) {
-                using T = std::remove_cvref_t<decltype(r.*m)>;
-                if constexpr (std::is_same_v<T, double>) r.*m = u.real(c);
-                else if constexpr (std::is_same_v<T, bool>) r.*m = u.i64(c) != 0;
-                else if constexpr (std::is_same_v<T, std::uint32_t>) r.*m = static_cast<std::uint32_t>(u.i64(c));
-                else if constexpr (std::is_same_v<T, std::uint64_t>) r.*m = u.u64(c);
-                else r.*m = u.text(c);
-              },
-              f.member);
-          ++c;
-        }
+        read_fields(u, c, r, kEventFields);
         expected.push_back(u.i64(c));
         index.emplace(u.i64(0), out.size());
         out.push_back(std::move(r));
@@ -829,8 +842,7 @@ std::vector<EventRecord> ResultsStore::load_all() {
     }
     {
       auto s = I.prepare(
-          "SELECT event_id, rank, body, mass, polygons, vx, vy FROM fragments "
-          "ORDER BY event_id, rank");
+          "SELECT event_id, rank" + column_list(kStoredFragmentFields) + " FROM fragments ORDER BY event_id, rank");
       Use u(I, s, "reading the fragments");
       while (u.step()) {
         const auto it = index.find(u.i64(0));
@@ -839,9 +851,8 @@ std::vector<EventRecord> ResultsStore::load_all() {
                            std::to_string(u.i64(1)) + " of event id " + std::to_string(u.i64(0)) +
                            " has no event or is out of sequence. Restore the file from a backup, "
                            "or use another study folder (fragsim study --out DIR).");
-        out[it->second].fragments.push_back({static_cast<int>(u.i64(2)), u.real(3),
-                                             static_cast<std::uint32_t>(u.i64(4)), u.real(5),
-                                             u.real(6)});
+        int c = 2;
+        read_fields(u, c, out[it->second].fragments.emplace_back(unstored_fragment()), kStoredFragmentFields);
       }
     }
     // The fragment count written with each event guards against a partial event,

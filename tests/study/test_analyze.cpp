@@ -137,7 +137,7 @@ EventRecord synthetic_event(const std::string& hash, double R, int eta_index, st
     for (int k = 0; k <= eta_index; ++k) e.fragments.push_back({body, (0.1 + 0.2 * i) / (i + 1.0), 5, 2.0, 1.0});
   }
   std::stable_sort(e.fragments.begin(), e.fragments.end(),
-                   [](const EventFragment& a, const EventFragment& b) { return a.mass > b.mass; });
+                   [](const Fragment& a, const Fragment& b) { return a.mass > b.mass; });
   return e;
 }
 
@@ -242,7 +242,7 @@ TEST(Analyze, EventRecordsSplitTheKineticEnergyAndFindTheJets) {
   EXPECT_GE(e.K_internal, -1e-9 * e.K);
   EXPECT_GE(e.K_rot, 0.0);
   double Kt = 0.0, px = 0.0, py = 0.0, M = 0.0;
-  for (const EventFragment& f : e.fragments) {
+  for (const Fragment& f : e.fragments) {
     Kt += 0.5 * f.mass * (f.vx * f.vx + f.vy * f.vy);
     px += f.mass * f.vx;
     py += f.mass * f.vy;
@@ -251,7 +251,7 @@ TEST(Analyze, EventRecordsSplitTheKineticEnergyAndFindTheJets) {
   EXPECT_NEAR(e.K_trans, Kt, 1e-12 * Kt);
   double jet_mass = 0.0;
   std::uint32_t jets = 0;
-  for (const EventFragment& f : e.fragments) {
+  for (const Fragment& f : e.fragments) {
     if (std::hypot(f.vx - px / M, f.vy - py / M) > 2.0 * e.v0) {
       jet_mass += f.mass;
       ++jets;
