@@ -117,7 +117,7 @@ def main() -> int:
 
         # `fragsim analyze` and `fragsim report`: each killed at random moments, then run to
         # the end, and its data/ folder compared with one made without a kill.
-        def later_stage(command: str) -> tuple[int, list[str], list[str], list[str], int]:
+        def later_stage(command: str) -> tuple[list[str], list[str]]:
             def start(out: Path) -> subprocess.Popen:
                 return subprocess.Popen([args.binary, command, str(work / "cut" / "results.db"), "-q", "--out", str(out)],
                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -142,11 +142,11 @@ def main() -> int:
             temps = [f for f in os.listdir(cut_dir) if ".tmp-" in f] + [f for f in os.listdir(b) if ".tmp-" in f]
             print(f"{command}: {n_killed} of {args.report_kills} runs SIGKILLed; then {len(names)} data files "
                   f"compared: {len(differ)} differ, {len(missing)} missing; {len(temps)} temporaries left by the kills")
-            return n_killed, differ, missing, temps, len(names)
+            return differ, missing
 
         mismatch, errors = [], []
         for command in ("analyze", "report"):
-            _, differ, missing, _, _ = later_stage(command)
+            differ, missing = later_stage(command)
             mismatch += differ
             errors += missing
         ok = not (lost or extra or changed or duplicated or meta_diff or mismatch or errors)

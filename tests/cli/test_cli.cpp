@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include "run_cli.hpp"
 
@@ -50,6 +52,31 @@ TEST_F(Cli, VersionIsPrinted) {
   const CliResult r = run_cli("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_THAT(r.output, HasSubstr("fragsim 0."));
+}
+
+TEST_F(Cli, EveryCommandsHelpEndsWithExamples) {
+  // The commands are the ones `fragsim --help` lists, so a new command without examples fails.
+  const CliResult top = run_cli("--help");
+  ASSERT_EQ(top.code, 0) << top.output;
+  EXPECT_THAT(top.output, HasSubstr("Start with:\n  fragsim run examples/reference.toml"));
+  const std::size_t at = top.output.find("Subcommands:\n");
+  ASSERT_NE(at, std::string::npos) << top.output;
+  std::istringstream lines(top.output.substr(at + 13));
+  std::vector<std::string> commands;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.size() > 2 && line[2] != ' ') commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+  }
+  EXPECT_GE(commands.size(), 8u) << top.output;
+  for (const std::string& c : commands) {
+    const CliResult h = run_cli(c + " --help");
+    EXPECT_EQ(h.code, 0) << c;
+    const std::size_t ex = h.output.find("\nExamples:\n");
+    ASSERT_NE(ex, std::string::npos) << c << " --help has no examples:\n" << h.output;
+    const std::string first = h.output.substr(ex + std::string("\nExamples:\n").size(), 40);
+    EXPECT_TRUE(first.rfind("  fragsim " + c, 0) == 0 || first.rfind("  fragsim run", 0) == 0 ||
+                first.rfind("  mpirun", 0) == 0)
+        << c << ": the first example should show the command itself, not: " << first;
+  }
 }
 
 TEST_F(Cli, MalformedTomlNamesTheFile) {
