@@ -62,6 +62,12 @@ configure_file(src/base/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp
 # src/io/report/page.cpp.
 include(cmake/embed_text.cmake)
 embed_text(src/io/report/report.css ${CMAKE_BINARY_DIR}/generated/report_css.inc kReportCss)
+# The run viewer's template (src/io/viewer/), embedded the same way into src/io/viewer.cpp.
+set(FRAGSIM_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/viewer_html.inc ${CMAKE_BINARY_DIR}/generated/viewer_js.inc
+    ${CMAKE_BINARY_DIR}/generated/viewer_css.inc)
+embed_text(src/io/viewer/viewer.html ${CMAKE_BINARY_DIR}/generated/viewer_html.inc kViewerHtml)
+embed_text(src/io/viewer/viewer.js ${CMAKE_BINARY_DIR}/generated/viewer_js.inc kViewerJs)
+embed_text(src/io/viewer/viewer.css ${CMAKE_BINARY_DIR}/generated/viewer_css.inc kViewerCss)
 
 # The library, one target per layer; each layer sees only the layers below it
 # (docs/ARCHITECTURE.md, "Layers"), so an #include that points up fails to build.
@@ -73,7 +79,7 @@ fragsim_layer(fracture BELOW base)
 fragsim_layer(dynamics BELOW geometry fracture base)
 fragsim_layer(analysis BELOW base)
 fragsim_layer(run BELOW dynamics geometry fracture analysis config base)
-fragsim_layer(io BELOW config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_css.inc LIBS PkgConfig::CAIRO)
+fragsim_layer(io BELOW config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_css.inc ${FRAGSIM_VIEWER_INC} LIBS PkgConfig::CAIRO)
 target_include_directories(fragsim_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
 fragsim_layer(study BELOW run analysis io config fracture base LIBS SQLite::SQLite3)
 if(MPI_CXX_FOUND)
@@ -121,6 +127,7 @@ if(FRAGSIM_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "ended by \"relaxed\".*fragments.*wrote")
   include(GoogleTest)
   gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  include(cmake/viewer_test.cmake)  # the viewer in headless Chromium
 endif()
 
 if(FRAGSIM_BUILD_BENCH)
@@ -141,3 +148,9 @@ if(FRAGSIM_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# Install: libfragsim.so, headers, command, man pages, CMake package, .deb (docs/INSTALL.md).
+include(cmake/install.cmake)
+
+# The Python module fragsim (pybind11; docs/PYTHON.md): FRAGSIM_PYTHON, on when found.
+include(cmake/python.cmake)

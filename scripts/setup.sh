@@ -7,6 +7,9 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libcairo2-dev libsqlite3-dev
   libopenmpi-dev openmpi-bin gnuplot-nox
   libgtest-dev libgmock-dev libbenchmark-dev python3 clang
+  chromium ffmpeg
+  help2man dpkg-dev
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

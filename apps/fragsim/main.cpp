@@ -33,6 +33,7 @@
 #include "fragsim/snapshot.hpp"
 #include "fragsim/study.hpp"
 #include "fragsim/version.hpp"
+#include "fragsim/viewer.hpp"
 #include "fragsim/vtk.hpp"
 
 namespace fs = std::filesystem;
@@ -143,6 +144,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   }
   ProgressPrinter progress(col.polygons(), quiet);
   std::vector<std::pair<double, std::string>> vtk_files;
+  FramesRecorder frames;  // with snapshots: frames.bin and viewer.html (docs/VIEWER.md)
   if (cfg.run.snapshots > 0) fs::create_directories(dir / "vtk");
   RunHooks hooks;
   hooks.on_progress = [&](const Progress& p) { progress(p); };
@@ -151,6 +153,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     std::snprintf(name, sizeof name, "vtk/state_%05zu.vtp", vtk_files.size());
     write_vtp(s, dir / name);
     vtk_files.emplace_back(s.time, name);
+    frames.add(s);
   };
   std::optional<Snapshot> final_state;
   hooks.on_final = [&](const Snapshot& s) { final_state = s; };
@@ -165,6 +168,17 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     vtk_files.emplace_back(final_state->time, "vtk/final.vtp");
   }
   if (!vtk_files.empty()) write_pvd(vtk_files, dir / "states.pvd");
+  std::string frames_bytes;
+  FramesMeta frames_meta;
+  if (frames.size() > 0) {
+    if (final_state && final_state->time > frames.frames().frames.back().time) frames.add(*final_state);
+    char ftitle[128];
+    std::snprintf(ftitle, sizeof ftitle, "R = %g cm, v0 = %g cm/s", cfg.collision.R_A, cfg.collision.v0);
+    frames_meta = {ftitle, cfg.collision.R_A, cfg.collision.R_B > 0 ? cfg.collision.R_B : cfg.collision.R_A,
+                   cfg.collision.v0, r.wave_time, std::string(code_version())};
+    frames_bytes = frames.encode(r.energy, frames_meta);
+    write_frames(dir / "frames.bin", frames_bytes);
+  }
   write_summary(dir / "summary.json", run_summary(cfg, r));
   if (final_state) {
     PictureOptions opt;
@@ -175,6 +189,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     write_picture_svg(*final_state, dir / "final.svg", opt);
     write_picture_png(*final_state, dir / "final.png", opt);
   }
+  if (!frames_bytes.empty()) write_viewer_html(dir / "viewer.html", frames_bytes, frames_meta.title);
   if (!quiet) {
     const double broken = r.broken_A + r.broken_B;
     std::printf("ended by %s after %.4e s simulated (%.1f wave crossings 2R/c), %llu steps, %.1f s wall\n",
@@ -192,7 +207,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
                 r.fragments.empty() ? 0.0 : r.fragments[0].mass, r.M_A + r.M_B,
                 std::fabs(r.final_energy.error()) / r.E_0, r.max_rel_error);
     std::printf("wrote %s/{summary.json, energy.csv, breaks.csv, final.svg, final.png%s}\n", dir.string().c_str(),
-                vtk_files.empty() ? "" : ", states.pvd, vtk/");
+                vtk_files.empty() ? "" : ", states.pvd, vtk/, frames.bin, viewer.html");
   }
   return 0;
 }
@@ -324,6 +339,8 @@ struct Cli {
   double bins_per_decade = 5.0;             // analyze_study_store's default
   int perc_L = 128, perc_n = 100;            // percolation
   std::uint64_t perc_seed = 1;
+  MovieOptions movie;                        // movie
+  CLI::App* movie_cmd = nullptr;
   CLI::App *run = nullptr, *study = nullptr, *analyze = nullptr, *report = nullptr, *perc = nullptr,
            *defaults = nullptr, *reference = nullptr;
 };
@@ -337,6 +354,9 @@ void add_limits(CLI::App* cmd, ResourceLimits& limits) {
       ->check(CLI::PositiveNumber);
 }
 
+/// The examples at the end of a command's --help (and of its man page, made from --help).
+void add_examples(CLI::App* cmd, const char* text) { cmd->footer(std::string("\nExamples:\n") + text); }
+
 void add_run_command(CLI::App& app, Cli& c) {
   c.run = app.add_subcommand("run", "Run one collision of two discs and write its results to --out.");
   c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); see README.md for every key")
@@ -348,11 +368,21 @@ void add_run_command(CLI::App& app, Cli& c) {
   c.run->add_flag("--force", c.force, "write into an output folder that already holds files");
   add_limits(c.run, c.limits);
   c.run->add_flag("-q,--quiet", c.quiet, "no progress, no summary on the terminal");
+  add_examples(c.run,
+               "  fragsim run examples/reference.toml --out runs/ref\n"
+               "      the reference collision: two R = 20 cm discs at v0 = 1500 cm/s (a few minutes)\n"
+               "  fragsim run examples/reference.toml --set collision.R_A=8 --set collision.v0=2500 --out runs/small\n"
+               "      a smaller, faster collision (seconds)\n"
+               "  fragsim run examples/reference.toml --set collision.R_B=10 --set collision.b=12 --out runs/oblique\n"
+               "      an off-centre collision of unequal discs\n"
+               "  fragsim run examples/reference.toml --set run.snapshots=4 --out runs/watch\n"
+               "      also frames.bin, viewer.html (open it in a browser) and VTK files; then: fragsim movie runs/watch\n"
+               "  fragsim defaults > my.toml      every key at its default, to edit\n");
 }
 
 void add_study_command(CLI::App& app, Cli& c) {
   c.study = app.add_subcommand(
-      "study", "Run a damage-to-fragmentation study (STUDY.md): calibration, threshold, the grid of events.\n"
+      "study", "Run a damage-to-fragmentation study (docs/STUDY.md): calibration, threshold, the grid of events.\n"
                "Resumable: run the same command again and it continues where it stopped.");
   c.study->add_option("STUDY", c.study_path, "study file (TOML): a [study] section plus material, lattice, run");
   c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 8 CPU hours: 4 hours on 2 cores), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
@@ -363,10 +393,17 @@ void add_study_command(CLI::App& app, Cli& c) {
                     "start a new store in DIR; an existing DIR/results.db is kept, renamed results-<time>.db");
   c.study->add_flag("-q,--quiet", c.quiet, "no progress, no summary");
   add_limits(c.study, c.limits);
+  add_examples(c.study,
+               "  fragsim study --preset quick\n"
+               "      the quick study (minutes): studies/quick/results.db and studies/quick/report/index.html\n"
+               "  fragsim study --preset sizes -j 2 --out studies/sizes\n"
+               "      R = 10-30 cm; stop it at any time and run the same command again to resume\n"
+               "  mpirun -n 9 fragsim study my_study.toml --out studies/mine\n"
+               "      a study file on 8 MPI workers (rank 0 writes the store)\n");
 }
 
 void add_analysis_commands(CLI::App& app, Cli& c) {
-  c.analyze = app.add_subcommand("analyze", "Analyse a study's results store (STUDY.md sections 2-5) into CSV and JSON.");
+  c.analyze = app.add_subcommand("analyze", "Analyse a study's results store (docs/STUDY.md sections 2-5) into CSV and JSON.");
   c.analyze->add_option("DB", c.db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
   c.analyze->add_option("--out", c.analyze_out, "report folder (default: report/ beside DB); data/ goes inside")
       ->type_name("DIR");
@@ -374,13 +411,21 @@ void add_analysis_commands(CLI::App& app, Cli& c) {
   c.analyze->add_option("--bins-per-decade", c.bins_per_decade,
                         "bins per decade of mass of F(m) (default 5; 8-10 suit R = 20-30 cm)")
       ->check(CLI::Range(1.0, 50.0));
+  add_examples(c.analyze,
+               "  fragsim analyze studies/quick/results.db\n"
+               "      studies/quick/report/data/analysis.json and the CSV of every figure\n"
+               "  fragsim analyze studies/sizes/results.db --bins-per-decade 8 --out /tmp/sizes-8\n"
+               "      the same store with finer mass bins, elsewhere (safe while the study runs)\n");
 
   c.perc = app.add_subcommand("percolation",
-                              "Bond percolation on L x L lattices through the study's analysis (STUDY.md 7):\n"
+                              "Bond percolation on L x L lattices through the study's analysis (docs/STUDY.md 7):\n"
                               "the exponents it recovers next to the exact 2-d values.");
   c.perc->add_option("-L,--size", c.perc_L, "lattice side (sites)")->check(CLI::Range(8, 4096));
   c.perc->add_option("-n,--realisations", c.perc_n, "realisations per value of p")->check(CLI::Range(2, 100000));
   c.perc->add_option("--seed", c.perc_seed, "seed");
+  add_examples(c.perc,
+               "  fragsim percolation              L = 128, 100 realisations per p (about a minute)\n"
+               "  fragsim percolation -L 256 -n 400 --seed 2\n");
 
   c.report = app.add_subcommand("report", "Analyse a study's results store and draw its report (figures, index.html).");
   c.report->add_option("DB", c.db_path, "the study's results.db")->required()->check(CLI::ExistingFile);
@@ -388,6 +433,35 @@ void add_analysis_commands(CLI::App& app, Cli& c) {
   c.report->add_flag("-q,--quiet", c.quiet, "print nothing but errors");
   c.report->add_option("--bins-per-decade", c.bins_per_decade, "bins per decade of mass of F(m) (default 5)")
       ->check(CLI::Range(1.0, 50.0));
+  add_examples(c.report,
+               "  fragsim report studies/quick/results.db\n"
+               "      re-analyse and redraw studies/quick/report/ (index.html, figNN_*.svg|png, figNN_*.gp)\n");
+}
+
+void add_movie_command(CLI::App& app, Cli& c) {
+  MovieOptions& m = c.movie;
+  c.movie_cmd = app.add_subcommand("movie", "Make a movie (MP4, H.264) of a run made with --set run.snapshots=N,\n"
+                                            "from its frames.bin; without ffmpeg on PATH, a folder of PNG frames.");
+  c.movie_cmd->add_option("RUN_DIR", m.run_dir, "the --out folder of the run")->required()->type_name("DIR");
+  c.movie_cmd->add_option("--out", m.out, "the movie (default RUN_DIR/movie.mp4)")->type_name("FILE");
+  c.movie_cmd->add_option("--fps", m.fps, "frames per second of the movie (default 12)");
+  c.movie_cmd->add_option("--width", m.width_px, "picture width in px (default 1280; rounded up to even)");
+  c.movie_cmd->add_option("--color", m.color, "colour the polygons by fragment (default) or by speed")
+      ->type_name("fragment|speed");
+  c.movie_cmd->add_flag("--force", m.force, "replace an existing movie");
+  c.movie_cmd->add_flag("-q,--quiet", m.quiet, "no progress, no summary");
+  add_examples(c.movie_cmd,
+               "  fragsim run examples/reference.toml --set run.snapshots=4 --out runs/watch\n"
+               "  fragsim movie runs/watch                      runs/watch/movie.mp4\n"
+               "  fragsim movie runs/watch --color speed --fps 24 --out speed.mp4\n");
+}
+
+int cmd_movie(const MovieOptions& m) {
+  const MovieResult res = make_movie(m);
+  if (!m.quiet)
+    std::printf("wrote %s (%zu frames, %d x %d px%s)\n", res.path.string().c_str(), res.frames, res.width, res.height,
+                res.mp4 ? ", H.264" : ", PNG: ffmpeg was not found");
+  return 0;
 }
 
 /// Runs the chosen subcommand; each kind of failure has its own message and exit status.
@@ -408,6 +482,7 @@ int dispatch(const Cli& c, int rank) {
     if (*c.analyze) return cmd_analyze(c.db_path, c.analyze_out, c.quiet, false, c.bins_per_decade);
     if (*c.report) return cmd_analyze(c.db_path, c.analyze_out, c.quiet, true, c.bins_per_decade);
     if (*c.perc) return cmd_percolation(c.perc_L, c.perc_n, c.perc_seed);
+    if (*c.movie_cmd) return cmd_movie(c.movie);
     if (*c.defaults) {
       std::cout << config_to_toml(RunConfig{});
       return 0;
@@ -438,16 +513,22 @@ int main(int argc, char** argv) {
   MpiSession mpi(&argc, &argv);
   CLI::App app{
       "fragsim: impact fracture and fragmentation of brittle discs (the 2-d discrete element model of Kun and "
-      "Herrmann).\n\nStart with:\n  fragsim run examples/reference.toml --out runs/reference\n  fragsim defaults   "
-      "(every key with its default)\n"};
+      "Herrmann).\n\nStart with:\n"
+      "  fragsim run examples/reference.toml --out runs/reference   one collision (summary.json, final.png)\n"
+      "  fragsim study --preset quick                                 the quick study, ending in a report\n"
+      "  fragsim defaults                                             every key with its default\n"
+      "  fragsim COMMAND --help                                       a command's options and examples\n"};
   app.set_version_flag("--version", std::string("fragsim ") + std::string(code_version()));
   app.require_subcommand(1);
   Cli c;
   add_run_command(app, c);
   add_study_command(app, c);
   add_analysis_commands(app, c);
+  add_movie_command(app, c);
   c.defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
+  add_examples(c.defaults, "  fragsim defaults > my.toml && fragsim run my.toml --out runs/mine\n");
   c.reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
+  add_examples(c.reference, "  fragsim config-reference | less    every key: type, unit, default, range, meaning\n");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

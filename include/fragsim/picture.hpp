@@ -4,6 +4,7 @@
 // between centroids, broken beams absent.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "fragsim/snapshot.hpp"
 
@@ -14,7 +15,23 @@ struct PictureOptions {
   bool draw_beams = true;       ///< intact beams as lines between centroids
   std::string title;            ///< drawn at the top when not empty
   bool frame_pieces = true;     ///< frame the fragments of >= 2 polygons (lone far debris may fall outside)
+  // For the frames of a movie (the defaults above draw the pictures of a run):
+  bool fixed_box = false;       ///< show the world box below (plus the 4% margin) instead of fitting the state
+  double box_x0 = 0, box_y0 = 0, box_x1 = 0, box_y1 = 0;  ///< that box, lower left and upper right (unit: cm)
+  bool color_by_speed = false;  ///< fill by centroid speed |(ux, uy)| on a colour scale, with a colour bar
+  double speed_max = 1;         ///< speed at the top of that scale (unit: cm/s)
+  bool even_size = false;       ///< round the height up to an even number of pixels (video encoders need it)
 };
+
+/// A picture in memory: Cairo's RGB24 pixels, one native-endian 32-bit word 0x00RRGGBB per
+/// pixel (bytes B, G, R, unused on little-endian machines), `stride` bytes per row.
+struct PictureImage {
+  int width = 0, height = 0;  ///< (unit: px)
+  int stride = 0;             ///< (unit: bytes)
+  std::vector<unsigned char> pixels;
+};
+/// Draws the state as write_picture_png does, into memory. Throws std::runtime_error.
+PictureImage render_picture(const Snapshot& s, const PictureOptions& opt = {});
 
 /// Writes an SVG. Throws std::runtime_error naming the path when it cannot.
 void write_picture_svg(const Snapshot& s, const std::filesystem::path& path, const PictureOptions& opt = {});

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/markup.hpp"
 
 namespace fragsim {
 namespace {
@@ -39,21 +40,6 @@ void put_int(std::string& out, Int v) {
   std::array<char, 24> buf{};
   const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
   out.append(buf.data(), res.ptr);
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      case '\'': r += "&apos;"; break;
-      default: r += c;
-    }
-  }
-  return r;
 }
 
 /// Writes `text` to `path`, checking the open, the write and the close.
@@ -168,7 +154,7 @@ void write_pvd(const std::vector<std::pair<double, std::string>>& entries, const
   for (const auto& [t, file] : entries) {
     o += "    <DataSet timestep=\"";
     put(o, t);
-    o += "\" group=\"\" part=\"0\" file=\"" + xml_escape(file) + "\"/>\n";
+    o += "\" group=\"\" part=\"0\" file=\"" + escape_markup(file) + "\"/>\n";
   }
   o += "  </Collection>\n";
   o += "</VTKFile>\n";

@@ -63,16 +63,16 @@ std::optional<std::pair<double, double>> range_of(const json* j) {
 
 std::string json_html(const json& j) {
   if (j.is_null()) return "—";
-  if (j.is_string()) return html_escape(j.get<std::string>());
+  if (j.is_string()) return escape_markup(j.get<std::string>());
   if (j.is_boolean()) return j.get<bool>() ? "yes" : "no";
-  if (j.is_number_integer() || j.is_number_unsigned()) return html_escape(j.dump());
+  if (j.is_number_integer() || j.is_number_unsigned()) return escape_markup(j.dump());
   if (j.is_number()) return fmt_num(j.get<double>(), 6, Style::html);
   if (j.is_array()) {
     std::string s = "[";
     for (std::size_t i = 0; i < j.size(); ++i) s += (i ? ", " : "") + json_html(j[i]);
     return s + "]";
   }
-  return html_escape(j.dump());
+  return escape_markup(j.dump());
 }
 
 double scalar_for_largest_R(const json* j, const char* key) {

@@ -65,8 +65,8 @@ std::string copy_pictures(const Ctx& ctx, Figure& f, const std::map<double, Pic>
     if (p.svg)
       fs::copy_file(ctx.pictures_dir / (src + ".svg"), ctx.dir / (stem + ".svg"), fs::copy_options::overwrite_existing);
     f.pictures.push_back(
-        {"η = " + html_escape(p.eta_text), stem + (p.png ? ".png" : ".svg"), stem + (p.svg ? ".svg" : ".png")});
-    etas += (etas.empty() ? "" : ", ") + html_escape(p.eta_text);
+        {"η = " + escape_markup(p.eta_text), stem + (p.png ? ".png" : ".svg"), stem + (p.svg ? ".svg" : ".png")});
+    etas += (etas.empty() ? "" : ", ") + escape_markup(p.eta_text);
   }
   return etas;
 }
@@ -81,13 +81,13 @@ void draw_final_states(const Ctx& ctx, Figure& f) {
   remove_old_copies(ctx.dir);
   const fs::path& pictures_dir = ctx.pictures_dir;
   if (pictures_dir.empty() || !fs::is_directory(pictures_dir)) {
-    f.reason = "no pictures folder (<code>" + html_escape(pictures_dir.string()) + "</code>).";
+    f.reason = "no pictures folder (<code>" + escape_markup(pictures_dir.string()) + "</code>).";
     return;
   }
   const PicsByR by_R = scan_pictures(pictures_dir);
   if (by_R.empty()) {
     f.reason = "no pictures <code>final_R&lt;R&gt;_eta&lt;eta&gt;.png</code> in <code>" +
-               html_escape(pictures_dir.string()) + "</code>.";
+               escape_markup(pictures_dir.string()) + "</code>.";
     return;
   }
   // The R with the most pictures; of equal counts the largest.

@@ -17,7 +17,7 @@ std::optional<Csv> load(const Ctx& ctx, Figure& f, const std::vector<std::string
   }
   for (const auto& n : needed) {
     if (c.col(n) == 0) {
-      f.reason = "<code>" + rel + "</code> has no column <code>" + html_escape(n) + "</code>.";
+      f.reason = "<code>" + rel + "</code> has no column <code>" + escape_markup(n) + "</code>.";
       return std::nullopt;
     }
   }

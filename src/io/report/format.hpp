@@ -1,15 +1,17 @@
 #pragma once
-// Text and numbers of the report: HTML escaping, gnuplot and shell quoting, and the
+// Text and numbers of the report: HTML escaping (io/markup.hpp), gnuplot and shell quoting, and the
 // number formats shared by the page (HTML) and the figures' keys (gnuplot enhanced text).
 #include <string>
 #include <string_view>
 
+#include "io/markup.hpp"
+
 namespace fragsim::report_detail {
+
+using fragsim::escape_markup;
 
 /// Where a formatted number goes: the page, or a gnuplot label in enhanced text.
 enum class Style { html, gnuplot };
-
-std::string html_escape(std::string_view s);
 
 /// A double-quoted gnuplot string literal.
 std::string gp_quote(std::string_view s);

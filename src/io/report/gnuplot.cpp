@@ -135,9 +135,9 @@ void mark_failed(const Ctx& ctx, Figure& f, int status) {
   if (!ec && space.available < (std::uintmax_t{1} << 20))
     why += "; the disk has " + std::to_string(space.available / 1024) +
            " KiB free: free space and run `fragsim report` again";
-  f.reason = "gnuplot failed (" + html_escape(why) + ") on <a href=\"" + f.name + ".gp\">" + f.name +
+  f.reason = "gnuplot failed (" + escape_markup(why) + ") on <a href=\"" + f.name + ".gp\">" + f.name +
              ".gp</a>; its output, kept in <a href=\"" + f.name + ".log\">" + f.name + ".log</a>:<pre>" +
-             html_escape(msg) + "</pre>";
+             escape_markup(msg) + "</pre>";
   std::cerr << "fragsim report: gnuplot failed on " << (ctx.dir / (f.name + ".gp")).string() << " (" << why << "):\n"
             << msg << "\n";
 }

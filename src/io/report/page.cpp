@@ -22,7 +22,7 @@ constexpr std::string_view kCss(kReportCss, sizeof kReportCss - 1);
 std::string pictures_html(const Figure& f, const std::string& head) {
   std::string s = "<div class=\"pics\">\n";
   for (const auto& p : f.pictures) {
-    s += "<figure><a href=\"" + html_escape(p.link) + "\"><img src=\"" + html_escape(p.image) +
+    s += "<figure><a href=\"" + escape_markup(p.link) + "\"><img src=\"" + escape_markup(p.image) +
          "\" alt=\"final state, " + p.label + "\"></a><figcaption>" + p.label + "</figcaption></figure>\n";
   }
   return s + "</div>\n<figcaption>" + head + f.caption + "</figcaption>\n";
@@ -109,7 +109,7 @@ void cpu_time(std::ostringstream& s, double cpu) {
 void provenance_section(std::ostringstream& s, const json& a, const std::string& name) {
   s << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"kv\">\n";
   const json* version = member(a, "code_version");
-  s << "<dt>study</dt><dd>" << html_escape(name) << "</dd>\n"
+  s << "<dt>study</dt><dd>" << escape_markup(name) << "</dd>\n"
     << "<dt>code version</dt><dd><code>" << (version ? json_html(*version) : "—") << "</code></dd>\n";
   const json* events = member(a, "events");
   s << "<dt>events</dt><dd>" << (events ? json_html(*events) : "—") << "</dd>\n";
@@ -117,7 +117,7 @@ void provenance_section(std::ostringstream& s, const json& a, const std::string&
   if (const json* radii = member(a, "radii")) s << "<dt>radii R (cm)</dt><dd>" << json_html(*radii) << "</dd>\n";
   s << "</dl>\n<details open>\n<summary>Configuration</summary>\n<pre>";
   if (const json* cfg = member(a, "configuration"))
-    s << html_escape(cfg->is_string() ? cfg->get<std::string>() : cfg->dump(2));
+    s << escape_markup(cfg->is_string() ? cfg->get<std::string>() : cfg->dump(2));
   s << "</pre>\n</details>\n</section>\n";
 }
 
@@ -130,9 +130,9 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-    << "<title>fragsim report: " << html_escape(name) << "</title>\n<style>\n"
+    << "<title>fragsim report: " << escape_markup(name) << "</title>\n<style>\n"
     << kCss << "</style>\n</head>\n<body>\n<main>\n"
-    << "<header>\n<h1>fragsim report: " << html_escape(name) << "</h1>\n"
+    << "<header>\n<h1>fragsim report: " << escape_markup(name) << "</h1>\n"
     << "<p>From damage to fragmentation: collisions of two brittle discs at many impact energies, sizes and "
        "disorder realisations (STUDY.md).</p>\n</header>\n"
     << capped_warning(a) << at_a_glance(ctx);

@@ -19,7 +19,7 @@ std::string row(std::initializer_list<std::string> cells, bool header) {
 std::string kv_table(const json* obj) {
   if (obj == nullptr || !obj->is_object() || obj->empty()) return "<p class=\"note\">Not given in analysis.json.</p>\n";
   std::string s = "<table>\n";
-  for (const auto& [k, v] : obj->items()) s += row({html_escape(k), json_html(v)});
+  for (const auto& [k, v] : obj->items()) s += row({escape_markup(k), json_html(v)});
   return s + "</table>\n";
 }
 
@@ -69,7 +69,7 @@ std::string transition_rows(const json& a) {
     for (const auto& [est, forms] : ex->items()) {
       for (const auto& [form, fit] : forms.items()) {
         if (fit.is_null()) continue;
-        s += row({"η<sub>c</sub>(R → ∞), " + html_escape(est) + ", fitted a + b " + html_escape(form),
+        s += row({"η<sub>c</sub>(R → ∞), " + escape_markup(est) + ", fitted a + b " + escape_markup(form),
                   fmt_pm(num(fit, "intercept"), num(fit, "intercept_error"), Style::html)});
       }
     }
@@ -199,7 +199,7 @@ std::string moment_rows(const json& a) {
     const auto slope = slope_of(&fit);
     const double kk = std::strtod(k.c_str(), nullptr);
     std::string label =
-        "μ<sub>" + html_escape(k) + "</sub>/μ<sub>2</sub>: slope of the k = " + html_escape(k) + " moment scatter";
+        "μ<sub>" + escape_markup(k) + "</sub>/μ<sub>2</sub>: slope of the k = " + escape_markup(k) + " moment scatter";
     std::string value = slope ? fmt_ve(slope, Style::html) : "— (the fit could not be made)";
     // Gap scaling: mu_k / mu_2 = (1 + k - tau) / (3 - tau); d/dtau = (k - 2) / (3 - tau)^2.
     if (tau && tau->value != 3.0) {
@@ -292,7 +292,7 @@ std::string table13(const Ctx& ctx) {
   if (const json* perc = member(ctx.a, "percolation")) {
     s += "<details><summary>Reference: bond percolation on square lattices (analysis.json <code>percolation</code>)"
          "</summary>\n<pre>" +
-         html_escape(perc->dump(2)) + "</pre>\n</details>\n";
+         escape_markup(perc->dump(2)) + "</pre>\n</details>\n";
   }
   s += "</section>\n";
   return s;
@@ -323,7 +323,7 @@ std::string by_radius_tables(const json& per, const json& a) {
     s += "<table>\n" + row({"power law in R", "exponent", "points"}, true);
     for (const auto& [k, fit] : ps->items()) {
       if (fit.is_null()) continue;
-      s += row({html_escape(k), fmt_pm(num(fit, "slope"), num(fit, "slope_error"), Style::html),
+      s += row({escape_markup(k), fmt_pm(num(fit, "slope"), num(fit, "slope_error"), Style::html),
                 fmt_num(num(fit, "n"), 3, Style::html)});
     }
     s += "</table>\n";
@@ -395,7 +395,7 @@ std::string variants_table(const Ctx& ctx) {
       const double x = num(r, k);
       return std::isfinite(x) ? fmt_num(100.0 * x, 3, Style::html) + " %" : std::string("—");
     };
-    s += row({html_escape(r.value("name", std::string("?"))), fmt_num(num(r, "events"), 5, Style::html),
+    s += row({escape_markup(r.value("name", std::string("?"))), fmt_num(num(r, "events"), 5, Style::html),
               fmt_num(num(r, "E_s"), 4, Style::html), ve_html(r, "eta_0"), ve_html(r, "eta_c_epsR"),
               ve_html(r, "eta_c_M2M1"), fmt_num(num(r, "epsR_max"), 3, Style::html), ve_html(r, "order_at_eta_c"),
               ve_html(r, "order_at_1.5"), fit_value_html(member(r, "tau")), ve_html(r, "jet_fraction_at_1"),

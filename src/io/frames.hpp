@@ -1,0 +1,60 @@
+#pragma once
+// The frames file (frames.bin) of a run: a compact, little-endian record of every
+// snapshot of a run for the viewer and the movie. The public API (FramesRecorder,
+// read_frames, frame_snapshot) is in include/fragsim/viewer.hpp; this is its codec.
+//
+// Layout, version 1. Every integer and float is little-endian; every section starts at
+// a multiple of 8 bytes (zero padding), so that a reader may view arrays in place
+// (JavaScript typed arrays in viewer.html do).
+//
+//   offset  type        field
+//   0       char[8]     magic "FSFRAMES"
+//   8       u32         version (1)
+//   12      u32         P   polygons
+//   16      u32         V   reference vertices (all polygons)
+//   20      u32         B   beams (every beam seen in any frame)
+//   24      u32         F   frames
+//   28      u32         E   energy samples
+//   32      u32         M   bytes of the metadata text
+//   36      u32         beam mask bytes per frame, ceil(B / 8)
+//   40      u8[M]       metadata, UTF-8 JSON: title, R_A, R_B (cm), v0 (cm/s), wave_time (s), code_version
+//           u8[P]       body per polygon (0 = A, 1 = B)
+//           u32[P + 1]  vbeg: polygon k owns reference vertices vbeg[k] .. vbeg[k+1]-1
+//           f32[V]      reference vertex x relative to the centroid, at phi = 0 (cm)
+//           f32[V]      reference vertex y (cm)
+//           u32[2 B]    beams: polygon pairs i0 j0 i1 j1 ...
+//           F frames, each:
+//             f64         time (s)
+//             f32[P]      centroid x (cm)
+//             f32[P]      centroid y (cm)
+//             f32[P]      phi, rotation from the reference shape (rad)
+//             f32[P]      speed |v| of the centroid (cm/s)
+//             i32[P]      fragment id (0 = heaviest; -1 none)
+//             u8[ceil(B/8)] intact beams: bit b%8 of byte b/8 (LSB first) for beam b
+//           E samples, each 80 bytes:
+//             f64 time (s), K, U_beams, U_contacts, E_R, E_diss, E_diss_contact, E_diss_relax,
+//             E_0 (erg); u32 broken; u32 0
+//   (each "u8[...]" section is followed by zero padding to the next multiple of 8)
+//
+// The world vertex v of polygon k in a frame is (x_k, y_k) + R(phi_k) (ref_x_v, ref_y_v).
+// The ledger error is E_0 minus the sum of K, U_beams, U_contacts, E_R and E_diss.
+#include <string>
+#include <string_view>
+
+#include "fragsim/viewer.hpp"
+
+namespace fragsim {
+
+inline constexpr char kFramesMagic[8] = {'F', 'S', 'F', 'R', 'A', 'M', 'E', 'S'};
+inline constexpr std::uint32_t kFramesVersion = 1;
+
+/// The frames file's bytes.
+std::string encode_frames(const Frames& f);
+/// Parses a frames file's bytes; throws std::runtime_error saying what is wrong, with `what`
+/// (e.g. the path) in front.
+Frames decode_frames(std::string_view bytes, const std::string& what);
+
+/// RFC 4648 base64, no line breaks.
+std::string base64_encode(std::string_view bytes);
+
+}  // namespace fragsim

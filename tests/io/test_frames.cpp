@@ -1,0 +1,168 @@
+// The frames file (src/io/frames.*): a recorded run reads back as it was written, world
+// vertices are rebuilt from the rigid shapes and the poses, broken beams stay broken, and a
+// damaged file is refused with a message rather than misread.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "fragsim/viewer.hpp"
+#include "io/frames.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace fragsim {
+namespace {
+
+/// Two triangles and a square, posed at (x, y, phi) each, with the beams given.
+Snapshot scene(double t, const std::array<std::array<double, 3>, 3>& pose,
+               const std::vector<std::pair<std::uint32_t, std::uint32_t>>& beams,
+               const std::vector<std::int32_t>& fragment) {
+  const std::vector<std::vector<std::array<double, 2>>> shapes = {
+      {{-0.5, -0.3}, {0.6, -0.2}, {-0.1, 0.5}},
+      {{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}},
+      {{-0.3, -0.4}, {0.5, 0.1}, {-0.2, 0.3}},
+  };
+  Snapshot s;
+  s.time = t;
+  s.vbeg.push_back(0);
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const auto [x, y, phi] = pose[k];
+    for (const auto& [rx, ry] : shapes[k]) {
+      s.vx.push_back(x + std::cos(phi) * rx - std::sin(phi) * ry);
+      s.vy.push_back(y + std::sin(phi) * rx + std::cos(phi) * ry);
+    }
+    s.vbeg.push_back(static_cast<std::uint32_t>(s.vx.size()));
+    s.cx.push_back(x);
+    s.cy.push_back(y);
+    s.ux.push_back(3.0 * static_cast<double>(k) + t);
+    s.uy.push_back(4.0 * static_cast<double>(k));
+    s.omega.push_back(0.0);
+    s.body.push_back(k < 2 ? 0 : 1);
+  }
+  s.fragment = fragment;
+  s.beams = beams;
+  return s;
+}
+
+TEST(Frames, RoundTripKeepsEveryFieldAndRebuildsTheVertices) {
+  std::vector<Snapshot> shots = {
+      scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {{0, 1}}, {0, 0, 1}),
+      scene(1e-4, {{{0.1, 0.05, 0.3}, {1.1, -0.02, -0.7}, {2.8, 0.1, 2.9}}}, {{0, 1}}, {0, 0, 1}),
+      scene(2e-4, {{{0.2, 0.1, 1.3}, {1.3, -0.1, -2.5}, {2.5, 0.2, -3.0}}}, {}, {1, 0, 2}),
+  };
+  FramesRecorder rec;
+  for (const Snapshot& s : shots) rec.add(s);
+  std::vector<EnergySample> energy(3);
+  for (std::size_t i = 0; i < energy.size(); ++i) {
+    EnergySample& e = energy[i];
+    e.time = 1e-4 * static_cast<double>(i);
+    e.K = 10.0 - static_cast<double>(i);
+    e.U_beams = 0.5 * static_cast<double>(i);
+    e.U_contacts = 0.25;
+    e.E_R = 0.125 * static_cast<double>(i);
+    e.E_diss = 0.1;
+    e.E_diss_contact = 0.04;
+    e.E_diss_relax = 0.06;
+    e.E_0 = 10.5;
+    e.broken = static_cast<std::uint32_t>(i);
+  }
+  const FramesMeta meta{"R = 1 cm, v0 = 2 cm/s", 1.0, 1.5, 2.0, 3e-5, "test"};
+  const fs::path path = fs::temp_directory_path() / ("fragsim_frames_" + std::to_string(::getpid()) + ".bin");
+  const std::string bytes = rec.encode(energy, meta);
+  write_frames(path, bytes);
+  const Frames f = read_frames(path);
+  fs::remove(path);
+
+  EXPECT_EQ(f.meta.title, meta.title);
+  EXPECT_EQ(f.meta.R_B, 1.5);
+  EXPECT_EQ(f.meta.wave_time, 3e-5);
+  EXPECT_EQ(f.meta.code_version, "test");
+  ASSERT_EQ(f.polygons(), 3u);
+  EXPECT_EQ(f.body, (std::vector<std::uint8_t>{0, 0, 1}));
+  EXPECT_EQ(f.vbeg, shots[0].vbeg);
+  ASSERT_EQ(f.beam_pairs.size(), 1u);
+  EXPECT_EQ(f.beam_pairs[0], (std::pair<std::uint32_t, std::uint32_t>{0, 1}));
+  ASSERT_EQ(f.frames.size(), 3u);
+  EXPECT_TRUE(f.frames[1].beam_intact(0));
+  EXPECT_FALSE(f.frames[2].beam_intact(0));  // the beam broke between frames 1 and 2
+  EXPECT_EQ(f.frames[2].fragment, (std::vector<std::int32_t>{1, 0, 2}));
+  ASSERT_EQ(f.energy.size(), 3u);
+  EXPECT_EQ(f.energy[2].U_beams, 1.0);
+  EXPECT_EQ(f.energy[2].E_diss_relax, 0.06);
+  EXPECT_EQ(f.energy[2].broken, 2u);
+  EXPECT_DOUBLE_EQ(f.energy[2].error(), energy[2].error());
+  // The encoder writes every field: encoding what was read gives the same bytes.
+  EXPECT_EQ(encode_frames(f), bytes);
+
+  for (std::size_t k = 0; k < shots.size(); ++k) {
+    const Snapshot s = frame_snapshot(f, k);
+    EXPECT_EQ(s.time, shots[k].time);
+    ASSERT_EQ(s.vx.size(), shots[k].vx.size());
+    for (std::size_t v = 0; v < s.vx.size(); ++v) {
+      EXPECT_NEAR(s.vx[v], shots[k].vx[v], 1e-6) << "frame " << k << " vertex " << v;
+      EXPECT_NEAR(s.vy[v], shots[k].vy[v], 1e-6) << "frame " << k << " vertex " << v;
+    }
+    for (std::size_t p = 0; p < 3; ++p)
+      EXPECT_NEAR(s.ux[p], std::hypot(shots[k].ux[p], shots[k].uy[p]), 1e-5);  // the speed
+    EXPECT_EQ(s.beams, shots[k].beams);
+  }
+  EXPECT_EQ(frame_snapshot(f, 0).fragment_size, (std::vector<std::uint32_t>{2, 1}));
+  EXPECT_EQ(frame_snapshot(f, 2).fragment_size, (std::vector<std::uint32_t>{1, 1, 1}));
+}
+
+TEST(Frames, ASnapshotOfOtherPolygonsIsRefused) {
+  FramesRecorder rec;
+  rec.add(scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {}, {0, 1, 2}));
+  Snapshot s = scene(1.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {}, {0, 1, 2});
+  s.vbeg.pop_back();
+  s.cx.pop_back();
+  s.cy.pop_back();
+  EXPECT_THROW(rec.add(s), std::invalid_argument);
+}
+
+TEST(Frames, DamagedFilesAreRefusedWithAMessage) {
+  FramesRecorder rec;
+  rec.add(scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {{0, 1}, {1, 2}}, {0, 0, 0}));
+  const std::string good = rec.encode({EnergySample{}}, FramesMeta{});
+  EXPECT_NO_THROW(decode_frames(good, "good"));
+  for (std::size_t cut : {std::size_t{0}, std::size_t{7}, std::size_t{40}, good.size() / 2, good.size() - 1}) {
+    try {
+      decode_frames(std::string_view(good).substr(0, cut), "cut.bin");
+      ADD_FAILURE() << "a file cut at " << cut << " bytes was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("cut.bin"));
+      EXPECT_THAT(e.what(), HasSubstr("run.snapshots"));
+    }
+  }
+  std::string bad = good;
+  bad[0] = 'X';
+  EXPECT_THROW(decode_frames(bad, "magic"), std::runtime_error);
+  bad = good;
+  bad[8] = 9;  // version 9
+  try {
+    decode_frames(bad, "v9");
+    ADD_FAILURE() << "version 9 was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("version 9"));
+  }
+  EXPECT_THROW(decode_frames(good + std::string(8, '\0'), "long"), std::runtime_error);
+  EXPECT_THROW(read_frames("/nonexistent/frames.bin"), std::runtime_error);
+}
+
+TEST(Frames, Base64MatchesRfc4648) {
+  EXPECT_EQ(base64_encode(""), "");
+  EXPECT_EQ(base64_encode("f"), "Zg==");
+  EXPECT_EQ(base64_encode("fo"), "Zm8=");
+  EXPECT_EQ(base64_encode("foo"), "Zm9v");
+  EXPECT_EQ(base64_encode("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64_encode(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+}  // namespace
+}  // namespace fragsim

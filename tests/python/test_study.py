@@ -1,0 +1,129 @@
+"""open_study reads a study's store read-only, also while the study writes it; run_study
+resumes it from Python."""
+import sqlite3
+import subprocess
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import fragsim
+
+# The golden test's tiny study (tests/run/test_golden.cpp): 2 radii x 3 eta x 2 events,
+# a calibration and a threshold search, at R = 3-4 cm. About 10 s on two cores.
+TINY = """[study]
+name = "tiny"
+radii = [3.0, 4.0]
+eta = [0.2, 0.5, 1.0]
+n_events = 2
+calibration_events = 2
+threshold_events = 1
+picture_eta = []
+"""
+
+
+def counts(db):
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    try:
+        return {t: con.execute(f"SELECT count(*) FROM {t}").fetchone()[0] for t in ("events", "fragments", "meta")}
+    finally:
+        con.close()
+
+
+@pytest.fixture(scope="module")
+def tiny_study(fragsim_binary, tmp_path_factory):
+    """The tiny study made by `fragsim study`, read with open_study while it runs."""
+    d = tmp_path_factory.mktemp("study")
+    (d / "tiny.toml").write_text(TINY)
+    out = d / "s"
+    proc = subprocess.Popen([str(fragsim_binary), "study", str(d / "tiny.toml"), "-q", "-j", "2", "--out", str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    snapshots = []
+    while proc.poll() is None:
+        if (out / "results.db").exists():
+            try:
+                s = fragsim.open_study(out)
+            except fragsim.StoreError as e:  # the store is created in one transaction: never half there
+                pytest.fail(f"open_study failed while the study was writing: {e}")
+            snapshots.append((len(s.events), len(s.fragments), int(s.events["n_fragments"].sum()) if len(s) else 0))
+        time.sleep(0.1)
+    assert proc.wait() == 0, proc.stderr.read()
+    return out, snapshots
+
+
+def test_open_study_matches_the_store(tiny_study):
+    out, _ = tiny_study
+    s = fragsim.open_study(out)
+    c = counts(out / "results.db")
+    assert len(s.events) == c["events"] >= 2 * 3 * 2  # the grid, and the calibration's events
+    assert len(s.fragments) == c["fragments"] == s.events["n_fragments"].sum()
+    assert len(s.meta) == c["meta"] > 0
+    assert isinstance(s.events, pd.DataFrame) and isinstance(s.fragments, pd.DataFrame)
+    assert sorted(s.events["R"].unique()) == [3.0, 4.0]
+    assert set(s.fragments["event_id"]) <= set(s.events["id"])
+    # Each event's fragment masses add up to its total mass.
+    m = s.fragments.groupby("event_id")["mass"].sum()
+    ev = s.events.set_index("id")
+    assert np.allclose(m.to_numpy(), ev.loc[m.index, "M_tot"].to_numpy(), rtol=1e-12)
+    assert s.config["study"]["radii"] == [3.0, 4.0]
+    assert s.config["study"]["n_events"] == 2
+    assert s.info["schema_version"] >= 1
+    # The path of results.db works as well as the folder.
+    assert len(fragsim.open_study(out / "results.db").events) == len(s.events)
+
+
+def test_open_study_while_the_study_writes(tiny_study):
+    _, snapshots = tiny_study
+    assert snapshots, "the study ended before its store could be read"
+    for events, fragments, n_fragments in snapshots:
+        assert fragments == n_fragments  # every snapshot consistent: an event with all its fragments
+    assert [e for e, _, _ in snapshots] == sorted(e for e, _, _ in snapshots)
+
+
+def test_open_study_refuses_what_is_not_a_store(tmp_path):
+    with pytest.raises(fragsim.ConfigError, match="results.db"):
+        fragsim.open_study(tmp_path)
+    (tmp_path / "results.db").write_text("not sqlite")
+    with pytest.raises(fragsim.StoreError):
+        fragsim.open_study(tmp_path)
+
+
+def test_run_study_resumes_from_python(tiny_study):
+    out, _ = tiny_study
+    before = counts(out / "results.db")
+    seen, notes = [], []
+    r = fragsim.run_study(out.parent / "tiny.toml", out=out, jobs=2, report=False, progress=seen.append,
+                          note=notes.append)
+    assert r.events_run == 0 and r.events_failed == 0
+    assert r.events_skipped == 2 * 3 * 2  # every grid event is stored already
+    assert r.E_s_calibration_erg > 0
+    assert r.db == out / "results.db"
+    assert "E_s" in str(r.analysis) or isinstance(r.analysis, dict)
+    assert any("tiny" in n for n in notes), notes
+    assert counts(out / "results.db") == before
+    assert len(r.study.events) == before["events"]
+
+
+def test_run_study_from_a_dict_with_progress(tmp_path):
+    study = {"study": {"name": "mini", "radii": [3.0], "eta": [0.5, 1.0], "n_events": 1, "calibration_events": 1,
+                       "threshold_events": 0, "picture_eta": []},
+             "material": {"t_theta_deg": 5.0}}
+    seen = []
+    r = fragsim.run_study(study, out=tmp_path / "mini", jobs=2, report=False, progress=seen.append)
+    assert r.events_run >= 2 and r.events_failed == 0 and r.events_skipped == 0
+    assert seen and all(isinstance(p, fragsim.StudyProgress) for p in seen), seen
+    assert {p.stage for p in seen} >= {"calibration", "events"}, seen
+    s = r.study
+    assert len(s.events) == counts(r.db)["events"] >= 2
+    assert s.config["study"]["eta"] == [0.5, 1.0]
+    assert s.config["material"]["t_theta_deg"] == 5.0
+    assert (tmp_path / "mini" / "study.toml").is_file()
+    assert "t_theta_deg = 5.0" in (tmp_path / "mini" / "study.toml").read_text()
+
+
+def test_run_study_bad_input(tmp_path):
+    with pytest.raises(fragsim.ConfigError, match="unknown preset"):
+        fragsim.run_study(preset="nope", out="/nonexistent/never")
+    with pytest.raises(fragsim.ConfigError, match="study.radii"):
+        fragsim.run_study({"study": {"radii": [], "eta": [0.5]}}, out=tmp_path / "bad")

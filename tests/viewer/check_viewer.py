@@ -1,0 +1,163 @@
+#!/usr/bin/python3
+"""The run viewer (viewer.html) in headless Chromium (registered by cmake/viewer_test.cmake).
+
+Runs a small collision with snapshots, opens its viewer.html and checks:
+  1. the page loads and draws: <body data-state="ready">, the title does not start with
+     ERROR, and Chromium's log holds no console error or uncaught exception;
+  2. the frame of the URL is the frame drawn (#frame=K, #t=F);
+  3. two slider positions (the first and the last frame) give different screenshots;
+  4. the page stays within its size budget (docs/VIEWER.md): at most
+     BYTES_FIXED + BYTES_PER_POLYGON_FRAME * polygons * frames + BYTES_PER_SAMPLE * samples
+     bytes. The R = 20 cm reference with run.snapshots=2 (2515 polygons, 23 frames) is
+     about 1.6 MB under that budget (limit 2.1 MB); this test checks the same budget on a
+     small run;
+  5. the control: a copy whose embedded frames are damaged shows ERROR in its title, so
+     the checks above can fail.
+Exit 0 when all pass, 1 with a message when one fails, 77 (skip) when Chromium cannot run.
+"""
+import argparse
+import base64
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import time
+
+# The size budget (bytes): the page's template and script, then base64 (4/3) of the frames
+# file's 20 bytes per polygon per frame plus the beam bits, and of 80 bytes per ledger sample.
+BYTES_FIXED = 64_000
+BYTES_PER_POLYGON_FRAME = 30.0
+BYTES_PER_SAMPLE = 110.0
+
+
+def fail(msg):
+    print("check_viewer: FAIL: " + msg, file=sys.stderr)
+    sys.exit(1)
+
+
+def chromium(args, exe, url, profile, timeout=60):
+    cmd = [exe, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--no-default-browser-check",
+           "--disable-extensions", "--disable-background-networking", "--disable-component-update",
+           "--disable-sync", "--hide-scrollbars", "--enable-logging=stderr", "--v=0",
+           "--user-data-dir=" + profile, "--window-size=1000,1100", "--virtual-time-budget=4000"] + args + [url]
+    env = dict(os.environ, DBUS_SESSION_BUS_ADDRESS="disabled:")
+    t0 = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+    return p, time.time() - t0
+
+
+def console_errors(stderr):
+    """Console messages at error level and uncaught exceptions from Chromium's log."""
+    bad = []
+    for line in stderr.splitlines():
+        if "CONSOLE" in line and ("Uncaught" in line or "ERROR" in line.split("CONSOLE")[0] or "error" in line.lower()):
+            bad.append(line.strip())
+    return bad
+
+
+def page_state(dom):
+    body = re.search(r"<body([^>]*)>", dom)
+    title = re.search(r"<title>([^<]*)</title>", dom)
+    attrs = dict(re.findall(r'data-(\w+)="([^"]*)"', body.group(1))) if body else {}
+    return attrs, (title.group(1) if title else "")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--fragsim", required=True)
+    ap.add_argument("--chromium", default="/usr/bin/chromium")
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--work", required=True)
+    a = ap.parse_args()
+
+    if not shutil.which(a.chromium) and not os.path.exists(a.chromium):
+        print("check_viewer: SKIP: no Chromium at " + a.chromium)
+        sys.exit(77)
+    shutil.rmtree(a.work, ignore_errors=True)
+    os.makedirs(a.work)
+    run = os.path.join(a.work, "run")
+    t0 = time.time()
+    p = subprocess.run([a.fragsim, "run", os.path.join(a.source, "examples", "reference.toml"),
+                        "--set", "collision.R_A=5", "--set", "run.snapshots=4", "-q", "--out", run],
+                       capture_output=True, text=True, timeout=120)
+    if p.returncode != 0:
+        fail("fragsim run failed (%d): %s" % (p.returncode, p.stderr))
+    print("check_viewer: run took %.1f s" % (time.time() - t0))
+    viewer = os.path.join(run, "viewer.html")
+    if not os.path.exists(viewer):
+        fail("no viewer.html in " + run)
+
+    # The budget, from the frames file's header.
+    with open(os.path.join(run, "frames.bin"), "rb") as fh:
+        head = fh.read(40)
+    if head[:8] != b"FSFRAMES":
+        fail("frames.bin does not start with FSFRAMES")
+    _, P, V, B, F, E, M, _ = struct.unpack("<8I", head[8:40])
+    size = os.path.getsize(viewer)
+    budget = BYTES_FIXED + BYTES_PER_POLYGON_FRAME * P * F + BYTES_PER_SAMPLE * E
+    print("check_viewer: viewer.html %d bytes for %d polygons x %d frames, %d ledger samples (budget %d)"
+          % (size, P, F, E, budget))
+    if size > budget:
+        fail("viewer.html is %d bytes, over its budget of %d" % (size, budget))
+
+    url = "file://" + os.path.abspath(viewer)
+    profile = os.path.join(a.work, "profile")
+    # 1-2: it loads and draws the frame asked for, without errors.
+    p, dt = chromium(["--dump-dom"], a.chromium, url + "#frame=2", profile)
+    if p.returncode != 0 and not p.stdout:
+        print("check_viewer: SKIP: Chromium did not run (%d): %s" % (p.returncode, p.stderr[-2000:]))
+        sys.exit(77)
+    attrs, title = page_state(p.stdout)
+    errs = console_errors(p.stderr)
+    print("check_viewer: #frame=2 -> state %s, frame %s of %s, title %r (%.1f s)"
+          % (attrs.get("state"), attrs.get("frame"), attrs.get("frames"), title, dt))
+    if title.startswith("ERROR"):
+        fail("the viewer reports an error: " + title)
+    if errs:
+        fail("console errors:\n  " + "\n  ".join(errs))
+    if attrs.get("state") != "ready":
+        fail("the viewer did not draw (state %r)" % attrs.get("state"))
+    if attrs.get("frame") != "2" or attrs.get("frames") != str(F):
+        fail("#frame=2 drew frame %s of %s, not 2 of %d" % (attrs.get("frame"), attrs.get("frames"), F))
+
+    # 3: two slider positions, two different pictures.
+    shots = []
+    for frag in ("#frame=0", "#t=1"):
+        png = os.path.join(a.work, "shot_%d.png" % len(shots))
+        p, dt = chromium(["--screenshot=" + png], a.chromium, url + frag, profile)
+        errs = console_errors(p.stderr)
+        if errs:
+            fail("console errors at %s:\n  %s" % (frag, "\n  ".join(errs)))
+        if not os.path.exists(png) or os.path.getsize(png) < 5000:
+            fail("no screenshot at " + frag + ": " + p.stderr[-2000:])
+        with open(png, "rb") as fh:
+            shots.append(fh.read())
+        print("check_viewer: screenshot %s: %d bytes (%.1f s)" % (frag, len(shots[-1]), dt))
+    if shots[0] == shots[1]:
+        fail("the first and the last frame give the same screenshot")
+
+    # 5: the control. Damaged frames must be reported as an error.
+    with open(viewer, encoding="utf-8") as fh:
+        html = fh.read()
+    m = re.search(r'(<script id="frames" type="application/octet-stream">)([^<]*)(</script>)', html)
+    if not m:
+        fail("no embedded frames in viewer.html")
+    raw = bytearray(base64.b64decode(m.group(2)))
+    raw[0:8] = b"BROKEN!!"
+    broken = os.path.join(a.work, "broken.html")
+    with open(broken, "w", encoding="utf-8") as fh:
+        fh.write(html[:m.start(2)] + base64.b64encode(bytes(raw)).decode() + html[m.end(2):])
+    p, dt = chromium(["--dump-dom"], a.chromium, "file://" + os.path.abspath(broken) + "#frame=1", profile)
+    attrs, title = page_state(p.stdout)
+    print("check_viewer: control (damaged frames) -> state %s, title %r (%.1f s)" % (attrs.get("state"), title, dt))
+    if not title.startswith("ERROR") or attrs.get("state") != "error":
+        fail("damaged frames were not reported: title %r, state %r" % (title, attrs.get("state")))
+    if not console_errors(p.stderr):
+        fail("damaged frames left no console error in Chromium's log, so the console check cannot fail")
+    print("check_viewer: all checks passed")
+
+
+if __name__ == "__main__":
+    main()
