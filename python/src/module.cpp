@@ -301,19 +301,8 @@ py::dict run_study_binding(const std::string& study_file, const std::string& pre
   return study_result_dict(res);
 }
 
-}  // namespace
-
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "fragsim's engine (C++); use the package fragsim, which builds on it. Units: CGS (cm, g, s, erg).";
-  m.attr("__version__") = std::string(code_version());
-
-  // Bad input (configuration, study file, paths): ValueError, like the CLI's exit status 2.
-  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
-  // A run that blew up after it started (NaN, runaway energy).
-  py::register_exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError);
-  // A results store that cannot be used as asked (another study, corrupt, locked).
-  py::register_exception<StoreError>(m, "StoreError", PyExc_RuntimeError);
-
+/// Config and the functions that make one.
+void bind_config(py::module_& m) {
   py::class_<RunConfig>(m, "Config",
                         "A checked run configuration (sections lattice, material, collision, run; README.md lists "
                         "every key with its unit). Make one with fragsim.config().")
@@ -353,7 +342,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("parse_config", [](const std::string& text, const std::string& origin) { return parse_config(text, origin); },
         py::arg("text"), py::arg("origin") = "<string>", "Parses TOML text; `origin` names it in messages.");
   m.def("config_reference_markdown", &config_reference_markdown, "The configuration reference (markdown table).");
+}
 
+/// One collision: its progress, its outcome, and run().
+void bind_run(py::module_& m) {
   py::class_<Progress>(m, "Progress", "Progress of a running collision, passed to run(progress=...).")
       .def_readonly("time", &Progress::time, "simulated time (unit: s)")
       .def_readonly("t_cap", &Progress::t_cap, "cap on simulated time (unit: s)")
@@ -431,7 +423,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("run", &run_collision, py::arg("config"), py::arg("progress") = py::none(), py::arg("keep_final") = true,
         py::arg("max_polygons") = 0.0, py::arg("max_cpu_hours") = 0.0, py::arg("out_dir") = "",
         "Runs one collision with the GIL released; progress(Progress) is called about twice a second.");
+}
 
+/// Studies: run or resume one, analyse a store.
+void bind_study(py::module_& m) {
   py::class_<StudyProgress>(m, "StudyProgress", "Progress of one stage of a study, passed to run_study(progress=...).")
       .def_readonly("stage", &StudyProgress::stage, "\"calibration\", \"threshold\", \"events\", \"pictures\"")
       .def_readonly("done", &StudyProgress::done)
@@ -461,4 +456,22 @@ PYBIND11_MODULE(_core, m) {
         },
         py::arg("db"), py::arg("report_dir"), py::arg("bins_per_decade") = 5.0,
         "Analyses a study's store into report_dir/data (analysis.json and CSV); returns analysis.json.");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "fragsim's engine (C++); use the package fragsim, which builds on it. Units: CGS (cm, g, s, erg).";
+  m.attr("__version__") = std::string(code_version());
+
+  // Bad input (configuration, study file, paths): ValueError, like the CLI's exit status 2.
+  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
+  // A run that blew up after it started (NaN, runaway energy).
+  py::register_exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  // A results store that cannot be used as asked (another study, corrupt, locked).
+  py::register_exception<StoreError>(m, "StoreError", PyExc_RuntimeError);
+
+  bind_config(m);
+  bind_run(m);
+  bind_study(m);
 }
