@@ -21,6 +21,11 @@ struct PictureOptions {
   bool color_by_speed = false;  ///< fill by centroid speed |(ux, uy)| on a colour scale, with a colour bar
   double speed_max = 1;         ///< speed at the top of that scale (unit: cm/s)
   bool even_size = false;       ///< round the height up to an even number of pixels (video encoders need it)
+  /// Colour slot per polygon (the movie's colour_slots, src/io/frames.hpp), for colours that
+  /// stay with a fragment through time: a fragment among the twelve heaviest is filled with
+  /// palette colour slot % 12 instead of its mass rank's, a smaller one with the grey of its
+  /// slot; one-polygon fragments stay light grey. Empty (the default): colours by mass rank.
+  std::vector<std::int32_t> color_slot;
 };
 
 /// A picture in memory: Cairo's RGB24 pixels, one native-endian 32-bit word 0x00RRGGBB per

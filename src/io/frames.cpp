@@ -9,6 +9,7 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -345,6 +346,64 @@ Snapshot frame_snapshot(const Frames& f, std::size_t k) {
   for (std::size_t b = 0; b < f.beam_pairs.size(); ++b)
     if (fr.beam_intact(b)) s.beams.push_back(f.beam_pairs[b]);
   return s;
+}
+
+std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f) {
+  const std::size_t P = f.polygons();
+  std::vector<std::vector<std::int32_t>> slots(f.frames.size());
+  struct Frag {
+    std::size_t first = 0;       // lowest polygon index
+    std::size_t count = 0;       // polygons
+    std::uint8_t body = 0;       // lowest body of its polygons
+    std::int32_t parent = -1;    // slot of the parent fragment (frame t-1), -1 none
+    std::int32_t slot = -1;
+  };
+  std::int32_t next = 0;
+  for (std::size_t t = 0; t < f.frames.size(); ++t) {
+    const std::vector<std::int32_t>& id = f.frames[t].fragment;
+    // The fragments in the order of their lowest polygon index.
+    std::vector<Frag> frags;
+    std::unordered_map<std::int32_t, std::size_t> index;
+    std::vector<std::size_t> of(P, SIZE_MAX);  // polygon -> its fragment in frags
+    for (std::size_t k = 0; k < P && k < id.size(); ++k) {
+      if (id[k] < 0) continue;
+      const std::uint8_t b = k < f.body.size() ? f.body[k] : 0;
+      auto [it, fresh] = index.try_emplace(id[k], frags.size());
+      if (fresh) frags.push_back({k, 0, b, -1, -1});
+      Frag& g = frags[it->second];
+      ++g.count;
+      g.body = std::min(g.body, b);
+      of[k] = it->second;
+    }
+    if (t == 0) {
+      std::vector<std::size_t> order(frags.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return frags[a].body < frags[b].body; });
+      for (std::size_t i : order) frags[i].slot = next++;
+    } else {
+      const std::vector<std::int32_t>& before = slots[t - 1];
+      // heir[parent slot] = the child that keeps it: most polygons, ties the lowest index
+      // (frags are in that order, so the first of equal counts wins).
+      std::unordered_map<std::int32_t, std::size_t> heir;
+      for (std::size_t i = 0; i < frags.size(); ++i) {
+        Frag& g = frags[i];
+        g.parent = before[g.first];
+        if (g.parent < 0) continue;
+        auto [it, fresh] = heir.try_emplace(g.parent, i);
+        if (!fresh && frags[it->second].count < g.count) it->second = i;
+      }
+      for (std::size_t i = 0; i < frags.size(); ++i) {
+        Frag& g = frags[i];
+        g.slot = g.parent >= 0 && heir.at(g.parent) == i ? g.parent : next++;
+      }
+    }
+    std::vector<std::int32_t>& s = slots[t];
+    s.assign(P, -1);
+    for (std::size_t k = 0; k < P; ++k)
+      if (of[k] != SIZE_MAX) s[k] = frags[of[k]].slot;
+  }
+  return slots;
 }
 
 std::string base64_encode(std::string_view bytes) {

@@ -38,8 +38,10 @@
 //
 // The world vertex v of polygon k in a frame is (x_k, y_k) + R(phi_k) (ref_x_v, ref_y_v).
 // The ledger error is E_0 minus the sum of K, U_beams, U_contacts, E_R and E_diss.
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fragsim/viewer.hpp"
 
@@ -53,6 +55,20 @@ std::string encode_frames(const Frames& f);
 /// Parses a frames file's bytes; throws std::runtime_error saying what is wrong, with `what`
 /// (e.g. the path) in front.
 Frames decode_frames(std::string_view bytes, const std::string& what);
+
+/// Colour slots that follow the fragments through time (the movie and the viewer colour by
+/// them; src/io/viewer/viewer.js computes the same), per frame and polygon: the slot of the
+/// polygon's fragment, -1 for a polygon without one. Fragments only split, so:
+///  - frame 0: the fragments, ordered by the lowest body of their polygons, then by their
+///    lowest polygon index, get slots 0, 1, 2, ...;
+///  - frame t > 0: a fragment's parent is the fragment of frame t-1 that held its lowest
+///    polygon. Of the children of one parent, the one with the most polygons (ties: the
+///    lowest polygon index) keeps the parent's slot; every other child, and a fragment whose
+///    lowest polygon had no fragment, gets the next unused slot, in the order of the
+///    fragments' lowest polygon indices.
+/// The bulk of a disc keeps its slot through the run; a piece that breaks off gets a new one
+/// and keeps it.
+std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f);
 
 /// RFC 4648 base64, no line breaks.
 std::string base64_encode(std::string_view bytes);

@@ -1,6 +1,7 @@
 // fragsim movie: every frame of a run's frames file drawn by the pictures of a run
 // (picture.cpp, one fixed world box for the whole run) and piped as raw pixels into
-// ffmpeg (H.264, yuv420p). Without ffmpeg on PATH: a folder of PNG frames.
+// ffmpeg (H.264, yuv420p). Without ffmpeg on PATH: a folder of PNG frames. Fragment colours
+// follow the fragments through time (colour_slots, src/io/frames.hpp), as in the viewer.
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,6 +24,7 @@
 #include "fragsim/config.hpp"
 #include "fragsim/picture.hpp"
 #include "fragsim/viewer.hpp"
+#include "io/frames.hpp"
 
 extern char** environ;
 
@@ -297,6 +299,7 @@ MovieResult make_movie(const MovieOptions& o) {
   opt.speed_max = speed_scale(f);
   opt.fixed_box = true;
   const std::vector<Box> views = frame_views(f);
+  const std::vector<std::vector<std::int32_t>> slots = colour_slots(f);
   const std::string title0 = f.meta.title.empty() ? std::string("fragsim run") : f.meta.title;
 
   MovieProgress progress(f.frames.size(), o.quiet);
@@ -312,6 +315,7 @@ MovieResult make_movie(const MovieOptions& o) {
       opt.box_y0 = views[k].y0;
       opt.box_x1 = views[k].x1;
       opt.box_y1 = views[k].y1;
+      opt.color_slot = slots[k];
       if (res.mp4) {
         PictureImage img = render_picture(s, opt);
         if (k == 0) {

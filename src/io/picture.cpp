@@ -2,7 +2,8 @@
 // page (px, y down) by one uniform scale; the world box is the bounding box of all
 // vertices with a 4% margin. Colours: the twelve heaviest fragments in a
 // qualitative palette, one-polygon fragments light grey, other small fragments in
-// mid greys varying with their id.
+// mid greys varying with their id. With PictureOptions::color_slot (the movie) the slot
+// of a polygon's fragment picks its palette colour or grey instead of the id.
 #include "fragsim/picture.hpp"
 
 #include <algorithm>
@@ -70,7 +71,7 @@ Rgb speed_colour(const Snapshot& s, std::size_t k, double speed_max) {
   return viridis(std::hypot(ux, uy) / std::max(speed_max, 1e-300));
 }
 
-Rgb fragment_colour(const Snapshot& s, std::size_t k) {
+Rgb fragment_colour(const Snapshot& s, std::size_t k, const std::vector<std::int32_t>& color_slot) {
   if (k >= s.fragment.size()) {  // no fragment data: colour by body
     const std::size_t b = k < s.body.size() ? s.body[k] : 0;
     return kPalette[b % 2];
@@ -80,10 +81,20 @@ Rgb fragment_colour(const Snapshot& s, std::size_t k) {
   const auto uid = static_cast<std::uint32_t>(id);
   const bool single = uid < s.fragment_size.size() && s.fragment_size[uid] <= 1;
   if (single) return kSingle;
-  if (uid < kPalette.size()) return kPalette[uid];
+  // With colour slots (a movie): the slot picks the colour, the mass rank only whether it
+  // is a palette colour or a grey.
+  std::uint32_t key = uid;
+  if (k < color_slot.size()) {
+    if (color_slot[k] < 0) return kSingle;
+    key = static_cast<std::uint32_t>(color_slot[k]);
+  }
+  // The first two colours are the discs' (slots 0 and 1, or the two heaviest); a later slot
+  // cycles through the others, so that no piece that breaks off takes a disc's colour.
+  // (For a mass rank below kPalette.size() this is the rank itself.)
+  if (uid < kPalette.size()) return kPalette[key < 2 ? key : 2 + (key - 2) % (kPalette.size() - 2)];
   // Small fragments: greys from 0.48 to 0.74, spread by the golden ratio so that
   // neighbouring ids differ.
-  const double f = std::fmod(static_cast<double>(uid) * 0.6180339887498949, 1.0);
+  const double f = std::fmod(static_cast<double>(key) * 0.6180339887498949, 1.0);
   const double g = 0.48 + 0.26 * f;
   return {g, g, g};
 }
@@ -263,7 +274,7 @@ void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions&
   // Fills first, then all outlines on top, so shared edges look the same everywhere.
   for (std::size_t k = 0; k < npoly; ++k) {
     if (!polygon_path(k)) continue;
-    set(cr, opt.color_by_speed ? speed_colour(s, k, opt.speed_max) : fragment_colour(s, k));
+    set(cr, opt.color_by_speed ? speed_colour(s, k, opt.speed_max) : fragment_colour(s, k, opt.color_slot));
     cairo_fill(cr);
   }
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "fragsim/picture.hpp"
 #include "fragsim/viewer.hpp"
 #include "io/frames.hpp"
 
@@ -153,6 +154,80 @@ TEST(Frames, DamagedFilesAreRefusedWithAMessage) {
   }
   EXPECT_THROW(decode_frames(good + std::string(8, '\0'), "long"), std::runtime_error);
   EXPECT_THROW(read_frames("/nonexistent/frames.bin"), std::runtime_error);
+}
+
+/// Frames of P unit squares in a row (never moving), one frame per list of fragment ids.
+Frames row_of_squares(const std::vector<std::uint8_t>& body, const std::vector<std::vector<std::int32_t>>& ids) {
+  Frames f;
+  f.body = body;
+  f.vbeg.push_back(0);
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    for (const auto& [x, y] : {std::pair{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, 0.5f}}) {
+      f.ref_x.push_back(x);
+      f.ref_y.push_back(y);
+    }
+    f.vbeg.push_back(static_cast<std::uint32_t>(f.ref_x.size()));
+  }
+  for (std::size_t t = 0; t < ids.size(); ++t) {
+    Frame fr;
+    fr.time = 1e-4 * static_cast<double>(t);
+    for (std::size_t k = 0; k < body.size(); ++k) {
+      fr.x.push_back(1.5f * static_cast<float>(k));
+      fr.y.push_back(0.0f);
+      fr.phi.push_back(0.0f);
+      fr.speed.push_back(0.0f);
+    }
+    fr.fragment = ids[t];
+    f.frames.push_back(std::move(fr));
+  }
+  return f;
+}
+
+TEST(Frames, ColourSlotsFollowTheFragmentsNotTheirMassRanks) {
+  // Polygons 0-4 are disc B, 5-9 disc A (body 0), each one fragment of equal mass.
+  const std::vector<std::uint8_t> body = {1, 1, 1, 1, 1, 0, 0, 0, 0, 0};
+  const Frames f = row_of_squares(body, {
+      {0, 0, 0, 0, 0, 1, 1, 1, 1, 1},     // 0: A is rank 1 (a tie in mass), B rank 0
+      {1, 1, 1, 1, 1, 0, 0, 0, 0, 0},     // 1: the ranks swap
+      {3, 3, 1, 1, 1, 0, 0, 0, 0, 0},     // 2: B splits: {0, 1} and the larger {2, 3, 4}
+      {2, 2, 0, 0, 0, 1, 1, 3, 3, 4},     // 3: A splits: {5, 6}, {7, 8} (a tie in size), {9}
+      {4, 4, 2, 2, 2, 1, 1, 0, 0, 3},     // 4: the ranks shuffle, nothing splits
+      {4, 4, 2, 2, -1, 1, 1, 0, 0, 3},    // 5: polygon 4 has no fragment
+      {4, 4, 2, 2, 5, 1, 1, 0, 0, 3},     // 6: ... and is back as a fragment of its own
+  });
+  const std::vector<std::vector<std::int32_t>> slots = colour_slots(f);
+  ASSERT_EQ(slots.size(), 7u);
+  // Frame 0 by body, then lowest polygon: A (body 0) slot 0, B slot 1, whatever the ranks.
+  EXPECT_EQ(slots[0], (std::vector<std::int32_t>{1, 1, 1, 1, 1, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(slots[1], slots[0]);  // a swap of ranks keeps the slots
+  // The larger child keeps its parent's slot even without the parent's lowest polygon.
+  EXPECT_EQ(slots[2], (std::vector<std::int32_t>{2, 2, 1, 1, 1, 0, 0, 0, 0, 0}));
+  // Of equal children the one with the lowest polygon keeps the slot; new slots go in the
+  // order of the fragments' lowest polygons.
+  EXPECT_EQ(slots[3], (std::vector<std::int32_t>{2, 2, 1, 1, 1, 0, 0, 3, 3, 4}));
+  EXPECT_EQ(slots[4], slots[3]);
+  EXPECT_EQ(slots[5], (std::vector<std::int32_t>{2, 2, 1, 1, -1, 0, 0, 3, 3, 4}));
+  EXPECT_EQ(slots[6], (std::vector<std::int32_t>{2, 2, 1, 1, 5, 0, 0, 3, 3, 4}));
+
+  // Initial slots do not depend on the order of the ids (ties in mass).
+  const Frames g = row_of_squares(body, {{1, 1, 1, 1, 1, 0, 0, 0, 0, 0}});
+  EXPECT_EQ(colour_slots(g)[0], slots[0]);
+  EXPECT_TRUE(colour_slots(Frames{}).empty());
+}
+
+TEST(Frames, PicturesColouredBySlotKeepTheColoursOfFrameZero) {
+  // Two fragments of two squares each swap mass ranks; by slot, frame 1 looks like frame 0.
+  const Frames f = row_of_squares({0, 0, 1, 1}, {{0, 0, 1, 1}, {1, 1, 0, 0}});
+  const auto slots = colour_slots(f);
+  PictureOptions opt;
+  opt.width_px = 240;
+  const PictureImage rank0 = render_picture(frame_snapshot(f, 0), opt);
+  const PictureImage rank1 = render_picture(frame_snapshot(f, 1), opt);
+  EXPECT_NE(rank1.pixels, rank0.pixels);  // by mass rank (final.png) the colours swap
+  opt.color_slot = slots[0];
+  EXPECT_EQ(render_picture(frame_snapshot(f, 0), opt).pixels, rank0.pixels);  // slot = rank in frame 0
+  opt.color_slot = slots[1];
+  EXPECT_EQ(render_picture(frame_snapshot(f, 1), opt).pixels, rank0.pixels);
 }
 
 TEST(Frames, Base64MatchesRfc4648) {

@@ -12,12 +12,20 @@ Runs a small collision with snapshots, opens its viewer.html and checks:
      about 1.6 MB under that budget (limit 2.1 MB); this test checks the same budget on a
      small run;
   5. the control: a copy whose embedded frames are damaged shows ERROR in its title, so
-     the checks above can fail.
+     the checks above can fail;
+  6. the colour slots the page computes (<body data-slots>, per polygon) equal those computed
+     here from frames.bin by the rule of docs/VIEWER.md (colour_slots in src/io/frames.cpp;
+     this script's copy of the rule is first checked on the case of its C++ test,
+     tests/io/test_frames.cpp): on the run at #frame=2 and at the last frame, and on a copy
+     of the page whose fragment ids are replaced by a made-up history of many splits (ties
+     in size, shuffled mass ranks, polygons without a fragment) at a middle and the last
+     frame.
 Exit 0 when all pass, 1 with a message when one fails, 77 (skip) when Chromium cannot run.
 """
 import argparse
 import base64
 import os
+import random
 import re
 import shutil
 import struct
@@ -62,6 +70,132 @@ def page_state(dom):
     title = re.search(r"<title>([^<]*)</title>", dom)
     attrs = dict(re.findall(r'data-(\w+)="([^"]*)"', body.group(1))) if body else {}
     return attrs, (title.group(1) if title else "")
+
+
+def read_fragments(path):
+    """(body per polygon, fragment ids per frame) of a frames file (layout: src/io/frames.hpp)."""
+    with open(path, "rb") as fh:
+        b = fh.read()
+    if b[:8] != b"FSFRAMES":
+        fail(path + " does not start with FSFRAMES")
+    _, P, V, B, F, E, M, mask = struct.unpack_from("<8I", b, 8)
+    a8 = lambda o: (o + 7) // 8 * 8
+    off = a8(40 + M)
+    body = list(b[off:off + P])
+    off = a8(off + P)
+    off = a8(off + 4 * (P + 1))
+    off = a8(off + 4 * V)
+    off = a8(off + 4 * V)
+    off = a8(off + 8 * B)
+    frames = []
+    for _ in range(F):
+        frames.append(list(struct.unpack_from("<%di" % P, b, off + 8 + 16 * P)))
+        off = a8(off + 8 + 20 * P + mask)
+    return body, frames
+
+
+def colour_slots(body, frames):
+    """The colour slot of each polygon per frame, -1 without a fragment (docs/VIEWER.md)."""
+    out, nxt, prev = [], 0, None
+    for ids in frames:
+        frags, by_id = [], {}  # in the order of their lowest polygon
+        for k, i in enumerate(ids):
+            if i < 0:
+                continue
+            g = by_id.get(i)
+            if g is None:
+                g = by_id[i] = {"first": k, "count": 0, "body": body[k], "slot": -1}
+                frags.append(g)
+            g["count"] += 1
+            g["body"] = min(g["body"], body[k])
+        if prev is None:
+            for g in sorted(frags, key=lambda g: (g["body"], g["first"])):
+                g["slot"], nxt = nxt, nxt + 1
+        else:
+            heir = {}
+            for g in frags:
+                p = prev[g["first"]]
+                if p >= 0 and (p not in heir or heir[p]["count"] < g["count"]):
+                    heir[p] = g
+            for g in frags:
+                p = prev[g["first"]]
+                if p >= 0 and heir[p] is g:
+                    g["slot"] = p
+                else:
+                    g["slot"], nxt = nxt, nxt + 1
+        slots = [by_id[i]["slot"] if i >= 0 else -1 for i in ids]
+        out.append(slots)
+        prev = slots
+    return out
+
+
+def check_rule():
+    """This script's rule against the expectations of the C++ test of colour_slots."""
+    body = [1, 1, 1, 1, 1, 0, 0, 0, 0, 0]
+    ids = [[0, 0, 0, 0, 0, 1, 1, 1, 1, 1], [1, 1, 1, 1, 1, 0, 0, 0, 0, 0], [3, 3, 1, 1, 1, 0, 0, 0, 0, 0],
+           [2, 2, 0, 0, 0, 1, 1, 3, 3, 4], [4, 4, 2, 2, 2, 1, 1, 0, 0, 3], [4, 4, 2, 2, -1, 1, 1, 0, 0, 3],
+           [4, 4, 2, 2, 5, 1, 1, 0, 0, 3]]
+    want = [[1, 1, 1, 1, 1, 0, 0, 0, 0, 0]] * 2 + [[2, 2, 1, 1, 1, 0, 0, 0, 0, 0]] + \
+           [[2, 2, 1, 1, 1, 0, 0, 3, 3, 4]] * 2 + [[2, 2, 1, 1, -1, 0, 0, 3, 3, 4], [2, 2, 1, 1, 5, 0, 0, 3, 3, 4]]
+    got = colour_slots(body, ids)
+    if got != want:
+        fail("this script's colour-slot rule disagrees with tests/io/test_frames.cpp: %s, not %s" % (got, want))
+
+
+def made_up_history(body, F, seed=20):
+    """Fragment ids for F frames of polygons that start as one fragment per body and split
+    at random (sometimes into equal halves), with the ids shuffled every frame as mass ranks
+    shuffle, and now and then a polygon without a fragment."""
+    rnd = random.Random(seed)
+    P = len(body)
+    groups = [[k for k in range(P) if body[k] == b] for b in sorted(set(body))]
+    frames = []
+    for t in range(F):
+        if t > 0:
+            for g in list(groups):
+                if len(g) >= 2 and rnd.random() < 0.06:
+                    groups.remove(g)
+                    g = g[:]
+                    rnd.shuffle(g)
+                    cut = len(g) // 2 if rnd.random() < 0.5 else rnd.randint(1, len(g) - 1)
+                    groups += [sorted(g[:cut]), sorted(g[cut:])]
+        perm = list(range(len(groups)))
+        rnd.shuffle(perm)
+        ids = [-1] * P
+        for gi, g in enumerate(groups):
+            for k in g:
+                ids[k] = perm[gi]
+        if t > 0 and rnd.random() < 0.3:
+            ids[rnd.randrange(P)] = -1
+        frames.append(ids)
+    return frames
+
+
+def with_fragments(html, frames):
+    """The page with the fragment ids of its embedded frames file replaced."""
+    m = re.search(r'(<script id="frames" type="application/octet-stream">)([^<]*)(</script>)', html)
+    if not m:
+        fail("no embedded frames in viewer.html")
+    raw = bytearray(base64.b64decode(m.group(2)))
+    _, P, V, B, F, E, M, mask = struct.unpack_from("<8I", raw, 8)
+    a8 = lambda o: (o + 7) // 8 * 8
+    off = a8(a8(a8(a8(a8(a8(40 + M) + P) + 4 * (P + 1)) + 4 * V) + 4 * V) + 8 * B)
+    for ids in frames:
+        struct.pack_into("<%di" % P, raw, off + 8 + 16 * P, *ids)
+        off = a8(off + 8 + 20 * P + mask)
+    return html[:m.start(2)] + base64.b64encode(bytes(raw)).decode() + html[m.end(2):]
+
+
+def compare_slots(dom, k, want, what):
+    attrs, title = page_state(dom)
+    if attrs.get("state") != "ready" or attrs.get("frame") != str(k):
+        fail("%s: frame %d not drawn (state %r, frame %r, title %r)" % (what, k, attrs.get("state"), attrs.get("frame"), title))
+    got = [int(v) for v in attrs.get("slots", "").split(",") if v != ""]
+    if got != want:
+        bad = [i for i in range(min(len(got), len(want))) if got[i] != want[i]]
+        fail("%s, frame %d: the viewer's colour slots differ from the rule's (%d vs %d polygons; first polygons "
+             "that differ %s: viewer %s, rule %s)" % (what, k, len(got), len(want), bad[:5],
+                                                      [got[i] for i in bad[:5]], [want[i] for i in bad[:5]]))
 
 
 def main():
@@ -121,6 +255,36 @@ def main():
         fail("the viewer did not draw (state %r)" % attrs.get("state"))
     if attrs.get("frame") != "2" or attrs.get("frames") != str(F):
         fail("#frame=2 drew frame %s of %s, not 2 of %d" % (attrs.get("frame"), attrs.get("frames"), F))
+
+    # 6: the page's colour slots, against the rule computed here: on the run...
+    check_rule()
+    body, ids = read_fragments(os.path.join(run, "frames.bin"))
+    want = colour_slots(body, ids)
+    compare_slots(p.stdout, 2, want[2], "the run")
+    q, dt = chromium(["--dump-dom"], a.chromium, url + "#frame=-1", profile)
+    compare_slots(q.stdout, F - 1, want[F - 1], "the run")
+    sizes = {}
+    for i, sl in zip(ids[-1], want[-1]):
+        if i >= 0:
+            sizes[sl] = sizes.get(sl, 0) + 1
+    big = sorted(sizes.items(), key=lambda kv: -kv[1])[:4]
+    print("check_viewer: colour slots of the run match the rule at frames 2 and %d: %d slots, largest fragments of "
+          "the last frame (slot: polygons) %s" % (F - 1, max(want[-1]) + 1, ", ".join("%d: %d" % kv for kv in big)))
+    # ... and on a made-up history of many splits.
+    made_up = made_up_history(body, F)
+    want = colour_slots(body, made_up)
+    with open(viewer, encoding="utf-8") as fh:
+        page = with_fragments(fh.read(), made_up)
+    lineage = os.path.join(a.work, "lineage.html")
+    with open(lineage, "w", encoding="utf-8") as fh:
+        fh.write(page)
+    for k in (F // 2, F - 1):
+        q, dt = chromium(["--dump-dom"], a.chromium, "file://" + os.path.abspath(lineage) + "#frame=%d" % k, profile)
+        if console_errors(q.stderr):
+            fail("console errors on the made-up history:\n  " + "\n  ".join(console_errors(q.stderr)))
+        compare_slots(q.stdout, k, want[k], "a made-up history")
+    print("check_viewer: colour slots of a made-up history (%d fragments at the end, %d slots) match the rule at "
+          "frames %d and %d" % (len(set(i for i in made_up[-1] if i >= 0)), max(want[-1]) + 1, F // 2, F - 1))
 
     # 3: two slider positions, two different pictures.
     shots = []

@@ -3,7 +3,8 @@
 // draws frame by frame on a canvas and plots the energy ledger below. Any error is made
 // visible: the title starts with "ERROR", a message is shown and logged (the headless test,
 // tests/viewer/check_viewer.py, relies on it). When a frame is drawn, the body element has
-// data-state="ready" and data-frame="K" (on an error, data-state="error").
+// data-state="ready", data-frame="K" and data-slots, the colour slot of each polygon in that
+// frame, comma-separated (on an error, data-state="error").
 "use strict";
 (function () {
   const $ = (id) => document.getElementById(id);
@@ -74,7 +75,7 @@
     return { meta, P, V, B, body, vbeg, refx, refy, beams, frames, energy };
   }
 
-  // ---- colours, as in the pictures of a run (src/io/picture.cpp) ----
+  // ---- colours, as in the pictures of a run and the movie (src/io/picture.cpp) ----
   const PALETTE = ["#4E79A7", "#F28E2B", "#E15759", "#59A14F", "#B07AA1", "#EDC948", "#76B7B2", "#FF9DA7",
                    "#9C755F", "#BCBD22", "#604E97", "#882D17"];
   const SINGLE = "#D9D9D9", OUTLINE = "#3C3C3C", BEAM = "rgba(20,20,20,0.9)";
@@ -94,6 +95,45 @@
   const SPEED_STEPS = 64;
   const SPEED_COLOURS = Array.from({ length: SPEED_STEPS }, (_, k) => viridis(k / (SPEED_STEPS - 1)));
 
+  // Colour slots that follow the fragments through time, as the movie's (colour_slots in
+  // src/io/frames.cpp; docs/VIEWER.md): fr.slot[k] is the slot of polygon k's fragment in
+  // frame fr, -1 without one. Fragments only split. Frame 0: the fragments, ordered by the
+  // lowest body of their polygons, then by their lowest polygon index, get slots 0, 1, ...
+  // Frame t > 0: a fragment's parent is the fragment of frame t-1 that held its lowest
+  // polygon; of one parent's children the one with the most polygons (ties: the lowest
+  // polygon index) keeps the parent's slot, every other child (and a fragment whose lowest
+  // polygon had none) gets the next unused slot, in the order of lowest polygon indices.
+  function colourSlots(D) {
+    let next = 0, prev = null;
+    for (const fr of D.frames) {
+      const frags = [], byId = new Map();  // frags in the order of their lowest polygon
+      for (let k = 0; k < D.P; ++k) {
+        const id = fr.frag[k];
+        if (id < 0) continue;
+        let g = byId.get(id);
+        if (!g) { g = { first: k, count: 0, body: D.body[k], parent: -1, slot: -1 }; byId.set(id, g); frags.push(g); }
+        ++g.count;
+        g.body = Math.min(g.body, D.body[k]);
+      }
+      if (!prev) {
+        frags.slice().sort((a, b) => a.body - b.body || a.first - b.first).forEach((g) => { g.slot = next++; });
+      } else {
+        const heir = new Map();
+        for (const g of frags) {
+          g.parent = prev[g.first];
+          if (g.parent < 0) continue;
+          const h = heir.get(g.parent);
+          if (!h || h.count < g.count) heir.set(g.parent, g);
+        }
+        for (const g of frags) g.slot = g.parent >= 0 && heir.get(g.parent) === g ? g.parent : next++;
+      }
+      const slot = new Int32Array(D.P).fill(-1);
+      for (let k = 0; k < D.P; ++k) if (fr.frag[k] >= 0) slot[k] = byId.get(fr.frag[k]).slot;
+      fr.slot = slot;
+      prev = slot;
+    }
+  }
+
   // ---- set-up ----
   const D = parseFrames(decodeBase64($("frames").textContent));
   const nF = D.frames.length;
@@ -104,6 +144,7 @@
     fr.size = size;
     fr.fragments = [...size.keys()].filter((id) => id >= 0).length;
   }
+  colourSlots(D);
   // The polygons' size: largest reference radius and mean area.
   let rmax = 0, area = 0;
   for (let k = 0; k < D.P; ++k) {
@@ -205,9 +246,13 @@
       if (state.color === "speed") {
         col = SPEED_COLOURS[Math.min(SPEED_STEPS - 1, Math.max(0, Math.round((fr.speed[k] / vmax) * (SPEED_STEPS - 1))))];
       } else {
-        const id = fr.frag[k];
-        if (id < 0 || fr.size.get(id) <= 1) col = SINGLE;
-        else col = id < PALETTE.length ? PALETTE[id] : grey(id);
+        // The slot picks the colour; the mass rank (the id) only whether it is a palette
+        // colour (the twelve heaviest) or a grey, as the movie does.
+        const id = fr.frag[k], slot = fr.slot[k];
+        if (id < 0 || slot < 0 || fr.size.get(id) <= 1) col = SINGLE;
+        // Slots 0 and 1 (the discs) own the first two colours; later slots cycle through the
+        // others, as in the movie (fragment_colour in src/io/picture.cpp).
+        else col = id < PALETTE.length ? PALETTE[slot < 2 ? slot : 2 + (slot - 2) % (PALETTE.length - 2)] : grey(slot);
       }
       c.fillStyle = col;
       c.fill(p);
@@ -343,6 +388,7 @@
     }
     document.title = (D.meta.title || "fragsim run") + " \u2014 frame " + (state.frame + 1) + " of " + nF;
     document.body.dataset.frame = String(state.frame);
+    document.body.dataset.slots = fr.slot.join(",");  // the colour slots per polygon (the headless test reads them)
     document.body.dataset.frames = String(nF);
     document.body.dataset.state = "ready";
   }
