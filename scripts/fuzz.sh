@@ -2,11 +2,11 @@
 # Runs one libFuzzer target for SECONDS seconds on its seed corpus (fuzz/corpus/TARGET),
 # with AddressSanitizer and UndefinedBehaviorSanitizer; new inputs that reach new code go
 # to build/fuzz/corpus/TARGET, a crash to build/fuzz/crash-*. Exit status non-zero on a
-# finding. Targets: config, study, overlap, body (fuzz/fuzz_TARGET.cpp).
+# finding. Targets: config, study, overlap, body, frames (fuzz/fuzz_TARGET.cpp).
 #   bash scripts/fuzz.sh overlap 30
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: scripts/fuzz.sh TARGET SECONDS (targets: config study overlap body)}
+target=${1:?usage: scripts/fuzz.sh TARGET SECONDS (targets: config study overlap body frames)}
 seconds=${2:-30}
 [ -f "fuzz/fuzz_${target}.cpp" ] || { echo "fuzz.sh: no target '${target}' (fuzz/fuzz_${target}.cpp)" >&2; exit 2; }
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang)" >&2; exit 2; }

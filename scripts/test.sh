@@ -15,7 +15,7 @@ cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$(nproc)"
 ctest --preset asan
 # Each fuzz target for 30 s under ASan and UBSan (docs/RELIABILITY.md).
-for target in config study overlap body; do
+for target in config study overlap body frames; do
   echo "fuzz: ${target}"
   bash scripts/fuzz.sh "${target}" 30
 done

@@ -279,7 +279,12 @@ Frames decode_frames(std::string_view bytes, const std::string& what) {
       for (auto& v : *a) v = r.f32("a frame");
     }
     fr.fragment.resize(P);
-    for (auto& v : fr.fragment) v = static_cast<std::int32_t>(r.u32("a frame"));
+    for (auto& v : fr.fragment) {
+      v = static_cast<std::int32_t>(r.u32("a frame"));
+      // Ids rank the fragments of the frame: at most one per polygon. (A larger id would
+      // have a reader size its tables by it: found by fuzz/fuzz_frames.cpp.)
+      if (v < -1 || v >= static_cast<std::int64_t>(P)) r.fail("a frame gives a polygon the fragment id " + std::to_string(v) + ", outside -1 .. P - 1");
+    }
     const std::string_view mask = r.bytes(mask_bytes, "a frame's beams");
     fr.beams.assign(mask.begin(), mask.end());
     r.align8();

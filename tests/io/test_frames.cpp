@@ -156,6 +156,26 @@ TEST(Frames, DamagedFilesAreRefusedWithAMessage) {
   EXPECT_THROW(read_frames("/nonexistent/frames.bin"), std::runtime_error);
 }
 
+TEST(Frames, AFragmentIdBeyondThePolygonsIsRefused) {
+  // fuzz/fuzz_frames.cpp found it: an id of 2^30 in a damaged file made frame_snapshot
+  // size its fragment table by it (4 GiB) before anything else went wrong.
+  FramesRecorder rec;
+  rec.add(scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {{0, 1}, {1, 2}}, {0, 0, 0}));
+  Frames f = decode_frames(rec.encode({EnergySample{}}, FramesMeta{}), "good");
+  for (const std::int32_t id : {std::int32_t{3}, std::int32_t{1} << 30, std::int32_t{-2}}) {
+    Frames bad = f;
+    bad.frames[0].fragment[1] = id;
+    try {
+      decode_frames(encode_frames(bad), "ids.bin");
+      ADD_FAILURE() << "fragment id " << id << " was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("fragment id " + std::to_string(id)));
+    }
+  }
+  f.frames[0].fragment = {2, -1, 0};  // the largest id allowed, and "none"
+  EXPECT_NO_THROW(decode_frames(encode_frames(f), "edge.bin"));
+}
+
 /// Frames of P unit squares in a row (never moving), one frame per list of fragment ids.
 Frames row_of_squares(const std::vector<std::uint8_t>& body, const std::vector<std::vector<std::int32_t>>& ids) {
   Frames f;
