@@ -180,15 +180,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     write_frames(dir / "frames.bin", frames_bytes);
   }
   write_summary(dir / "summary.json", run_summary(cfg, r));
-  if (final_state) {
-    PictureOptions opt;
-    char title[160];
-    std::snprintf(title, sizeof title, "R = %g cm, v0 = %g cm/s, t = %.3g s", cfg.collision.R_A, cfg.collision.v0,
-                  final_state->time);
-    opt.title = title;
-    write_picture_svg(*final_state, dir / "final.svg", opt);
-    write_picture_png(*final_state, dir / "final.png", opt);
-  }
+  if (final_state) write_final_pictures(dir, cfg, *final_state);
   if (!frames_bytes.empty()) write_viewer_html(dir / "viewer.html", frames_bytes, frames_meta.title);
   if (!quiet) {
     const double broken = r.broken_A + r.broken_B;

@@ -6,6 +6,7 @@
 
 #include "fragsim/params.hpp"
 #include "fragsim/run.hpp"
+#include "fragsim/snapshot.hpp"
 
 namespace fragsim {
 
@@ -16,5 +17,7 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
 void write_summary(const std::filesystem::path& path, const nlohmann::json& summary);
 void write_energy_csv(const std::filesystem::path& path, const RunResult& r);
 void write_breaks_csv(const std::filesystem::path& path, const RunResult& r);
+/// final.svg and final.png of the final state in `dir`, titled with R, v0 and the time.
+void write_final_pictures(const std::filesystem::path& dir, const RunConfig& cfg, const Snapshot& final_state);
 
 }  // namespace fragsim

@@ -246,15 +246,7 @@ void write_outputs(const RunOutput& o, const fs::path& dir, bool pictures) {
   write_energy_csv(dir / "energy.csv", o.r);
   write_breaks_csv(dir / "breaks.csv", o.r);
   write_summary(dir / "summary.json", run_summary(o.cfg, o.r));
-  if (pictures && o.final_state) {
-    PictureOptions opt;
-    char title[160];
-    std::snprintf(title, sizeof title, "R = %g cm, v0 = %g cm/s, t = %.3g s", o.cfg.collision.R_A, o.cfg.collision.v0,
-                  o.final_state->time);
-    opt.title = title;
-    write_picture_svg(*o.final_state, dir / "final.svg", opt);
-    write_picture_png(*o.final_state, dir / "final.png", opt);
-  }
+  if (pictures && o.final_state) write_final_pictures(dir, o.cfg, *o.final_state);
 }
 
 py::dict study_result_dict(const StudyResult& s) {

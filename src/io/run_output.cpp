@@ -6,6 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "fragsim/picture.hpp"
+#include "fragsim/snapshot.hpp"
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
 #include "fragsim/config.hpp"
@@ -150,6 +152,16 @@ void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
         << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << '\n';
   }
   file.commit();
+}
+
+void write_final_pictures(const std::filesystem::path& dir, const RunConfig& cfg, const Snapshot& final_state) {
+  PictureOptions opt;
+  char title[160];
+  std::snprintf(title, sizeof title, "R = %g cm, v0 = %g cm/s, t = %.3g s", cfg.collision.R_A, cfg.collision.v0,
+                final_state.time);
+  opt.title = title;
+  write_picture_svg(final_state, dir / "final.svg", opt);
+  write_picture_png(final_state, dir / "final.png", opt);
 }
 
 }  // namespace fragsim

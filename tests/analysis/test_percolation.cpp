@@ -10,6 +10,7 @@
 
 #include "analysis/percolation.hpp"
 #include "analysis/scaling.hpp"
+#include "fragsim/percolation.hpp"
 
 namespace fragsim::analysis {
 namespace {
@@ -99,14 +100,9 @@ TEST(BondPercolation, EventMapping) {
 //
 // About 10 s (windows) and 8 s (finite-size scaling) on one core (Release).
 
-std::vector<double> grid() {
-  std::vector<double> p;
-  for (double d : {0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.055, 0.075, 0.1, 0.13, 0.17}) {
-    p.push_back(0.5 + d);
-    if (d > 0.0) p.push_back(0.5 - d);
-  }
-  return p;
-}
+// The grid of p of `fragsim percolation` (percolation_check_p), so that the test checks the
+// analysis on the grid the command uses.
+std::vector<double> grid() { return percolation_check_p(); }
 
 constexpr int kWindowL[3] = {64, 128, 256};
 constexpr int kScalingL[4] = {64, 128, 256, 512};
