@@ -138,8 +138,9 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   Collision col(cfg);
   if (!quiet) {
     std::fprintf(stderr,
-                 "fragsim %s: %u polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
-                 std::string(code_version()).c_str(), col.polygons(), col.polygons_of(0), col.polygons_of(1),
+                 "fragsim %s: %s, %u polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
+                 std::string(code_version()).c_str(), cfg.setup.kind.c_str(), col.polygons(), col.polygons_of(0),
+                 col.polygons_of(1),
                  col.N_c(), col.dt(), col.dt_estimate(), col.E_0());
   }
   ProgressPrinter progress(col.polygons(), quiet);
@@ -198,6 +199,8 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     std::printf("fragments %zu, largest %.1f g of %.1f g; ledger error %.2e of E_0 (max %.2e)\n", r.fragments.size(),
                 r.fragments.empty() ? 0.0 : r.fragments[0].mass, r.M_A + r.M_B,
                 std::fabs(r.final_energy.error()) / r.E_0, r.max_rel_error);
+    if (r.wall_impulse_x != 0.0 || r.wall_impulse_y != 0.0)
+      std::printf("impulse given to the wall (%.4e, %.4e) g cm/s\n", r.wall_impulse_x, r.wall_impulse_y);
     std::printf("wrote %s/{summary.json, energy.csv, breaks.csv, final.svg, final.png%s}\n", dir.string().c_str(),
                 vtk_files.empty() ? "" : ", states.pvd, vtk/, frames.bin, viewer.html");
   }
@@ -377,7 +380,7 @@ void add_study_command(CLI::App& app, Cli& c) {
       "study", "Run a damage-to-fragmentation study (docs/STUDY.md): calibration, threshold, the grid of events.\n"
                "Resumable: run the same command again and it continues where it stopped.");
   c.study->add_option("STUDY", c.study_path, "study file (TOML): a [study] section plus material, lattice, run");
-  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 8 CPU hours: 4 hours on 2 cores), sensitivity (R = 15 cm, 12 model variants, about 45 min) or paper (hours)");
+  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 8 CPU hours: 4 hours on 2 cores), sensitivity (R = 15 cm, 12 model variants, about 45 min), offcentre (R_A = 15 cm, b / (R_A + R_B) = 0-0.75), unequal (R_A = 15 cm, R_B / R_A = 0.25-1) or paper (hours)");
   c.study->add_option("-j,--jobs", c.jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
   c.study->add_option("--out", c.study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
       ->type_name("DIR");

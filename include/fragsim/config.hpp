@@ -36,6 +36,10 @@ void validate(const RunConfig& cfg);
 nlohmann::json config_to_json(const RunConfig& cfg);
 /// The configuration as TOML text that parse_config reads back to the same values.
 std::string config_to_toml(const RunConfig& cfg);
+/// The same, less the keys added since the first results stores (the set-ups' keys, b_rel,
+/// R_B_rel) while they have their defaults: the text that keys a study's store, so a study
+/// written before those keys existed keeps its key.
+std::string config_to_canonical_toml(const RunConfig& cfg);
 /// The configuration reference as a markdown table (key, type, unit, default,
 /// allowed range, meaning), rendered from the same key table the parser uses.
 std::string config_reference_markdown();

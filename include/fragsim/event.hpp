@@ -3,6 +3,7 @@
 // of the study, derived from its RunResult by event_record(). The same record is what
 // the study runs, sends between threads and MPI ranks, stores and analyses.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,11 @@ struct EventRecord {
   double v0 = 0.0;             ///< (unit: cm/s)
   std::string code_version;
   // Per-event quantities (STUDY.md section 2).
-  std::uint32_t N_c = 0;       ///< beams of both intact discs
+  std::uint32_t N_c = 0;       ///< beams that can break, of the intact bodies (E_b = N_c E_s)
   double M_A = 0.0, M_B = 0.0, M_tot = 0.0;  ///< (unit: g)
+  /// 2 E_0 / v0^2, the mass of the set-up's motion: eta = v0 / sqrt(2 N_c E_s / M_eff) (unit: g);
+  /// NaN in records stored before it was kept (then M_tot, right for two discs).
+  double M_eff = std::numeric_limits<double>::quiet_NaN();
   double E_0 = 0.0, E_R = 0.0; ///< (unit: erg)
   std::uint32_t broken = 0;
   double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_diss = 0.0, ledger_error = 0.0;  ///< final ledger (unit: erg)

@@ -38,16 +38,49 @@ struct MaterialDef {
   [[nodiscard]] double shear_modulus() const { return Y_b / (2.0 * (1.0 + nu_b)); }
 };
 
-/// The collision of two discs (MODEL.md section 6).
+/// The experiment (docs/EXPERIMENTS.md): which bodies, where, and how they move at t = 0.
+struct SetupDef {
+  /// "collision" (default): two discs (MODEL.md section 6); "wall": disc A on a rigid wall;
+  /// "explosion": an outward velocity field inside disc A; "projectile": disc B strikes a block.
+  std::string kind = "collision";
+};
+
+/// The sizes and speed of the bodies, shared by every set-up (MODEL.md section 6).
 struct CollisionDef {
-  double R_A = 20.0;       ///< radius of disc A (unit: cm, > 0)
-  double R_B = 0.0;        ///< radius of disc B (unit: cm, >= 0; 0 means "equal to R_A")
-  double v0 = 1000.0;      ///< speed of each disc towards the other (unit: cm/s, > 0)
+  double R_A = 20.0;       ///< radius of disc A; the block's scale in "projectile" (unit: cm, > 0)
+  double R_B = 0.0;        ///< radius of disc B, the projectile (unit: cm, >= 0; 0 means "equal to R_A")
+  double R_B_rel = 0.0;    ///< R_B over R_A (unit: -, >= 0; 0 means "use R_B"); for studies over R_A
+  double v0 = 1000.0;      ///< speed of each disc towards the other; the set-up's speed (unit: cm/s, > 0)
   double b = 0.0;          ///< impact parameter (unit: cm, |b| < R_A + R_B)
+  double b_rel = 0.0;      ///< impact parameter over R_A + R_B (unit: -, |b_rel| < 1; 0 means "use b")
   double gap_rel = 0.05;   ///< initial smallest gap along the motion, over a (unit: -, > 0)
   std::uint64_t seed = 1;  ///< seed of every random stream of the run
 
-  [[nodiscard]] double radius_B() const { return R_B > 0.0 ? R_B : R_A; }
+  [[nodiscard]] double radius_B() const { return R_B_rel > 0.0 ? R_B_rel * R_A : R_B > 0.0 ? R_B : R_A; }
+  [[nodiscard]] double impact_parameter() const { return b_rel != 0.0 ? b_rel * (R_A + radius_B()) : b; }
+};
+
+/// setup.kind = "wall": disc A (radius R_A) moves at v0 onto a rigid, immovable, frictionless wall.
+struct WallDef {
+  double alpha_deg = 0.0;  ///< angle of the disc's velocity from the wall's normal (unit: degree, 0 <= alpha < 90)
+};
+
+/// setup.kind = "explosion": disc A (radius R_A) at rest; the polygons whose centroid lies within
+/// r_0 of its centre start with the outward radial velocity v0 r / r_0 (v0 at r = r_0).
+struct ExplosionDef {
+  double r0_rel = 0.25;    ///< r_0 over R_A (unit: -, 0 < r0_rel <= 1)
+};
+
+/// setup.kind = "projectile": disc B (radius R_B) strikes the top face of a free rectangular block.
+struct ProjectileDef {
+  double width = 0.0;      ///< block width along x (unit: cm, >= 0; 0 means 4 R_A)
+  double height = 0.0;     ///< block height along y (unit: cm, >= 0; 0 means 2 R_A)
+  double x_hit = 0.0;      ///< where the projectile's path meets the top face, from its middle (unit: cm)
+  double alpha_deg = 0.0;  ///< angle of the projectile's velocity from the face's normal (unit: degree, |alpha| < 90)
+  bool rigid = true;       ///< true: the projectile's beams never break; false: it is of the block's material
+
+  [[nodiscard]] double block_width(double R_A) const { return width > 0.0 ? width : 4.0 * R_A; }
+  [[nodiscard]] double block_height(double R_A) const { return height > 0.0 ? height : 2.0 * R_A; }
 };
 
 /// Time stepping and the end of a run (MODEL.md sections 5 and 7).
@@ -72,7 +105,11 @@ struct RunDef {
 struct RunConfig {
   LatticeDef lattice;
   MaterialDef material;
+  SetupDef setup;
   CollisionDef collision;
+  WallDef wall;
+  ExplosionDef explosion;
+  ProjectileDef projectile;
   RunDef run;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// One collision of two discs, from its definition to its result (MODEL.md 6-9).
+// One run of a set-up (two discs by default; a disc on a wall, an explosion, a projectile:
+// docs/EXPERIMENTS.md), from its definition to its result (MODEL.md 6-9).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -13,6 +14,7 @@
 namespace fragsim {
 
 class World;
+class Setup;
 struct Snapshot;
 
 /// A run that went wrong after it started (NaN, runaway energy). what() says what to change.
@@ -43,9 +45,12 @@ struct PhaseEnd {
 
 struct RunResult {
   // Derived quantities.
-  std::uint32_t polygons_A = 0, polygons_B = 0;
-  std::uint32_t N_c_A = 0, N_c_B = 0;   ///< beams of the intact discs
+  std::string setup;                    ///< setup.kind of the run
+  std::uint32_t polygons_A = 0, polygons_B = 0;  ///< body 0 (disc A; the block) and body 1 (disc B; the projectile), 0 if absent
+  std::uint32_t N_c_A = 0, N_c_B = 0;   ///< beams of the intact bodies
+  std::uint32_t N_c_breakable = 0;      ///< beams that can break (all but a rigid projectile's): E_b = N_c_breakable E_s
   double M_A = 0.0, M_B = 0.0;          ///< (unit: g)
+  double M_eff = 0.0;                   ///< 2 E_0 / v0^2: the mass of the set-up's motion (unit: g)
   double E_0 = 0.0;                     ///< (unit: erg)
   double dt = 0.0, dt_estimate = 0.0;   ///< used and largest stable time step (unit: s)
   double wave_time = 0.0;               ///< 2 R / c with c = sqrt(Y_b / rho), R the larger radius (unit: s)
@@ -64,6 +69,7 @@ struct RunResult {
   // Outcome.
   double E_R = 0.0;                     ///< released energy (unit: erg)
   std::uint32_t broken_A = 0, broken_B = 0;
+  double wall_impulse_x = 0.0, wall_impulse_y = 0.0;  ///< impulse the bodies gave the wall (unit: g cm/s); 0 without one
   EnergySample final_energy;
   double max_rel_error = 0.0;           ///< largest |error| / E_0 over the samples
   std::vector<EnergySample> energy;
@@ -79,8 +85,9 @@ struct RunHooks {
   bool stop_at_first_break = false;  ///< end the run in the step of the first break (threshold search)
 };
 
-/// A collision set up and checked, not yet run. Construction does every check of the
-/// set-up path (e.g. a dt above the stability estimate) and throws ConfigError.
+/// A run set up and checked, not yet run: the bodies of cfg.setup.kind, placed and moving.
+/// Construction does every check of the set-up path (e.g. a dt above the stability
+/// estimate, bodies that miss each other) and throws ConfigError.
 class Collision {
  public:
   explicit Collision(const RunConfig& cfg);
@@ -89,8 +96,8 @@ class Collision {
   Collision& operator=(const Collision&) = delete;
 
   [[nodiscard]] const RunConfig& config() const { return cfg_; }
-  [[nodiscard]] std::uint32_t polygons() const;                   ///< both discs
-  [[nodiscard]] std::uint32_t polygons_of(int body) const;        ///< of disc A (0) or B (1)
+  [[nodiscard]] std::uint32_t polygons() const;                   ///< every body
+  [[nodiscard]] std::uint32_t polygons_of(int body) const;        ///< of body 0 (disc A) or 1 (disc B); 0 if absent
   [[nodiscard]] double dt() const;                                ///< the time step of the run (unit: s)
   [[nodiscard]] double dt_estimate() const;                       ///< the largest stable time step (unit: s)
   [[nodiscard]] double E_0() const { return E_0_; }
@@ -99,10 +106,14 @@ class Collision {
   [[nodiscard]] double t_cap() const { return t_cap_; }
   [[nodiscard]] double t_1() const { return t_1_; }
   [[nodiscard]] double gamma() const { return gamma_; }
-  [[nodiscard]] std::uint32_t N_c() const;   ///< beams of both intact discs
-  [[nodiscard]] double total_mass() const;   ///< M_A + M_B (unit: g)
+  [[nodiscard]] std::uint32_t N_c() const;   ///< beams that can break, of every intact body
+  [[nodiscard]] double total_mass() const;   ///< of every body (unit: g)
+  /// M_eff = 2 E_0 / v0^2 (unit: g): for two discs M_A + M_B, for the wall M_A, for the
+  /// projectile M_B, for the explosion that of its velocity field. eta = v0 / sqrt(2 E_b / M_eff).
+  [[nodiscard]] double effective_mass() const;
 
-  /// Sets the speed of each disc (A +v0, B -v0 along x) before the run, and E_0 with it.
+  /// Sets the set-up's speed (collision.v0: each disc's, the projectile's, the radial speed at
+  /// r_0 of the explosion) before the run, and E_0 with it.
   void set_speed(double v0);
 
   /// Runs to relaxation or to the time cap. Throws SimulationError on a blow-up.
@@ -111,7 +122,9 @@ class Collision {
  private:
   friend World& world_of(Collision& c);  // the engine's state, for the tests (src/run/world_access.hpp)
   RunConfig cfg_;
+  std::unique_ptr<Setup> setup_;  // the experiment (private to the library)
   std::unique_ptr<World> world_;  // the engine (private to the library)
+  bool engaged_at_start_ = false;
   double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0, t_1_ = 0.0, gamma_ = 0.0;
 };
 

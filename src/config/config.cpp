@@ -47,6 +47,9 @@ struct KeyDesc {
   const char* doc;   ///< short noun phrase ("failure elongation")
   const char* note;  ///< special values ("0 means equal to Y_b"); may be empty
   std::vector<std::string_view> choices{};  ///< the allowed values of a Choice key, the default first
+  /// A key added after results stores were first written: the canonical TOML that keys a study
+  /// (config_to_canonical_toml) leaves it out while it has its default, so those stores stay valid.
+  bool canonical_only_if_set = false;
 };
 
 // The key name is the field name: FIELD(material, t_eps) reads cfg.material.t_eps.
@@ -86,18 +89,47 @@ const std::array kKeys{
             "potential: force = -grad of U_c = Y_p h A^2 / (2 L_c l_ij), conservative; kh: the first "
             "version's law (force Y_p h A / L_c at the overlap centroid), not conservative, for comparison",
             {"potential", "kh"}},
+    // [setup]
+    KeyDesc{FRAGSIM_FIELD(setup, kind), kNone, kNone, "", "-", "the experiment",
+            "collision: two discs; wall: disc A on a rigid frictionless wall; explosion: an outward velocity "
+            "field inside disc A; projectile: disc B strikes a free rectangular block (docs/EXPERIMENTS.md)",
+            {"collision", "wall", "explosion", "projectile"}, true},
     // [collision]
-    KeyDesc{FRAGSIM_FIELD(collision, R_A), gt(0), kNone, "", "cm", "radius of disc A", ""},
-    KeyDesc{FRAGSIM_FIELD(collision, R_B), ge(0), kNone, "", "cm", "radius of disc B",
+    KeyDesc{FRAGSIM_FIELD(collision, R_A), gt(0), kNone, "", "cm", "radius of disc A",
+            "in projectile: the block's scale"},
+    KeyDesc{FRAGSIM_FIELD(collision, R_B), ge(0), kNone, "", "cm", "radius of disc B (the projectile)",
             "0 means equal to R_A"},
+    KeyDesc{FRAGSIM_FIELD(collision, R_B_rel), ge(0), kNone, "", "-", "radius of disc B over R_A",
+            "0 means use R_B; a value sets R_B = R_B_rel R_A and needs R_B = 0", {}, true},
     KeyDesc{FRAGSIM_FIELD(collision, v0), gt(0), kNone, "", "cm/s",
-            "speed of each disc towards the other", ""},
+            "speed of each disc towards the other",
+            "in wall and projectile: the moving disc's speed; in explosion: the radial speed at r_0"},
     KeyDesc{FRAGSIM_FIELD(collision, b), kNone, kNone, "|b| < R_A + R_B", "cm", "impact parameter",
             "R_B = 0 counts as R_A"},
+    KeyDesc{FRAGSIM_FIELD(collision, b_rel), gt(-1), lt(1), "", "-", "impact parameter over R_A + R_B",
+            "0 means use b; a value sets b = b_rel (R_A + R_B) and needs b = 0", {}, true},
     KeyDesc{FRAGSIM_FIELD(collision, gap_rel), gt(0), kNone, "", "-",
             "initial smallest gap along the motion, over a", ""},
     KeyDesc{FRAGSIM_FIELD(collision, seed), ge(0), kNone, "", "-",
             "seed of every random stream of the run", ""},
+    // [wall]
+    KeyDesc{FRAGSIM_FIELD(wall, alpha_deg), ge(0), lt(90), "", "degree",
+            "angle of the disc's velocity from the wall's normal", "setup.kind = wall; 0 means head-on", {}, true},
+    // [explosion]
+    KeyDesc{FRAGSIM_FIELD(explosion, r0_rel), gt(0), Bound{1.0, true, true}, "", "-",
+            "radius r_0 of the charge over R_A",
+            "setup.kind = explosion; polygons with centroid within r_0 start at v0 r / r_0, outward", {}, true},
+    // [projectile]
+    KeyDesc{FRAGSIM_FIELD(projectile, width), ge(0), kNone, "", "cm", "width of the block (along x)",
+            "setup.kind = projectile; 0 means 4 R_A", {}, true},
+    KeyDesc{FRAGSIM_FIELD(projectile, height), ge(0), kNone, "", "cm", "height of the block (along y)",
+            "0 means 2 R_A", {}, true},
+    KeyDesc{FRAGSIM_FIELD(projectile, x_hit), kNone, kNone, "|x_hit| < width / 2", "cm",
+            "where the projectile's path meets the block's top face, from its middle", "", {}, true},
+    KeyDesc{FRAGSIM_FIELD(projectile, alpha_deg), gt(-90), lt(90), "", "degree",
+            "angle of the projectile's velocity from the top face's normal", "0 means straight down", {}, true},
+    KeyDesc{FRAGSIM_FIELD(projectile, rigid), kNone, kNone, "", "-", "unbreakable projectile",
+            "true: its beams never break; false: it is of the block's material", {}, true},
     // [run]
     KeyDesc{FRAGSIM_FIELD(run, c_dt), gt(0), Bound{1.0, true, true}, "", "-",
             "safety factor of the automatic time step", "chosen by measurement, see docs/MATERIAL.md"},
@@ -126,7 +158,8 @@ const std::array kKeys{
 };
 #undef FRAGSIM_FIELD
 
-constexpr std::array<const char*, 4> kSections{"lattice", "material", "collision", "run"};
+constexpr std::array<const char*, 8> kSections{"lattice",   "material",   "setup",      "collision",
+                                               "wall",      "explosion",  "projectile", "run"};
 
 const RunConfig& defaults() {
   static const RunConfig d{};
@@ -511,11 +544,46 @@ void set_key(RunConfig& cfg, const KeyDesc& d, const toml::node& n, const std::s
       d.ref(cfg));
 }
 
+/// A relative key (b_rel, R_B_rel) and its absolute twin (b, R_B) cannot both be set.
+void check_one_of(const std::string& where, const char* rel, double rel_v, const char* abs, double abs_v) {
+  if (rel_v == 0.0 || abs_v == 0.0) return;
+  throw ConfigError(where + ": collision." + rel + " = " + fmt_float(rel_v) + " and collision." + abs + " = " +
+                    fmt_float(abs_v) + " are both set, but they give the same length two ways. Keep one: remove "
+                    "collision." + abs + " (or set it to 0) to use collision." + rel + ", or the other way round.");
+}
+
+/// The keys of a set-up's own section ([wall], [explosion], [projectile]) act only in that
+/// set-up; one changed from its default under another set-up would be silently ignored.
+void check_setup_sections(const RunConfig& cfg, const std::string& where) {
+  for (const auto& d : kKeys) {
+    const std::string_view sec = d.section;
+    if (sec != "wall" && sec != "explosion" && sec != "projectile") continue;
+    if (sec == cfg.setup.kind || fmt_value(cfg, d) == fmt_default(d)) continue;
+    throw ConfigError(where + ": " + full_name(d) + " = " + fmt_value(cfg, d) + " is set, but setup.kind = \"" +
+                      cfg.setup.kind + "\", which does not read [" + std::string(sec) +
+                      "]. Set setup.kind = \"" + std::string(sec) + "\" to run that experiment, or remove " +
+                      full_name(d) + ".");
+  }
+}
+
 /// Rules that involve more than one key.
 void check_cross(const RunConfig& cfg, const std::string& where) {
   const auto& c = cfg.collision;
+  check_one_of(where, "R_B_rel", c.R_B_rel, "R_B", c.R_B);
+  check_one_of(where, "b_rel", c.b_rel, "b", c.b);
+  check_setup_sections(cfg, where);
+  if (cfg.setup.kind == "projectile") {
+    const double half = 0.5 * cfg.projectile.block_width(c.R_A);
+    if (!(std::fabs(cfg.projectile.x_hit) < half)) {
+      throw ConfigError(where + ": projectile.x_hit = " + fmt_float(cfg.projectile.x_hit) +
+                        " cm is out of range: must satisfy |x_hit| < width / 2 = " + fmt_float(half) +
+                        " cm (where the projectile's path meets the block's top face, from its middle; the block is " +
+                        fmt_float(2.0 * half) + " cm wide). Aim at the face: fix projectile.x_hit, or widen the "
+                        "block with projectile.width.");
+    }
+  }
   const double sum = c.R_A + c.radius_B();
-  if (!(std::fabs(c.b) < sum)) {
+  if (!(std::fabs(c.impact_parameter()) < sum)) {
     const KeyDesc& d = *find_key("collision", "b");
     throw ConfigError(where + ": collision.b = " + fmt_float(c.b) + " is out of range: must satisfy |b| < R_A + R_B = " +
                       fmt_float(sum) + " " + about(d) + ", with collision.R_A = " + fmt_float(c.R_A) +
@@ -669,21 +737,31 @@ nlohmann::json config_to_json(const RunConfig& cfg) {
   return j;
 }
 
-std::string config_to_toml(const RunConfig& cfg) {
+namespace {
+
+std::string toml_of(const RunConfig& cfg, bool canonical) {
   std::string out = "# fragsim configuration: every key with its value (units CGS).\n";
   for (const char* s : kSections) {
-    out += std::string("\n[") + s + "]\n";
+    std::string lines;
     for (const auto& d : kKeys) {
       if (std::string_view(d.section) != s) continue;
+      if (canonical && d.canonical_only_if_set && fmt_value(cfg, d) == fmt_default(d)) continue;
       std::string line = std::string(d.key) + " = " + fmt_value(cfg, d);
       if (line.size() < 28) line.resize(28, ' ');
-      out += line + "  # " + d.doc + " (unit: " + d.unit + ", " + range_text(d) + ")";
-      if (*d.note) out += std::string("; ") + d.note;
-      out += "\n";
+      lines += line + "  # " + d.doc + " (unit: " + d.unit + ", " + range_text(d) + ")";
+      if (*d.note) lines += std::string("; ") + d.note;
+      lines += "\n";
     }
+    if (!lines.empty()) out += std::string("\n[") + s + "]\n" + lines;
   }
   return out;
 }
+
+}  // namespace
+
+std::string config_to_toml(const RunConfig& cfg) { return toml_of(cfg, false); }
+
+std::string config_to_canonical_toml(const RunConfig& cfg) { return toml_of(cfg, true); }
 
 std::string config_reference_markdown() {
   auto esc = [](std::string s) {

@@ -419,3 +419,93 @@ ContactForce potential_contact(const Overlap& ov, double cix, double ciy, double
 }
 
 }  // namespace fragsim
+
+namespace fragsim {
+
+bool wall_overlap(const double* x, const double* y, int n, double cx, double cy, double qx, double qy, double nx,
+                  double ny, WallOverlap& out) {
+  assert(n >= 3 && n <= kMaxPolyVerts);
+  out = WallOverlap{};
+  double side[kMaxPolyVerts];
+  int inside = 0;
+  for (int k = 0; k < n; ++k) {
+    side[k] = nx * (x[k] - qx) + ny * (y[k] - qy);
+    inside += side[k] < 0.0;
+  }
+  if (inside == 0) return false;
+  // Shoelace of the clipped polygon (the vertices inside and the crossing points, in order)
+  // and of the whole polygon, both relative to the centroid; the chord's ends are the
+  // crossing points farthest apart along the wall line (t = n turned counter-clockwise).
+  const double tx = -ny, ty = nx;
+  double a2 = 0.0, a2_poly = 0.0;
+  double fx = 0.0, fy = 0.0, lx = 0.0, ly = 0.0;  // first and last emitted vertex, relative to c
+  bool have = false;
+  double t_lo = kInf, t_hi = -kInf, lo_x = 0.0, lo_y = 0.0, hi_x = 0.0, hi_y = 0.0;
+  const auto emit = [&](double ux, double uy) {
+    if (have) {
+      a2 += lx * uy - ly * ux;
+    } else {
+      fx = ux;
+      fy = uy;
+      have = true;
+    }
+    lx = ux;
+    ly = uy;
+  };
+  int p = n - 1;
+  double px = x[p] - cx, py = y[p] - cy, sp = side[p];
+  for (int m = 0; m < n; ++m) {
+    const double mx = x[m] - cx, my = y[m] - cy, sm = side[m];
+    a2_poly += px * my - py * mx;
+    const bool in_p = sp < 0.0, in_m = sm < 0.0;
+    if (in_p != in_m) {
+      const double t = sp / (sp - sm);
+      const double ux = px + t * (mx - px), uy = py + t * (my - py);
+      emit(ux, uy);
+      const double s = tx * ux + ty * uy;
+      if (s < t_lo) {
+        t_lo = s;
+        lo_x = ux;
+        lo_y = uy;
+      }
+      if (s > t_hi) {
+        t_hi = s;
+        hi_x = ux;
+        hi_y = uy;
+      }
+    }
+    if (in_m) emit(mx, my);
+    px = mx;
+    py = my;
+    sp = sm;
+  }
+  a2 += lx * fy - ly * fx;
+  const double area = 0.5 * a2;
+  if (!(area > kRelTiny * 0.5 * a2_poly)) return false;
+  out.area = area;
+  if (inside == n) {
+    out.contained = true;
+    out.mx = cx;
+    out.my = cy;
+    return true;
+  }
+  const double dx = hi_x - lo_x, dy = hi_y - lo_y;
+  out.chord = std::sqrt(dx * dx + dy * dy);
+  out.mx = cx + 0.5 * (lo_x + hi_x);
+  out.my = cy + 0.5 * (lo_y + hi_y);
+  return true;
+}
+
+WallForce wall_contact(const WallOverlap& o, double cx, double cy, double nx, double ny, double yh, double inv_Lc,
+                       double inv_l) {
+  WallForce f;
+  const double dU = yh * o.area * inv_Lc * inv_l;  // U' = dU/dA
+  f.energy = 0.5 * dU * o.area;
+  const double F = o.contained ? dU * std::sqrt(o.area) : dU * o.chord;
+  f.fx = F * nx;
+  f.fy = F * ny;
+  f.tq = (o.mx - cx) * f.fy - (o.my - cy) * f.fx;
+  return f;
+}
+
+}  // namespace fragsim

@@ -55,4 +55,38 @@ ContactForce elastic_contact(const Overlap& ov, double cix, double ciy, double c
 ContactForce potential_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy, double yh,
                                double inv_Lc, double inv_l, bool& contained);
 
+/// The part of a convex polygon inside a wall, the half-plane {p : dot(n, p - q) < 0}.
+struct WallOverlap {
+  double area = 0.0;          ///< A, area of the polygon inside the wall (unit: cm^2); 0 when none
+  double chord = 0.0;         ///< L, length of the polygon's chord on the wall line (unit: cm); 0 when contained
+  double mx = 0.0, my = 0.0;  ///< midpoint of the chord (unit: cm)
+  bool contained = false;     ///< the whole polygon is inside the wall (no chord, no gradient)
+};
+
+/// Clips the convex counter-clockwise polygon (x[k], y[k]), k < n, with centroid (cx, cy),
+/// by the wall through (qx, qy) with unit normal (nx, ny) pointing into the free space.
+/// Returns false (and leaves `out` with area 0) when no vertex is strictly inside, or when
+/// the area inside is a round-off sliver (at most 1e-14 of the polygon's area).
+/// Allocation-free.
+bool wall_overlap(const double* x, const double* y, int n, double cx, double cy, double qx, double qy, double nx,
+                  double ny, WallOverlap& out);
+
+/// Force and torque of a wall on one polygon, from the potential U = yh A^2 inv_Lc inv_l / 2.
+struct WallForce {
+  double fx = 0.0, fy = 0.0;  ///< force on the polygon (unit: dyn); the wall receives the opposite
+  double tq = 0.0;            ///< torque on the polygon about its centroid (unit: dyn cm)
+  double energy = 0.0;        ///< U (unit: erg)
+};
+
+/// The wall's potential law: with U' = yh A inv_Lc inv_l, dA/dx = -L n and
+/// dA/dphi = -L (m - c) x n (the polygon's boundary inside the wall moves, the chord on the
+/// wall line closes the region: by the divergence theorem the rate of change of A under a
+/// rigid motion is minus the flux of its velocity through the chord), so the force
+/// F = U' L n acts at the chord's midpoint m and the torque is (m - c) x F, the exact
+/// gradient. When the polygon is wholly inside (no chord, dA = 0) it is pushed out along n
+/// through its centroid with |F| = U' sqrt(A), as potential_contact does for containment
+/// (not the gradient of U: the ledger does not close in that state).
+WallForce wall_contact(const WallOverlap& o, double cx, double cy, double nx, double ny, double yh, double inv_Lc,
+                       double inv_l);
+
 }  // namespace fragsim

@@ -142,6 +142,8 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
     polys_per_body.push_back(static_cast<std::uint32_t>(g.cells.size()));
     beams_per_body.push_back(static_cast<std::uint32_t>(g.edges.size()));
     mass_per_body.push_back(body_mass);
+    breakable_per_body.push_back(bodies[bi].breakable ? 1 : 0);
+    if (bodies[bi].breakable) n_beams_breakable += static_cast<std::uint32_t>(g.edges.size());
     base += static_cast<std::uint32_t>(g.cells.size());
   }
   n_beams_initial = beam_id;
@@ -171,6 +173,11 @@ void World::build_neighbour_table(std::vector<std::vector<std::pair<std::uint32_
 double World::estimate_time_step(std::vector<double>& k_lin, std::vector<double>& k_rot) {
   // Contact stiffness of every edge: Y_p h w / L_c, taking the polygon against an equal one
   // (1/L_c = 1/r_i); its rotational part is that of a spring spread along the edge, k w^2 / 12.
+  // The walls (wall_pass) need no term of their own: an edge pressed flat on a wall has the
+  // law of an edge against an equal polygon that is no neighbour (1/L_c = 1/r_i, l = l_0, the
+  // same Y_p h), hence the same stiffness, and sqrt(m_i / k_i) already takes every partner
+  // as immovable, which the wall is (a moving equal partner is the harder case).
+  // Wall.ViolentImpactsKeepTheLedgerClosed checks it at v0 = 6000 cm/s and c_dt = 0.3.
   const Polygons& P = poly;
   double r_max = 0.0;
   dt_estimate_ = INFINITY;
@@ -234,13 +241,17 @@ void World::beams_and_breaking() {
   double U = 0.0;
   breaking_.clear();
   released_.clear();
+  const std::uint8_t* body = P.body.data();
+  const std::uint8_t* breakable = breakable_per_body.data();
   for (std::size_t b = 0; b < nb; ++b) {
     const std::uint32_t i = B.i[b], j = B.j[b];
     const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
     const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
     // Every beam is tested against the same state. A breaking beam's force is kept apart
-    // (released_): it acts in the closing half-kick only (see World::step).
-    if (rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0) {
+    // (released_): it acts in the closing half-kick only (see World::step). A beam of an
+    // unbreakable body (both its polygons are of one body) stays an elastic beam; the flag
+    // is read only for a beam over its threshold.
+    if (rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0 && breakable[body[i]] != 0) {
       released_.push_back({i, j, e.fx_i, e.fy_i, e.T_i, e.T_j});
       add_pair(fx, fy, tq, i, j, e.fx_i, e.fy_i, e.T_i, e.T_j);
       breaking_.push_back(static_cast<std::uint32_t>(b));
@@ -362,6 +373,59 @@ void World::contact_pass() {
   E_diss_contact += P_diss * dt;
 }
 
+void World::add_wall(const HalfPlaneWall& w) {
+  const double len = std::hypot(w.normal.x, w.normal.y);
+  if (!(len > 0.0) || !std::isfinite(len) || !std::isfinite(w.point.x) || !std::isfinite(w.point.y)) {
+    throw std::invalid_argument("World::add_wall: the wall needs a finite point and a finite, non-zero normal");
+  }
+  walls.push_back({w.point, {w.normal.x / len, w.normal.y / len}});
+}
+
+void World::wall_pass() {
+  // The wall is a rigid half-plane, the potential that of a polygon contact (MODEL.md
+  // section 4) with the wall in the role of the partner: U = Y_p h A^2 / (2 L_c l) with A the
+  // area of the polygon inside the wall, Y_p h = contact.yh, l = l_0 (the wall is no
+  // tessellation neighbour), and 1/L_c = 1/r_k: the pair's (1/r_i + 1/r_j) / 2 taken against
+  // an equal polygon, as the time-step estimate does. The force is its exact gradient
+  // (wall_contact), so the ledger K + U_beams + U_contacts + E_R + E_diss stays closed: the
+  // energy goes into U_contacts. Frictionless and elastic: gamma_n and mu do not act here.
+  if (walls.empty()) return;
+  Polygons& P = poly;
+  double* fx = P.fx.data();
+  double* fy = P.fy.data();
+  double* tq = P.tq.data();
+  const double* wx = P.wx.data();
+  const double* wy = P.wy.data();
+  const double inv_l = 1.0 / contact.l_0;
+  const std::size_t n = P.size();
+  double U = 0.0, Fx = 0.0, Fy = 0.0;
+  bool touch = false;
+  for (const HalfPlaneWall& W : walls) {
+    const double qx = W.point.x, qy = W.point.y, nx = W.normal.x, ny = W.normal.y;
+    for (std::size_t k = 0; k < n; ++k) {
+      // Bounding circle first: most polygons are far from the wall.
+      if (!(nx * (P.x[k] - qx) + ny * (P.y[k] - qy) < P.r_bound[k])) continue;
+      const std::uint32_t b = P.vbeg[k];
+      WallOverlap o;
+      if (!wall_overlap(wx + b, wy + b, static_cast<int>(P.vbeg[k + 1] - b), P.x[k], P.y[k], qx, qy, nx, ny, o)) {
+        continue;
+      }
+      touch = true;
+      contained_contacts += o.contained;
+      const WallForce f = wall_contact(o, P.x[k], P.y[k], nx, ny, contact.yh, P.inv_r[k], inv_l);
+      fx[k] += f.fx;
+      fy[k] += f.fy;
+      tq[k] += f.tq;
+      Fx += f.fx;
+      Fy += f.fy;
+      U += f.energy;
+    }
+  }
+  U_contacts += U;
+  wall_touch = touch;
+  wall_force_ = {Fx, Fy};
+}
+
 void World::broad_phase() {
   const Polygons& P = poly;
   const std::size_t n = P.size();
@@ -469,6 +533,7 @@ void World::compute_forces_keep_released() {
     beams_and_breaking();
     broad_phase();
     contact_pass();
+    wall_pass();
     return;
   }
   auto t0 = Clock::now();
@@ -479,6 +544,7 @@ void World::compute_forces_keep_released() {
   profile.broad_phase += seconds_since(t0);
   t0 = Clock::now();
   contact_pass();
+  wall_pass();  // timed with the contacts
   profile.contacts += seconds_since(t0);
 }
 
@@ -487,6 +553,10 @@ void World::step() {
   const std::size_t n = P.size();
   const double h = 0.5 * dt;
   const auto t0 = profiling ? Clock::now() : Clock::time_point{};
+  // The walls do not move: what the polygons gain from them in each half-kick, h F_wall of
+  // the state it uses, the walls lose, so polygons' momentum + wall_impulse is conserved.
+  // (drop_released_forces touches beam forces only: wall_force_ is the walls' alone.)
+  if (!walls.empty()) wall_impulse = wall_impulse - h * wall_force_;
   for (std::size_t k = 0; k < n; ++k) {
     P.vx[k] += h * P.fx[k] * P.inv_m[k];
     P.vy[k] += h * P.fy[k] * P.inv_m[k];
@@ -505,6 +575,7 @@ void World::step() {
     P.vy[k] += h * P.fy[k] * P.inv_m[k];
     P.w[k] += h * P.tq[k] * P.inv_J[k];
   }
+  if (!walls.empty()) wall_impulse = wall_impulse - h * wall_force_;
   drop_released_forces();
   if (profiling) profile.integrate += seconds_since(t1);
 }

@@ -2,7 +2,7 @@
 // The world: polygons, beams, the broad phase and the constants every stage needs.
 // The step is a sequence of named stages over plain arrays (docs/ARCHITECTURE.md):
 //   kick_half -> drift -> update_vertices -> beams_and_breaking -> broad_phase
-//   -> contacts -> kick_half
+//   -> contacts -> walls -> kick_half
 #include <cstdint>
 #include <span>
 #include <type_traits>
@@ -25,7 +25,13 @@ struct BodyPlacement {
   const BodyGeometry* geometry = nullptr;
   Vec2 offset;      ///< (unit: cm)
   Vec2 velocity;    ///< (unit: cm/s)
+  /// false: the body's beams never break (a rigid projectile); a beam over its threshold
+  /// stays an elastic beam, and no break is recorded.
+  bool breakable = true;
 };
+
+/// A rigid immovable half-plane {p : dot(normal, p - point) < 0}; `normal` (unit length) points from the wall into the free space.
+struct HalfPlaneWall { Vec2 point; Vec2 normal; };
 
 /// Constants of the contact law and the dissipation options.
 struct ContactParams {
@@ -50,9 +56,11 @@ class World {
   Polygons poly;
   Beams beams;
   std::uint32_t n_beams_initial = 0;          ///< N_c over all bodies
+  std::uint32_t n_beams_breakable = 0;        ///< beams of the bodies placed with breakable = true
   std::vector<std::uint32_t> beams_per_body;  ///< N_c of each body
   std::vector<std::uint32_t> polys_per_body;
   std::vector<double> mass_per_body;          ///< (unit: g)
+  std::vector<std::uint8_t> breakable_per_body;  ///< 1: the body's beams can break (BodyPlacement::breakable)
 
   double time = 0.0;           ///< (unit: s)
   std::uint64_t steps = 0;
@@ -62,10 +70,16 @@ class World {
   double E_diss_relax = 0.0;   ///< taken by the relaxation damping of section 7 (unit: erg)
   std::uint64_t contained_contacts = 0;  ///< contact evaluations with no crossing point (containment fallback)
   double U_beams = 0.0;        ///< of the current state (unit: erg)
-  double U_contacts = 0.0;     ///< of the current state (unit: erg)
+  double U_contacts = 0.0;     ///< of the current state, the walls' included (unit: erg)
   std::vector<BreakRecord> breaks;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> contacts;  ///< overlapping pairs of the current state
   bool bodies_touch = false;   ///< some contact joins polygons of different bodies now
+  /// The rigid walls (add them with add_wall, which normalises the normal). Empty by default.
+  std::vector<HalfPlaneWall> walls;
+  Vec2 wall_impulse;           ///< total impulse given to the walls since the start (unit: g cm/s)
+  bool wall_touch = false;     ///< some polygon overlaps a wall in the current state
+  /// Total force of the walls on the polygons in the current state (unit: dyn).
+  [[nodiscard]] Vec2 wall_force() const { return wall_force_; }
   StageProfile profile;
   bool profiling = false;      ///< time the stages into `profile` (costs a few clock reads per step)
 
@@ -76,6 +90,12 @@ class World {
 
   BreakRule rule;
   ContactParams contact;
+
+  /// Adds a rigid, immovable, frictionless wall (the potential of wall_pass). Call it after
+  /// construction and before compute_forces() (or call compute_forces() again after it).
+  /// The normal is normalised; throws std::invalid_argument for a zero or non-finite normal
+  /// or a non-finite point.
+  void add_wall(const HalfPlaneWall& w);
 
   /// World vertices and forces of the current state (and breaking, if any beam is over
   /// its threshold). Call it after changing positions by hand.
@@ -107,6 +127,11 @@ class World {
   /// scan the list.
   void broad_phase();
   void contact_pass();         ///< candidate pairs -> overlaps -> contact forces
+  /// Polygons against the walls (nothing without walls): the elastic potential
+  /// U = Y_p h A^2 / (2 L_c l_0) of the area A of each polygon inside a wall, its exact
+  /// gradient as force and torque; the energy is added into U_contacts; sets wall_touch and
+  /// the walls' total force. O(N) with a bounding-circle test first, allocation-free.
+  void wall_pass();
 
   /// Calls f(i, j) for every pair whose bounding circles overlap in the state of the last
   /// compute_forces (the broad phase's candidates); f(i, j, inv_l) also receives 1 / l_ij.
@@ -145,6 +170,7 @@ class World {
   };
   std::vector<Released> released_;       // forces of the beams that broke in this evaluation
   double dt_estimate_ = 0.0;
+  Vec2 wall_force_;                      // total force of the walls on the polygons, current state
   BroadPhase broad_;
   double skin_ = 0.0;                           // extra reach of the near-pair list (unit: cm)
   std::vector<double> r_skin_;                  // r_bound + skin / 2

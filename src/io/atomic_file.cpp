@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
+#include <filesystem>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
@@ -43,7 +45,13 @@ void AtomicFile::commit() {
     const bool ok = static_cast<bool>(out_);
     out_.close();
     if (!ok || !out_) {
-      throw std::runtime_error("writing " + path_.string() + " failed (disk full?); the previous file, if any, is kept");
+      std::error_code sec;
+      const auto space = std::filesystem::space(path_.parent_path().empty() ? "." : path_.parent_path(), sec);
+      const std::string why = !sec && space.available < (std::uintmax_t{1} << 20)
+                                  ? "the disk is full (" + std::to_string(space.available / 1024) +
+                                        " KiB free): free space and run the command again"
+                                  : "disk full?";
+      throw std::runtime_error("writing " + path_.string() + " failed (" + why + "); the previous file, if any, is kept");
     }
   }
   std::error_code ec;

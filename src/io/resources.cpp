@@ -72,9 +72,23 @@ ResourceEstimate estimate_resources(const RunConfig& cfg) {
   const MaterialDef& m = cfg.material;
   const RunDef& run = cfg.run;
   ResourceEstimate e;
-  e.polygons = std::numbers::pi * (RA * RA + RB * RB) / (a * a);
   auto cells = [a](double R) { return std::pow(std::ceil(2.0 * R / a) + 6.0, 2.0); };
-  const double wave_time = 2.0 * std::max(RA, RB) / std::sqrt(m.Y_b / m.rho);
+  // The bodies of the set-up (src/setup/): two discs; one disc (wall, explosion); a block and
+  // a disc (projectile). L is the length of the wave-crossing time L / c.
+  const std::string& kind = cfg.setup.kind;
+  double area = std::numbers::pi * (RA * RA + RB * RB), lattice_cells = cells(RA) + cells(RB), L = 2.0 * std::max(RA, RB);
+  if (kind == "wall" || kind == "explosion") {
+    area = std::numbers::pi * RA * RA;
+    lattice_cells = cells(RA);
+    L = 2.0 * RA;
+  } else if (kind == "projectile") {
+    const double W = cfg.projectile.block_width(RA), H = cfg.projectile.block_height(RA);
+    area = W * H + std::numbers::pi * RB * RB;
+    lattice_cells = (std::ceil(W / a) + 6.0) * (std::ceil(H / a) + 6.0) + cells(RB);
+    L = std::max({W, H, 2.0 * RB});
+  }
+  e.polygons = area / (a * a);
+  const double wave_time = L / std::sqrt(m.Y_b / m.rho);
   e.dt = run.dt > 0.0 ? run.dt
                       : run.c_dt * kDtCoefficient * a * std::sqrt(m.rho / std::max(m.Y_b, m.polygon_modulus()));
   e.t_cap = run.t_cap > 0.0 ? run.t_cap : 40.0 * wave_time;
@@ -82,7 +96,7 @@ ResourceEstimate estimate_resources(const RunConfig& cfg) {
   e.cpu_seconds = e.polygons * e.steps / kPolygonStepsPerSecond;
   const double every = run.sample_every > 0 ? run.sample_every : std::max(1.0, std::round(wave_time / 50.0 / e.dt));
   e.samples = e.steps / every;
-  e.body_memory = kBaseMemory + kBytesPerLatticeCell * (cells(RA) + cells(RB));
+  e.body_memory = kBaseMemory + kBytesPerLatticeCell * lattice_cells;
   e.memory = e.body_memory + kBytesPerSample * e.samples;
   e.energy_csv = kCsvBytesPerSample * e.samples;
   e.vtk = run.snapshots > 0 ? kVtkBytesPerPolygon * e.polygons * run.snapshots * (e.t_cap / wave_time) : 0.0;

@@ -20,6 +20,8 @@ using nlohmann::json;
 
 json derived_json(const RunResult& r) {
   return {
+      {"setup", r.setup},             {"N_c_breakable", r.N_c_breakable},
+      {"M_eff_g", r.M_eff},
       {"polygons_A", r.polygons_A},   {"polygons_B", r.polygons_B},
       {"N_c_A", r.N_c_A},             {"N_c_B", r.N_c_B},
       {"N_c", r.N_c_A + r.N_c_B},     {"M_A_g", r.M_A},
@@ -85,7 +87,9 @@ json outcome_json(const RunResult& r) {
           {"broken_A", r.broken_A},
           {"broken_B", r.broken_B},
           {"E_R_per_break_erg", broken > 0 ? r.E_R / broken : 0.0},
-          {"fragments", r.fragments.size()}};
+          {"fragments", r.fragments.size()},
+          // The wall is immovable: the bodies' momentum plus this impulse is conserved.
+          {"wall_impulse_g_cm_s", {r.wall_impulse_x, r.wall_impulse_y}}};
 }
 
 json fragment_json(const Fragment& f) {

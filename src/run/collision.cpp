@@ -9,92 +9,24 @@
 #include "run/snapshot.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
-#include "geometry/geometry.hpp"
 #include "fragsim/config.hpp"
+#include "setup/setup.hpp"
 
 namespace fragsim {
 
-namespace {
-
-/// Distance a point moving along +x (dir = +1) or -x (dir = -1) travels before it meets an
-/// edge of polygon k; infinity when it misses.
-double ray_to_polygon(double px, double py, double dir, const Polygons& P, std::size_t k) {
-  double best = std::numeric_limits<double>::infinity();
-  const std::uint32_t b0 = P.vbeg[k], b1 = P.vbeg[k + 1];
-  for (std::uint32_t v = b0; v < b1; ++v) {
-    const std::uint32_t u = (v + 1 < b1) ? v + 1 : b0;
-    const double y0 = P.wy[v], y1 = P.wy[u];
-    if ((py < std::min(y0, y1)) || (py > std::max(y0, y1)) || y0 == y1) continue;
-    const double xq = P.wx[v] + (py - y0) * (P.wx[u] - P.wx[v]) / (y1 - y0);
-    const double d = (xq - px) * dir;
-    if (d >= 0.0) best = std::min(best, d);
-  }
-  return best;
-}
-
-/// Smallest gap along x between the polygons of body 0 (left, centre cA, radius RA) and
-/// body 1 (right, centre cB, radius RB). Only polygons near the surfaces can matter.
-double gap_along_x(const World& w, Vec2 cA, Vec2 cB, double RA, double RB, double a) {
-  const Polygons& P = w.poly;
-  std::vector<std::size_t> front_A, front_B;
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    const Vec2 c{P.x[k], P.y[k]};
-    // The whole surface ring, not only the facing half: a glancing impact (large b)
-    // meets near the top or bottom of the discs.
-    if (P.body[k] == 0 && norm(c - cA) > RA - 3.0 * a) front_A.push_back(k);
-    if (P.body[k] == 1 && norm(c - cB) > RB - 3.0 * a) front_B.push_back(k);
-  }
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t ka : front_A) {
-    for (std::size_t kb : front_B) {
-      if (std::fabs(P.y[kb] - P.y[ka]) > P.r_bound[ka] + P.r_bound[kb]) continue;
-      for (std::uint32_t v = P.vbeg[ka]; v < P.vbeg[ka + 1]; ++v) {
-        best = std::min(best, ray_to_polygon(P.wx[v], P.wy[v], +1.0, P, kb));
-      }
-      for (std::uint32_t v = P.vbeg[kb]; v < P.vbeg[kb + 1]; ++v) {
-        best = std::min(best, ray_to_polygon(P.wx[v], P.wy[v], -1.0, P, ka));
-      }
-    }
-  }
-  return best;
-}
-
-}  // namespace
-
 Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
   validate(cfg_);
-  const LatticeDef& lat = cfg_.lattice;
   const MaterialDef& mat = cfg_.material;
-  const CollisionDef& col = cfg_.collision;
-  const double RA = col.R_A, RB = col.radius_B();
-  const BodyGeometry gA = make_disc(lat, RA, col.seed, static_cast<std::uint64_t>(Stream::lattice_body_A));
-  const BodyGeometry gB = make_disc(lat, RB, col.seed, static_cast<std::uint64_t>(Stream::lattice_body_B));
-
-  // Place B far to the right, measure the gap along the motion, then move B to the
-  // requested gap. Each disc is centred at its own origin by make_disc.
-  const double x_far = RA + RB + 4.0 * lat.a;
-  const double gap = col.gap_rel * lat.a;
-  double shift = 0.0;
-  {
-    const BodyPlacement probe[2] = {{&gA, {0.0, 0.0}, {0.0, 0.0}}, {&gB, {x_far, col.b}, {0.0, 0.0}}};
-    const World w(probe, mat);
-    const double D = gap_along_x(w, {0.0, 0.0}, {x_far, col.b}, RA, RB, lat.a);
-    if (!std::isfinite(D)) {
-      std::ostringstream m;
-      m << "collision.b = " << col.b << " cm: the discs (R_A = " << RA << " cm, R_B = " << RB
-        << " cm) do not meet. Use an impact parameter |b| < R_A + R_B - 2 a.";
-      throw ConfigError(m.str());
-    }
-    shift = D - gap;
-  }
-  const double xB = x_far - shift;
-  const BodyPlacement place[2] = {{&gA, {-0.5 * xB, -0.5 * col.b}, {col.v0, 0.0}},
-                                  {&gB, {0.5 * xB, 0.5 * col.b}, {-col.v0, 0.0}}};
-  world_ = std::make_unique<World>(place, mat);
+  setup_ = make_setup(cfg_.setup.kind);
+  const SetupPlan plan = setup_->plan(cfg_);
+  world_ = std::make_unique<World>(plan.placements, mat);
   World& w = *world_;
+  for (const HalfPlaneWall& wall : plan.walls) w.add_wall(wall);
+  setup_->set_speed(w, cfg_, cfg_.collision.v0);
+  engaged_at_start_ = plan.engaged_at_start;
 
   const double c = std::sqrt(mat.Y_b / mat.rho);
-  wave_time_ = 2.0 * std::max(RA, RB) / c;
+  wave_time_ = plan.size / c;
   const double dt_est = w.dt_estimate();
   if (cfg_.run.dt > 0.0) {
     if (cfg_.run.dt > dt_est) {
@@ -122,22 +54,25 @@ Collision::~Collision() = default;
 World& world_of(Collision& c) { return *c.world_; }
 
 std::uint32_t Collision::polygons() const { return static_cast<std::uint32_t>(world_->poly.size()); }
-std::uint32_t Collision::polygons_of(int body) const { return world_->polys_per_body[body == 0 ? 0 : 1]; }
+std::uint32_t Collision::polygons_of(int body) const {
+  const auto& n = world_->polys_per_body;
+  return body >= 0 && static_cast<std::size_t>(body) < n.size() ? n[static_cast<std::size_t>(body)] : 0;
+}
 double Collision::dt() const { return world_->dt; }
 double Collision::dt_estimate() const { return world_->dt_estimate(); }
 
-std::uint32_t Collision::N_c() const { return world_->n_beams_initial; }
-double Collision::total_mass() const { return world_->mass_per_body[0] + world_->mass_per_body[1]; }
+std::uint32_t Collision::N_c() const { return world_->n_beams_breakable; }
+double Collision::total_mass() const {
+  double m = 0.0;
+  for (const double mb : world_->mass_per_body) m += mb;
+  return m;
+}
+double Collision::effective_mass() const { return setup_->effective_mass(*world_, cfg_.collision.v0); }
 
 void Collision::set_speed(double v0) {
   if (!(v0 > 0.0) || !std::isfinite(v0)) throw ConfigError("collision.v0 = " + std::to_string(v0) + " must be > 0");
   cfg_.collision.v0 = v0;
-  Polygons& P = world_->poly;
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    P.vx[k] = P.body[k] == 0 ? v0 : -v0;
-    P.vy[k] = 0.0;
-    P.w[k] = 0.0;
-  }
+  setup_->set_speed(*world_, cfg_, v0);
   E_0_ = world_->kinetic_energy();
 }
 
@@ -146,12 +81,16 @@ namespace {
 /// The derived quantities of a run's result, known before it starts.
 RunResult result_before_run(const World& w, const Collision& c, bool damped) {
   RunResult r;
+  r.setup = c.config().setup.kind;
+  const bool two = w.polys_per_body.size() > 1;
   r.polygons_A = w.polys_per_body[0];
-  r.polygons_B = w.polys_per_body[1];
+  r.polygons_B = two ? w.polys_per_body[1] : 0;
   r.N_c_A = w.beams_per_body[0];
-  r.N_c_B = w.beams_per_body[1];
+  r.N_c_B = two ? w.beams_per_body[1] : 0;
+  r.N_c_breakable = w.n_beams_breakable;
   r.M_A = w.mass_per_body[0];
-  r.M_B = w.mass_per_body[1];
+  r.M_B = two ? w.mass_per_body[1] : 0.0;
+  r.M_eff = c.effective_mass();
   r.E_0 = c.E_0();
   r.dt = w.dt;
   r.dt_estimate = w.dt_estimate();
@@ -189,6 +128,8 @@ void finish_result(RunResult& r, const World& w) {
   r.steps = w.steps;
   r.t_sim = w.time;
   r.E_R = w.E_R;
+  r.wall_impulse_x = w.wall_impulse.x;
+  r.wall_impulse_y = w.wall_impulse.y;
   r.final_energy = r.energy.back();
   for (const BreakRecord& b : w.breaks) (b.body == 0 ? r.broken_A : r.broken_B) += 1;
   r.breaks = w.breaks;
@@ -235,6 +176,7 @@ RunResult Collision::run(const RunHooks& hooks) {
   w.compute_forces();
   std::size_t n_breaks_seen = w.breaks.size();
   double last_break = 0.0;
+  double last_wall_touch = -std::numeric_limits<double>::infinity();
   int phase = 1;
   Components comp;                // fragments of the current beams (recomputed only after a break)
   bool comp_stale = true;
@@ -262,6 +204,7 @@ RunResult Collision::run(const RunHooks& hooks) {
     check_blow_up(l, w, rd, E_0_);
   };
   record();
+  if (engaged_at_start_) r.first_contact = 0.0;  // the explosion: engaged from the start
   if (hooks.on_snapshot && snapshot_interval > 0.0) {
     hooks.on_snapshot(take_snapshot(w));
     next_snapshot = snapshot_interval;
@@ -280,7 +223,7 @@ RunResult Collision::run(const RunHooks& hooks) {
       comp_stale = true;
       if (hooks.stop_at_first_break) break;
     }
-    if (w.bodies_touch && r.first_contact < 0.0) r.first_contact = w.time;
+    if ((w.bodies_touch || w.wall_touch) && r.first_contact < 0.0) r.first_contact = w.time;
     if (w.steps % sample_every == 0) record();
     if (hooks.on_snapshot && snapshot_interval > 0.0 && w.time >= next_snapshot) {
       hooks.on_snapshot(take_snapshot(w));
@@ -288,8 +231,13 @@ RunResult Collision::run(const RunHooks& hooks) {
     }
     // MODEL.md section 7 (revision 2). Quiet: no break during t_quiet after first contact.
     const bool quiet = r.first_contact >= 0.0 && w.time - std::max(last_break, r.first_contact) >= t_quiet_;
-    if (phase == 1 && (quiet || (damped && r.first_contact >= 0.0 && w.time >= t_1_))) {
-      r.phase1 = phase_end(quiet ? "quiet" : "t_1");
+    // A wall is the load, not a fragment: the collision phase also waits until nothing has
+    // touched it during t_quiet (docs/EXPERIMENTS.md), or a gentle rebound would be cut off at
+    // its deepest point.
+    if (w.wall_touch) last_wall_touch = w.time;
+    const bool quiet_1 = quiet && w.time - last_wall_touch >= t_quiet_;
+    if (phase == 1 && (quiet_1 || (damped && r.first_contact >= 0.0 && w.time >= t_1_))) {
+      r.phase1 = phase_end(quiet_1 ? "quiet" : "t_1");
       if (!damped) {
         r.end = r.phase1;
         break;

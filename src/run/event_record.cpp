@@ -10,8 +10,9 @@ namespace fragsim {
 EventRecord event_record(const RunConfig& cfg, const RunResult& r) {
   EventRecord e;
   e.code_version = std::string(code_version());
-  e.N_c = r.N_c_A + r.N_c_B;
+  e.N_c = r.N_c_breakable;
   e.M_A = r.M_A;
+  e.M_eff = r.M_eff;
   e.M_B = r.M_B;
   e.M_tot = r.M_A + r.M_B;
   e.E_0 = r.E_0;

@@ -15,7 +15,7 @@ std::vector<Event> events_from_records(std::span<const EventRecord> records, std
     e.R = r.key.R;
     e.point = r.key.eta_index;
     e.eta = r.eta_nominal;
-    const double M = r.M_A + r.M_B;
+    const double M = std::isfinite(r.M_eff) ? r.M_eff : r.M_A + r.M_B;
     if (E_s && *E_s > 0.0 && r.v0 > 0.0 && r.N_c > 0 && M > 0.0) {
       e.eta = eta_for(r.v0, r.N_c, M, *E_s);
     }

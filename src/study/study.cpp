@@ -227,7 +227,9 @@ StudyDef load_study(const std::filesystem::path& path) {
   return parse_study(ss.str(), path.string());
 }
 
-std::vector<std::string> study_preset_names() { return {"quick", "sizes", "paper", "sensitivity"}; }
+std::vector<std::string> study_preset_names() {
+  return {"quick", "sizes", "paper", "sensitivity", "offcentre", "unequal"};
+}
 
 StudyDef study_preset(const std::string& name) {
   if (name == "quick") {
@@ -305,6 +307,26 @@ picture_eta = []
 )";
     return parse_study(text, "preset sensitivity");
   }
+  if (name == "offcentre" || name == "unequal") {
+    // Off-centre and unequal collisions across the transition (docs/EXPERIMENTS.md;
+    // docs/results/experiments/): R_A = 15 cm, the impact parameter b / (R_A + R_B) or the
+    // ratio R_B / R_A one value at a time; the base variant is the central equal collision.
+    // eta = sqrt(E_0 / E_b) with E_0 the energy of both discs at v0 and E_b that of every beam.
+    std::string text = R"([study]
+name = ")" + name + R"("
+radii = [15.0]
+eta = [0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.5]
+n_events = [2, 4, 4, 4, 4, 4, 3, 3, 2]
+seed = 1
+calibration_events = 3
+threshold_events = 2
+picture_eta = []
+
+[study.vary]
+)" + (name == "offcentre" ? std::string(R"("collision.b_rel" = [0.25, 0.5, 0.75])")
+                          : std::string(R"("collision.R_B_rel" = [0.25, 0.5])")) + "\n";
+    return parse_study(text, "preset " + name);
+  }
   std::string m = "unknown preset '" + name + "'. Known presets:";
   for (const auto& p : study_preset_names()) m += " " + p;
   throw ConfigError(m + ".");
@@ -357,7 +379,7 @@ std::string study_to_toml(const StudyDef& s) {
     o << "\n";
   }
   // The run configuration without the per-event collision keys.
-  std::istringstream base(config_to_toml(s.base));
+  std::istringstream base(config_to_canonical_toml(s.base));
   std::string line, section;
   while (std::getline(base, line)) {
     if (!line.empty() && line[0] == '[') section = line;

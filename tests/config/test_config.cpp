@@ -436,11 +436,15 @@ TEST(Output, JsonHasEveryKey) {
       {"material",
        {"rho", "h", "Y_b", "nu_b", "euler_bernoulli", "Y_p", "t_eps", "t_theta_deg", "break_in_compression",
         "gamma_n", "mu", "v_slip", "contact"}},
-      {"collision", {"R_A", "R_B", "v0", "b", "gap_rel", "seed"}},
+      {"setup", {"kind"}},
+      {"collision", {"R_A", "R_B", "R_B_rel", "v0", "b", "b_rel", "gap_rel", "seed"}},
+      {"wall", {"alpha_deg"}},
+      {"explosion", {"r0_rel"}},
+      {"projectile", {"width", "height", "x_hit", "alpha_deg", "rigid"}},
       {"run", {"c_dt", "dt", "relax", "t_quiet", "t_1", "gamma", "E_stored_rel", "t_cap", "ledger_tol", "sample_every",
                "snapshots"}},
   };
-  ASSERT_EQ(j.size(), 4u);
+  ASSERT_EQ(j.size(), 8u);
   std::size_t n = 0;
   for (const auto& [sec, ks] : keys) {
     ASSERT_TRUE(j.contains(sec)) << sec;
@@ -448,7 +452,7 @@ TEST(Output, JsonHasEveryKey) {
     for (const auto& k : ks) EXPECT_TRUE(j[sec].contains(k)) << sec << "." << k;
     n += ks.size();
   }
-  EXPECT_EQ(n, 33u);
+  EXPECT_EQ(n, 43u);
   EXPECT_EQ(j["material"]["t_eps"].get<double>(), 0.05);
   EXPECT_TRUE(j["material"]["euler_bernoulli"].is_boolean());
   EXPECT_TRUE(j["run"]["snapshots"].is_number_integer());
@@ -488,7 +492,7 @@ TEST(Output, MarkdownReferenceListsEveryKey) {
   EXPECT_CONTAINS(md, "\\|b\\| < R_A + R_B");  // pipes escaped inside the table
   std::size_t rows = 0;
   for (std::size_t p = md.find("\n| `"); p != std::string::npos; p = md.find("\n| `", p + 1)) ++rows;
-  EXPECT_EQ(rows, 33u);
+  EXPECT_EQ(rows, 43u);
 }
 
 TEST(Config, StringKeysTakeQuotedOrBareWordsAndNameTheChoices) {

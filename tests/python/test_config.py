@@ -12,7 +12,7 @@ def message(excinfo) -> str:
 
 def test_defaults_and_dict():
     d = fragsim.config().to_dict()
-    assert set(d) == {"lattice", "material", "collision", "run"}
+    assert set(d) == {"lattice", "material", "setup", "collision", "wall", "explosion", "projectile", "run"}
     c = fragsim.config({"collision": {"R_A": 8, "v0": 2000}})
     assert c.to_dict()["collision"]["R_A"] == 8.0
     assert c.to_dict()["collision"]["v0"] == 2000.0
@@ -84,3 +84,13 @@ def test_run_refuses_bad_input_before_running(tmp_path):
     (tmp_path / "x").write_text("a file")
     with pytest.raises(fragsim.ConfigError, match="overwrite"):
         fragsim.run({"collision": {"R_A": 3}}, outputs=tmp_path)
+
+
+def test_a_setup_runs_from_a_dict_and_its_bad_keys_are_named():
+    r = fragsim.run({"setup": {"kind": "wall"}, "collision": {"R_A": 4, "v0": 800}})
+    assert r.summary["derived"]["setup"] == "wall"
+    assert r.summary["outcome"]["wall_impulse_g_cm_s"][0] > 0
+    assert abs(r.fragments["mass_g"].sum() - r.summary["derived"]["M_tot_g"]) < 1e-9 * r.summary["derived"]["M_tot_g"]
+    with pytest.raises(fragsim.ConfigError) as e:
+        fragsim.config({"setup": {"kind": "explosion"}, "explosion": {"r0_rel": 1.5}})
+    assert "explosion.r0_rel = 1.5" in message(e)

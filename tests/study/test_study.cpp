@@ -77,7 +77,7 @@ TEST(StudyDef, PresetsParseAndRoundTrip) {
     const StudyDef s = study_preset(name);
     const StudyDef back = parse_study(study_to_toml(s), "round trip");
     EXPECT_EQ(study_hash(s), study_hash(back)) << name;
-    if (name != "sensitivity") {
+    if (name != "sensitivity" && name != "offcentre" && name != "unequal") {
       EXPECT_GE(s.n_values(), 15u) << name;
     }
   }
