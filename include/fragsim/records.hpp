@@ -33,6 +33,7 @@ struct BreakRecord {
   int body = 0;               ///< 0 = A, 1 = B
   double eps = 0.0, theta_i = 0.0, theta_j = 0.0;  ///< state at the break (theta in rad)
   double U = 0.0;             ///< elastic energy released (unit: erg)
+  double x = 0.0, y = 0.0;    ///< where: the midpoint of its polygons' centroids at the break (unit: cm)
 };
 
 /// One fragment: polygons connected by intact beams (docs/MODEL.md section 8).

@@ -1,6 +1,7 @@
 #pragma once
 // A copy of the state for output. I/O and pictures read snapshots, never the live
 // arrays of the engine.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@ struct Snapshot {
   std::vector<std::int32_t> fragment;  ///< fragment id per polygon; ids ranked by mass, 0 = heaviest
   std::vector<std::uint32_t> fragment_size;  ///< polygon count of each fragment id
   std::vector<std::pair<std::uint32_t, std::uint32_t>> beams;  ///< intact beams (polygon pairs)
+  std::vector<std::array<double, 4>> walls; ///< rigid walls: a point (x, y) on the line and the unit normal (nx, ny) into free space (unit: cm)
 
   [[nodiscard]] std::size_t size() const { return cx.size(); }
 };

@@ -2,6 +2,7 @@
 // A collision you can watch: the frames file of a run (frames.bin), the self-contained
 // HTML viewer beside it (viewer.html) and the movie of a run folder (fragsim movie).
 // docs/VIEWER.md describes the frames file byte by byte; src/io/frames.hpp is its codec.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -40,13 +41,14 @@ struct Frames {
   std::vector<std::uint32_t> vbeg;     ///< polygon k has reference vertices vbeg[k] .. vbeg[k+1]-1
   std::vector<float> ref_x, ref_y;     ///< vertices relative to the centroid at phi = 0 (unit: cm)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> beam_pairs;  ///< every beam seen (polygon pairs)
+  std::vector<std::array<double, 4>> walls;  ///< the rigid walls, as Snapshot::walls (they do not move; empty in a version 1 file)
   std::vector<Frame> frames;           ///< in time order
   std::vector<EnergySample> energy;    ///< the ledger series of the run
   [[nodiscard]] std::size_t polygons() const { return body.size(); }
 };
 
-/// Collects the snapshots of a run as compact frames (the first fixes the reference shapes),
-/// then writes the frames file. Keeps about 20 bytes per polygon per frame in memory.
+/// Collects the snapshots of a run as compact frames (the first fixes the reference shapes and
+/// the walls), then writes the frames file. Keeps about 20 bytes per polygon per frame in memory.
 class FramesRecorder {
  public:
   /// Throws std::invalid_argument when s does not have the polygons of the first snapshot.
@@ -68,7 +70,7 @@ void write_frames(const std::filesystem::path& path, const std::string& bytes);
 /// Reads a frames file. Throws std::runtime_error naming the path and what is wrong.
 Frames read_frames(const std::filesystem::path& path);
 /// Frame k as a Snapshot (world vertices from the reference shapes and the poses; ux = speed,
-/// uy = omega = 0), e.g. to draw it with the pictures of a run.
+/// uy = omega = 0; the walls), e.g. to draw it with the pictures of a run.
 Snapshot frame_snapshot(const Frames& f, std::size_t k);
 
 /// Writes the self-contained viewer (HTML, JavaScript, the frames file in base64) to `path`.

@@ -192,6 +192,8 @@ py::dict breaks_arrays(const RunResult& r) {
   d["theta_i_rad"] = column<double>(n, [&](std::size_t k) { return b[k].theta_i; });
   d["theta_j_rad"] = column<double>(n, [&](std::size_t k) { return b[k].theta_j; });
   d["U_erg"] = column<double>(n, [&](std::size_t k) { return b[k].U; });
+  d["x_cm"] = column<double>(n, [&](std::size_t k) { return b[k].x; });
+  d["y_cm"] = column<double>(n, [&](std::size_t k) { return b[k].y; });
   return d;
 }
 

@@ -262,6 +262,8 @@ void World::beams_and_breaking() {
       r.i = i;
       r.j = j;
       r.body = P.body[i];
+      r.x = 0.5 * (P.x[i] + P.x[j]);
+      r.y = 0.5 * (P.y[i] + P.y[j]);
       r.eps = e.eps;
       r.theta_i = e.theta_i;
       r.theta_j = e.theta_j;

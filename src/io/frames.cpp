@@ -89,6 +89,7 @@ void FramesRecorder::add(const Snapshot& s) {
     F.body.assign(n, 0);
     for (std::size_t k = 0; k < n && k < s.body.size(); ++k) F.body[k] = s.body[k];
     F.vbeg = s.vbeg;
+    F.walls = s.walls;  // walls do not move
     ref_x_.resize(s.vbeg.back());
     ref_y_.resize(s.vbeg.back());
     F.ref_x.resize(s.vbeg.back());
@@ -155,7 +156,7 @@ namespace {
 
 std::string encode(const Frames& f, const std::vector<EnergySample>& energy, const FramesMeta& fmeta) {
   const std::size_t P = f.polygons(), V = f.ref_x.size(), B = f.beam_pairs.size();
-  const std::size_t mask_bytes = (B + 7) / 8;
+  const std::size_t mask_bytes = (B + 7) / 8, W = f.walls.size();
   if (f.vbeg.size() != P + 1 || f.ref_y.size() != V || (P > 0 && f.vbeg.back() != V))
     throw std::invalid_argument("encode_frames: inconsistent reference shapes");
   nlohmann::json m = {{"title", fmeta.title},         {"R_A", fmeta.R_A},
@@ -163,7 +164,7 @@ std::string encode(const Frames& f, const std::vector<EnergySample>& energy, con
                       {"wave_time", fmeta.wave_time}, {"code_version", fmeta.code_version}};
   const std::string meta = m.dump();
   std::string out;
-  out.reserve(64 + meta.size() + P * 9 + V * 8 + B * 8 + f.frames.size() * (8 + 20 * P + mask_bytes + 8) +
+  out.reserve(64 + meta.size() + P * 9 + V * 8 + B * 8 + W * 32 + f.frames.size() * (8 + 20 * P + mask_bytes + 8) +
               energy.size() * 80);
   out.append(kFramesMagic, sizeof kFramesMagic);
   put_u32(out, kFramesVersion);
@@ -174,6 +175,8 @@ std::string encode(const Frames& f, const std::vector<EnergySample>& energy, con
   put_u32(out, static_cast<std::uint32_t>(energy.size()));
   put_u32(out, static_cast<std::uint32_t>(meta.size()));
   put_u32(out, static_cast<std::uint32_t>(mask_bytes));
+  put_u32(out, static_cast<std::uint32_t>(W));
+  put_u32(out, 0);
   out += meta;
   pad8(out);
   for (std::uint8_t b : f.body) out.push_back(static_cast<char>(b));
@@ -189,6 +192,8 @@ std::string encode(const Frames& f, const std::vector<EnergySample>& energy, con
     put_u32(out, j);
   }
   pad8(out);
+  for (const auto& w : f.walls)
+    for (double v : w) put_f64(out, v);
   for (const Frame& fr : f.frames) {
     if (fr.x.size() != P || fr.y.size() != P || fr.phi.size() != P || fr.speed.size() != P || fr.fragment.size() != P ||
         fr.beams.size() > mask_bytes)
@@ -225,16 +230,22 @@ Frames decode_frames(std::string_view bytes, const std::string& what) {
   const std::string_view magic = r.bytes(8, "the magic number");
   if (magic != std::string_view(kFramesMagic, sizeof kFramesMagic)) r.fail("it does not start with FSFRAMES");
   const std::uint32_t version = r.u32("the header");
-  if (version != kFramesVersion)
-    r.fail("version " + std::to_string(version) + " (this fragsim reads version " + std::to_string(kFramesVersion) + ")");
+  if (version < 1 || version > kFramesVersion)
+    r.fail("version " + std::to_string(version) + " (this fragsim reads versions 1 to " + std::to_string(kFramesVersion) +
+           ")");
   const std::size_t P = r.u32("the header"), V = r.u32("the header"), B = r.u32("the header");
   const std::size_t F = r.u32("the header"), E = r.u32("the header"), M = r.u32("the header");
   const std::size_t mask_bytes = r.u32("the header");
   if (mask_bytes != (B + 7) / 8) r.fail("the beam mask size does not match the beam count");
+  std::size_t W = 0;  // version 1 has no walls
+  if (version >= 2) {
+    W = r.u32("the header");
+    if (r.u32("the header") != 0) r.fail("the header's word after the wall count is not 0");
+  }
   // Sizes against the bytes there, before anything is allocated.
   const std::size_t frame_bytes = (8 + 20 * P + mask_bytes + 7) / 8 * 8;
   if (F > 0 && frame_bytes > 0 && F > bytes.size() / frame_bytes) r.fail("it holds fewer frames than its header says");
-  if (V > bytes.size() / 8 || B > bytes.size() / 8 || P > bytes.size() || E > bytes.size() / 80)
+  if (V > bytes.size() / 8 || B > bytes.size() / 8 || P > bytes.size() || E > bytes.size() / 80 || W > bytes.size() / 32)
     r.fail("its header counts more data than the file holds");
   Frames f;
   try {
@@ -271,6 +282,13 @@ Frames decode_frames(std::string_view bytes, const std::string& what) {
     if (i >= P || j >= P) r.fail("a beam names a polygon that does not exist");
   }
   r.align8();
+  f.walls.resize(W);
+  for (auto& w : f.walls) {
+    for (double& v : w) v = r.f64("the walls");
+    const double n = std::hypot(w[2], w[3]);
+    if (!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(n) || !(n > 0.0))
+      r.fail("a wall has no finite point or no finite, non-zero normal");
+  }
   f.frames.resize(F);
   for (Frame& fr : f.frames) {
     fr.time = r.f64("a frame");
@@ -350,7 +368,35 @@ Snapshot frame_snapshot(const Frames& f, std::size_t k) {
   }
   for (std::size_t b = 0; b < f.beam_pairs.size(); ++b)
     if (fr.beam_intact(b)) s.beams.push_back(f.beam_pairs[b]);
+  s.walls = f.walls;
   return s;
+}
+
+std::array<double, 4> view_with_walls(const std::array<double, 4>& box,
+                                      const std::vector<std::array<double, 4>>& walls, double band) {
+  if (!(box[0] <= box[2] && box[1] <= box[3]) || walls.empty()) return box;
+  std::array<double, 4> b = box;  // x0, y0, x1, y1
+  const double cx = 0.5 * (box[0] + box[2]), cy = 0.5 * (box[1] + box[3]);
+  auto add = [&b](double x, double y) {
+    b[0] = std::min(b[0], x);
+    b[1] = std::min(b[1], y);
+    b[2] = std::max(b[2], x);
+    b[3] = std::max(b[3], y);
+  };
+  // Feet first, then the bands (their depth from the box with every foot).
+  std::vector<std::array<double, 4>> feet;  // foot x, y and the unit normal
+  for (const auto& w : walls) {
+    const double len = std::hypot(w[2], w[3]);
+    if (!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(len) || !(len > 0.0)) continue;
+    const double nx = w[2] / len, ny = w[3] / len;
+    const double d = nx * (cx - w[0]) + ny * (cy - w[1]);  // signed distance of the centre from the line
+    feet.push_back({cx - d * nx, cy - d * ny, nx, ny});
+    add(feet.back()[0], feet.back()[1]);
+  }
+  const double depth = band * std::max(b[2] - b[0], b[3] - b[1]);
+  for (const auto& [qx, qy, nx, ny] : feet) add(qx - depth * nx, qy - depth * ny);
+  if (!std::isfinite(b[2] - b[0]) || !std::isfinite(b[3] - b[1])) return box;  // a wall too far to show
+  return b;
 }
 
 std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cerrno>
 #include <chrono>
@@ -65,16 +66,17 @@ struct Box {
 /// the box of the centroids of the polygons in pieces, fragments of at least
 /// max(2, P / 200) polygons (all polygons when there is none), padded by the largest
 /// polygon radius; its union over the frames up to this one (the view grows with the
-/// collision, it never jumps in), grown by 8% and widened to the aspect ratio of the last
-/// frame's view, that ratio (height / width) first widened into 0.5 .. 1.25. The picture
-/// adds its 4% margin.
+/// collision, it never jumps in), with the walls: that union grown to hold a little of each
+/// wall (view_with_walls, src/io/frames.hpp), and the union of those over the frames so far;
+/// grown by 8% and widened to the aspect ratio of the last frame's view, that ratio
+/// (height / width) first widened into 0.5 .. 1.25. The picture adds its 4% margin.
 std::vector<Box> frame_views(const Frames& f) {
   double rmax = 0.0;
   for (std::size_t v = 0; v < f.ref_x.size(); ++v)
     rmax = std::max(rmax, std::hypot(static_cast<double>(f.ref_x[v]), static_cast<double>(f.ref_y[v])));
   const std::size_t piece = std::max<std::size_t>(2, f.polygons() / 200);
   std::vector<Box> views;
-  Box cum;
+  Box cum, with_walls;  // the pieces seen so far; those with the walls (grown from cum, never from itself)
   for (const Frame& fr : f.frames) {
     std::vector<std::uint32_t> size;
     for (std::int32_t id : fr.fragment)
@@ -94,6 +96,11 @@ std::vector<Box> frame_views(const Frames& f) {
     }
     if (!b.empty()) cum.add(b);
     Box v = cum.empty() ? Box{-1, -1, 1, 1} : cum;
+    if (!f.walls.empty()) {
+      const std::array<double, 4> g = view_with_walls({v.x0, v.y0, v.x1, v.y1}, f.walls);
+      with_walls.add({g[0], g[1], g[2], g[3]});
+      v = with_walls;
+    }
     const double g = 0.08 * std::max({v.x1 - v.x0, v.y1 - v.y0, 1e-9});
     views.push_back({v.x0 - g, v.y0 - g, v.x1 + g, v.y1 + g});
   }

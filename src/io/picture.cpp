@@ -4,6 +4,9 @@
 // qualitative palette, one-polygon fragments light grey, other small fragments in
 // mid greys varying with their id. With PictureOptions::color_slot (the movie) the slot
 // of a polygon's fragment picks its palette colour or grey instead of the id.
+// Rigid walls (Snapshot::walls) are a dark slate-grey band with light hatching on their
+// side of the line, under the polygons, clipped to the page below the title; the world box
+// then holds a little of each wall (view_with_walls, src/io/frames.hpp).
 #include "fragsim/picture.hpp"
 
 #include <algorithm>
@@ -11,14 +14,17 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <cairo-svg.h>
 #include <cairo.h>
 
 #include "io/atomic_file.hpp"
+#include "io/frames.hpp"
 
 namespace fragsim {
 namespace {
@@ -52,6 +58,9 @@ constexpr Rgb kSingle = hex(0xD9D9D9);   // fragments of one polygon
 constexpr Rgb kOutline = hex(0x3C3C3C);  // polygon edges
 constexpr Rgb kBeam = hex(0x141414);     // intact beams
 constexpr Rgb kText = hex(0x202020);
+constexpr Rgb kWall = hex(0x4F555B);       // rigid walls: the band (src/io/viewer/viewer.js: the same)
+constexpr Rgb kWallHatch = hex(0x9AA1A8);  // its hatching
+constexpr Rgb kWallEdge = hex(0x1E2226);   // the wall's line
 
 /// Viridis at nine stops, for speeds (the viewer, src/io/viewer/viewer.js, uses the same).
 constexpr std::array<Rgb, 9> kViridis{hex(0x440154), hex(0x472C7A), hex(0x3B518B), hex(0x2C718E), hex(0x21908D),
@@ -189,6 +198,13 @@ Layout make_layout(const Snapshot& s, const PictureOptions& opt, const char* wha
     xmin = ymin = -1;
     xmax = ymax = 1;
   }
+  if (!opt.fixed_box && !s.walls.empty()) {  // the line and a band of each wall in view
+    const std::array<double, 4> b = view_with_walls({xmin, ymin, xmax, ymax}, s.walls);
+    xmin = b[0];
+    ymin = b[1];
+    xmax = b[2];
+    ymax = b[3];
+  }
   double wx = xmax - xmin, wy = ymax - ymin;
   const double extent = std::max({wx, wy, 1e-12});
   if (wx < 1e-3 * extent) {  // degenerate: keep a sensible aspect ratio
@@ -256,9 +272,115 @@ std::string length_label(double cm) {
   return buf;
 }
 
+/// A half-plane on the page: a x + b y + c >= 0.
+struct HalfPlane {
+  double a, b, c;
+};
+
+/// The part s0 .. s1 of the line q + s d inside every half-plane; false when none is.
+bool clip_line(const std::array<double, 2>& q, const std::array<double, 2>& d, const std::vector<HalfPlane>& in,
+               double& s0, double& s1) {
+  for (const HalfPlane& h : in) {
+    const double v = h.a * q[0] + h.b * q[1] + h.c, dv = h.a * d[0] + h.b * d[1];  // v + s dv >= 0
+    if (dv == 0.0) {
+      if (v < 0.0) return false;
+    } else if (dv > 0.0) {
+      s0 = std::max(s0, -v / dv);
+    } else {
+      s1 = std::min(s1, -v / dv);
+    }
+  }
+  return s0 < s1;
+}
+
+/// The walls: each the part of the page below the title band on the wall's side of its line,
+/// filled dark, hatched at 45 degrees to the line, with the line drawn on its edge. Every
+/// shape is clipped here, not by a Cairo clip (an SVG viewer may ignore clip paths).
+void draw_walls(cairo_t* cr, const Snapshot& s, const Layout& L) {
+  using Pt = std::array<double, 2>;
+  const std::vector<Pt> page{{0.0, L.top}, {L.width, L.top}, {L.width, L.height}, {0.0, L.height}};
+  const std::vector<HalfPlane> page_in{{1, 0, 0}, {-1, 0, L.width}, {0, 1, -L.top}, {0, -1, L.height}};
+  const double diag = std::hypot(L.width, L.height - L.top);
+  const Pt centre{0.5 * L.width, 0.5 * (L.top + L.height)};
+  const double gap = std::max(6.0, L.width / 110.0);  // between hatch lines (px)
+  for (const auto& w : s.walls) {
+    const double len = std::hypot(w[2], w[3]);
+    if (!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(len) || !(len > 0.0)) continue;
+    // On the page (y down, one scale): the line's point p, its unit normal n into free space
+    // and its direction t; inside the wall n . (q - p) < 0.
+    const Pt p{L.px(w[0]), L.py(w[1])}, n{w[2] / len, -w[3] / len}, t{-n[1], n[0]};
+    const HalfPlane wall_in{-n[0], -n[1], n[0] * p[0] + n[1] * p[1]};
+    auto depth = [&](const Pt& q) { return wall_in.a * q[0] + wall_in.b * q[1] + wall_in.c; };  // > 0 inside
+    const double dc = depth(centre);
+    if (!std::isfinite(dc) || dc < -diag) continue;  // the wall lies wholly off the page
+    // The page clipped to the wall's half-plane (Sutherland-Hodgman, one plane).
+    std::vector<Pt> band;
+    for (std::size_t i = 0; i < page.size(); ++i) {
+      const Pt& a = page[i];
+      const Pt& b = page[(i + 1) % page.size()];
+      const double da = depth(a), db = depth(b);
+      if (da >= 0) band.push_back(a);
+      if ((da >= 0) != (db >= 0)) {
+        const double u = da / (da - db);
+        band.push_back({a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])});
+      }
+    }
+    if (band.size() < 3) continue;
+    cairo_new_path(cr);
+    cairo_move_to(cr, band[0][0], band[0][1]);
+    for (std::size_t i = 1; i < band.size(); ++i) cairo_line_to(cr, band[i][0], band[i][1]);
+    cairo_close_path(cr);
+    set(cr, kWall);
+    cairo_fill(cr);
+    // Hatching: lines along h = (t - n) / sqrt 2, gap apart across m = (t + n) / sqrt 2,
+    // counted from the wall's point, each cut to the band.
+    constexpr double r = 0.5 * std::numbers::sqrt2;
+    const Pt h{(t[0] - n[0]) * r, (t[1] - n[1]) * r}, m{(t[0] + n[0]) * r, (t[1] + n[1]) * r};
+    double m0 = INFINITY, m1 = -INFINITY;
+    for (const Pt& q : band) {
+      const double qm = m[0] * (q[0] - p[0]) + m[1] * (q[1] - p[1]);
+      m0 = std::min(m0, qm);
+      m1 = std::max(m1, qm);
+    }
+    std::vector<HalfPlane> band_in = page_in;
+    band_in.push_back(wall_in);
+    cairo_new_path(cr);
+    for (double k = std::ceil(m0 / gap); k * gap <= m1; k += 1.0) {
+      const Pt q{p[0] + k * gap * m[0], p[1] + k * gap * m[1]};
+      double s0 = -INFINITY, s1 = INFINITY;
+      if (!clip_line(q, h, band_in, s0, s1)) continue;
+      cairo_move_to(cr, q[0] + s0 * h[0], q[1] + s0 * h[1]);
+      cairo_line_to(cr, q[0] + s1 * h[0], q[1] + s1 * h[1]);
+    }
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    cairo_set_line_width(cr, std::max(1.0, 0.12 * gap));
+    set(cr, kWallHatch);
+    cairo_stroke(cr);
+    // The line, where it crosses the page.
+    double s0 = -INFINITY, s1 = INFINITY;
+    if (clip_line(p, t, page_in, s0, s1)) {
+      cairo_new_path(cr);
+      cairo_move_to(cr, p[0] + s0 * t[0], p[1] + s0 * t[1]);
+      cairo_line_to(cr, p[0] + s1 * t[0], p[1] + s1 * t[1]);
+      cairo_set_line_width(cr, std::clamp(0.0022 * L.width, 1.5, 4.0));
+      set(cr, kWallEdge);
+      cairo_stroke(cr);
+    }
+  }
+}
+
+/// A white plate behind the scale bar or the colour bar, where a wall may lie under it.
+void plate(cairo_t* cr, double x, double y, double w, double h) {
+  cairo_new_path(cr);
+  cairo_rectangle(cr, x, y, w, h);
+  set(cr, {1, 1, 1}, 0.88);
+  cairo_fill(cr);
+}
+
 void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions& opt) {
   set(cr, {1, 1, 1});
   cairo_paint(cr);
+  draw_walls(cr, s, L);
 
   const std::size_t npoly = s.vbeg.empty() ? 0 : s.vbeg.size() - 1;
   auto polygon_path = [&](std::size_t k) -> bool {
@@ -319,6 +441,7 @@ void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions&
   const double thick = std::max(2.0, 0.25 * fs);
   const double x = L.margin_px;
   const double ymid = L.height - 1.2 * fs;
+  if (!s.walls.empty()) plate(cr, x - 0.4 * fs, ymid - 0.9 * fs, bar + 1.3 * fs + te.x_advance, 1.8 * fs);
   set(cr, kText);
   cairo_new_path(cr);
   cairo_rectangle(cr, x, ymid - 0.5 * thick, bar, thick);
@@ -333,6 +456,12 @@ void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions&
     cairo_text_extents(cr, top, &te);
     const double bw = 0.22 * L.width, bh = std::max(4.0, 0.6 * fs);
     const double bx = L.width - L.margin_px - te.x_advance - 0.5 * fs - bw;
+    if (!s.walls.empty()) {
+      cairo_text_extents_t zero;
+      cairo_text_extents(cr, "0", &zero);
+      const double left = bx - 0.4 * fs - zero.x_advance - 0.4 * fs;
+      plate(cr, left, ymid - 0.9 * fs, L.width - L.margin_px + 0.4 * fs - left, 1.8 * fs);
+    }
     cairo_pattern_t* grad = cairo_pattern_create_linear(bx, 0, bx + bw, 0);
     for (std::size_t i = 0; i < kViridis.size(); ++i)
       cairo_pattern_add_color_stop_rgb(grad, static_cast<double>(i) / static_cast<double>(kViridis.size() - 1),

@@ -150,10 +150,10 @@ void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
   AtomicFile file(path);
   std::ofstream& out = file.stream();
   out.precision(17);
-  out << "time_s,step,beam,i,j,body,eps,theta_i_rad,theta_j_rad,U_erg\n";
+  out << "time_s,step,beam,i,j,body,eps,theta_i_rad,theta_j_rad,U_erg,x_cm,y_cm\n";
   for (const BreakRecord& b : r.breaks) {
     out << b.time << ',' << b.step << ',' << b.beam << ',' << b.i << ',' << b.j << ',' << (b.body == 0 ? 'A' : 'B')
-        << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << '\n';
+        << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << ',' << b.x << ',' << b.y << '\n';
   }
   file.commit();
 }

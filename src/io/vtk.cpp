@@ -1,7 +1,9 @@
 // VTK XML PolyData (.vtp, ASCII) and ParaView collections (.pvd). Every polygon
 // is one cell with its own points (the polygons are rigid and separate, so no
 // points are shared). Floating-point numbers are written as the shortest text
-// that reads back to the same double (std::to_chars), i.e. at full precision.
+// that reads back to the same double (std::to_chars), i.e. at full precision. Rigid walls
+// are not drawn: each .vtp holds them as the field array "walls" (x, y, nx, ny per wall: a
+// point of the line and the unit normal into free space), absent without walls.
 #include "fragsim/vtk.hpp"
 
 #include <array>
@@ -122,6 +124,18 @@ void write_vtp(const Snapshot& s, const std::filesystem::path& path) {
   o += "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n";
   put(o, s.time);
   o += "\n      </DataArray>\n";
+  if (!s.walls.empty()) {  // the rigid walls, one tuple (x, y, nx, ny) each: a point of the line and the normal
+    o += "      <DataArray type=\"Float64\" Name=\"walls\" NumberOfComponents=\"4\" NumberOfTuples=\"" +
+         std::to_string(s.walls.size()) + "\" format=\"ascii\">\n";
+    for (const auto& w : s.walls) {
+      for (std::size_t c = 0; c < w.size(); ++c) {
+        if (c > 0) o += ' ';
+        put(o, w[c]);
+      }
+      o += '\n';
+    }
+    o += "      </DataArray>\n";
+  }
   o += "    </FieldData>\n";
   o += "    <Piece NumberOfPoints=\"" + std::to_string(np) +
        "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(n) +

@@ -28,6 +28,8 @@ Snapshot take_snapshot(const World& w) {
   for (const Fragment& g : f.fragments) s.fragment_size.push_back(g.polygons);
   s.beams.reserve(w.beams.size());
   for (std::size_t b = 0; b < w.beams.size(); ++b) s.beams.emplace_back(w.beams.i[b], w.beams.j[b]);
+  s.walls.reserve(w.walls.size());
+  for (const HalfPlaneWall& h : w.walls) s.walls.push_back({h.point.x, h.point.y, h.normal.x, h.normal.y});
   return s;
 }
 

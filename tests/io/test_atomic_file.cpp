@@ -97,7 +97,7 @@ TEST_F(AtomicFileTest, FullDiskIsAnErrorAndThePreviousFileIsKept) {
     write_file_atomically(dir_ / "a.txt", std::string(1 << 20, 'x'));  // 1 MiB on a 64 KiB disk
     ADD_FAILURE() << "a write to a full disk succeeded";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("disk full"));
+    EXPECT_THAT(std::string(e.what()), ::testing::AnyOf(HasSubstr("the disk is full"), HasSubstr("disk full?")));
   }
   EXPECT_EQ(read(dir_ / "a.txt"), "old\n");
   EXPECT_EQ(entries(), 1u);
@@ -123,7 +123,7 @@ TEST_F(AtomicFileTest, RunOnAFullDiskExitsNonZeroSayingSo) {
   // SVG alone) then fill the 64 KiB disk.
   const auto [code, out] = small_run(dir_ / "run", "--set run.sample_every=1000000");
   EXPECT_NE(code, 0) << out;
-  EXPECT_THAT(out, HasSubstr("disk full"));
+  EXPECT_THAT(out, ::testing::AnyOf(HasSubstr("the disk is full"), HasSubstr("disk full?")));
   // Whatever was written is whole: no temporary is left, and the summary parses.
   for (const auto& e : fs::directory_iterator(dir_ / "run")) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();

@@ -1,13 +1,16 @@
 // The frames file (src/io/frames.*): a recorded run reads back as it was written, world
 // vertices are rebuilt from the rigid shapes and the poses, broken beams stay broken, and a
-// damaged file is refused with a message rather than misread.
+// damaged file is refused with a message rather than misread. Walls go into the file (version
+// 2) and come back out; a version 1 file (before walls) is still read.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "fragsim/picture.hpp"
@@ -115,6 +118,137 @@ TEST(Frames, RoundTripKeepsEveryFieldAndRebuildsTheVertices) {
   }
   EXPECT_EQ(frame_snapshot(f, 0).fragment_size, (std::vector<std::uint32_t>{2, 1}));
   EXPECT_EQ(frame_snapshot(f, 2).fragment_size, (std::vector<std::uint32_t>{1, 1, 1}));
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A version 2 frames file without walls as version 1 wrote it: no wall count, 40-byte header.
+std::string as_version_1(const std::string& v2) {
+  EXPECT_EQ(v2[8], 2);
+  EXPECT_EQ(v2.substr(40, 8), std::string(8, '\0'));  // no walls
+  std::string v1 = v2.substr(0, 40) + v2.substr(48);
+  v1[8] = 1;
+  return v1;
+}
+
+TEST(Frames, RoundTripKeepsTheWalls) {
+  const std::vector<std::array<double, 4>> walls = {{4.25, -1.0 / 3.0, -1.0, 0.0}, {0.0, -2.0, 0.6, 0.8}};
+  FramesRecorder rec;
+  for (double t : {0.0, 1e-4}) {
+    Snapshot s = scene(t, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {{0, 1}}, {0, 0, 1});
+    s.walls = walls;
+    rec.add(s);
+  }
+  EXPECT_EQ(rec.frames().walls, walls);
+  const std::string bytes = rec.encode({EnergySample{}}, FramesMeta{});
+  EXPECT_EQ(bytes.substr(0, 12), std::string("FSFRAMES\x02\0\0\0", 12));  // version 2
+  EXPECT_EQ(bytes[40], 2);  // the wall count
+  const Frames f = decode_frames(bytes, "walls.bin");
+  EXPECT_EQ(f.walls, walls);  // bit for bit (f64)
+  for (std::size_t k = 0; k < f.frames.size(); ++k) EXPECT_EQ(frame_snapshot(f, k).walls, walls);
+  EXPECT_EQ(encode_frames(f), bytes);
+  // Without walls: none come back.
+  FramesRecorder plain;
+  plain.add(scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {}, {0, 1, 2}));
+  EXPECT_TRUE(decode_frames(plain.encode({}, FramesMeta{}), "plain").walls.empty());
+}
+
+TEST(Frames, AVersion1FileIsStillRead) {
+  // A file of the version 1 writer (the fuzz seed of a small run, fuzz/corpus/frames) ...
+  const std::string old = slurp(fs::path(FRAGSIM_SOURCE_DIR) / "fuzz/corpus/frames/small_run.bin");
+  ASSERT_GT(old.size(), 48u);
+  ASSERT_EQ(old[8], 1);
+  const Frames f = decode_frames(old, "small_run.bin");
+  EXPECT_TRUE(f.walls.empty());
+  EXPECT_EQ(f.polygons(), 15u);
+  EXPECT_EQ(f.frames.size(), 7u);
+  EXPECT_FALSE(f.meta.title.empty());
+  // ... is written again as version 2, which reads back to the same frames.
+  const std::string v2 = encode_frames(f);
+  EXPECT_EQ(v2[8], 2);
+  EXPECT_EQ(v2.size(), old.size() + 8);  // the wall count and its zero word
+  EXPECT_EQ(as_version_1(v2), old);
+  EXPECT_EQ(encode_frames(decode_frames(v2, "v2")), v2);
+  // And a version 1 file made from a version 2 one reads as the same frames.
+  FramesRecorder rec;
+  rec.add(scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {{0, 1}, {1, 2}}, {0, 0, 1}));
+  rec.add(scene(1e-4, {{{0.1, 0, 0.2}, {1, 0.1, 0}, {3, 0, -1}}}, {{1, 2}}, {0, 1, 2}));
+  const std::string now = rec.encode({EnergySample{}, EnergySample{}}, FramesMeta{"t", 1, 1, 2, 3, "v"});
+  EXPECT_EQ(encode_frames(decode_frames(as_version_1(now), "v1")), now);
+  // The seed of the version 2 writer with a wall (a small run of setup.kind = "wall").
+  const Frames w = decode_frames(slurp(fs::path(FRAGSIM_SOURCE_DIR) / "fuzz/corpus/frames/small_wall_run_v2.bin"), "seed");
+  ASSERT_EQ(w.walls.size(), 1u);
+  EXPECT_EQ(w.walls[0][2], -1.0);  // the wall x > x_w, normal -x
+  EXPECT_EQ(w.walls[0][3], 0.0);
+}
+
+TEST(Frames, DamagedWallsAreRefused) {
+  FramesRecorder rec;
+  Snapshot s = scene(0.0, {{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}}}, {}, {0, 1, 2});
+  s.walls = {{4.0, 0.0, -1.0, 0.0}};
+  rec.add(s);
+  const Frames good = decode_frames(rec.encode({EnergySample{}}, FramesMeta{}), "good");
+  for (const std::array<double, 4>& bad : {std::array<double, 4>{4.0, 0.0, 0.0, 0.0},
+                                          std::array<double, 4>{NAN, 0.0, -1.0, 0.0},
+                                          std::array<double, 4>{4.0, 0.0, -INFINITY, 0.0}}) {
+    Frames f = good;
+    f.walls = {bad};
+    try {
+      decode_frames(encode_frames(f), "walls.bin");
+      ADD_FAILURE() << "the wall " << bad[0] << " " << bad[1] << " " << bad[2] << " " << bad[3] << " was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("walls.bin"));
+      EXPECT_THAT(e.what(), HasSubstr("wall"));
+    }
+  }
+  const std::string bytes = encode_frames(good);
+  std::string bad = bytes;
+  bad[40] = 100;  // more walls than the file holds
+  EXPECT_THROW(decode_frames(bad, "count"), std::runtime_error);
+  bad = bytes;
+  bad[44] = 1;  // the word after the count
+  EXPECT_THROW(decode_frames(bad, "reserved"), std::runtime_error);
+  bad = bytes;
+  bad[8] = 3;  // a later version
+  try {
+    decode_frames(bad, "v3");
+    ADD_FAILURE() << "version 3 was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("version 3"));
+    EXPECT_THAT(e.what(), HasSubstr("versions 1 to 2"));
+  }
+  bad = bytes;
+  bad[8] = 0;
+  EXPECT_THROW(decode_frames(bad, "v0"), std::runtime_error);
+}
+
+TEST(Frames, TheViewHoldsTheWallLineAndABandOfTheWall) {
+  const std::array<double, 4> box{0, 0, 3, 2};
+  EXPECT_EQ(view_with_walls(box, {}), box);
+  // A wall x > 5: its foot (5, 1); the box [0, 5] x [0, 2], 5 cm wide; 0.25 cm into the wall.
+  EXPECT_EQ(view_with_walls(box, {{5, -7, -2, 0}}), (std::array<double, 4>{0, 0, 5.25, 2}));
+  // A wall through the box changes only by the band.
+  const auto through = view_with_walls(box, {{1.5, 0, 0, 1}});  // the wall y < 0, its foot (1.5, 0)
+  EXPECT_EQ(through[0], 0);
+  EXPECT_DOUBLE_EQ(through[1], -0.05 * 3);
+  EXPECT_EQ(through[2], 3);
+  EXPECT_EQ(through[3], 2);
+  // A tilted wall x + y < -1: the foot of the centre (1.5, 1) is (-0.25, -0.75), the box
+  // [-0.25, 3] x [-0.75, 2], and the band 0.05 * 3.25 cm deep along -(1, 1) / sqrt 2.
+  const auto tilted = view_with_walls(box, {{-1, 0, 1, 1}});
+  EXPECT_NEAR(tilted[0], -0.25 - 0.05 * 3.25 * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(tilted[1], -0.75 - 0.05 * 3.25 * std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(tilted[2], 3);
+  EXPECT_EQ(tilted[3], 2);
+  // Walls that are not lines are left out; a wall too far to show leaves the box; an empty
+  // box stays empty.
+  EXPECT_EQ(view_with_walls(box, {{0, 0, 0, 0}, {NAN, 0, 1, 0}}), box);
+  EXPECT_EQ(view_with_walls(box, {{1e308, 0, -1, 0}, {-1e308, 0, 1, 0}}), box);
+  const std::array<double, 4> empty{1, 1, 0, 0};
+  EXPECT_EQ(view_with_walls(empty, {{5, 0, -1, 0}}), empty);
 }
 
 TEST(Frames, ASnapshotOfOtherPolygonsIsRefused) {

@@ -2,6 +2,7 @@
 #include <unistd.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include <cairo/cairo.h>
 
 #include "fragsim/picture.hpp"
+#include "io/frames.hpp"
 
 namespace fragsim {
 namespace {
@@ -373,6 +375,149 @@ TEST(Picture, FarDebrisDoesNotShrinkThePieces) {
   EXPECT_GT(pa.height(), 8 * pa.width());   // everything framed: a tall thin strip
   // The centre of the picture lies on the heaviest fragment, not on white space.
   EXPECT_FALSE(is_white(pf.rgb(pf.width() / 2 - pf.width() / 8, pf.height() / 2)));
+  fs::remove_all(d);
+}
+
+/// The band and hatching colours of a rigid wall (kWall, kWallHatch in src/io/picture.cpp).
+constexpr std::array<int, 3> kWallRgb{0x4F, 0x55, 0x5B};
+constexpr std::array<int, 3> kWallHatchRgb{0x9A, 0xA1, 0xA8};
+/// A pixel of the hatching (lines about a pixel wide are blended with the band): lighter
+/// than the band, with its cool tint.
+bool is_hatch(std::array<int, 3> c) { return c[0] > kWallRgb[0] + 12 && c[0] <= kWallHatchRgb[0] && c[2] > c[0]; }
+
+/// The world point (x, y) of the centre of pixel (i, j) of a picture without a title of the
+/// world box `box` (x0, y0, x1, y1) with its 4% margin, `width` px wide.
+std::array<double, 2> world_of(int i, int j, const std::array<double, 4>& box, int width) {
+  const double margin = 0.04 * std::max(box[2] - box[0], box[3] - box[1]);
+  const double scale = width / (box[2] - box[0] + 2 * margin);
+  return {box[0] - margin + (i + 0.5) / scale, box[3] + margin - (j + 0.5) / scale};
+}
+
+/// Pixels for which is(colour) holds, split by the side of the wall line they lie on (by
+/// more than `slack` cm): {inside the wall, in free space}.
+template <class Is>
+std::array<int, 2> count_by_side(const Png& png, Is is, const std::array<double, 4>& wall,
+                                 const std::array<double, 4>& box, double slack) {
+  std::array<int, 2> n{0, 0};
+  const double len = std::hypot(wall[2], wall[3]);
+  for (int j = 0; j < png.height(); ++j)
+    for (int i = 0; i < png.width(); ++i) {
+      if (!is(png.rgb(i, j))) continue;
+      const auto [x, y] = world_of(i, j, box, png.width());
+      const double d = (wall[2] * (x - wall[0]) + wall[3] * (y - wall[1])) / len;  // > 0: free space
+      if (d < -slack) ++n[0];
+      if (d > slack) ++n[1];
+    }
+  return n;
+}
+
+TEST(Picture, AWallIsADarkHatchedBandOnItsSideAndInView) {
+  // The 3 x 3 squares and a wall x > 4 (normal -x into free space), 1 cm right of them;
+  // then a tilted wall below them. Every pixel of the wall colour must lie on the wall's
+  // side of its line, most of the wall's part of the picture must have it, the hatching must
+  // be there, the squares must still be drawn, and without the wall no pixel has the colour.
+  const fs::path d = test_dir();
+  PictureOptions opt;
+  opt.frame_pieces = false;
+  opt.width_px = 500;
+  const Snapshot plain = squares();
+  write_picture_png(plain, d / "plain.png", opt);
+  Png none(d / "plain.png");
+  ASSERT_TRUE(none.ok());
+  for (const std::array<double, 4>& wall : {std::array<double, 4>{4.0, 0.0, -1.0, 0.0},
+                                           std::array<double, 4>{1.0, -0.5, 0.3, 0.8}}) {  // normal not unit
+    Snapshot s = plain;
+    s.walls = {wall};
+    write_picture_png(s, d / "wall.png", opt);
+    Png png(d / "wall.png");
+    ASSERT_TRUE(png.ok());
+    // The box holds the squares, the wall's line and a band 5% of the view deep.
+    const std::array<double, 4> box = view_with_walls({0, 0, 3, 3}, s.walls);
+    EXPECT_EQ(png.width(), 500);
+    if (wall[2] < 0) {
+      EXPECT_DOUBLE_EQ(box[2], 4.0 + 0.05 * 4.0);  // foot (4, 1.5), then 0.2 cm into the wall
+      EXPECT_GE(png.height(), static_cast<int>(500 * 3.336 / 4.536));
+    } else {
+      EXPECT_LT(box[1], -0.5);  // the box reaches below the tilted line
+    }
+    const double px_cm = 500 / (box[2] - box[0] + 0.08 * std::max(box[2] - box[0], box[3] - box[1]));
+    const auto [band_in, band_out] =
+        count_by_side(png, [](std::array<int, 3> c) { return c == kWallRgb; }, wall, box, 1.0 / px_cm);
+    const auto [hatch_in, hatch_out] = count_by_side(png, is_hatch, wall, box, 1.0 / px_cm);
+    EXPECT_EQ(band_out, 0);
+    EXPECT_EQ(hatch_out, 0);
+    EXPECT_GT(hatch_in, band_in / 10);  // light lines across the band
+    // The wall's part of the page: at least the band 5% of the view deep (an under-count:
+    // the band runs the page's length), mostly in the wall colour between the hatch lines.
+    const double band_px = 0.05 * std::max(box[2] - box[0], box[3] - box[1]) * px_cm;
+    EXPECT_GT(band_in, static_cast<int>(0.5 * band_px * std::min(png.width(), png.height())))
+        << "wall " << wall[0] << " " << wall[1] << " " << wall[2] << " " << wall[3];
+    // The squares are still drawn: the middle square in its fragment colour, as without the wall.
+    auto pixel_at = [&](double x, double y) {
+      const double margin = 0.04 * std::max(box[2] - box[0], box[3] - box[1]);
+      return png.rgb(static_cast<int>((x - box[0] + margin) * px_cm), static_cast<int>((box[3] + margin - y) * px_cm));
+    };
+    const auto p0 = pixel_of(1.3, 1.7, opt.width_px);
+    EXPECT_EQ(pixel_at(1.3, 1.7), none.rgb(p0[0], p0[1]));
+    EXPECT_FALSE(is_white(pixel_at(1.3, 1.7)));
+  }
+  // Without the wall: not one pixel of its colours.
+  int wall_px = 0;
+  for (int j = 0; j < none.height(); ++j)
+    for (int i = 0; i < none.width(); ++i) wall_px += none.rgb(i, j) == kWallRgb || is_hatch(none.rgb(i, j));
+  EXPECT_EQ(wall_px, 0);
+  fs::remove_all(d);
+}
+
+TEST(Picture, AWallUnderTheScaleBarLeavesItReadable) {
+  // A floor just below the squares: the scale bar (lower left) lies over the wall, on a
+  // white plate.
+  const fs::path d = test_dir();
+  Snapshot s = squares();
+  s.walls = {{0.0, -0.2, 0.0, 1.0}};
+  PictureOptions opt;
+  opt.frame_pieces = false;
+  opt.width_px = 600;
+  write_picture_png(s, d / "floor.png", opt);
+  Png png(d / "floor.png");
+  ASSERT_TRUE(png.ok());
+  // The bottom rows are wall, except under the scale bar.
+  EXPECT_EQ(png.rgb(png.width() / 2, png.height() - 3), kWallRgb);
+  // Along the scale bar's row, left to right: some pixels of the bar itself (#202020).
+  int bar = 0, plate = 0;
+  for (int j = png.height() - 40; j < png.height(); ++j)
+    for (int i = 0; i < png.width() / 4; ++i) {
+      const auto c = png.rgb(i, j);
+      bar += c == std::array<int, 3>{0x20, 0x20, 0x20};
+      plate += c[0] > 230 && c[1] > 230 && c[2] > 230;
+    }
+  EXPECT_GT(bar, 100);
+  EXPECT_GT(plate, 500);
+  fs::remove_all(d);
+}
+
+TEST(Picture, SvgDrawsTheWallUnderThePolygonsWithoutAClipPath) {
+  // In the SVG the wall is a filled path in its colour drawn before the polygons, and its
+  // hatching is cut to the band by fragsim (no clip path, which some viewers ignore).
+  const fs::path d = test_dir();
+  PictureOptions opt;
+  opt.frame_pieces = false;
+  opt.width_px = 700;
+  Snapshot s = squares();
+  write_picture_svg(s, d / "plain.svg", opt);
+  s.walls = {{4.0, 0.0, -1.0, 0.0}};
+  write_picture_svg(s, d / "wall.svg", opt);
+  auto is_wall = [](const SvgPath& p) {
+    return p.filled && std::fabs(p.rgb[0] - 100.0 * 0x4F / 255) < 0.1 && std::fabs(p.rgb[1] - 100.0 * 0x55 / 255) < 0.1 &&
+           std::fabs(p.rgb[2] - 100.0 * 0x5B / 255) < 0.1;
+  };
+  const std::vector<SvgPath> plain = drawn_paths(slurp(d / "plain.svg")), wall = drawn_paths(slurp(d / "wall.svg"));
+  EXPECT_EQ(std::count_if(plain.begin(), plain.end(), is_wall), 0);
+  ASSERT_EQ(std::count_if(wall.begin(), wall.end(), is_wall), 1);
+  EXPECT_TRUE(is_wall(wall.front()));  // first: under everything
+  EXPECT_EQ(wall.size(), plain.size() + 4);  // the band, its hatching, its line, the scale bar's plate
+  const std::string svg = slurp(d / "wall.svg");
+  EXPECT_EQ(svg.find("clip-path"), std::string::npos);
   fs::remove_all(d);
 }
 

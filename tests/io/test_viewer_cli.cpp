@@ -1,16 +1,24 @@
 // fragsim run with snapshots writes frames.bin and a self-contained viewer.html holding
 // exactly those frames; fragsim movie makes an MP4 with ffmpeg, PNG frames without it,
 // never overwrites a movie unasked, and tells how to make the frames when they are missing.
+// A run with a rigid wall shows it in final.png, in the frames (and so the viewer and the
+// movie) and in the VTK files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+// Through its folder, as in test_picture.cpp (cairo reaches the tests as a link dependency).
+#include <cairo/cairo.h>
 
 #include "fragsim/viewer.hpp"
 #include "io/frames.hpp"
@@ -29,6 +37,28 @@ std::string slurp(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+/// Pixels of the colour 0xRRGGBB in a PNG file, -1 when it cannot be read.
+long pixels_of_colour(const fs::path& png, std::uint32_t rgb) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  long n = -1;
+  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
+    n = 0;
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        std::uint32_t px = 0;
+        std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
+        n += (px & 0xffffffu) == rgb;
+      }
+  }
+  cairo_surface_destroy(s);
+  return n;
+}
+
+constexpr std::uint32_t kWallRgb = 0x4F555B;  // the band of a wall (src/io/picture.cpp kWall)
 
 bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
 
@@ -156,6 +186,40 @@ TEST_F(Viewer, WithoutFfmpegTheMovieIsAFolderOfPngFrames) {
   EXPECT_NE(slurp(d / "movie_frames" / "frame_00000.png"),
             slurp(d / "movie_frames" / ("frame_" + std::string(5 - std::to_string(png - 1).size(), '0') +
                                         std::to_string(png - 1) + ".png")));
+}
+
+TEST_F(Viewer, AWallRunShowsItsWallInThePicturesTheFramesAndTheVtkFiles) {
+  const fs::path d = dir_ / "wall";
+  CliResult r = run_cli("run " + std::string(FRAGSIM_SOURCE_DIR) +
+                        "/examples/reference.toml --set setup.kind=wall --set collision.R_A=1.5 --set "
+                        "collision.gap_rel=3 --set wall.alpha_deg=30 --set run.snapshots=1 -q --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The frames hold the wall x > x_w of the set-up (normal -x), the same in every frame.
+  const fragsim::Frames f = fragsim::read_frames(d / "frames.bin");
+  ASSERT_EQ(f.walls.size(), 1u);
+  EXPECT_EQ(f.walls[0][2], -1.0);
+  EXPECT_EQ(f.walls[0][3], 0.0);
+  EXPECT_GT(f.walls[0][0], 1.5);  // beyond the disc's rightmost vertex
+  ASSERT_GE(f.frames.size(), 2u);
+  EXPECT_EQ(fragsim::frame_snapshot(f, f.frames.size() - 1).walls, f.walls);
+  // final.png shows it; so does every movie frame (PNG frames without ffmpeg), also the first,
+  // where the wall is 3 cm from the disc: outside the view of the pieces (the movie's view
+  // holds a little of each wall).
+  EXPECT_GT(pixels_of_colour(d / "final.png", kWallRgb), 10000);
+  r = run_cli("movie " + d.string() + " --width 320 -q", "PATH=/nonexistent");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const std::size_t k : {std::size_t{0}, f.frames.size() - 1}) {
+    const std::string name = "frame_" + std::string(5 - std::to_string(k).size(), '0') + std::to_string(k) + ".png";
+    EXPECT_GT(pixels_of_colour(d / "movie_frames" / name, kWallRgb), 1000) << name;
+  }
+  // The VTK files name it.
+  EXPECT_NE(slurp(d / "vtk" / "final.vtp").find("Name=\"walls\""), std::string::npos);
+  // The collision of the suite (no wall): none, in its frames or its movie.
+  EXPECT_TRUE(fragsim::read_frames(*run_dir_ / "frames.bin").walls.empty());
+  const fs::path c = copy_of_run("no_wall");
+  r = run_cli("movie " + c.string() + " --width 320 -q", "PATH=/nonexistent");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(pixels_of_colour(c / "movie_frames" / "frame_00000.png", kWallRgb), 0);
 }
 
 TEST_F(Viewer, MovieRefusesBadOptionsNamingThem) {

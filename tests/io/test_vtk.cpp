@@ -109,6 +109,23 @@ TEST(Vtk, VtpHasPolysPointsAndCellData) {
   fs::remove_all(d);
 }
 
+TEST(Vtk, WallsAreAFieldArrayOfPointAndNormal) {
+  const fs::path d = test_dir();
+  Snapshot s = two_polygons();
+  write_vtp(s, d / "plain.vtp");
+  const std::string plain = slurp(d / "plain.vtp");
+  EXPECT_EQ(plain.find("Name=\"walls\""), std::string::npos);  // without walls the file is as before
+  s.walls = {{4.0 + 1.0 / 3.0, 0.0, -1.0, 0.0}, {0.0, -2.0, 0.6, 0.8}};
+  write_vtp(s, d / "walls.vtp");
+  const std::string x = slurp(d / "walls.vtp");
+  EXPECT_NE(x.find("<DataArray type=\"Float64\" Name=\"walls\" NumberOfComponents=\"4\" NumberOfTuples=\"2\""),
+            std::string::npos);
+  EXPECT_LT(x.find("Name=\"walls\""), x.find("</FieldData>"));  // field data, not a cell or point array
+  EXPECT_EQ(numbers<double>(array_text(x, "walls")), (std::vector<double>{4.0 + 1.0 / 3.0, 0.0, -1.0, 0.0, 0.0, -2.0, 0.6, 0.8}));
+  EXPECT_EQ(count(x, "<DataArray"), count(plain, "<DataArray") + 1);
+  fs::remove_all(d);
+}
+
 TEST(Vtk, EmptySnapshotIsAValidFile) {
   const fs::path d = test_dir();
   write_vtp(Snapshot{}, d / "e.vtp");

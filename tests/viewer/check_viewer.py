@@ -19,7 +19,11 @@ Runs a small collision with snapshots, opens its viewer.html and checks:
      tests/io/test_frames.cpp): on the run at #frame=2 and at the last frame, and on a copy
      of the page whose fragment ids are replaced by a made-up history of many splits (ties
      in size, shuffled mass ranks, polygons without a fragment) at a middle and the last
-     frame.
+     frame;
+  7. rigid walls: the page of a small wall run (setup.kind = "wall") says it has one wall
+     (<body data-walls="1">) and its screenshot of frame 0, the wall 6 cm from the disc, has
+     pixels of the wall colour, the page of the collision above (no wall) none; and a copy of the collision's page whose frames file is
+     rewritten as version 1 (the format before walls) still draws.
 Exit 0 when all pass, 1 with a message when one fails, 77 (skip) when Chromium cannot run.
 """
 import argparse
@@ -32,6 +36,7 @@ import struct
 import subprocess
 import sys
 import time
+import zlib
 
 # The size budget (bytes): the page's template and script, then base64 (4/3) of the frames
 # file's 20 bytes per polygon per frame plus the beam bits, and of 80 bytes per ledger sample.
@@ -72,21 +77,45 @@ def page_state(dom):
     return attrs, (title.group(1) if title else "")
 
 
+WALL_RGB = (0x4F, 0x55, 0x5B)  # the band of a rigid wall (viewer.js WALL, picture.cpp kWall)
+
+
+def a8(o):
+    return (o + 7) // 8 * 8
+
+
+def sections(b):
+    """The counts of a frames file (layout: src/io/frames.hpp; version 1 or 2) and the offsets
+    of its metadata, its bodies, its walls and its first frame."""
+    if b[:8] != b"FSFRAMES":
+        fail("a frames file that does not start with FSFRAMES")
+    version, P, V, B, F, E, M, mask = struct.unpack_from("<8I", b, 8)
+    if version not in (1, 2):
+        fail("frames file version %d" % version)
+    W = struct.unpack_from("<I", b, 40)[0] if version >= 2 else 0
+    meta = 48 if version >= 2 else 40
+    body = a8(meta + M)
+    walls = a8(a8(a8(a8(a8(body + P) + 4 * (P + 1)) + 4 * V) + 4 * V) + 8 * B)
+    return dict(version=version, P=P, V=V, B=B, F=F, E=E, M=M, mask=mask, W=W, meta=meta, body=body, walls=walls,
+                frames=walls + 32 * W)
+
+
+def as_version_1(b):
+    """A version 2 frames file without walls written as version 1 (no wall count, 40-byte header)."""
+    s = sections(b)
+    if s["version"] != 2 or s["W"] != 0:
+        fail("as_version_1 needs a version 2 file without walls")
+    return b[:8] + struct.pack("<I", 1) + b[12:40] + b[48:]
+
+
 def read_fragments(path):
-    """(body per polygon, fragment ids per frame) of a frames file (layout: src/io/frames.hpp)."""
+    """(body per polygon, fragment ids per frame) of a frames file."""
     with open(path, "rb") as fh:
         b = fh.read()
-    if b[:8] != b"FSFRAMES":
-        fail(path + " does not start with FSFRAMES")
-    _, P, V, B, F, E, M, mask = struct.unpack_from("<8I", b, 8)
-    a8 = lambda o: (o + 7) // 8 * 8
-    off = a8(40 + M)
-    body = list(b[off:off + P])
-    off = a8(off + P)
-    off = a8(off + 4 * (P + 1))
-    off = a8(off + 4 * V)
-    off = a8(off + 4 * V)
-    off = a8(off + 8 * B)
+    s = sections(b)
+    P, F, mask = s["P"], s["F"], s["mask"]
+    body = list(b[s["body"]:s["body"] + P])
+    off = s["frames"]
     frames = []
     for _ in range(F):
         frames.append(list(struct.unpack_from("<%di" % P, b, off + 8 + 16 * P)))
@@ -177,13 +206,67 @@ def with_fragments(html, frames):
     if not m:
         fail("no embedded frames in viewer.html")
     raw = bytearray(base64.b64decode(m.group(2)))
-    _, P, V, B, F, E, M, mask = struct.unpack_from("<8I", raw, 8)
-    a8 = lambda o: (o + 7) // 8 * 8
-    off = a8(a8(a8(a8(a8(a8(40 + M) + P) + 4 * (P + 1)) + 4 * V) + 4 * V) + 8 * B)
+    s = sections(raw)
+    P, mask, off = s["P"], s["mask"], s["frames"]
     for ids in frames:
         struct.pack_into("<%di" % P, raw, off + 8 + 16 * P, *ids)
         off = a8(off + 8 + 20 * P + mask)
     return html[:m.start(2)] + base64.b64encode(bytes(raw)).decode() + html[m.end(2):]
+
+
+def with_frames(html, transform):
+    """The page with its embedded frames file replaced by transform(bytes)."""
+    m = re.search(r'(<script id="frames" type="application/octet-stream">)([^<]*)(</script>)', html)
+    if not m:
+        fail("no embedded frames in viewer.html")
+    raw = transform(base64.b64decode(m.group(2)))
+    return html[:m.start(2)] + base64.b64encode(bytes(raw)).decode() + html[m.end(2):]
+
+
+def png_pixels(path):
+    """(width, height, rows of (r, g, b) tuples) of an 8-bit RGB or RGBA, non-interlaced PNG
+    (Chromium's screenshots), decoded here so that the script needs no site packages."""
+    with open(path, "rb") as fh:
+        b = fh.read()
+    if b[:8] != b"\x89PNG\r\n\x1a\n":
+        fail(path + " is not a PNG")
+    pos, idat, w = 8, b"", 0
+    while pos < len(b):
+        n, kind = struct.unpack_from(">I4s", b, pos)
+        data = b[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", data)
+            if depth != 8 or colour not in (2, 6) or interlace:
+                fail("%s: a PNG this script cannot read (depth %d, colour type %d)" % (path, depth, colour))
+            bpp = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += data
+        pos += 12 + n
+    raw, stride, rows, prev = zlib.decompress(idat), w * bpp, [], bytearray(w * bpp)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + prev[i]) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + prev[i]) // 2) & 255
+            elif f == 4:
+                p = a + prev[i] - c
+                pa, pb, pc = abs(p - a), abs(p - prev[i]), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else prev[i] if pb <= pc else c)) & 255
+        rows.append([tuple(line[x * bpp:x * bpp + 3]) for x in range(w)])
+        prev = line
+    return w, h, rows
+
+
+def wall_pixels(path):
+    """The number of pixels of the wall colour in a screenshot."""
+    _, _, rows = png_pixels(path)
+    return sum(1 for row in rows for px in row if px == WALL_RGB)
 
 
 def compare_slots(dom, k, want, what):
@@ -225,10 +308,8 @@ def main():
 
     # The budget, from the frames file's header.
     with open(os.path.join(run, "frames.bin"), "rb") as fh:
-        head = fh.read(40)
-    if head[:8] != b"FSFRAMES":
-        fail("frames.bin does not start with FSFRAMES")
-    _, P, V, B, F, E, M, _ = struct.unpack("<8I", head[8:40])
+        head = sections(fh.read())
+    P, F, E = head["P"], head["F"], head["E"]
     size = os.path.getsize(viewer)
     budget = BYTES_FIXED + BYTES_PER_POLYGON_FRAME * P * F + BYTES_PER_SAMPLE * E
     print("check_viewer: viewer.html %d bytes for %d polygons x %d frames, %d ledger samples (budget %d)"
@@ -301,6 +382,51 @@ def main():
         print("check_viewer: screenshot %s: %d bytes (%.1f s)" % (frag, len(shots[-1]), dt))
     if shots[0] == shots[1]:
         fail("the first and the last frame give the same screenshot")
+
+    # 7: walls. A wall run's page draws its wall; the collision's (no wall) has no wall pixel.
+    wall_run = os.path.join(a.work, "wall_run")
+    p = subprocess.run([a.fragsim, "run", os.path.join(a.source, "examples", "reference.toml"),
+                        "--set", "setup.kind=wall", "--set", "collision.R_A=5", "--set", "collision.v0=3000",
+                        "--set", "collision.gap_rel=6", "--set", "wall.alpha_deg=30", "--set", "run.snapshots=2",
+                        "-q", "--out", wall_run],
+                       capture_output=True, text=True, timeout=120)
+    if p.returncode != 0:
+        fail("the wall run failed (%d): %s" % (p.returncode, p.stderr))
+    with open(os.path.join(wall_run, "frames.bin"), "rb") as fh:
+        ws = sections(fh.read())
+    if ws["version"] != 2 or ws["W"] != 1:
+        fail("the wall run's frames.bin is version %d with %d walls, not version 2 with 1" % (ws["version"], ws["W"]))
+    wall_url = "file://" + os.path.abspath(os.path.join(wall_run, "viewer.html"))
+    q, dt = chromium(["--dump-dom"], a.chromium, wall_url + "#frame=0", profile)
+    attrs, title = page_state(q.stdout)
+    if console_errors(q.stderr) or attrs.get("state") != "ready" or attrs.get("walls") != "1":
+        fail("the wall run's page: state %r, walls %r, title %r, console errors %s"
+             % (attrs.get("state"), attrs.get("walls"), title, console_errors(q.stderr)))
+    # Frame 0: the wall is 6 cm from the disc, outside the box of the pieces; the view holds it.
+    png = os.path.join(a.work, "wall.png")
+    q, dt = chromium(["--screenshot=" + png], a.chromium, wall_url + "#frame=0", profile)
+    if console_errors(q.stderr) or not os.path.exists(png):
+        fail("no screenshot of the wall run: " + q.stderr[-2000:])
+    count = wall_pixels(png)
+    plain = wall_pixels(os.path.join(a.work, "shot_0.png"))
+    print("check_viewer: wall-coloured pixels: wall run %d (frame 0), collision %d" % (count, plain))
+    if count < 2000:
+        fail("the wall run's page shows %d pixels of the wall colour at frame 0: the wall is not drawn or not in view" % count)
+    if plain != 0:
+        fail("the collision's page (no wall) has %d pixels of the wall colour" % plain)
+    # A version 1 file (before walls) still draws, the same frame as its version 2 original.
+    with open(viewer, encoding="utf-8") as fh:
+        old = with_frames(fh.read(), as_version_1)
+    old_page = os.path.join(a.work, "version1.html")
+    with open(old_page, "w", encoding="utf-8") as fh:
+        fh.write(old)
+    q, dt = chromium(["--dump-dom"], a.chromium, "file://" + os.path.abspath(old_page) + "#frame=2", profile)
+    attrs, title = page_state(q.stdout)
+    if console_errors(q.stderr) or attrs.get("state") != "ready" or attrs.get("walls") != "0":
+        fail("a version 1 frames file: state %r, walls %r, title %r, console errors %s"
+             % (attrs.get("state"), attrs.get("walls"), title, console_errors(q.stderr)))
+    compare_slots(q.stdout, 2, colour_slots(body, ids)[2], "a version 1 frames file")
+    print("check_viewer: a version 1 frames file draws (frame 2, its colour slots match)")
 
     # 5: the control. Damaged frames must be reported as an error.
     with open(viewer, encoding="utf-8") as fh:

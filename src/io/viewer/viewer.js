@@ -3,8 +3,9 @@
 // draws frame by frame on a canvas and plots the energy ledger below. Any error is made
 // visible: the title starts with "ERROR", a message is shown and logged (the headless test,
 // tests/viewer/check_viewer.py, relies on it). When a frame is drawn, the body element has
-// data-state="ready", data-frame="K" and data-slots, the colour slot of each polygon in that
-// frame, comma-separated (on an error, data-state="error").
+// data-state="ready", data-frame="K", data-slots, the colour slot of each polygon in that
+// frame, comma-separated, and data-walls, the number of rigid walls (on an error,
+// data-state="error").
 "use strict";
 (function () {
   const $ = (id) => document.getElementById(id);
@@ -37,10 +38,11 @@
     if (magic !== "FSFRAMES") throw new Error("the embedded data is not a frames file (magic " + magic + ")");
     const u32 = (o) => dv.getUint32(o, true);
     const version = u32(8);
-    if (version !== 1) throw new Error("frames file version " + version + "; this viewer reads version 1");
+    if (version !== 1 && version !== 2) throw new Error("frames file version " + version + "; this viewer reads versions 1 and 2");
     const P = u32(12), V = u32(16), B = u32(20), F = u32(24), E = u32(28), M = u32(32), maskBytes = u32(36);
+    const W = version >= 2 ? u32(40) : 0;  // rigid walls (version 1 has none, and a 40-byte header)
     const a8 = (o) => Math.ceil(o / 8) * 8;
-    let off = 40;
+    let off = version >= 2 ? 48 : 40;
     const meta = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, off, M)));
     off = a8(off + M);
     const body = new Uint8Array(buf, off, P); off = a8(off + P);
@@ -48,6 +50,8 @@
     const refx = new Float32Array(buf, off, V); off = a8(off + 4 * V);
     const refy = new Float32Array(buf, off, V); off = a8(off + 4 * V);
     const beams = new Uint32Array(buf, off, 2 * B); off = a8(off + 8 * B);
+    const walls = [];  // [x, y, nx, ny]: a point of the line, the unit normal into free space (cm)
+    for (let i = 0; i < W; ++i, off += 32) walls.push([0, 1, 2, 3].map((k) => dv.getFloat64(off + 8 * k, true)));
     const frames = [];
     for (let f = 0; f < F; ++f) {
       const o = off + 8;
@@ -72,13 +76,14 @@
     }
     if (off !== buf.byteLength) throw new Error("the frames file has " + (buf.byteLength - off) + " bytes too many");
     if (F === 0) throw new Error("the frames file holds no frame");
-    return { meta, P, V, B, body, vbeg, refx, refy, beams, frames, energy };
+    return { meta, P, V, B, body, vbeg, refx, refy, beams, walls, frames, energy };
   }
 
   // ---- colours, as in the pictures of a run and the movie (src/io/picture.cpp) ----
   const PALETTE = ["#4E79A7", "#F28E2B", "#E15759", "#59A14F", "#B07AA1", "#EDC948", "#76B7B2", "#FF9DA7",
                    "#9C755F", "#BCBD22", "#604E97", "#882D17"];
   const SINGLE = "#D9D9D9", OUTLINE = "#3C3C3C", BEAM = "rgba(20,20,20,0.9)";
+  const WALL = "#4F555B", WALL_HATCH = "#9AA1A8", WALL_EDGE = "#1E2226";  // rigid walls: band, hatching, line
   const VIRIDIS = [[68, 1, 84], [71, 44, 122], [59, 81, 139], [44, 113, 142], [33, 144, 141], [39, 173, 129],
                    [92, 200, 99], [170, 220, 50], [253, 231, 37]];
   function grey(id) {
@@ -161,13 +166,32 @@
   // box of the centroids of the polygons in pieces, fragments of at least max(2, P / 200)
   // polygons (all polygons when there is none), padded by the largest polygon radius;
   // "follow": its union over the frames up to this one (the view grows with the collision,
-  // never jumps in); "whole run": the union over all frames. Grown by 8%, widened to the
-  // aspect ratio of the whole run's view (height / width first widened into 0.5 .. 1.25),
-  // plus a 4% margin.
+  // never jumps in); "whole run": the union over all frames. With walls: that box grown to
+  // hold a little of each wall (withWalls), and the union of those over the frames so far.
+  // Grown by 8%, widened to the aspect ratio of the whole run's view (height / width first
+  // widened into 0.5 .. 1.25), plus a 4% margin.
+  // withWalls is view_with_walls of src/io/frames.cpp: each wall's foot, the point of its
+  // line nearest the box's centre, then each foot moved 5% of the larger side of the box so
+  // grown into its wall: the line and a band of the wall are in view.
+  function withWalls(box) {
+    if (!D.walls.length) return box;
+    const b = box.slice(), cx = (box[0] + box[2]) / 2, cy = (box[1] + box[3]) / 2, feet = [];
+    const add = (x, y) => { b[0] = Math.min(b[0], x); b[1] = Math.min(b[1], y); b[2] = Math.max(b[2], x); b[3] = Math.max(b[3], y); };
+    for (const [px, py, wx, wy] of D.walls) {
+      const len = Math.hypot(wx, wy);
+      if (!isFinite(px) || !isFinite(py) || !isFinite(len) || !(len > 0)) continue;
+      const nx = wx / len, ny = wy / len, d = nx * (cx - px) + ny * (cy - py);
+      feet.push([cx - d * nx, cy - d * ny, nx, ny]);
+      add(cx - d * nx, cy - d * ny);
+    }
+    const depth = 0.05 * Math.max(b[2] - b[0], b[3] - b[1]);
+    for (const [qx, qy, nx, ny] of feet) add(qx - depth * nx, qy - depth * ny);
+    return isFinite(b[2] - b[0]) && isFinite(b[3] - b[1]) ? b : box;
+  }
   const views = [];
   const piece = Math.max(2, Math.floor(D.P / 200));
   {
-    let cum = null;
+    let cum = null, cumWalls = null;  // the pieces seen so far; with the walls (grown from cum, never from itself)
     for (const fr of D.frames) {
       let b = null;
       for (const pieces of [true, false]) {
@@ -182,7 +206,13 @@
         if (b) break;
       }
       if (b) cum = cum ? [Math.min(cum[0], b[0]), Math.min(cum[1], b[1]), Math.max(cum[2], b[2]), Math.max(cum[3], b[3])] : b;
-      const v = cum ? cum.slice() : [-1, -1, 1, 1];
+      let v = cum ? cum.slice() : [-1, -1, 1, 1];
+      if (D.walls.length) {
+        const b = withWalls(v);
+        cumWalls = cumWalls ? [Math.min(cumWalls[0], b[0]), Math.min(cumWalls[1], b[1]), Math.max(cumWalls[2], b[2]),
+                               Math.max(cumWalls[3], b[3])] : b;
+        v = cumWalls.slice();
+      }
       const g = 0.08 * Math.max(v[2] - v[0], v[3] - v[1], 1e-9);
       views.push([v[0] - g, v[1] - g, v[2] + g, v[3] + g]);
     }
@@ -232,6 +262,7 @@
     c.setTransform(dpr, 0, 0, dpr, 0, 0);
     c.fillStyle = "#fff";
     c.fillRect(0, 0, w, h);
+    drawWalls(c, w, h, X(0), Y(0), scale);
     const paths = new Array(D.P);
     for (let k = 0; k < D.P; ++k) {
       const cs = Math.cos(fr.phi[k]), sn = Math.sin(fr.phi[k]), cx = fr.x[k], cy = fr.y[k];
@@ -279,13 +310,22 @@
     const target = 0.2 * (w / scale);
     const p10 = Math.pow(10, Math.floor(Math.log10(target)));
     const len = [5, 2, 1].map((m) => m * p10).find((l) => l <= target) || p10;
-    c.fillStyle = "#202020";
-    c.fillRect(12, h - 18, len * scale, 3);
     c.font = "12px sans-serif";
     c.textBaseline = "middle";
-    c.fillText(len >= 100 ? len / 100 + " m" : len >= 1 ? len + " cm" : len * 10 + " mm", 18 + len * scale, h - 16);
+    const label = len >= 100 ? len / 100 + " m" : len >= 1 ? len + " cm" : len * 10 + " mm";
+    if (D.walls.length) {  // a white plate where a wall may lie under the bar
+      c.fillStyle = "rgba(255,255,255,0.88)";
+      c.fillRect(6, h - 27, len * scale + 18 + c.measureText(label).width, 22);
+    }
+    c.fillStyle = "#202020";
+    c.fillRect(12, h - 18, len * scale, 3);
+    c.fillText(label, 18 + len * scale, h - 16);
     if (state.color === "speed") {
       const bw = Math.min(220, 0.3 * w), bx = w - bw - 70, by = h - 22;
+      if (D.walls.length) {
+        c.fillStyle = "rgba(255,255,255,0.88)";
+        c.fillRect(bx - 16, by - 6, w - bx + 14, 22);
+      }
       const grad = c.createLinearGradient(bx, 0, bx + bw, 0);
       VIRIDIS.forEach((v, k) => grad.addColorStop(k / (VIRIDIS.length - 1), "rgb(" + v.join(",") + ")"));
       c.fillStyle = grad;
@@ -297,6 +337,62 @@
       c.fillText(fmt(vmax, 3) + " cm/s", bx + bw + 4, by + 5);
     }
     c.textAlign = "left";
+  }
+
+  // The walls, as in the pictures of a run (draw_walls in src/io/picture.cpp): each the part of
+  // the canvas on the wall's side of its line, filled dark, hatched at 45 degrees to the line,
+  // the line drawn on its edge. (ox, oy): the canvas point of world (0, 0); scale in px/cm.
+  function drawWalls(c, w, h, ox, oy, scale) {
+    const gap = Math.max(6, w / 110);
+    for (const [wx0, wy0, wnx, wny] of D.walls) {
+      const len = Math.hypot(wnx, wny);
+      if (!isFinite(wx0) || !isFinite(wy0) || !isFinite(len) || !(len > 0)) continue;
+      const px = ox + wx0 * scale, py = oy - wy0 * scale, nx = wnx / len, ny = -wny / len, tx = -ny, ty = nx;
+      const depth = (x, y) => -(nx * (x - px) + ny * (y - py));  // > 0 inside the wall
+      const corners = [[0, 0], [w, 0], [w, h], [0, h]], band = [];
+      corners.forEach((a, i) => {
+        const b = corners[(i + 1) % 4], da = depth(a[0], a[1]), db = depth(b[0], b[1]);
+        if (da >= 0) band.push(a);
+        if ((da >= 0) !== (db >= 0)) { const u = da / (da - db); band.push([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])]); }
+      });
+      if (band.length < 3) continue;
+      const p = new Path2D();
+      band.forEach((q, i) => (i ? p.lineTo(q[0], q[1]) : p.moveTo(q[0], q[1])));
+      p.closePath();
+      c.fillStyle = WALL;
+      c.fill(p);
+      // Hatching along (t - n) / sqrt 2, gap apart across m = (t + n) / sqrt 2, from the wall's point.
+      const r = Math.SQRT1_2, hx = (tx - nx) * r, hy = (ty - ny) * r, mx = (tx + nx) * r, my = (ty + ny) * r;
+      let m0 = Infinity, m1 = -Infinity, h0 = Infinity, h1 = -Infinity;
+      for (const [x, y] of band) {
+        const qm = mx * (x - px) + my * (y - py), qh = hx * (x - px) + hy * (y - py);
+        m0 = Math.min(m0, qm); m1 = Math.max(m1, qm); h0 = Math.min(h0, qh); h1 = Math.max(h1, qh);
+      }
+      c.save();
+      c.clip(p);
+      c.beginPath();
+      for (let k = Math.ceil(m0 / gap); k * gap <= m1; ++k) {
+        const qx = px + k * gap * mx, qy = py + k * gap * my;
+        c.moveTo(qx + (h0 - 1) * hx, qy + (h0 - 1) * hy);
+        c.lineTo(qx + (h1 + 1) * hx, qy + (h1 + 1) * hy);
+      }
+      c.lineCap = "butt";
+      c.lineWidth = Math.max(1, 0.12 * gap);
+      c.strokeStyle = WALL_HATCH;
+      c.stroke();
+      c.restore();
+      // The line, through the foot of the canvas centre, long enough to cross it.
+      const diag = Math.hypot(w, h), dc = depth(w / 2, h / 2);
+      if (Math.abs(dc) <= diag) {
+        const fx = w / 2 + dc * nx, fy = h / 2 + dc * ny;
+        c.beginPath();
+        c.moveTo(fx - diag * tx, fy - diag * ty);
+        c.lineTo(fx + diag * tx, fy + diag * ty);
+        c.lineWidth = Math.min(4, Math.max(1.5, 0.0022 * w));
+        c.strokeStyle = WALL_EDGE;
+        c.stroke();
+      }
+    }
   }
 
   // ---- the energy ledger ----
@@ -390,6 +486,7 @@
     document.body.dataset.frame = String(state.frame);
     document.body.dataset.slots = fr.slot.join(",");  // the colour slots per polygon (the headless test reads them)
     document.body.dataset.frames = String(nF);
+    document.body.dataset.walls = String(D.walls.length);
     document.body.dataset.state = "ready";
   }
   function writeHash() {
