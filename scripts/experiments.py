@@ -3,7 +3,8 @@
 
 For each set-up at R_A = 15 cm and three energies eta = sqrt(E_0 / E_b), with E_b = N_c E_s and
 E_s the prior 1.4e6 a^2 erg of docs/MATERIAL.md (the studies calibrate their own):
-  - runs it (fragsim Python module), keeps final.png in docs/results/experiments/runs/<name>/;
+  - runs it (fragsim Python module) into a temporary folder, and keeps its summary.json and
+    breaks.csv.gz in docs/results/experiments/runs/<name>/;
   - draws them as one grid, docs/images/setups.png (the README's picture);
   - where the first breaks happen: for the explosion the distance r / R_A of the first 10 %
     of breaks from the centre, for the projectile their depth below the top face and their
@@ -15,9 +16,12 @@ Run from the repository root after a release build:
 """
 import argparse
 import csv
+import gzip
 import math
 import os
+import shutil
 import sys
+import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -48,10 +52,18 @@ def config_at(name, eta):
     return fragsim.config(base)
 
 
+TMP = tempfile.mkdtemp(prefix="fragsim-experiments-")
+
+
 def run_one(name_eta):
     name, eta = name_eta
-    out = os.path.join(OUT, "runs", f"{name}_eta{eta}")
-    r = fragsim.run(config_at(name, eta), outputs=out, overwrite=True)
+    tmp = os.path.join(TMP, f"{name}_eta{eta}")
+    r = fragsim.run(config_at(name, eta), outputs=tmp, overwrite=True)
+    keep = os.path.join(OUT, "runs", f"{name}_eta{eta}")
+    os.makedirs(keep, exist_ok=True)
+    shutil.copy(os.path.join(tmp, "summary.json"), keep)
+    with open(os.path.join(tmp, "breaks.csv"), "rb") as src, gzip.open(os.path.join(keep, "breaks.csv.gz"), "wb", 9) as dst:
+        shutil.copyfileobj(src, dst)
     return name, eta, r
 
 
@@ -93,13 +105,13 @@ def grid_picture(results, path):
     for i, name in enumerate(names):
         for j, eta in enumerate(ETAS):
             ax = axes[i][j]
-            ax.imshow(mpimg.imread(os.path.join(OUT, "runs", f"{name}_eta{eta}", "final.png")))
+            ax.imshow(mpimg.imread(os.path.join(TMP, f"{name}_eta{eta}", "final.png")))
             ax.set_xticks([])
             ax.set_yticks([])
             r = results[(name, eta)]
             ax.set_title(f"{name}, eta = {eta}: {len(r.fragments['mass_g'])} fragments", fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=80)
 
 
 def main():
@@ -118,6 +130,7 @@ def main():
                   f"eps_R = {r.eps_R:.3f}, ledger max error {s['ledger']['max_rel_error']:.1e}, "
                   f"ended by {s['run']['end']}, wall impulse {s['outcome']['wall_impulse_g_cm_s']}", flush=True)
     grid_picture(results, "docs/images/setups.png")
+    shutil.rmtree(TMP)
     rows = []
     for (name, eta), r in results.items():
         row = first_breaks(name, r)

@@ -173,9 +173,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   FramesMeta frames_meta;
   if (frames.size() > 0) {
     if (final_state && final_state->time > frames.frames().frames.back().time) frames.add(*final_state);
-    char ftitle[128];
-    std::snprintf(ftitle, sizeof ftitle, "R = %g cm, v0 = %g cm/s", cfg.collision.R_A, cfg.collision.v0);
-    frames_meta = {ftitle, cfg.collision.R_A, cfg.collision.R_B > 0 ? cfg.collision.R_B : cfg.collision.R_A,
+    frames_meta = {run_title(cfg), cfg.collision.R_A, cfg.collision.radius_B(),
                    cfg.collision.v0, r.wave_time, std::string(code_version())};
     frames_bytes = frames.encode(r.energy, frames_meta);
     write_frames(dir / "frames.bin", frames_bytes);

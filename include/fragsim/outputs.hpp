@@ -1,6 +1,7 @@
 #pragma once
 // The files of one run: summary.json, energy.csv, breaks.csv.
 #include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +18,10 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
 void write_summary(const std::filesystem::path& path, const nlohmann::json& summary);
 void write_energy_csv(const std::filesystem::path& path, const RunResult& r);
 void write_breaks_csv(const std::filesystem::path& path, const RunResult& r);
-/// final.svg and final.png of the final state in `dir`, titled with R, v0 and the time.
+/// The title of a run's pictures: "R = 20 cm, v0 = 1500 cm/s" for two discs, the set-up and
+/// its geometry first for the others ("wall at 30 deg: R = 8 cm, v0 = 3000 cm/s").
+std::string run_title(const RunConfig& cfg);
+/// final.svg and final.png of the final state in `dir`, titled with run_title and the time.
 void write_final_pictures(const std::filesystem::path& dir, const RunConfig& cfg, const Snapshot& final_state);
 
 }  // namespace fragsim

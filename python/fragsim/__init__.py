@@ -232,7 +232,7 @@ class Result:
     @property
     def breaks(self):
         """One row per broken beam, in order: time_s, step, beam, i, j, body, eps,
-        theta_i_rad, theta_j_rad, U_erg."""
+        theta_i_rad, theta_j_rad, U_erg, x_cm, y_cm (where: the midpoint of its polygons)."""
         return _table(self._get("breaks"))
 
     @property
@@ -410,12 +410,19 @@ def _query(con: sqlite3.Connection, sql: str) -> dict:
     return cols
 
 
+# The fragment columns that schema 4 of the store added. A store of schema 3 (read as it is:
+# a read-only reader never migrates it) has none; they read as NaN, as they do in a migrated
+# store for the fragments stored before the migration.
+_FRAGMENT_COLUMNS_OF_SCHEMA_4 = ("cx", "cy", "kinetic", "spin", "K_rot")
+
+
 class Study:
     """A study's results store (results.db), read once, read-only.
 
     events: one row per stored event (variant, R, eta_index, seed and every measured
     quantity, CGS); fragments: one row per fragment of every event (event_id, rank, body,
-    mass, polygons, vx, vy); meta: the study's calibration and thresholds (key -> value,
+    mass, polygons, vx, vy, cx, cy, kinetic, spin, K_rot; the last five NaN for fragments
+    stored before schema 4); meta: the study's calibration and thresholds (key -> value,
     JSON-decoded); config: the study file as a dict (config_text: its TOML); info: the
     study row (config_hash, code_version, created_utc, schema_version).
     """
@@ -446,6 +453,10 @@ class Study:
         for name in ("seed", "steps", "contained_contacts"):
             if name in events and events[name].dtype == np.int64:
                 events[name] = events[name].astype(np.uint64)
+        n_fragments = len(fragments.get("rank", []))
+        for name in _FRAGMENT_COLUMNS_OF_SCHEMA_4:
+            if name not in fragments:  # a store of schema 3
+                fragments[name] = np.full(n_fragments, np.nan)
         self._events, self._fragments = events, fragments
         self.meta = {}
         for key, value in meta_rows:

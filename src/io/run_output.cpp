@@ -158,12 +158,29 @@ void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
   file.commit();
 }
 
+std::string run_title(const RunConfig& cfg) {
+  const CollisionDef& c = cfg.collision;
+  const std::string& kind = cfg.setup.kind;
+  char buf[200];
+  if (kind == "wall") {
+    std::snprintf(buf, sizeof buf, "wall at %g deg: R = %g cm, v0 = %g cm/s", cfg.wall.alpha_deg, c.R_A, c.v0);
+  } else if (kind == "explosion") {
+    std::snprintf(buf, sizeof buf, "explosion, r_0 = %g R: R = %g cm, v0 = %g cm/s", cfg.explosion.r0_rel, c.R_A, c.v0);
+  } else if (kind == "projectile") {
+    std::snprintf(buf, sizeof buf, "%s projectile R_B = %g cm on a %g x %g cm block: v0 = %g cm/s",
+                  cfg.projectile.rigid ? "rigid" : "breakable", c.radius_B(), cfg.projectile.block_width(c.R_A),
+                  cfg.projectile.block_height(c.R_A), c.v0);
+  } else {
+    std::snprintf(buf, sizeof buf, "R = %g cm, v0 = %g cm/s", c.R_A, c.v0);
+  }
+  return buf;
+}
+
 void write_final_pictures(const std::filesystem::path& dir, const RunConfig& cfg, const Snapshot& final_state) {
   PictureOptions opt;
-  char title[160];
-  std::snprintf(title, sizeof title, "R = %g cm, v0 = %g cm/s, t = %.3g s", cfg.collision.R_A, cfg.collision.v0,
-                final_state.time);
-  opt.title = title;
+  char t[48];
+  std::snprintf(t, sizeof t, ", t = %.3g s", final_state.time);
+  opt.title = run_title(cfg) + t;
   write_picture_svg(final_state, dir / "final.svg", opt);
   write_picture_png(final_state, dir / "final.png", opt);
 }

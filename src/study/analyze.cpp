@@ -1,10 +1,12 @@
 #include "study/analyze.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "study/event_adapter.hpp"
@@ -264,7 +266,8 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_po
 
 
 /// Every stored event (data/events.csv: the key, the variant's name and every field of
-/// the store) and its fragments (data/fragments.csv), for readers without SQLite.
+/// the store) and its fragments (data/fragments.csv: every field of kStoredFragmentFields,
+/// "nan" where a store migrated from schema 3 has none), for readers without SQLite.
 void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, const fs::path& data) {
   AtomicFile ev_file(data / "events.csv"), fr_file(data / "fragments.csv");
   std::ofstream& ev = ev_file.stream();
@@ -274,7 +277,9 @@ void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, 
   ev << "event,variant,variant_name,R,eta_index,seed";
   for (const EventField& f : kEventFields) ev << ',' << f.column;
   ev << '\n';
-  fr << "event,rank,body,mass,polygons,vx,vy\n";
+  fr << "event,rank";
+  for (const FragmentField& f : kStoredFragmentFields) fr << ',' << f.column;
+  fr << '\n';
   for (std::size_t k = 0; k < all.size(); ++k) {
     const EventRecord& e = all[k];
     const std::string vname = static_cast<std::size_t>(e.key.variant) < def.variants.size()
@@ -289,7 +294,11 @@ void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, 
     ev << '\n';
     for (std::size_t r = 0; r < e.fragments.size(); ++r) {
       const Fragment& g = e.fragments[r];
-      fr << k << ',' << r << ',' << g.body << ',' << g.mass << ',' << g.polygons << ',' << g.vx << ',' << g.vy << '\n';
+      fr << k << ',' << r;
+      for (const FragmentField& f : kStoredFragmentFields) {
+        std::visit([&](auto m) { fr << ',' << g.*m; }, f.member);
+      }
+      fr << '\n';
     }
   }
   ev_file.commit();
@@ -486,6 +495,128 @@ void write_figures(const VariantAnalysis& V, const an::AnalysisParams& params, c
   write_Es_eta_figure(V, data);
   write_energy_split_figures(V.res, V.by_point, data);
   write_window_scans(V.res, data);
+}
+
+// ------------------------------------------------------------------ the largest fragments
+
+/// The two heaviest fragments of an event (ties: the lower rank); nullptr where it has fewer.
+std::array<const Fragment*, 2> two_largest(const EventRecord& e) {
+  std::array<const Fragment*, 2> top{nullptr, nullptr};
+  for (const Fragment& f : e.fragments) {
+    if (!top[0] || f.mass > top[0]->mass) {
+      top[1] = top[0];
+      top[0] = &f;
+    } else if (!top[1] || f.mass > top[1]->mass) {
+      top[1] = &f;
+    }
+  }
+  return top;
+}
+
+/// The velocity of the centre of mass of the system: sum m v / sum m over the fragments (unit: cm/s).
+std::array<double, 2> system_velocity(const EventRecord& e) {
+  double px = 0.0, py = 0.0, m = 0.0;
+  for (const Fragment& f : e.fragments) {
+    px += f.mass * f.vx;
+    py += f.mass * f.vy;
+    m += f.mass;
+  }
+  return m > 0.0 ? std::array<double, 2>{px / m, py / m} : std::array<double, 2>{0.0, 0.0};
+}
+
+/// The motion of a fragment as data/largest_fragments.csv reports it: its velocity relative to
+/// the centre of mass of the system (the frame of the jets), turned by 180 degrees for a fragment
+/// of disc B (body 1). The collision is symmetric under that turn (A at (-x, -b/2) moving +x, B at
+/// (x, b/2) moving -x), so fragments of A and of B that move symmetrically get the same numbers.
+struct FoldedMotion {
+  double speed = NAN;      ///< |v - V_cm| (unit: cm/s)
+  double angle_deg = NAN;  ///< of the folded velocity from +x, in [-180, 180]: 0 = on along the
+                           ///< disc's own motion, +-180 = back, positive towards +y (unit: degree)
+};
+FoldedMotion folded_motion(const Fragment& f, const std::array<double, 2>& u) {
+  const double sign = f.body == 1 ? -1.0 : 1.0;
+  const double wx = sign * (f.vx - u[0]), wy = sign * (f.vy - u[1]);
+  FoldedMotion m;
+  m.speed = std::hypot(wx, wy);
+  if (m.speed > 0.0) m.angle_deg = std::atan2(wy, wx) * (180.0 / std::numbers::pi);
+  return m;
+}
+
+/// The mean direction of angles in degrees: the circular mean (the direction of the summed unit
+/// vectors), moved by the mean of the deviations from it (each in [-180, 180]), whose standard
+/// error is the error. Angles on both sides of +-180 (fragments thrown back) average to about
+/// +-180, not to 0. NaN when there are none or the unit vectors cancel.
+an::Mean mean_direction(const std::vector<double>& deg) {
+  double S = 0.0, C = 0.0;
+  for (const double a : deg) {
+    if (!std::isfinite(a)) continue;
+    S += std::sin(a * (std::numbers::pi / 180.0));
+    C += std::cos(a * (std::numbers::pi / 180.0));
+  }
+  if (S == 0.0 && C == 0.0) return {};
+  const double mu = std::atan2(S, C) * (180.0 / std::numbers::pi);
+  std::vector<double> d;
+  for (const double a : deg)
+    if (std::isfinite(a)) d.push_back(std::remainder(a - mu, 360.0));
+  an::Mean m = an::mean_se(d);
+  m.value = std::remainder(mu + m.value, 360.0);
+  return m;
+}
+
+/// Per variant, R and eta: the largest (rank 0) and second-largest (rank 1) fragment's mass
+/// fraction m / M_tot, speed, |spin| and direction of motion (folded_motion), means with their
+/// standard errors, into data/largest_fragments.csv and the analysis.json members
+/// "largest_fragments" and "largest_fragments_events_without_spin". Events stored before schema 4
+/// have no spin (NaN): they are left out of the spin columns only, and counted.
+json largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& data) {
+  json rows = json::array();
+  std::size_t without_spin = 0;
+  Csv c(data / "largest_fragments.csv",
+        "variant,R,eta_index,eta,rank,events,mass_fraction,mass_fraction_se,speed,speed_se,spin,spin_se,spin_events,"
+        "spin_missing,angle_deg,angle_deg_se");
+  for (std::size_t v = 0; v < var.size(); ++v) {
+    const VariantAnalysis& W = var[v];
+    for (const EventRecord& e : W.grid)
+      if (!e.fragments.empty() && std::isnan(e.fragments.front().spin)) ++without_spin;
+    for (const an::SeriesAnalysis& a : W.res) {
+      for (const an::PointSummary& p : a.points) {
+        const std::vector<const EventRecord*>& evs = events_at(W.by_point, a.R, p.index);
+        for (std::size_t rank = 0; rank < 2; ++rank) {
+          std::vector<double> frac, speed, spin, angle;
+          for (const EventRecord* e : evs) {
+            const Fragment* f = two_largest(*e)[rank];
+            if (!f) continue;
+            const FoldedMotion m = folded_motion(*f, system_velocity(*e));
+            frac.push_back(f->mass / e->M_tot);
+            speed.push_back(m.speed);
+            spin.push_back(std::fabs(f->spin));  // NaN (skipped by the mean) before schema 4
+            angle.push_back(m.angle_deg);
+          }
+          const an::Mean mf = an::mean_se(frac), sp = an::mean_se(speed), w = an::mean_se(spin);
+          const an::Mean th = mean_direction(angle);
+          const std::size_t missing = spin.size() - w.n;
+          c.row(v, a.R, p.index, p.eta, rank, frac.size(), mf.value, mf.se, sp.value, sp.se, w.value, w.se, w.n, missing,
+                th.value, th.se);
+          rows.push_back({{"variant", v},
+                          {"R", a.R},
+                          {"eta_index", p.index},
+                          {"eta", or_null(p.eta)},
+                          {"rank", rank},
+                          {"events", frac.size()},
+                          {"mass_fraction", value_error(mf.value, mf.se)},
+                          {"speed", value_error(sp.value, sp.se)},
+                          {"spin", value_error(w.value, w.se)},
+                          {"spin_events", w.n},
+                          {"spin_missing", missing},
+                          {"angle_deg", value_error(th.value, th.se)}});
+        }
+      }
+    }
+  }
+  json out = json::object();
+  out["largest_fragments"] = rows;
+  out["largest_fragments_events_without_spin"] = without_spin;
+  return out;
 }
 
 // ------------------------------------------------------------------ analysis.json
@@ -832,6 +963,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   add_study(def, store.info().config_text, all.size(), stored.cpu, V, out);
   out["windows"] = windows_json(params);
   run_checks(V.res, V.by_point, data, out);
+  out.update(largest_fragments(var, data));
   out["capped_calibration_events"] = stored.capped_calibration;
   write_events_csv(all, def, data);
   write_file_atomically(data / "analysis.json", out.dump(2) + '\n');

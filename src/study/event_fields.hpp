@@ -1,12 +1,15 @@
 #pragma once
-// The scalar fields of EventRecord besides the key, and the fields of a Fragment that the
-// study keeps, each in one table with the name each is stored under. The tables drive the
-// results store's schema, INSERT and SELECT (store.cpp) and the event's JSON between
-// threads and MPI ranks (runner.cpp), so a field cannot be written under one name and read
-// from another, nor be stored but lost in transit.
-// Changing them changes the store's schema: bump ResultsStore::schema_version.
+// The scalar fields of EventRecord besides the key, and every field of a Fragment, each in
+// one table with the name each is stored under. The tables drive the results store's
+// schema, INSERT and SELECT (store.cpp), the migration of an older store (store.cpp), the
+// event's JSON between threads and MPI ranks (runner.cpp) and data/fragments.csv
+// (analyze.cpp), so a field cannot be written under one name and read from another, nor
+// be stored but lost in transit.
+// Changing them changes the store's schema: bump ResultsStore::schema_version. A double
+// field added later is appended with `added_in_schema` set to the new version, so that a
+// store of the previous schema gains its column by ALTER TABLE (NULL in the rows stored
+// before, read as NaN) instead of being refused.
 #include <cstdint>
-#include <limits>
 #include <string>
 #include <variant>
 
@@ -23,6 +26,10 @@ template <class Record>
 struct Field {
   const char* column;   ///< SQL column and JSON key
   FieldMember<Record> member;
+  /// 0: a column of every store this code reads. N > 0: the column came with schema N; a
+  /// store of an older (migratable) schema gains it as a nullable column, NULL in the rows
+  /// stored before (a double read back as NaN). Only doubles may be added this way.
+  int added_in_schema = 0;
 };
 
 using EventField = Field<EventRecord>;
@@ -67,25 +74,25 @@ inline const EventField kEventFields[] = {
     {"jet_K", &EventRecord::jet_K},
     {"breaks_bending", &EventRecord::breaks_bending},
     {"breaks_compression", &EventRecord::breaks_compression},
+    // The set-ups (docs/EXPERIMENTS.md): 2 E_0 / v0^2, so eta can be recomputed from v0.
+    {"M_eff", &EventRecord::M_eff, 4},
 };
 
 /// The fields of each fragment in the store's `fragments` table (after event_id and rank)
-/// and, in this order, in the array of each fragment of an event's JSON. The others
-/// (cx, cy, kinetic, spin, K_rot) stay with the run's own outputs (summary.json).
+/// and, in this order, in the array of each fragment of an event's JSON: every field of a
+/// Fragment. Schema 4 added the last five; a migrated schema-3 store has NULL (NaN) there
+/// for the fragments stored before the migration.
 inline const FragmentField kStoredFragmentFields[] = {
     {"body", &Fragment::body},
     {"mass", &Fragment::mass},
     {"polygons", &Fragment::polygons},
     {"vx", &Fragment::vx},
     {"vy", &Fragment::vy},
+    {"cx", &Fragment::cx, 4},
+    {"cy", &Fragment::cy, 4},
+    {"kinetic", &Fragment::kinetic, 4},
+    {"spin", &Fragment::spin, 4},
+    {"K_rot", &Fragment::K_rot, 4},
 };
-
-/// A fragment with only the stored fields known: the others are NaN until they are read.
-inline Fragment unstored_fragment() {
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  Fragment f;
-  f.cx = f.cy = f.kinetic = f.spin = f.K_rot = nan;
-  return f;
-}
 
 }  // namespace fragsim

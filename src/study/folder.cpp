@@ -131,6 +131,7 @@ StudyResult run_study_folder(const StudyRequest& rq) {
   const FolderLock lock(res.dir);
   if (rq.new_study && fs::exists(res.db)) set_aside_previous_results(res.dir, res.db, rq);
   ResultsStore store = ResultsStore::open(res.db, study_hash(def), study_to_toml(def), rq.new_study);
+  if (rq.on_note && !store.notice().empty()) rq.on_note(store.notice());  // the migration of an older store
   note_study_header(def, store, rq);
   StudyOptions opt;
   opt.jobs = rq.jobs;

@@ -37,7 +37,7 @@ RunConfig event_config(const StudyDef& def, int variant, double R, std::uint64_t
 }
 
 double speed_for(const Collision& col, double eta, double E_s) {
-  return fragsim::speed_for(eta, col.N_c(), col.total_mass(), E_s);
+  return fragsim::speed_for(eta, col.N_c(), col.effective_mass(), E_s);
 }
 
 }  // namespace
@@ -123,7 +123,7 @@ Threshold damage_threshold(const StudyDef& def, int variant, double R, std::uint
       lo = mid;
     }
   }
-  return {hi, E_hi, probe.N_c(), probe.total_mass()};
+  return {hi, E_hi, probe.N_c(), probe.effective_mass()};
 }
 
 }  // namespace
@@ -196,7 +196,13 @@ EventRecord event_from_json(const std::string& text) {
   e.key = {j.at("hash"), j.at("variant"), double_of(j.at("R")), j.at("eta_index"), j.at("seed")};
   for (const EventField& f : kEventFields) field_from_json(e, f.member, j.at(f.column));
   for (const auto& g : j.at("fragments")) {
-    Fragment& frag = e.fragments.emplace_back(unstored_fragment());
+    // Every field of a Fragment travels (kStoredFragmentFields); another length is another
+    // fragsim (an MPI rank of an older build sends five).
+    if (!g.is_array() || g.size() != std::size(kStoredFragmentFields))
+      throw std::runtime_error("event JSON: a fragment has " + std::to_string(g.size()) + " fields, not " +
+                               std::to_string(std::size(kStoredFragmentFields)) +
+                               " (every rank of a study must run the same fragsim)");
+    Fragment& frag = e.fragments.emplace_back();
     std::size_t k = 0;
     for (const FragmentField& f : kStoredFragmentFields) field_from_json(frag, f.member, g.at(k++));
   }

@@ -137,6 +137,22 @@ std::string schema_sql() {
 
 std::string event_columns() { return "config_hash, variant, R, eta_index, seed" + column_list(kEventFields); }
 
+/// The columns of `fields` as a store of schema `file_schema` has them: NULL (read as NaN) in
+/// place of a column that came with a later schema (an older store read without migrating).
+template <class Record, std::size_t N>
+std::string select_list(const Field<Record> (&fields)[N], std::int64_t file_schema) {
+  std::string s;
+  for (const Field<Record>& f : fields) s += std::string(", ") + (f.added_in_schema > file_schema ? "NULL" : f.column);
+  return s;
+}
+
+/// The columns of `fields` that a store of schema `from` lacks, appended to `out` ("cx, cy, ...").
+template <class Record, std::size_t N>
+void list_added(const Field<Record> (&fields)[N], std::int64_t from, const char* table, std::string& out) {
+  for (const Field<Record>& f : fields)
+    if (f.added_in_schema > from) out += (out.empty() ? "" : ", ") + std::string(table) + "." + f.column;
+}
+
 // Seeds are int64 in SQL; ordering by (seed < 0, seed) is the uint64 order.
 constexpr const char* kEventOrder = " ORDER BY variant, R, eta_index, seed < 0, seed";
 
@@ -505,11 +521,13 @@ void create_if_empty(const Conn& c, const std::string& config_hash, const std::s
   });
 }
 
-/// Refuses a store of another schema version, naming the fragsim that wrote it when it can.
-void refuse_other_schema(const Conn& c, const std::string& where) {
+/// The schema version of the store: this code's, or an older one that open() migrates
+/// (ResultsStore::oldest_migrated_schema). Refuses any other, naming the fragsim that wrote it
+/// when it can.
+std::int64_t check_schema(const Conn& c, const std::string& where) {
   constexpr int schema_version = ResultsStore::schema_version;
   const auto v = pragma_int(c, "user_version");
-  if (v == schema_version) return;
+  if (v >= ResultsStore::oldest_migrated_schema && v <= schema_version) return v;
   std::string writer;
   try {
     auto s = c.prepare("SELECT code_version FROM study WHERE id = 1");
@@ -518,8 +536,9 @@ void refuse_other_schema(const Conn& c, const std::string& where) {
   } catch (const StoreError&) {
     // The version hint is a courtesy; the refusal below is what matters.
   }
-  // An older store lacks columns that cannot be filled in afterwards (they need the
-  // events re-run), so there is no migration; a newer one may hold what this code drops.
+  // A store older than schema 3 lacks event columns that cannot be filled in afterwards
+  // (they need the events re-run), so it is not migrated; a newer one may hold what this
+  // code drops.
   const std::string why =
       v < schema_version
           ? std::string(" Its events lack fields this fragsim stores (") +
@@ -531,10 +550,55 @@ void refuse_other_schema(const Conn& c, const std::string& where) {
           : " It was written by a newer fragsim.";
   throw StoreError(where + " has schema version " + std::to_string(v) + ", but this fragsim (" +
                    std::string(code_version()) + ") reads schema version " +
-                   std::to_string(schema_version) + "." + why + kLeftUnchanged +
+                   std::to_string(schema_version) + " (and migrates schema " +
+                   std::to_string(ResultsStore::oldest_migrated_schema) + ")." + why + kLeftUnchanged +
                    " Use the fragsim version that wrote it" + writer +
                    " to analyse or resume it, or use another study folder (fragsim study --out DIR) to run the study "
                    "afresh (fragsim study --new-study keeps the old results.db beside the new one).");
+}
+
+/// ALTER TABLE `table` ADD COLUMN for each field of `fields` that a store of schema `from` lacks.
+template <class Record, std::size_t N>
+void add_columns(const Conn& c, const char* table, const Field<Record> (&fields)[N], std::int64_t from) {
+  for (const Field<Record>& f : fields) {
+    if (f.added_in_schema <= from) continue;
+    // A migrated column holds NULL in the old rows: only a nullable double can.
+    if (f.member.index() != 0)
+      throw std::logic_error(std::string("field ") + f.column + " added by a schema must be a double");
+    c.exec(("ALTER TABLE " + std::string(table) + " ADD COLUMN " + column_ddl(f)).c_str(),
+           "migrating: adding the column " + std::string(table) + "." + f.column);
+  }
+}
+
+/// Migrates a store of schema `from` (checked by check_schema) to this code's schema in one
+/// transaction: the columns added since `from` (nullable doubles: NULL in every stored row, read
+/// back as NaN), study.schema_version and user_version. Returns the notice for the user; empty
+/// when another process migrated the file first.
+std::string migrate_schema(const Conn& c, const std::string& where, std::int64_t from) {
+  constexpr int to = ResultsStore::schema_version;
+  return c.transaction("BEGIN IMMEDIATE", "migrating the store to schema " + std::to_string(to), [&] {
+    // Under the write lock: the version may have moved since it was checked.
+    const std::int64_t v = pragma_int(c, "user_version");
+    if (v == to) return std::string();
+    if (v != from)
+      throw StoreError(where + " changed its schema version from " + std::to_string(from) + " to " +
+                       std::to_string(v) + " while being opened; nothing was migrated. Open it again.");
+    add_columns(c, "events", kEventFields, v);
+    add_columns(c, "fragments", kStoredFragmentFields, v);
+    c.exec(("UPDATE study SET schema_version = " + std::to_string(to) + " WHERE id = 1").c_str(),
+           "recording the schema version");
+    c.exec(("PRAGMA user_version = " + std::to_string(to)).c_str(), "writing the schema version");
+    std::string added;
+    list_added(kEventFields, v, "events", added);
+    list_added(kStoredFragmentFields, v, "fragments", added);
+    const std::int64_t n_ev = row_count(c, "events", "counting the stored events");
+    const std::int64_t n_fr = row_count(c, "fragments", "counting the stored fragments");
+    return where + " had schema version " + std::to_string(v) + ": migrated to schema version " +
+           std::to_string(to) + " in one transaction. New columns " + added + " are NULL (read as NaN) in the " +
+           count_of(n_ev, "event") + " and " + count_of(n_fr, "fragment") +
+           " stored before, and filled for the events stored from now on. A fragsim that reads schema " +
+           std::to_string(v) + " only no longer opens this store.";
+  });
 }
 
 /// The `study` row; a store without one is refused as damaged.
@@ -643,11 +707,18 @@ void read_fields(const Use& u, int& c, Record& r, const Field<Record> (&fields)[
 
 struct ResultsStore::Impl : Conn {
   StoreInfo info;
+  std::int64_t file_schema = ResultsStore::schema_version;  ///< the file's user_version
+  std::string notice;
   std::mutex mutex;
   StmtHandle has_stmt, insert_event, insert_fragment, put_meta_stmt, get_meta_stmt;
 
-  /// Prepares the statements that every call reuses.
-  void prepare_statements() {
+  /// Migrates the file to this code's schema (a no-op if it has it) and prepares the INSERTs,
+  /// which name every column of this schema.
+  void migrate(const std::string& where) {
+    if (file_schema < ResultsStore::schema_version) {
+      notice = migrate_schema(*this, where, file_schema);
+      file_schema = ResultsStore::schema_version;
+    }
     std::string ins = "INSERT INTO events (" + event_columns() + ", n_fragments, stored_utc) VALUES (?";
     for (std::size_t k = 1; k < 5 + std::size(kEventFields) + 2; ++k) ins += ", ?";
     ins += ")";
@@ -655,6 +726,11 @@ struct ResultsStore::Impl : Conn {
     std::string frag = "INSERT INTO fragments (event_id, rank" + column_list(kStoredFragmentFields) + ") VALUES (?, ?";
     for (std::size_t k = 0; k < std::size(kStoredFragmentFields); ++k) frag += ", ?";
     insert_fragment = prepare(frag + ")", true);
+  }
+
+  /// Prepares the statements that every call reuses, but the INSERTs of events and fragments:
+  /// those once the file has this code's schema (migrate()).
+  void prepare_statements() {
     has_stmt = prepare(
         "SELECT 1 FROM events WHERE config_hash = ? AND variant = ? AND R = ? AND eta_index = ? AND seed = ?", true);
     put_meta_stmt = prepare(
@@ -674,6 +750,8 @@ ResultsStore::~ResultsStore() = default;
 
 const fs::path& ResultsStore::path() const { return impl_->path; }
 const StoreInfo& ResultsStore::info() const { return impl_->info; }
+int ResultsStore::file_schema() const { return static_cast<int>(impl_->file_schema); }
+const std::string& ResultsStore::notice() const { return impl_->notice; }
 
 ResultsStore ResultsStore::open_existing(const fs::path& db, std::chrono::milliseconds busy_timeout) {
   std::error_code ec;
@@ -703,12 +781,18 @@ ResultsStore ResultsStore::open_existing(const fs::path& db, std::chrono::millis
     throw StoreError("results store " + quoted(db) + " holds no fragsim study (not a results store, or damaged)." +
                      kLeftUnchanged + " Give the results.db of a study.");
   }
-  return open(db, hash, text, false, busy_timeout);
+  return open_store(db, hash, text, false, busy_timeout, false);
 }
 
 ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_hash,
                                 const std::string& config_text, bool new_study,
                                 std::chrono::milliseconds busy_timeout) {
+  return open_store(db, config_hash, config_text, new_study, busy_timeout, true);
+}
+
+ResultsStore ResultsStore::open_store(const fs::path& db, const std::string& config_hash,
+                                      const std::string& config_text, bool new_study,
+                                      std::chrono::milliseconds busy_timeout, bool migrate) {
   auto impl = std::make_unique<Impl>();
   Impl& I = *impl;
   I.path = db;
@@ -726,7 +810,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
   if (pragma_int(I, "application_id") != kApplicationId)
     throw StoreError(where + " is a SQLite database of another application, not a fragsim "
                      "results store." + kLeftUnchanged + " Use another study folder (fragsim study --out DIR).");
-  refuse_other_schema(I, where);
+  I.file_schema = check_schema(I, where);
   I.info = read_study_record(I, where);
   const std::int64_t n_events = row_count(I, "events", "counting the stored results");
   if (I.info.config_hash != config_hash)
@@ -736,6 +820,7 @@ ResultsStore ResultsStore::open(const fs::path& db, const std::string& config_ha
   // Only now may the file be changed.
   switch_to_wal(I, where);
   I.prepare_statements();
+  if (migrate || I.file_schema == schema_version) I.migrate(where);
   return ResultsStore(std::move(impl));
 }
 
@@ -783,6 +868,7 @@ void ResultsStore::put(const EventRecord& r) {
     throw StoreError(where + ": event " + describe(r.key) + " has R = NaN, which cannot be a "
                      "key; nothing was written. Check the study grid.");
 
+  if (!I.insert_event) I.migrate(where);  // open_existing of a store of an older schema
   I.transaction("BEGIN IMMEDIATE", "storing an event", [&] {
     {
       Use u(I, I.insert_event, "storing an event");
@@ -827,8 +913,11 @@ std::vector<EventRecord> ResultsStore::load_all() {
     std::vector<EventRecord> out;
     std::unordered_map<std::int64_t, std::size_t> index;  // event id -> position in out
     std::vector<std::int64_t> expected;                    // n_fragments per event
+    // The version under this read transaction: another process may have migrated the file.
+    I.file_schema = pragma_int(I, "user_version");
     {
-      auto s = I.prepare("SELECT id, " + event_columns() + ", n_fragments FROM events" + kEventOrder);
+      auto s = I.prepare("SELECT id, config_hash, variant, R, eta_index, seed" + select_list(kEventFields, I.file_schema) +
+                         ", n_fragments FROM events" + kEventOrder);
       Use u(I, s, "reading the events");
       while (u.step()) {
         EventRecord r;
@@ -841,8 +930,8 @@ std::vector<EventRecord> ResultsStore::load_all() {
       }
     }
     {
-      auto s = I.prepare(
-          "SELECT event_id, rank" + column_list(kStoredFragmentFields) + " FROM fragments ORDER BY event_id, rank");
+      auto s = I.prepare("SELECT event_id, rank" + select_list(kStoredFragmentFields, I.file_schema) +
+                         " FROM fragments ORDER BY event_id, rank");
       Use u(I, s, "reading the fragments");
       while (u.step()) {
         const auto it = index.find(u.i64(0));
@@ -852,7 +941,7 @@ std::vector<EventRecord> ResultsStore::load_all() {
                            " has no event or is out of sequence. Restore the file from a backup, "
                            "or use another study folder (fragsim study --out DIR).");
         int c = 2;
-        read_fields(u, c, out[it->second].fragments.emplace_back(unstored_fragment()), kStoredFragmentFields);
+        read_fields(u, c, out[it->second].fragments.emplace_back(), kStoredFragmentFields);
       }
     }
     // The fragment count written with each event guards against a partial event,

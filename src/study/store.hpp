@@ -18,8 +18,17 @@
 //       -> refused, with the configuration lines that differ; with new_study
 //          false the message says to pass --new-study with another --db path,
 //          with new_study true it says to pass another --db path.
+//   a store of schema 3 (the previous schema: fragments without cx, cy, kinetic, spin,
+//   K_rot), after every check above
+//       -> open(), the study's writer: migrated in one transaction (ALTER TABLE
+//          ADD COLUMN for each column with added_in_schema = 4 in event_fields.hpp,
+//          NULL in the rows stored so far, read back as NaN; study.schema_version
+//          and user_version = 4);
+//          notice() says so, and the caller shows it once.
+//          open_existing() (analyze, report): read as it is, not changed; the first
+//          put() through that handle migrates it.
 //   not SQLite, corrupt (PRAGMA quick_check), another application's database,
-//   another schema version, locked beyond the busy timeout
+//   a schema older than 3 or newer than this code's, locked beyond the busy timeout
 //       -> refused; the message names the path and what to do (for an older
 //          schema: read it with the fragsim that wrote it, or start a new store).
 //
@@ -67,15 +76,21 @@ struct StoreInfo {
 
 class ResultsStore {
  public:
-  /// Schema version written to PRAGMA user_version; a file of another version is refused
-  /// (there is no migration: the fields added by a version cannot be filled in afterwards).
+  /// Schema version written to PRAGMA user_version (and study.schema_version). A store of
+  /// schema 3 is migrated (see the table above); one of another version is refused: the
+  /// event fields added by schemas 2 and 3 cannot be filled in afterwards, and a newer
+  /// store may hold what this code drops.
   ///   1: the first store.
   ///   2: the two-phase end of a run (MODEL.md section 7, revision 2): end_rule, phase1_*,
   ///      breaks_phase2, E_diss_relax, contained_contacts; and wave_time.
   ///   3: variants (the key gains `variant`); the energy split K_trans, K_rot, K_internal;
   ///      the jets (jet_fragments, jet_mass, jet_K); the breaking modes (breaks_bending,
   ///      breaks_compression).
-  static constexpr int schema_version = 3;
+  ///   4: every field of a fragment: cx, cy, kinetic, spin, K_rot join body, mass,
+  ///      polygons, vx, vy; and any event column with added_in_schema = 4 (event_fields.hpp).
+  static constexpr int schema_version = 4;
+  /// The oldest schema that open() migrates to schema_version.
+  static constexpr int oldest_migrated_schema = 3;
 
   /// Opens or creates the store at `db` for the study identified by `config_hash`
   /// (see the table at the top of this file). `busy_timeout` bounds how long any
@@ -86,6 +101,8 @@ class ResultsStore {
 
   /// Opens an existing store for reading and further writing, whatever its study (for
   /// `fragsim analyze` and `report`): the same checks as open(); a missing file is an error.
+  /// A schema-3 store is read as it is (the new fragment fields NaN) and left unchanged
+  /// unless put() is called, which migrates it first.
   static ResultsStore open_existing(const std::filesystem::path& db,
                                     std::chrono::milliseconds busy_timeout = std::chrono::milliseconds{2000});
 
@@ -98,6 +115,14 @@ class ResultsStore {
   const std::filesystem::path& path() const;
   const StoreInfo& info() const;
 
+  /// The schema version of the file now: schema_version, or oldest_migrated_schema for a
+  /// store that open_existing() reads without migrating.
+  int file_schema() const;
+  /// What this handle did to the file that the user should hear of, once: the migration
+  /// from an older schema, or empty. The store writes nothing to the terminal itself;
+  /// run_study_folder passes it to StudyRequest::on_note.
+  const std::string& notice() const;
+
   /// Whether the event with this key is stored.
   bool has(const EventKey& key);
   /// Keys of all stored events, ordered by (variant, R, eta_index, seed) with seed as uint64.
@@ -107,11 +132,13 @@ class ResultsStore {
 
   /// Stores one event and all its fragments in one transaction (BEGIN IMMEDIATE ...
   /// COMMIT). Refused (StoreError, nothing written) when the key is already stored,
-  /// when key.config_hash is not the store's, or when key.R is NaN.
+  /// when key.config_hash is not the store's, or when key.R is NaN. A store not yet
+  /// migrated (open_existing of a schema-3 store) is migrated first.
   void put(const EventRecord& record);
 
   /// Every stored event, ordered by (variant, R, eta_index, seed as uint64), fragments by
-  /// rank (the order given to put()).
+  /// rank (the order given to put()). A fragment stored before a migration to schema 4 has
+  /// NaN in cx, cy, kinetic, spin and K_rot.
   std::vector<EventRecord> load_all();
 
   /// Study-level results (e.g. the calibrated E_s, the damage threshold): one value
@@ -122,6 +149,10 @@ class ResultsStore {
  private:
   struct Impl;
   explicit ResultsStore(std::unique_ptr<Impl> impl);
+  /// open() with `migrate` (the writer) or without it (open_existing: reads an older schema as it is).
+  static ResultsStore open_store(const std::filesystem::path& db, const std::string& config_hash,
+                                 const std::string& config_text, bool new_study,
+                                 std::chrono::milliseconds busy_timeout, bool migrate);
   std::unique_ptr<Impl> impl_;
 };
 

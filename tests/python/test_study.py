@@ -127,3 +127,65 @@ def test_run_study_bad_input(tmp_path):
         fragsim.run_study(preset="nope", out="/nonexistent/never")
     with pytest.raises(fragsim.ConfigError, match="study.radii"):
         fragsim.run_study({"study": {"radii": [], "eta": [0.5]}}, out=tmp_path / "bad")
+
+
+# The fragments table as schema 3 wrote it (tests/study/test_store.cpp: kSchema3Fragments).
+SCHEMA3_FRAGMENTS = """CREATE TABLE fragments (
+  event_id INTEGER NOT NULL REFERENCES events(id) ON DELETE CASCADE,
+  rank INTEGER NOT NULL CHECK (rank >= 0),
+  body INTEGER NOT NULL,
+  mass CHECK (typeof(mass) IN ('real', 'null')),
+  polygons INTEGER NOT NULL CHECK (polygons BETWEEN 0 AND 4294967295),
+  vx CHECK (typeof(vx) IN ('real', 'null')),
+  vy CHECK (typeof(vy) IN ('real', 'null')),
+  PRIMARY KEY (event_id, rank)
+) WITHOUT ROWID;"""
+# The columns of the events table of schema 3; schema 4 appended the others.
+SCHEMA3_EVENT_COLUMNS = set("""id config_hash variant R eta_index seed eta_nominal v0 code_version N_c M_A M_B M_tot
+E_0 E_R broken K U_beams U_contacts E_diss E_diss_relax ledger_error max_rel_error t_sim wave_time steps wall relaxed
+end_rule phase1_time phase1_rule phase1_E_R phase1_broken phase1_fragments breaks_phase2 contained_contacts K_trans
+K_rot K_internal jet_fragments jet_mass jet_K breaks_bending breaks_compression n_fragments stored_utc""".split())
+
+
+def test_a_schema_3_store_is_read_as_it_is_and_resumed_after_migrating(tiny_study, tmp_path):
+    out, _ = tiny_study
+    new = fragsim.open_study(out)
+    assert new.info["schema_version"] == 4
+    assert np.isfinite(new.fragments[["cx", "cy", "kinetic", "spin", "K_rot"]].to_numpy()).all()
+    # The same store as schema 3 wrote it: five fields per fragment.
+    old_dir = tmp_path / "s"
+    old_dir.mkdir()
+    db = old_dir / "results.db"
+    src = sqlite3.connect(f"file:{out / 'results.db'}?mode=ro", uri=True)
+    dst = sqlite3.connect(db)
+    src.backup(dst)
+    src.close()
+    added = [r[1] for r in dst.execute("PRAGMA table_info(events)") if r[1] not in SCHEMA3_EVENT_COLUMNS]
+    dst.executescript("BEGIN; CREATE TEMP TABLE keep AS SELECT event_id, rank, body, mass, polygons, vx, vy FROM "
+                      "fragments; DROP TABLE fragments; " + SCHEMA3_FRAGMENTS + " INSERT INTO fragments SELECT * "
+                      "FROM keep; DROP TABLE keep; " + "".join(f"ALTER TABLE events DROP COLUMN {c}; " for c in added) +
+                      "UPDATE study SET schema_version = 3; PRAGMA user_version = 3; COMMIT;")
+    assert {r[1] for r in dst.execute("PRAGMA table_info(events)")} == SCHEMA3_EVENT_COLUMNS
+    dst.close()
+    before = db.read_bytes()
+    # open_study (read-only) reads it: the five new fields NaN, the others as stored; the file unchanged.
+    old = fragsim.open_study(db)
+    assert old.info["schema_version"] == 3
+    assert len(old.events) == len(new.events) and len(old.fragments) == len(new.fragments)
+    assert list(old.fragments.columns) == list(new.fragments.columns)
+    assert old.fragments[["cx", "cy", "kinetic", "spin", "K_rot"]].isna().all().all()
+    cols = ["event_id", "rank", "body", "mass", "polygons", "vx", "vy"]
+    pd.testing.assert_frame_equal(old.fragments[cols], new.fragments[cols])
+    assert db.read_bytes() == before
+    # The study resumes it: migrated (said once, through note), nothing re-run, new fields NaN.
+    notes = []
+    r = fragsim.run_study(out.parent / "tiny.toml", out=old_dir, jobs=2, report=False, note=notes.append)
+    assert r.events_run == 0 and r.events_failed == 0
+    migrated = [n for n in notes if "migrated to schema version 4" in n]
+    assert len(migrated) == 1, notes
+    assert f"{len(new.fragments)} fragments stored before" in migrated[0]
+    after = fragsim.open_study(old_dir)
+    assert after.info["schema_version"] == 4
+    assert after.fragments["spin"].isna().all()
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:
+        assert con.execute("PRAGMA user_version").fetchone()[0] == 4

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -104,7 +106,7 @@ TEST_P(EventRecordOfARun, CopiesTheRunAndItsSumsAddUp) {
 INSTANTIATE_TEST_SUITE_P(Cases, EventRecordOfARun, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
-TEST(EventRecord, TheStoreKeepsTheStoredFragmentFieldsAndReadsTheOthersAsNaN) {
+TEST(EventRecord, TheStoreKeepsEveryFragmentField) {
   RunConfig cfg;
   cfg.collision.R_A = 3.0;
   cfg.collision.v0 = 3000.0;
@@ -123,13 +125,12 @@ TEST(EventRecord, TheStoreKeepsTheStoredFragmentFieldsAndReadsTheOthersAsNaN) {
     ASSERT_EQ(got[0].fragments.size(), e.fragments.size());
     for (std::size_t i = 0; i < e.fragments.size(); ++i) {
       const Fragment &a = e.fragments[i], &b = got[0].fragments[i];
+      // Schema 4: every field of a run's fragment, bit for bit.
       EXPECT_EQ(b.body, a.body);
-      EXPECT_EQ(b.mass, a.mass);
       EXPECT_EQ(b.polygons, a.polygons);
-      EXPECT_EQ(b.vx, a.vx);
-      EXPECT_EQ(b.vy, a.vy);
-      EXPECT_TRUE(std::isnan(b.cx) && std::isnan(b.cy) && std::isnan(b.kinetic) && std::isnan(b.spin) &&
-                  std::isnan(b.K_rot));
+      for (const auto m : {&Fragment::mass, &Fragment::vx, &Fragment::vy, &Fragment::cx, &Fragment::cy,
+                           &Fragment::kinetic, &Fragment::spin, &Fragment::K_rot})
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(b.*m), std::bit_cast<std::uint64_t>(a.*m)) << "fragment " << i;
     }
     EXPECT_EQ(got[0].K_internal, e.K_internal);
   }

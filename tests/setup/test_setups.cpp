@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include "fragsim/config.hpp"
@@ -31,6 +32,8 @@ struct Case {
   const char* name;
   std::vector<std::string> set;  // overrides
 };
+
+void PrintTo(const Case& k, std::ostream* os) { *os << k.name; }
 
 RunConfig config_of(const Case& k) {
   RunConfig c;

@@ -28,6 +28,7 @@ inline EventRecord make_event(std::uint64_t i, std::size_t n_frag, double R = 10
   r.M_A = 1.0 / 3.0 + x;
   r.M_B = 2.0 / 3.0 + x;
   r.M_tot = r.M_A + r.M_B;
+  r.M_eff = r.M_tot * (1.0 + 1e-3 / (x + 1.0));
   r.E_0 = 1e7 * (x + 1.0) / 9.0;
   r.E_R = r.E_0 * 0.123456789;
   r.broken = static_cast<std::uint32_t>(7 * i);
@@ -61,9 +62,17 @@ inline EventRecord make_event(std::uint64_t i, std::size_t n_frag, double R = 10
   r.breaks_compression = static_cast<std::uint32_t>(600 + 17 * i);
   for (std::size_t k = 0; k < n_frag; ++k) {
     const double y = static_cast<double>(k);
-    r.fragments.push_back({static_cast<int>(k % 2), 10.0 / (y + 1.0) + x,
-                           static_cast<std::uint32_t>(k + 1), std::sin(y + x) * 100.0,
-                           -std::cos(y * x) / 7.0});
+    Fragment& f = r.fragments.emplace_back();
+    f.body = static_cast<int>(k % 2);
+    f.mass = 10.0 / (y + 1.0) + x;
+    f.polygons = static_cast<std::uint32_t>(k + 1);
+    f.vx = std::sin(y + x) * 100.0;
+    f.vy = -std::cos(y * x) / 7.0;
+    f.cx = 3.0 + y / 11.0 - x;
+    f.cy = -2.0 - y / 13.0;
+    f.kinetic = 1e5 / (y + 3.0) + x;
+    f.spin = (k % 3 == 0 ? -1.0 : 1.0) * (0.5 + y / 17.0);
+    f.K_rot = 1e3 / (y + 7.0) + x / 19.0;
   }
   return r;
 }
@@ -77,6 +86,22 @@ inline void expect_same_double(double a, double b, const char* what) {
   } else {
     EXPECT_EQ(bits(a), bits(b)) << what << ": " << a << " vs " << b;
   }
+}
+
+/// Every field of a fragment by name, on purpose not through kStoredFragmentFields: a field
+/// missing from that table must make a round trip through the store or the JSON fail here.
+inline void expect_same_fragment(const Fragment& fa, const Fragment& fb, std::size_t k) {
+  SCOPED_TRACE("fragment " + std::to_string(k));
+  EXPECT_EQ(fa.body, fb.body);
+  expect_same_double(fa.mass, fb.mass, "mass");
+  EXPECT_EQ(fa.polygons, fb.polygons);
+  expect_same_double(fa.vx, fb.vx, "vx");
+  expect_same_double(fa.vy, fb.vy, "vy");
+  expect_same_double(fa.cx, fb.cx, "cx");
+  expect_same_double(fa.cy, fb.cy, "cy");
+  expect_same_double(fa.kinetic, fb.kinetic, "kinetic");
+  expect_same_double(fa.spin, fb.spin, "spin");
+  expect_same_double(fa.K_rot, fb.K_rot, "K_rot");
 }
 
 /// Every field by name, on purpose not through kEventFields: a field missing from that
@@ -94,6 +119,7 @@ inline void expect_same(const EventRecord& a, const EventRecord& b) {
   expect_same_double(a.M_A, b.M_A, "M_A");
   expect_same_double(a.M_B, b.M_B, "M_B");
   expect_same_double(a.M_tot, b.M_tot, "M_tot");
+  expect_same_double(a.M_eff, b.M_eff, "M_eff");
   expect_same_double(a.E_0, b.E_0, "E_0");
   expect_same_double(a.E_R, b.E_R, "E_R");
   EXPECT_EQ(a.broken, b.broken);
@@ -127,14 +153,7 @@ inline void expect_same(const EventRecord& a, const EventRecord& b) {
   EXPECT_EQ(a.breaks_bending, b.breaks_bending);
   EXPECT_EQ(a.breaks_compression, b.breaks_compression);
   ASSERT_EQ(a.fragments.size(), b.fragments.size());
-  for (std::size_t k = 0; k < a.fragments.size(); ++k) {
-    const auto &fa = a.fragments[k], &fb = b.fragments[k];
-    EXPECT_EQ(fa.body, fb.body) << "fragment " << k;
-    expect_same_double(fa.mass, fb.mass, "mass");
-    EXPECT_EQ(fa.polygons, fb.polygons) << "fragment " << k;
-    expect_same_double(fa.vx, fb.vx, "vx");
-    expect_same_double(fa.vy, fb.vy, "vy");
-  }
+  for (std::size_t k = 0; k < a.fragments.size(); ++k) expect_same_fragment(a.fragments[k], b.fragments[k], k);
 }
 
 }  // namespace fragsim::testing_events

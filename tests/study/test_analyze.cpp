@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <map>
+#include <numbers>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -122,7 +124,7 @@ EventRecord synthetic_event(const std::string& hash, double R, int eta_index, st
   const double i = std::max(eta_index, 0);
   e.N_c = 1000;
   e.M_A = e.M_B = 1.0;
-  e.M_tot = 2.0;
+  e.M_tot = e.M_eff = 2.0;
   e.v0 = 100.0 * (i + 1.0);
   e.E_0 = e.v0 * e.v0;
   e.E_R = 0.1 * e.E_0 * (i + 1.0) / 4.0;
@@ -139,6 +141,134 @@ EventRecord synthetic_event(const std::string& hash, double R, int eta_index, st
   std::stable_sort(e.fragments.begin(), e.fragments.end(),
                    [](const Fragment& a, const Fragment& b) { return a.mass > b.mass; });
   return e;
+}
+
+/// The columns of a CSV by name: header -> the values of its rows, in order.
+std::map<std::string, std::vector<double>> read_csv(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(r, c, ','); ++k) cols[names.at(k)].push_back(std::stod(c));
+    EXPECT_EQ(k, names.size()) << line;
+  }
+  return cols;
+}
+
+/// An event whose three fragments move along the direction theta_deg (from +x) as seen from
+/// their own disc, in the frame of the system's centre of mass, which itself moves at `drift`:
+/// the largest (A, 1.2 g) at 5 cm/s along d = (cos theta, sin theta), the second (B, 0.6 g) at
+/// -4 d and a small one of B (0.2 g) at -18 d, so that the momentum is (M_tot drift).
+EventRecord moving_event(const std::string& hash, double R, int eta_index, std::uint64_t seed, double theta_deg,
+                         double spin1, double spin2, std::array<double, 2> drift) {
+  EventRecord e = synthetic_event(hash, R, eta_index, seed);
+  const double t = theta_deg * std::numbers::pi / 180.0, dx = std::cos(t), dy = std::sin(t);
+  e.fragments.clear();
+  auto add = [&](int body, double m, double speed, double spin) {
+    Fragment& f = e.fragments.emplace_back();
+    f.body = body;
+    f.mass = m;
+    f.polygons = 10;
+    f.vx = speed * dx + drift[0];
+    f.vy = speed * dy + drift[1];
+    f.cx = f.cy = f.kinetic = f.K_rot = 1.0;
+    f.spin = spin;
+  };
+  add(0, 1.2, 5.0, spin1);
+  add(1, 0.6, -4.0, spin2);
+  add(1, 0.2, -18.0, 0.5);
+  return e;
+}
+
+TEST(Analyze, LargestFragmentsTheirSpinAndDirection) {
+  const fs::path dir = fresh_dir("fragsim_analyze_largest");
+  const StudyDef s = small_study("largest", 1, 0);
+  const std::string hash = study_hash(s);
+  ResultsStore st = ResultsStore::open(dir / "results.db", hash, study_to_toml(s), true);
+  st.put(synthetic_event(hash, 4.0, -1, 1));
+  st.put_meta("E_s_calibration", "100");
+  // The direction of each seed (1, 2) at each eta_index: sideways, back (on both sides of
+  // 180 degrees), and two pairs of forward angles. Seed 2's frame drifts: nothing may change.
+  const double theta[4][2] = {{90.0, 90.0}, {179.0, -179.0}, {30.0, 40.0}, {0.0, -20.0}};
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double R : s.radii) {
+    for (int i = 0; i < 4; ++i) {
+      for (std::uint64_t seed : {1u, 2u}) {
+        const std::array<double, 2> drift = seed == 1 ? std::array<double, 2>{0.0, 0.0} : std::array<double, 2>{7.0, -2.0};
+        st.put(moving_event(hash, R, i, seed, theta[i][seed - 1], seed == 1 ? 2.5 : -2.5, seed == 1 ? 1.0 : 3.0,
+                            drift));
+      }
+    }
+  }
+  // An event stored before schema 4 (no spin) at R = 3, eta_index 0.
+  EventRecord old = moving_event(hash, 3.0, 0, 3, 90.0, nan, nan, {0.0, 0.0});
+  for (Fragment& f : old.fragments) f.cx = f.cy = f.kinetic = f.spin = f.K_rot = nan;
+  st.put(old);
+
+  const nlohmann::json a = analyze_study(st, dir / "report");
+  auto c = read_csv(dir / "report" / "data" / "largest_fragments.csv");
+  ASSERT_EQ(c["R"].size(), 16u);  // 2 R x 4 eta x the largest and the second largest
+  for (const char* col : {"variant", "R", "eta_index", "eta", "rank", "events", "mass_fraction", "mass_fraction_se",
+                          "speed", "speed_se", "spin", "spin_se", "spin_events", "spin_missing", "angle_deg",
+                          "angle_deg_se"})
+    EXPECT_EQ(c[col].size(), 16u) << col;
+  ASSERT_EQ(a.at("largest_fragments").size(), 16u);
+  EXPECT_EQ(a.at("largest_fragments_events_without_spin"), 1);
+  for (std::size_t k = 0; k < 16; ++k) {
+    const double R = c["R"][k];
+    const int i = static_cast<int>(c["eta_index"][k]), rank = static_cast<int>(c["rank"][k]);
+    SCOPED_TRACE("R " + std::to_string(R) + " eta_index " + std::to_string(i) + " rank " + std::to_string(rank));
+    const bool with_old = R == 3.0 && i == 0;
+    EXPECT_EQ(c["variant"][k], 0.0);
+    EXPECT_EQ(c["events"][k], with_old ? 3.0 : 2.0);
+    // m / M_tot with M_tot = 2 g; speeds in the centre-of-mass frame, the drift taken out.
+    EXPECT_NEAR(c["mass_fraction"][k], rank == 0 ? 0.6 : 0.3, 1e-12);
+    EXPECT_NEAR(c["mass_fraction_se"][k], 0.0, 1e-12);
+    EXPECT_NEAR(c["speed"][k], rank == 0 ? 5.0 : 4.0, 1e-9);
+    // |spin|: the old event is left out, and counted.
+    EXPECT_EQ(c["spin_events"][k], 2.0);
+    EXPECT_EQ(c["spin_missing"][k], with_old ? 1.0 : 0.0);
+    EXPECT_NEAR(c["spin"][k], rank == 0 ? 2.5 : 2.0, 1e-12);
+    EXPECT_NEAR(c["spin_se"][k], rank == 0 ? 0.0 : 1.0, 1e-12);
+    // The second largest is of disc B and moves at -4 d: folded by B's 180-degree turn it
+    // has the direction of the largest (of A, at 5 d).
+    const double want[4] = {90.0, 180.0, 35.0, -10.0}, want_se[4] = {0.0, 1.0, 5.0, 10.0};
+    if (i == 1) {
+      EXPECT_NEAR(std::fabs(c["angle_deg"][k]), 180.0, 1e-9);  // not 0, the mean of 179 and -179
+    } else {
+      EXPECT_NEAR(c["angle_deg"][k], want[i], 1e-9);
+    }
+    EXPECT_NEAR(c["angle_deg_se"][k], want_se[i], 1e-9);
+    const nlohmann::json& j = a.at("largest_fragments")[k];
+    EXPECT_EQ(j.at("rank"), rank);
+    EXPECT_EQ(j.at("eta_index"), i);
+    EXPECT_DOUBLE_EQ(j.at("speed").at("value").get<double>(), c["speed"][k]);
+    EXPECT_EQ(j.at("spin_missing"), with_old ? 1 : 0);
+  }
+  // fragments.csv has every field of a fragment, nan where the store has none.
+  {
+    std::ifstream in(dir / "report" / "data" / "fragments.csv");
+    std::string header, text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    header = text.substr(0, text.find('\n'));
+    EXPECT_EQ(header, "event,rank,body,mass,polygons,vx,vy,cx,cy,kinetic,spin,K_rot");
+    EXPECT_NE(text.find(",nan,nan,nan,nan,nan\n"), std::string::npos);
+  }
+  // The report's table of the largest fragments.
+  write_report(dir / "report", dir / "pictures");
+  std::ifstream in(dir / "report" / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto t = html.find("id=\"largest-fragments\"");
+  ASSERT_NE(t, std::string::npos);
+  const std::string table = html.substr(t, html.find("</section>", t) - t);
+  EXPECT_NE(table.find("R = 4 cm"), std::string::npos) << table;
+  EXPECT_EQ(occurrences(table, "<tr>"), 5u) << table;  // the header and the four eta
+  fs::remove_all(dir);
 }
 
 TEST(Analyze, CappedEventsAreCountedPerGridPointAndWarnedInTheReport) {

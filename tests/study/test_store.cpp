@@ -17,10 +17,12 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "study/event_fields.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/store.hpp"
 
@@ -191,7 +193,8 @@ TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
     r.K = r.U_beams = r.U_contacts = r.E_diss = r.E_diss_relax = r.ledger_error = r.max_rel_error = v;
     r.t_sim = r.wave_time = r.wall = r.phase1_time = r.phase1_E_R = v;
     r.fragments[0].mass = r.fragments[0].vx = r.fragments[0].vy = v;
-    r.fragments[1].vy = -v;
+    r.fragments[0].cx = r.fragments[0].cy = r.fragments[0].kinetic = r.fragments[0].spin = r.fragments[0].K_rot = v;
+    r.fragments[1].vy = r.fragments[1].spin = r.fragments[1].cy = -v;
     r.steps = std::numeric_limits<std::uint64_t>::max() - seed;
     r.N_c = r.broken = std::numeric_limits<std::uint32_t>::max();
     r.phase1_broken = r.phase1_fragments = r.breaks_phase2 = std::numeric_limits<std::uint32_t>::max();
@@ -205,6 +208,7 @@ TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
   nan_event.ledger_error = std::numeric_limits<double>::quiet_NaN();
   nan_event.phase1_E_R = std::numeric_limits<double>::quiet_NaN();
   nan_event.fragments[0].vx = std::numeric_limits<double>::quiet_NaN();
+  nan_event.fragments[0].spin = std::numeric_limits<double>::quiet_NaN();
   put.push_back(nan_event);
   EventRecord max_seed = make_event(std::numeric_limits<std::uint64_t>::max(), 1, -0.0, -3);
   put.push_back(max_seed);
@@ -230,6 +234,8 @@ TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE ledger_error IS NULL"), 1);  // the NaN
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE phase1_E_R IS NULL"), 1);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM events WHERE typeof(phase1_time) NOT IN ('real', 'null')"), 0);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments WHERE typeof(K_rot) NOT IN ('real', 'null')"), 0);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments WHERE spin IS NULL"), 1);  // the NaN
 }
 
 TEST_F(StoreTest, SeedsAboveTwoToThe63AreOrderedAsUnsigned) {
@@ -412,11 +418,12 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
   std::string msg = expect_refused_unchanged(kHash, kText, false);
   EXPECT_NE(msg.find("another application"), std::string::npos) << msg;
 
-  // Stores of the previous schemas (1: before the two-phase end of a run; 2: before
-  // variants and the energy split) and one of a newer fragsim: refused, unchanged,
-  // saying what to do.
-  static_assert(ResultsStore::schema_version == 3);
-  for (const int v : {1, 2, 4}) {
+  // Stores of the schemas before the migrated one (1: before the two-phase end of a run;
+  // 2: before variants and the energy split) and one of a newer fragsim: refused,
+  // unchanged, saying what to do. (Schema 3 is migrated: SchemaThreeStore* below.)
+  static_assert(ResultsStore::schema_version == 4);
+  static_assert(ResultsStore::oldest_migrated_schema == 3);
+  for (const int v : {1, 2, 5}) {
     SCOPED_TRACE("user_version " + std::to_string(v));
     fs::remove(db_);
     fill(1, 1);
@@ -426,7 +433,8 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
     }
     msg = expect_refused_unchanged(kHash, kText, false);
     EXPECT_NE(msg.find("has schema version " + std::to_string(v)), std::string::npos) << msg;
-    EXPECT_NE(msg.find("reads schema version 3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("reads schema version 4 (and migrates schema 3)"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("newer fragsim") != std::string::npos, v > 4) << msg;
     EXPECT_NE(msg.find("0.1.0"), std::string::npos) << msg;  // which fragsim wrote it
     EXPECT_NE(msg.find("use another study folder"), std::string::npos) << msg;
     EXPECT_NE(msg.find("--new-study"), std::string::npos) << msg;
@@ -436,6 +444,199 @@ TEST_F(StoreTest, OtherSqliteFilesAndSchemaVersionsAreRefusedUnchanged) {
     const std::string again = store_error([&] { ResultsStore::open_existing(db_); });
     EXPECT_NE(again.find("has schema version " + std::to_string(v)), std::string::npos) << again;
   }
+}
+
+// ------------------------------------------------------------------ schema 3
+
+/// The fragments table of a schema-3 store, exactly as schema 3 wrote it (sqlite3 .schema of a
+/// store of the sizes study): five fields per fragment.
+const std::string kSchema3Fragments =
+    "CREATE TABLE fragments (\n"
+    "  event_id INTEGER NOT NULL REFERENCES events(id) ON DELETE CASCADE,\n"
+    "  rank INTEGER NOT NULL CHECK (rank >= 0),\n"
+    "  body INTEGER NOT NULL,\n"
+    "  mass CHECK (typeof(mass) IN ('real', 'null')),\n"
+    "  polygons INTEGER NOT NULL CHECK (polygons BETWEEN 0 AND 4294967295),\n"
+    "  vx CHECK (typeof(vx) IN ('real', 'null')),\n"
+    "  vy CHECK (typeof(vy) IN ('real', 'null')),\n"
+    "  PRIMARY KEY (event_id, rank)\n"
+    ") WITHOUT ROWID;\n";
+
+/// Turns the store at `db` into the store that schema 3 wrote for the same events: its
+/// fragments table with the five fields of schema 3, the events table without the columns
+/// added since (kEventFields with added_in_schema > 3: appended, so dropping them leaves the
+/// schema-3 table), study.schema_version and user_version 3.
+void downgrade_to_schema3(const fs::path& db) {
+  RawDb raw(db);
+  std::string drop_event_columns;
+  for (const EventField& f : kEventFields)
+    if (f.added_in_schema > 3) drop_event_columns += std::string("ALTER TABLE events DROP COLUMN ") + f.column + ";";
+  ASSERT_EQ(raw.exec("BEGIN;"
+                     "CREATE TEMP TABLE keep AS SELECT event_id, rank, body, mass, polygons, vx, vy FROM fragments;"
+                     "DROP TABLE fragments;" +
+                     kSchema3Fragments +
+                     "INSERT INTO fragments SELECT * FROM keep;"
+                     "DROP TABLE keep;" +
+                     drop_event_columns +
+                     "UPDATE study SET schema_version = 3;"
+                     "PRAGMA user_version = 3;"
+                     "COMMIT;"),
+            SQLITE_OK)
+      << sqlite3_errmsg(raw.db);
+  ASSERT_EQ(raw.scalar("PRAGMA user_version"), 3);
+  ASSERT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('fragments')"), 7);
+  // The events table of schema 3: the key, its 38 fields, n_fragments, stored_utc.
+  ASSERT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('events')"), 6 + 38 + 2);
+}
+
+/// What a schema-3 store holds of `e`: every field but those of schema 4 (NaN): the five
+/// fragment fields and the event fields added since (kEventFields with added_in_schema > 3).
+EventRecord as_stored_by_schema3(EventRecord e) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  for (Fragment& f : e.fragments) f.cx = f.cy = f.kinetic = f.spin = f.K_rot = nan;
+  for (const EventField& f : kEventFields)
+    if (f.added_in_schema > 3) e.*std::get<double EventRecord::*>(f.member) = nan;
+  return e;
+}
+
+const EventRecord& by_seed(const std::vector<EventRecord>& v, std::uint64_t seed) {
+  const auto it = std::find_if(v.begin(), v.end(), [&](const EventRecord& e) { return e.key.seed == seed; });
+  if (it == v.end()) throw std::runtime_error("no event of seed " + std::to_string(seed));
+  return *it;
+}
+
+TEST_F(StoreTest, SchemaThreeStoreIsMigratedOnceAndResumes) {
+  std::vector<EventRecord> old_events;
+  for (std::uint64_t i = 0; i < 5; ++i)
+    old_events.push_back(make_event(i, 3 + i, 10.0 + static_cast<double>(i % 2)));  // 3 + 4 + 5 + 6 + 7 fragments
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    for (const auto& e : old_events) s.put(e);
+    s.put_meta("E_s", "1.5e4");
+  }
+  downgrade_to_schema3(db_);
+
+  // The study's writer opens it: migrated, and said once.
+  std::vector<EventRecord> new_events;
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    EXPECT_EQ(s.file_schema(), 4);
+    const std::string& n = s.notice();
+    EXPECT_EQ(n.rfind("results store \"" + db_.string() + "\" had schema version 3: migrated to schema version 4 "
+                      "in one transaction.", 0), 0u) << n;
+    EXPECT_NE(n.find("fragments.cx, fragments.cy, fragments.kinetic, fragments.spin, fragments.K_rot are NULL"),
+              std::string::npos) << n;
+    EXPECT_NE(n.find("in the 5 events and 25 fragments stored before"), std::string::npos) << n;
+    // It resumes: what was stored is there, and a stored event is still not stored twice.
+    EXPECT_EQ(s.size(), 5u);
+    for (const auto& e : old_events) EXPECT_TRUE(s.has(e.key));
+    EXPECT_EQ(s.get_meta("E_s").value_or(""), "1.5e4");
+    EXPECT_NE(store_error([&] { s.put(old_events[0]); }).find("already stored"), std::string::npos);
+    for (std::uint64_t i = 5; i < 8; ++i) {
+      new_events.push_back(make_event(i, 4, 20.0));
+      s.put(new_events.back());
+    }
+  }
+  {
+    RawDb raw(db_);
+    EXPECT_EQ(raw.scalar("PRAGMA user_version"), 4);
+    EXPECT_EQ(raw.scalar("SELECT schema_version FROM study"), 4);
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('fragments')"), 12);
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments WHERE cx IS NULL AND cy IS NULL AND kinetic IS NULL AND "
+                         "spin IS NULL AND K_rot IS NULL"), 25);  // the fragments stored before
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments WHERE cx IS NOT NULL AND cy IS NOT NULL AND kinetic IS NOT "
+                         "NULL AND spin IS NOT NULL AND K_rot IS NOT NULL"), 12);  // 3 new events of 4
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments WHERE typeof(spin) NOT IN ('real', 'null')"), 0);
+  }
+  // Reopened: nothing left to migrate, nothing said; every field as it was stored.
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  EXPECT_EQ(s.notice(), "");
+  const auto loaded = s.load_all();
+  ASSERT_EQ(loaded.size(), 8u);
+  for (const auto& e : old_events) {
+    SCOPED_TRACE("old event " + std::to_string(e.key.seed));
+    expect_same(by_seed(loaded, e.key.seed), as_stored_by_schema3(e));
+  }
+  for (const auto& e : new_events) {
+    SCOPED_TRACE("new event " + std::to_string(e.key.seed));
+    expect_same(by_seed(loaded, e.key.seed), e);
+  }
+}
+
+TEST_F(StoreTest, SchemaThreeStoreIsReadAsItIsUntilWrittenTo) {
+  fill(3, 2);
+  downgrade_to_schema3(db_);
+  const std::string before = read_bytes(db_);
+  {
+    // fragsim analyze and report: read, new fields NaN, the file unchanged.
+    auto s = ResultsStore::open_existing(db_);
+    EXPECT_EQ(s.file_schema(), 3);
+    EXPECT_EQ(s.notice(), "");
+    const auto loaded = s.load_all();
+    ASSERT_EQ(loaded.size(), 3u);
+    for (std::uint64_t i = 0; i < 3; ++i) expect_same(by_seed(loaded, i), as_stored_by_schema3(make_event(i, 2)));
+  }
+  EXPECT_EQ(read_bytes(db_), before) << "reading a schema-3 store changed it";
+
+  // A handle that reads it as schema 3 while the study's writer migrates it and stores an event.
+  auto reader = ResultsStore::open_existing(db_);
+  EXPECT_EQ(reader.file_schema(), 3);
+  {
+    auto writer = ResultsStore::open(db_, kHash, kText, false);
+    EXPECT_NE(writer.notice().find("migrated to schema version 4"), std::string::npos) << writer.notice();
+    writer.put(make_event(7, 3));
+  }
+  const auto loaded = reader.load_all();  // reads the new columns once they are there
+  EXPECT_EQ(reader.file_schema(), 4);
+  ASSERT_EQ(loaded.size(), 4u);
+  expect_same(by_seed(loaded, 7), make_event(7, 3));
+  expect_same(by_seed(loaded, 1), as_stored_by_schema3(make_event(1, 2)));
+  reader.put(make_event(8, 2));  // no second migration
+  EXPECT_EQ(reader.notice(), "");
+  expect_same(by_seed(reader.load_all(), 8), make_event(8, 2));
+
+  // A put through a handle that read a schema-3 store migrates it first.
+  fs::remove(db_);
+  fill(1, 2);
+  downgrade_to_schema3(db_);
+  auto s = ResultsStore::open_existing(db_);
+  s.put(make_event(5, 2));
+  EXPECT_EQ(s.file_schema(), 4);
+  EXPECT_NE(s.notice().find("in the 1 event and 2 fragments stored before"), std::string::npos) << s.notice();
+  const auto after = s.load_all();
+  expect_same(by_seed(after, 0), as_stored_by_schema3(make_event(0, 2)));
+  expect_same(by_seed(after, 5), make_event(5, 2));
+}
+
+TEST_F(StoreTest, SchemaThreeStoreThatIsRefusedStaysSchemaThree) {
+  fill(2, 2);
+  downgrade_to_schema3(db_);
+  // Every refusal comes before the migration: the file is left as it was.
+  std::string msg = expect_refused_unchanged("hash-b", kText + "extra = true\n", false);
+  EXPECT_NE(msg.find("holds another study"), std::string::npos) << msg;
+  msg = expect_refused_unchanged(kHash, kText, true);
+  EXPECT_NE(msg.find("already holds 2 events"), std::string::npos) << msg;
+  RawDb raw(db_);
+  EXPECT_EQ(raw.scalar("PRAGMA user_version"), 3);
+}
+
+TEST_F(StoreTest, SchemaThreeMigrationIsOneTransaction) {
+  fill(2, 2);
+  downgrade_to_schema3(db_);
+  {
+    // A column that the migration adds is there already (added by hand): the ALTER TABLE of
+    // fragments.spin fails after those of cx, cy and kinetic.
+    RawDb raw(db_);
+    ASSERT_EQ(raw.exec("ALTER TABLE fragments ADD COLUMN spin"), SQLITE_OK);
+  }
+  const std::string msg = store_error([&] { ResultsStore::open(db_, kHash, kText, false); });
+  EXPECT_NE(msg.find("migrating: adding the column fragments.spin failed"), std::string::npos) << msg;
+  RawDb raw(db_);
+  EXPECT_EQ(raw.scalar("PRAGMA user_version"), 3);
+  EXPECT_EQ(raw.scalar("SELECT schema_version FROM study"), 3);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('fragments')"), 8);  // schema 3 and the hand-made one
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('fragments') WHERE name IN ('cx', 'cy', 'kinetic')"), 0);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments"), 4);
 }
 
 TEST_F(StoreTest, LockedDatabaseGivesAnErrorAndLeavesTheDataUnchanged) {

@@ -421,10 +421,12 @@ TEST_F(Study, KilledStudyResumesToTheSameEvents) {
 }
 
 TEST_F(Study, FullDiskStopsTheStudyWithAClearErrorAndTheStoreResumes) {
-  // A small tmpfs fills while the events are stored (160 KiB) or while the report is drawn
-  // (400 KiB). Each time: a non-zero exit saying the disk is full, a store that passes
-  // SQLite's integrity check, and, once there is room again, a resumed study that ends
-  // with the same events as one that never ran out of space.
+  // A small tmpfs fills while the events are stored (160 KiB) or after them, while the
+  // analysis is written or the report drawn (400 KiB: which write meets the full disk moves
+  // with the size of the store and its WAL). Each time: a non-zero exit saying the disk is
+  // full (the store: "disk is full"; an output file: "disk full?"; gnuplot: "KiB free"), a
+  // store that passes SQLite's integrity check, and, once there is room again, a resumed
+  // study that ends with the same events as one that never ran out of space.
   const std::string file = (dir_ / "tiny.toml").string();
   std::ofstream(file) << kTiny;
   const StudyDef s = parse_study(kTiny, "tiny");
@@ -446,7 +448,8 @@ TEST_F(Study, FullDiskStopsTheStudyWithAClearErrorAndTheStoreResumes) {
     EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) != 0) << "status " << rc;
     std::ifstream in(err);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_THAT(text, ::testing::AnyOf(HasSubstr("disk is full"), HasSubstr("KiB free"))) << text;
+    EXPECT_THAT(text, ::testing::AnyOf(HasSubstr("disk is full"), HasSubstr("disk full"), HasSubstr("KiB free")))
+        << text;
     {
       sqlite3* db = nullptr;
       ASSERT_EQ(sqlite3_open_v2((out / "results.db").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace fragsim::report_detail {
 
@@ -403,6 +405,50 @@ std::string variants_table(const Ctx& ctx) {
   }
   s += "</table>\n</section>\n";
   return s;
+}
+
+// ---------------------------------------------------------------- the largest fragments
+
+std::string largest_fragments_table(const Ctx& ctx) {
+  const json* rows = member(ctx.a, "largest_fragments");
+  if (!rows || !rows->is_array() || rows->empty() || !std::isfinite(ctx.R_max)) return {};
+  // The base configuration at the largest R: the largest and the second largest fragment of each eta.
+  std::string body;
+  for (const auto& r1 : *rows) {
+    if (num(r1, "variant") != 0.0 || num(r1, "R") != ctx.R_max || num(r1, "rank") != 0.0) continue;
+    const json* r2 = nullptr;
+    for (const auto& r : *rows) {
+      if (num(r, "variant") == 0.0 && num(r, "R") == ctx.R_max && num(r, "rank") == 1.0 &&
+          num(r, "eta_index") == num(r1, "eta_index"))
+        r2 = &r;
+    }
+    std::vector<std::string> c = {fmt_num(num(r1, "eta"), 3, Style::html), fmt_num(num(r1, "events"), 4, Style::html)};
+    for (const json* r : {&r1, r2}) {
+      for (const char* k : {"mass_fraction", "speed", "spin", "angle_deg"}) c.push_back(r ? ve_html(*r, k) : "—");
+    }
+    body += "<tr><th>" + c[0] + "</th>";
+    for (std::size_t k = 1; k < c.size(); ++k) body += "<td class=\"num\">" + c[k] + "</td>";
+    body += "</tr>\n";
+  }
+  if (body.empty()) return {};
+  const double no_spin = num(ctx.a, "largest_fragments_events_without_spin");
+  std::string s =
+      "<section id=\"largest-fragments\" class=\"table\">\n<h2>The largest fragments</h2>\n<p class=\"sub\">"
+      "The largest (1) and second largest (2) fragment at " +
+      ctx.largest_R_html() +
+      ": mass fraction, speed and |spin| (rad/s), and the direction of motion in degrees from the collision axis, "
+      "in the centre-of-mass frame, a fragment of disc B turned by 180° (0° = on along its disc's motion, "
+      "±180° = back); means with standard errors (STUDY.md section 2; every variant and R in "
+      "<code>data/largest_fragments.csv</code>)." +
+      (no_spin > 0 ? " " + fmt_num(no_spin, 6, Style::html) +
+                         " events stored before schema 4 have no spin and are left out of the spin columns."
+                   : std::string()) +
+      "</p>\n<table>\n";
+  s += row({"η", "events", "M<sub>1</sub>/M<sub>tot</sub>", "|v<sub>1</sub>| (cm/s)", "|ω<sub>1</sub>| (rad/s)",
+            "θ<sub>1</sub> (°)", "M<sub>2</sub>/M<sub>tot</sub>", "|v<sub>2</sub>| (cm/s)", "|ω<sub>2</sub>| (rad/s)",
+            "θ<sub>2</sub> (°)"},
+           true);
+  return s + body + "</table>\n</section>\n";
 }
 
 }  // namespace fragsim::report_detail
