@@ -51,9 +51,9 @@ print(f"\nExponents at the largest R: beta = {pm(a.get('beta'))}, gamma = {pm(a.
 for k in ("3", "5"):
     m = (a.get("moments") or {}).get(k)
     if m:
-        print(f"- mu_{k}/mu_2 = {m['slope']:.3g} ± {m['error']:.2g} from {m['n']} events "
-              f"(threshold M2/M1 >= {m['threshold']:.3g} g); gap scaling with the fitted tau: "
-              f"{m['prediction']:.3g} ± {m['prediction_error']:.2g}")
+        print(f"- mu_{k}/mu_2 = {num(m.get('slope'))} ± {num(m.get('error'), 2)} from {m['n']} events "
+              f"(threshold M2/M1 >= {num(m.get('threshold'))} g); gap scaling with the fitted tau: "
+              f"{num(m.get('prediction'))} ± {num(m.get('prediction_error'), 2)}")
 print("\ntau against its window (largest R):\n\n| lower (polygons) | upper (x m_xi) | tau | bins |\n|---|---|---|---|")
 for w in a.get("tau_windows", []):
     print(f"| {w['lo_polygons']:g} | {w['hi_cutoff']:g} | {num(w['tau'])} ± {num(w['error'], 2)} | {w['n']} |")

@@ -351,7 +351,7 @@ void add_limits(CLI::App* cmd, ResourceLimits& limits) {
 void add_examples(CLI::App* cmd, const char* text) { cmd->footer(std::string("\nExamples:\n") + text); }
 
 void add_run_command(CLI::App& app, Cli& c) {
-  c.run = app.add_subcommand("run", "Run one collision of two discs and write its results to --out.");
+  c.run = app.add_subcommand("run", "Run one collision of two discs (or, with setup.kind, a disc on a wall, an explosion, a projectile) and write its results to --out.");
   c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); see README.md for every key")
       ->required()
       ->check(CLI::ExistingFile);
@@ -368,6 +368,8 @@ void add_run_command(CLI::App& app, Cli& c) {
                "      a smaller, faster collision (seconds)\n"
                "  fragsim run examples/reference.toml --set collision.R_B=10 --set collision.b=12 --out runs/oblique\n"
                "      an off-centre collision of unequal discs\n"
+               "  fragsim run examples/reference.toml --set setup.kind=wall --set collision.R_A=10 --out runs/wall\n"
+               "      a disc on a rigid wall; also setup.kind=explosion and projectile (docs/EXPERIMENTS.md)\n"
                "  fragsim run examples/reference.toml --set run.snapshots=4 --out runs/watch\n"
                "      also frames.bin, viewer.html (open it in a browser) and VTK files; then: fragsim movie runs/watch\n"
                "  fragsim defaults > my.toml      every key at its default, to edit\n");
