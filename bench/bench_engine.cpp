@@ -32,6 +32,27 @@ std::unique_ptr<Collision> discs_in_contact(double R) {
   return col;
 }
 
+/// An intact disc of radius R pressed on the wall (setup.kind = "wall"), run until it has
+/// touched the wall for 300 steps.
+std::unique_ptr<Collision> disc_on_wall(double R) {
+  RunConfig c;
+  c.setup.kind = "wall";
+  c.collision.R_A = R;
+  c.collision.v0 = 1000.0;
+  c.material.t_eps = 1e9;
+  c.material.t_theta_deg = 1e9;
+  c.run.c_dt = 0.1;
+  auto col = std::make_unique<Collision>(c);
+  World& w = world_of(*col);
+  w.compute_forces();
+  int in_contact = 0;
+  while (in_contact < 300) {
+    w.step();
+    if (w.wall_touch) ++in_contact;
+  }
+  return col;
+}
+
 void report(benchmark::State& state, const World& w) {
   state.counters["polygons"] = static_cast<double>(w.poly.size());
   state.counters["polygon_steps_per_s"] =
@@ -62,6 +83,27 @@ void BM_ContactPass(benchmark::State& state) {
   report(state, w);
 }
 BENCHMARK(BM_ContactPass)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+/// The wall stage alone: a scan of every polygon against the wall, the clip of those that reach it.
+void BM_WallPass(benchmark::State& state) {
+  auto col = disc_on_wall(static_cast<double>(state.range(0)));
+  World& w = world_of(*col);
+  for (auto _ : state) {
+    w.wall_pass();
+    benchmark::ClobberMemory();
+  }
+  report(state, w);
+}
+BENCHMARK(BM_WallPass)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+/// One whole step of a disc pressed on the wall (one R = 20 cm disc: half the polygons of BM_WholeStep/20).
+void BM_WholeStepOnWall(benchmark::State& state) {
+  auto col = disc_on_wall(static_cast<double>(state.range(0)));
+  World& w = world_of(*col);
+  for (auto _ : state) w.step();
+  report(state, w);
+}
+BENCHMARK(BM_WholeStepOnWall)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 void BM_BroadPhase(benchmark::State& state) {
   auto col = discs_in_contact(static_cast<double>(state.range(0)));
