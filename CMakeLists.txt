@@ -39,6 +39,17 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+# The passes of one step run on several threads (run.threads) with OpenMP: gcc's libgomp, or
+# Clang's libomp when it is installed. Without it the step runs on one thread, results unchanged.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  set(FRAGSIM_OPENMP OpenMP::OpenMP_CXX)
+else()
+  message(STATUS "fragsim: built WITHOUT OpenMP: one run uses one thread")
+  set(FRAGSIM_OPENMP "")
+  add_compile_options(-Wno-unknown-pragmas)
+endif()
+
 if(FRAGSIM_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
@@ -76,7 +87,7 @@ fragsim_layer(base SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp PUBLIC_LIBS
 fragsim_layer(config BELOW base LIBS tomlplusplus::tomlplusplus)
 fragsim_layer(geometry BELOW base LIBS CGAL::CGAL)
 fragsim_layer(fracture BELOW base)
-fragsim_layer(dynamics BELOW geometry fracture base)
+fragsim_layer(dynamics BELOW geometry fracture base LIBS ${FRAGSIM_OPENMP})
 fragsim_layer(analysis BELOW base)
 fragsim_layer(setup BELOW dynamics geometry fracture config base)
 fragsim_layer(run BELOW setup dynamics geometry fracture analysis config base)

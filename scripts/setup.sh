@@ -6,7 +6,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libcairo2-dev libsqlite3-dev
   libopenmpi-dev openmpi-bin gnuplot-nox
-  libgtest-dev libgmock-dev libbenchmark-dev python3 clang
+  libgtest-dev libgmock-dev libbenchmark-dev python3 clang libomp-dev valgrind
   chromium ffmpeg
   help2man dpkg-dev
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib

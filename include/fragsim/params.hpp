@@ -99,6 +99,9 @@ struct RunDef {
   double ledger_tol = 0.2; ///< growth of the total energy above E_0, over E_0, that counts as a blow-up (unit: -, > 0)
   int sample_every = 0;    ///< steps between energy samples (unit: steps, >= 0; 0 means 50 samples per 2R/c)
   int snapshots = 0;       ///< VTK snapshots per wave-crossing time 2R/c (unit: -, >= 0; 0 means none)
+  /// Threads of one run, the passes of each step (unit: -, >= 0; 0 means every core for
+  /// `fragsim run` and 1 per event in a study). Results are the same bit for bit for every value.
+  int threads = 0;
 };
 
 /// Everything that defines one collision run.

@@ -50,6 +50,8 @@ struct KeyDesc {
   /// A key added after results stores were first written: the canonical TOML that keys a study
   /// (config_to_canonical_toml) leaves it out while it has its default, so those stores stay valid.
   bool canonical_only_if_set = false;
+  /// A key that cannot change any result (the threads of a run): never in the canonical TOML.
+  bool never_canonical = false;
 };
 
 // The key name is the field name: FIELD(material, t_eps) reads cfg.material.t_eps.
@@ -155,6 +157,10 @@ const std::array kKeys{
             "steps between energy samples", "0 means 50 samples per 2R/c"},
     KeyDesc{FRAGSIM_FIELD(run, snapshots), ge(0), kNone, "", "-", "VTK snapshots per wave-crossing time 2R/c",
             "0 means none"},
+    KeyDesc{FRAGSIM_FIELD(run, threads), ge(0), kNone, "", "-", "threads of one run (the passes of a step)",
+            "0 means every core for fragsim run and 1 per event in a study; results are the same bit for bit "
+            "for every value",
+            {}, true, true},
 };
 #undef FRAGSIM_FIELD
 
@@ -745,6 +751,7 @@ std::string toml_of(const RunConfig& cfg, bool canonical) {
     std::string lines;
     for (const auto& d : kKeys) {
       if (std::string_view(d.section) != s) continue;
+      if (canonical && d.never_canonical) continue;
       if (canonical && d.canonical_only_if_set && fmt_value(cfg, d) == fmt_default(d)) continue;
       std::string line = std::string(d.key) + " = " + fmt_value(cfg, d);
       if (line.size() < 28) line.resize(28, ' ');

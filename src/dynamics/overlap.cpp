@@ -93,9 +93,8 @@ struct SatAxis {
 /// edge, cross(e, v - a) = -(outward distance times |e|), bit for bit what the
 /// clipping loop would compute (IEEE a - b == -(b - a)), so the first clip
 /// step needs no side pass of its own.
-template <bool kStoreSides>
-inline SatAxis sat_axis(const double* ax, const double* ay, int na, double dx, double dy,
-                        const double* bx, const double* by, int nb, double* side) {
+/// The edge (to - 1 -> to) of a whose unit outward normal has the largest dot product with (dx, dy).
+inline int support_edge(const double* ax, const double* ay, int na, double dx, double dy) {
   int top = 0;
   double best = ax[0] * dx + ay[0] * dy;
   for (int k = 1; k < na; ++k) {
@@ -114,8 +113,19 @@ inline SatAxis sat_axis(const double* ax, const double* ay, int na, double dx, d
   // Select by index, not by value: the choice is data-dependent and a branch
   // here would be mispredicted half the time.
   const int pick = -static_cast<int>(second);  // all ones when second
-  const int from = prev ^ ((prev ^ top) & pick);
-  const int to = top ^ ((top ^ next) & pick);
+  return top ^ ((top ^ next) & pick);
+}
+
+/// Whether all vertices of b lie on the outer side (>= 0) of a's edge (to - 1 -> to).
+///
+/// With kStoreSides, side[m] receives the clipping side of b's vertex m for that
+/// edge, cross(e, v - a) = -(outward distance times |e|), bit for bit what the
+/// clipping loop would compute (IEEE a - b == -(b - a)), so the first clip
+/// step needs no side pass of its own.
+template <bool kStoreSides>
+inline SatAxis edge_test(const double* ax, const double* ay, int na, int to, const double* bx, const double* by,
+                         int nb, double* side) {
+  const int from = (to == 0 ? na : to) - 1;
   const double x0 = ax[from], y0 = ay[from];
   const double nx = ay[to] - y0, ny = x0 - ax[to];
   // Rounding note: for a vertex of b equal to an end of this edge, the products
@@ -146,6 +156,21 @@ inline SatAxis sat_axis(const double* ax, const double* ay, int na, double dx, d
   return r;
 }
 
+/// The separating-axis test of a's best edge towards (dx, dy) (support_edge) against b.
+///
+/// The unit outward normals of a convex polygon turn monotonically, and (dx, dy)
+/// lies in the normal cone of a's support vertex in that direction, so the best
+/// edge is one of the two edges at the support vertex: a running maximum (short
+/// dependency chain) plus one comparison, instead of an argmax over ratios.
+/// For a counter-clockwise polygon the outward normal of edge a -> b is
+/// (ey, -ex); comparing s/|e| without a square root, s|s|/|e|^2 is monotone in
+/// s/|e| and the comparison is cross-multiplied.
+template <bool kStoreSides>
+inline SatAxis sat_axis(const double* ax, const double* ay, int na, double dx, double dy,
+                        const double* bx, const double* by, int nb, double* side) {
+  return edge_test<kStoreSides>(ax, ay, na, support_edge(ax, ay, na, dx, dy), bx, by, nb, side);
+}
+
 /// Twice the signed area of a polygon, relative to (rx, ry).
 inline double twice_area(const double* x, const double* y, int n, double rx, double ry) {
   double a2 = 0.0;
@@ -167,16 +192,38 @@ inline double twice_area(const double* x, const double* y, int n, double rx, dou
 // SAT's side table); split into functions they would pass all of it by pointer.
 bool convex_overlap(const double* xi, const double* yi, int ni, double cix, double ciy,
                     const double* xj, const double* yj, int nj, double cjx, double cjy,
-                    Overlap& out) {
+                    Overlap& out, const PairHint& hint) {
   assert(ni >= 3 && ni <= kMaxPolyVerts && nj >= 3 && nj <= kMaxPolyVerts);
+  assert(hint.edge_i < ni && hint.edge_j < nj);
   out = Overlap{};
   const double dx = cjx - cix, dy = cjy - ciy;
 
-  // 1. Separating-axis rejection.
+  // 1. Separating-axis rejection: the hinted edges (a bonded pair's shared edge, found
+  // once at set-up) or the edges that face the other centroid. Any edge is a valid axis.
   double side[kBuf];
-  if (sat_axis<false>(xi, yi, ni, dx, dy, xj, yj, nj, nullptr).to < 0) return false;
-  const SatAxis sj = sat_axis<true>(xj, yj, nj, -dx, -dy, xi, yi, ni, side);
+  const int ti = hint.edge_i >= 0 ? hint.edge_i : support_edge(xi, yi, ni, dx, dy);
+  if (edge_test<false>(xi, yi, ni, ti, xj, yj, nj, nullptr).to < 0) return false;
+  const int tj = hint.edge_j >= 0 ? hint.edge_j : support_edge(xj, yj, nj, -dx, -dy);
+  const SatAxis sj = edge_test<true>(xj, yj, nj, tj, xi, yi, ni, side);
   if (sj.to < 0) return false;
+
+  // The shallow rule. Let f be j's edge of the first clip line and d_f the least depth
+  // behind f of j's vertices other than f's two ends (hint.shallow_j[f] holds half of it,
+  // in the units of `side`, |e_f| times a depth). If every vertex of i lies less deep than
+  // d_f behind f, then i and j overlap in i cut by f and f's two neighbour edges alone:
+  //   i ∩ H_f lies in the strip S = {0 <= depth < d_f} (depth is linear, so its maximum
+  //   over i is at a vertex). Every other edge of j has both ends at depth >= d_f, so it
+  //   does not enter S. The neighbour edges f-1 and f+1 run from an end of f (depth 0) to
+  //   a vertex at depth >= d_f, so each meets the line depth = d for any d < d_f at a point
+  //   X (resp. Y) of j's boundary. Then H_f ∩ H_{f-1} ∩ H_{f+1} ∩ {depth <= d} is the
+  //   quadrilateral with corners f's ends, X and Y (the lines f-1 and f+1 cannot meet at a
+  //   depth below d: j would then lie below that depth, but it has a vertex at depth >= d_f),
+  //   whose corners are all in j, so by convexity it lies in j. With d the deepest vertex of
+  //   i: i ∩ H_f ∩ H_{f-1} ∩ H_{f+1} is in j, and so equals i ∩ j.
+  // The halving keeps the rule safe against the round-off of the world coordinates. Bonded
+  // neighbours overlap in thin slivers along their shared edge and almost always qualify.
+  const bool shallow = hint.shallow_j != nullptr && sj.hi < hint.shallow_j[sj.to];
+  const int n_lines = shallow ? std::min(3, nj) : nj;
 
   // 2. Clip i by j. `c*` point at the current polygon: the input arrays until
   // the first clip line that cuts, then one of the two ping-pong buffers.
@@ -191,19 +238,25 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   // Circumradius of i about c_i: a clip line that leaves the whole circle
   // inside cannot cut i, and is skipped without looking at the vertices. For
   // neighbours in contact this skips about half of j's edges.
-  double ri2 = 0.0;
-  for (int m = 0; m < ni; ++m) {
-    const double ux = xi[m] - cix, uy = yi[m] - ciy;
-    ri2 = std::max(ri2, ux * ux + uy * uy);
+  double ri2 = hint.ri2;
+  if (!(ri2 >= 0.0)) {
+    ri2 = 0.0;
+    for (int m = 0; m < ni; ++m) {
+      const double ux = xi[m] - cix, uy = yi[m] - ciy;
+      ri2 = std::max(ri2, ux * ux + uy * uy);
+    }
   }
 
   // Start with the edge of j that faces i, found by the SAT, which has left
   // the sides of i's vertices for it in `side`. For a slight overlap it cuts i
   // down to a sliver at once, and the later lines then work on few vertices.
-  int k = sj.to;
-  double ax = xj[(k == 0 ? nj : k) - 1], ay = yj[(k == 0 ? nj : k) - 1];
-  for (int r = 0; r < nj; ++r, k = (k + 1 == nj ? 0 : k + 1)) {
+  // The lines in order: f, f + 1, ..., f - 1; under the shallow rule f, f + 1, f - 1.
+  for (int r = 0; r < n_lines; ++r) {
+    int k = sj.to + (shallow && r == 2 ? nj - 1 : r);
+    k = k >= nj ? k - nj : k;
+    const int ka = (k == 0 ? nj : k) - 1;
     // Clip edge a -> b of j; inside is the left side, cross(b - a, p - a) >= 0.
+    const double ax = xj[ka], ay = yj[ka];
     const double bx = xj[k], by = yj[k];
     const double ex = bx - ax, ey = by - ay;
     double lo = sj.lo, hi = sj.hi;  // extreme sides
@@ -225,8 +278,6 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
     } else {
       const double sc_i = ex * (ciy - ay) - ey * (cix - ax);  // |e| times the distance of c_i
       if (sc_i > 0.0 && sc_i * sc_i > ri2 * (ex * ex + ey * ey)) {
-        ax = bx;
-        ay = by;
         continue;
       }
       lo = kInf;
@@ -238,8 +289,6 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
         hi = std::max(hi, s);
       }
     }
-    ax = bx;
-    ay = by;
     if (lo >= 0.0) continue;     // the line does not cut: nothing to do
     if (hi <= 0.0) return false; // nothing strictly inside: zero area
     // Never reached with convex input (n <= ni + nj); only a polygon grown by
@@ -371,6 +420,19 @@ bool convex_overlap(const double* xi, const double* yi, int ni, double cix, doub
   out.chord = 0.0;
   out.delta = std::sqrt(area);
   return true;
+}
+
+void shallow_table(const double* x, const double* y, int n, double* shallow) {
+  for (int t = 0; t < n; ++t) {
+    const int a = (t == 0 ? n : t) - 1;
+    const double ex = x[t] - x[a], ey = y[t] - y[a];
+    double least = kInf;
+    for (int v = 0; v < n; ++v) {
+      if (v == a || v == t) continue;
+      least = std::min(least, ex * (y[v] - y[a]) - ey * (x[v] - x[a]));
+    }
+    shallow[t] = 0.5 * std::max(least, 0.0);
+  }
 }
 
 ContactForce elastic_contact(const Overlap& ov, double cix, double ciy, double cjx, double cjy,

@@ -23,13 +23,28 @@ struct Overlap {
   int crossings = 0;           ///< points where the two boundaries cross (0: one polygon contains the other)
 };
 
+/// What the caller knows of a pair before looking at it; every field is optional. Edge t
+/// of a polygon runs from vertex t - 1 to vertex t (t = 0: from the last vertex).
+struct PairHint {
+  int edge_i = -1;   ///< edge of i tried first as separating axis (a bonded pair's shared edge); -1: the edge facing c_j
+  int edge_j = -1;   ///< edge of j tried as axis and cut first (the shared edge); -1: the edge facing c_i
+  /// Per edge t of j: half the least cross(e_t, v - a_t) over j's vertices v other than the
+  /// edge's ends (e_t the edge vector, a_t its start; rigid, so computed once from the
+  /// polygon's local vertices). Enables the shallow rule (overlap.cpp); null: not used.
+  const double* shallow_j = nullptr;
+  double ri2 = -1.0;  ///< squared circumradius of i about c_i, slightly enlarged; < 0: computed from the vertices
+};
+
 /// Overlap of two convex counter-clockwise polygons given by world vertex arrays
 /// (xi[k], yi[k]), k < ni, and their centroids (cix, ciy), (cjx, cjy).
 /// Returns false (and leaves `out` with area 0) when the areas do not overlap; a
 /// cheap separating-axis test rejects most separated pairs before any clipping.
 bool convex_overlap(const double* xi, const double* yi, int ni, double cix, double ciy,
                     const double* xj, const double* yj, int nj, double cjx, double cjy,
-                    Overlap& out);
+                    Overlap& out, const PairHint& hint = {});
+
+/// Fills shallow[t], t < n, for the polygon (x[k], y[k]), k < n (see PairHint::shallow_j).
+void shallow_table(const double* x, const double* y, int n, double* shallow);
 
 /// Elastic contact force of MODEL.md section 4 for one overlap.
 struct ContactForce {

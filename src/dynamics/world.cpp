@@ -21,15 +21,31 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Adds a pair interaction: force (fx_i, fy_i) on i and its opposite on j, and the torques.
-inline void add_pair(double* fx, double* fy, double* tq, std::uint32_t i, std::uint32_t j, double fx_i, double fy_i,
-                     double tq_i, double tq_j) {
-  fx[i] += fx_i;
-  fy[i] += fy_i;
-  fx[j] -= fx_i;
-  fy[j] -= fy_i;
-  tq[i] += tq_i;
-  tq[j] += tq_j;
+/// Flags of a near pair's result (PairResults::flags).
+constexpr std::uint8_t kPairOverlaps = 1;
+constexpr std::uint8_t kPairContained = 2;
+
+/// Incidence lists of m items (i[q], j[q]) over n polygons: beg (size n + 1) and entries
+/// (q << 1) | end, end 0 for i and 1 for j, each polygon's entries in ascending q.
+template <class IndexOf>
+void build_incidence(std::size_t n, std::size_t m, IndexOf&& ends, std::vector<std::uint32_t>& beg,
+                     std::vector<std::uint32_t>& inc) {
+  beg.assign(n + 1, 0);
+  for (std::size_t q = 0; q < m; ++q) {
+    const auto [a, b] = ends(q);
+    ++beg[a + 1];
+    ++beg[b + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) beg[k + 1] += beg[k];
+  inc.resize(2 * m);
+  // Fill with a moving cursor per polygon (the begin of the next polygon, read back below).
+  for (std::size_t q = 0; q < m; ++q) {
+    const auto [a, b] = ends(q);
+    inc[beg[a]++] = static_cast<std::uint32_t>(q << 1);
+    inc[beg[b]++] = static_cast<std::uint32_t>((q << 1) | 1u);
+  }
+  for (std::size_t k = n; k > 0; --k) beg[k] = beg[k - 1];
+  beg[0] = 0;
 }
 
 /// What the set-up collects while it adds the bodies: per polygon, the stiffness of the
@@ -155,7 +171,67 @@ World::World(std::span<const BodyPlacement> bodies, const MaterialDef& mat) {
   P.wy.assign(P.ly.size(), 0.0);
   const double r_max = estimate_time_step(acc.k_lin, acc.k_rot);
   init_near_list(r_max);
+  build_beam_incidence();
   update_vertices();
+  build_pair_hints();
+}
+
+void World::build_pair_hints() {
+  // The world vertices of the set-up (phi = 0) give each neighbour pair's shared edge: the
+  // edge of k with the partner's vertices farthest outside it (all of them on or outside
+  // it at rest; every other edge of k has a shared vertex strictly inside).
+  const Polygons& P = poly;
+  const std::size_t n = P.size();
+  nb_edge_.assign(nb_j_.size(), -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t b0 = P.vbeg[k], nk = P.vbeg[k + 1] - b0;
+    for (std::uint32_t q = nb_beg_[k]; q < nb_beg_[k + 1]; ++q) {
+      const std::uint32_t j = nb_j_[q], c0 = P.vbeg[j], c1 = P.vbeg[j + 1];
+      double best = -INFINITY;
+      for (std::uint32_t t = 0; t < nk; ++t) {
+        const std::uint32_t a = b0 + (t == 0 ? nk : t) - 1, b = b0 + t;
+        const double ex = P.wx[b] - P.wx[a], ey = P.wy[b] - P.wy[a];
+        const double inv = 1.0 / std::hypot(ex, ey);
+        double least = INFINITY;  // least outward distance of j's vertices
+        for (std::uint32_t v = c0; v < c1; ++v) {
+          least = std::min(least, -(ex * (P.wy[v] - P.wy[a]) - ey * (P.wx[v] - P.wx[a])) * inv);
+        }
+        if (least > best) {
+          best = least;
+          nb_edge_[q] = static_cast<std::int8_t>(t);
+        }
+      }
+    }
+  }
+  shallow_.assign(P.lx.size(), 0.0);
+  ri2_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t b0 = P.vbeg[k];
+    shallow_table(P.lx.data() + b0, P.ly.data() + b0, static_cast<int>(P.vbeg[k + 1] - b0), shallow_.data() + b0);
+    // Enlarged by 1e-12: the world vertices carry round-off that a tangent line must not skip.
+    ri2_[k] = P.r_bound[k] * P.r_bound[k] * (1.0 + 1e-12);
+  }
+}
+
+void World::build_beam_incidence() {
+  const std::uint32_t* bi = beams.i.data();
+  const std::uint32_t* bj = beams.j.data();
+  build_incidence(poly.size(), beams.size(), [&](std::size_t q) { return std::pair{bi[q], bj[q]}; },
+                  beam_inc_beg_, beam_inc_);
+  const std::size_t nb = beams.size();
+  for (auto* v : {&beam_out_.fx_i, &beam_out_.fy_i, &beam_out_.T_i, &beam_out_.T_j, &beam_out_.U}) v->resize(nb);
+  beam_out_.breaks.resize(nb);
+}
+
+void World::build_pair_incidence() {
+  const auto* pr = near_.data();
+  build_incidence(poly.size(), near_.size(), [&](std::size_t q) { return pr[q]; }, pair_inc_beg_, pair_inc_);
+  const std::size_t np = near_.size();
+  for (auto* v : {&pair_out_.fx_i, &pair_out_.fy_i, &pair_out_.T_i, &pair_out_.T_j, &pair_out_.U,
+                  &pair_out_.P_diss}) {
+    v->resize(np);
+  }
+  pair_out_.flags.resize(np);
 }
 
 void World::build_neighbour_table(std::vector<std::vector<std::pair<std::uint32_t, double>>>& nbrs) {
@@ -212,6 +288,8 @@ void World::init_near_list(double r_max) {
   y_built_.assign(n, INFINITY);
   near_.reserve(8 * n);
   near_inv_l_.reserve(8 * n);
+  near_ei_.reserve(8 * n);
+  near_ej_.reserve(8 * n);
   breaking_.reserve(beams.size());
   released_.reserve(beams.size());
   contacts.reserve(8 * n);
@@ -221,6 +299,7 @@ void World::init_near_list(double r_max) {
 void World::update_vertices() {
   Polygons& P = poly;
   const std::size_t n = P.size();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t k = 0; k < n; ++k) {
     const double c = std::cos(P.phi[k]), s = std::sin(P.phi[k]);
     const double x = P.x[k], y = P.y[k];
@@ -232,50 +311,86 @@ void World::update_vertices() {
 }
 
 void World::beams_and_breaking() {
+  // Three passes: every beam's law on the current state (in parallel, each beam on its
+  // own); the breaks and the energy in beam order (serial, cheap); each polygon's force as
+  // the sum over its beams in beam order (in parallel), the order a serial scatter has.
   Polygons& P = poly;
   Beams& B = beams;
-  double* fx = P.fx.data();
-  double* fy = P.fy.data();
-  double* tq = P.tq.data();
   const std::size_t nb = B.size();
-  double U = 0.0;
   breaking_.clear();
   released_.clear();
   const std::uint8_t* body = P.body.data();
   const std::uint8_t* breakable = breakable_per_body.data();
+  BeamResults& o = beam_out_;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t b = 0; b < nb; ++b) {
     const std::uint32_t i = B.i[b], j = B.j[b];
     const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
     const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
-    // Every beam is tested against the same state. A breaking beam's force is kept apart
-    // (released_): it acts in the closing half-kick only (see World::step). A beam of an
-    // unbreakable body (both its polygons are of one body) stays an elastic beam; the flag
-    // is read only for a beam over its threshold.
-    if (rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0 && breakable[body[i]] != 0) {
-      released_.push_back({i, j, e.fx_i, e.fy_i, e.T_i, e.T_j});
-      add_pair(fx, fy, tq, i, j, e.fx_i, e.fy_i, e.T_i, e.T_j);
-      breaking_.push_back(static_cast<std::uint32_t>(b));
-      BreakRecord r;
-      r.time = time;
-      r.step = steps;
-      r.beam = B.id[b];
-      r.i = i;
-      r.j = j;
-      r.body = P.body[i];
-      r.x = 0.5 * (P.x[i] + P.x[j]);
-      r.y = 0.5 * (P.y[i] + P.y[j]);
-      r.eps = e.eps;
-      r.theta_i = e.theta_i;
-      r.theta_j = e.theta_j;
-      r.U = e.U;
-      breaks.push_back(r);
-      E_R += e.U;
+    o.fx_i[b] = e.fx_i;
+    o.fy_i[b] = e.fy_i;
+    o.T_i[b] = e.T_i;
+    o.T_j[b] = e.T_j;
+    o.U[b] = e.U;
+    // A beam of an unbreakable body (both its polygons are of one body) stays an elastic
+    // beam; the flag is read only for a beam over its threshold.
+    o.breaks[b] = rule.load(e.eps, e.theta_i, e.theta_j) >= 1.0 && breakable[body[i]] != 0;
+  }
+  // Every beam is tested against the same state. A breaking beam's force is kept apart
+  // (released_): it acts in the closing half-kick only (see World::step).
+  double U = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (o.breaks[b] == 0) {
+      U += o.U[b];
       continue;
     }
-    U += e.U;
-    add_pair(fx, fy, tq, i, j, e.fx_i, e.fy_i, e.T_i, e.T_j);
+    const std::uint32_t i = B.i[b], j = B.j[b];
+    released_.push_back({i, j, o.fx_i[b], o.fy_i[b], o.T_i[b], o.T_j[b]});
+    breaking_.push_back(static_cast<std::uint32_t>(b));
+    const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
+    const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
+    BreakRecord r;
+    r.time = time;
+    r.step = steps;
+    r.beam = B.id[b];
+    r.i = i;
+    r.j = j;
+    r.body = P.body[i];
+    r.x = 0.5 * (P.x[i] + P.x[j]);
+    r.y = 0.5 * (P.y[i] + P.y[j]);
+    r.eps = e.eps;
+    r.theta_i = e.theta_i;
+    r.theta_j = e.theta_j;
+    r.U = e.U;
+    breaks.push_back(r);
+    E_R += e.U;
   }
   U_beams = U;
+  double* fx = P.fx.data();
+  double* fy = P.fy.data();
+  double* tq = P.tq.data();
+  const std::uint32_t* beg = beam_inc_beg_.data();
+  const std::uint32_t* inc = beam_inc_.data();
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (std::size_t k = 0; k < n; ++k) {
+    double ax = fx[k], ay = fy[k], at = tq[k];
+    for (std::uint32_t q = beg[k]; q < beg[k + 1]; ++q) {
+      const std::uint32_t b = inc[q] >> 1;
+      if ((inc[q] & 1u) == 0) {  // k is the beam's i
+        ax += o.fx_i[b];
+        ay += o.fy_i[b];
+        at += o.T_i[b];
+      } else {
+        ax -= o.fx_i[b];
+        ay -= o.fy_i[b];
+        at += o.T_j[b];
+      }
+    }
+    fx[k] = ax;
+    fy[k] = ay;
+    tq[k] = at;
+  }
   if (!breaking_.empty()) apply_breaks();
 }
 
@@ -305,34 +420,42 @@ void World::apply_breaks() {
   }
   for (auto* v : {&B.id, &B.i, &B.j}) v->resize(w);
   for (auto* v : {&B.L0, &B.alpha0, &B.phi_i0, &B.phi_j0, &B.k_a, &B.k_s, &B.k_q}) v->resize(w);
+  build_beam_incidence();
 }
 
 void World::contact_pass() {
+  // As the beams: every near pair on its own (in parallel), the list-order sums (serial),
+  // each polygon's force over its pairs in list order (in parallel).
   Polygons& P = poly;
-  double* fx = P.fx.data();
-  double* fy = P.fy.data();
-  double* tq = P.tq.data();
   const double* wx = P.wx.data();
   const double* wy = P.wy.data();
+  const double* px = P.x.data();
+  const double* py = P.y.data();
+  const double* rb = P.r_bound.data();
   const bool dissipative = contact.gamma_n > 0.0 || contact.mu > 0.0;
-  double U = 0.0, P_diss = 0.0;
-  bool touch = false;
-  contacts.clear();
-  for_each_near_pair([&](std::uint32_t i, std::uint32_t j, double inv_l) {
+  PairResults& o = pair_out_;
+  const std::size_t np = near_.size();
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) if (threads > 1)
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto [i, j] = near_[p];
+    o.flags[p] = 0;
+    const double ddx = px[j] - px[i], ddy = py[j] - py[i], rr = rb[i] + rb[j];
+    if (!(ddx * ddx + ddy * ddy < rr * rr)) continue;
     const std::uint32_t bi = P.vbeg[i], bj = P.vbeg[j];
     Overlap ov;
-    if (!convex_overlap(wx + bi, wy + bi, static_cast<int>(P.vbeg[i + 1] - bi), P.x[i], P.y[i], wx + bj, wy + bj,
-                        static_cast<int>(P.vbeg[j + 1] - bj), P.x[j], P.y[j], ov)) {
-      return;
+    const PairHint hint = pair_hints ? PairHint{near_ei_[p], near_ej_[p], shallow_.data() + bj, ri2_[i]} : PairHint{};
+    if (!convex_overlap(wx + bi, wy + bi, static_cast<int>(P.vbeg[i + 1] - bi), px[i], py[i], wx + bj, wy + bj,
+                        static_cast<int>(P.vbeg[j + 1] - bj), px[j], py[j], ov, hint)) {
+      continue;
     }
-    contacts.emplace_back(i, j);
-    touch = touch || (P.body[i] != P.body[j]);
+    std::uint8_t flags = kPairOverlaps;
     const double inv_Lc = 0.5 * (P.inv_r[i] + P.inv_r[j]);
     ContactForce f;
+    double P_diss = 0.0;
     if (contact.potential) {
       bool contained = false;
-      f = potential_contact(ov, P.x[i], P.y[i], P.x[j], P.y[j], contact.yh, inv_Lc, inv_l, contained);
-      contained_contacts += contained;
+      f = potential_contact(ov, px[i], py[i], px[j], py[j], contact.yh, inv_Lc, near_inv_l_[p], contained);
+      if (contained) flags |= kPairContained;
       if (dissipative) {
         // The damping and friction act along the gradient's direction (from i to j).
         const double inv_f = f.fn > 0.0 ? 1.0 / f.fn : 0.0;
@@ -340,13 +463,12 @@ void World::contact_pass() {
         ov.ny = f.fn > 0.0 ? f.fy * inv_f : 0.0;
       }
     } else {
-      f = elastic_contact(ov, P.x[i], P.y[i], P.x[j], P.y[j], contact.yh, inv_Lc);
+      f = elastic_contact(ov, px[i], py[i], px[j], py[j], contact.yh, inv_Lc);
     }
-    U += f.energy;
     if (dissipative) {
       // Relative velocity of j with respect to i at the overlap centroid.
-      const double rix = ov.cx - P.x[i], riy = ov.cy - P.y[i];
-      const double rjx = ov.cx - P.x[j], rjy = ov.cy - P.y[j];
+      const double rix = ov.cx - px[i], riy = ov.cy - py[i];
+      const double rjx = ov.cx - px[j], rjy = ov.cy - py[j];
       const double vrx = (P.vx[j] - P.w[j] * rjy) - (P.vx[i] - P.w[i] * riy);
       const double vry = (P.vy[j] + P.w[j] * rjx) - (P.vy[i] + P.w[i] * rix);
       const double vn = vrx * ov.nx + vry * ov.ny;  // > 0: separating
@@ -366,10 +488,56 @@ void World::contact_pass() {
       f.fy += ey;
       f.tq_j += rjx * ey - rjy * ex;
       f.tq_i -= rix * ey - riy * ex;
-      P_diss -= fd * vn + ft * vt;
+      P_diss = -(fd * vn + ft * vt);
     }
-    add_pair(fx, fy, tq, i, j, -f.fx, -f.fy, f.tq_i, f.tq_j);  // f is the force on j
-  });
+    // f is the force on j; i receives -f.
+    o.fx_i[p] = -f.fx;
+    o.fy_i[p] = -f.fy;
+    o.T_i[p] = f.tq_i;
+    o.T_j[p] = f.tq_j;
+    o.U[p] = f.energy;
+    o.P_diss[p] = P_diss;
+    o.flags[p] = flags;
+  }
+  double U = 0.0, P_diss = 0.0;
+  bool touch = false;
+  contacts.clear();
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::uint8_t fl = o.flags[p];
+    if (fl == 0) continue;
+    const auto [i, j] = near_[p];
+    contacts.emplace_back(i, j);
+    touch = touch || (P.body[i] != P.body[j]);
+    contained_contacts += (fl & kPairContained) != 0;
+    U += o.U[p];
+    P_diss += o.P_diss[p];
+  }
+  double* fx = P.fx.data();
+  double* fy = P.fy.data();
+  double* tq = P.tq.data();
+  const std::uint32_t* beg = pair_inc_beg_.data();
+  const std::uint32_t* inc = pair_inc_.data();
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (std::size_t k = 0; k < n; ++k) {
+    double ax = fx[k], ay = fy[k], at = tq[k];
+    for (std::uint32_t q = beg[k]; q < beg[k + 1]; ++q) {
+      const std::uint32_t p = inc[q] >> 1;
+      if (o.flags[p] == 0) continue;
+      if ((inc[q] & 1u) == 0) {  // k is the pair's i
+        ax += o.fx_i[p];
+        ay += o.fy_i[p];
+        at += o.T_i[p];
+      } else {
+        ax -= o.fx_i[p];
+        ay -= o.fy_i[p];
+        at += o.T_j[p];
+      }
+    }
+    fx[k] = ax;
+    fy[k] = ay;
+    tq[k] = at;
+  }
   U_contacts = U;
   bodies_touch = touch;
   E_diss_contact += P_diss * dt;
@@ -435,6 +603,7 @@ void World::broad_phase() {
   // no polygon has moved more than skin / 2 (two such moves close a gap of at most skin).
   const double limit2 = 0.25 * skin_ * skin_;
   bool stale = false;
+#pragma omp parallel for schedule(static) reduction(|| : stale) num_threads(threads) if (threads > 1)
   for (std::size_t k = 0; k < n; ++k) {
     const double dx = P.x[k] - x_built_[k], dy = P.y[k] - y_built_[k];
     stale = stale || !(dx * dx + dy * dy <= limit2);
@@ -443,21 +612,37 @@ void World::broad_phase() {
   broad_.build(P.x.data(), P.y.data(), n);
   near_.clear();
   near_inv_l_.clear();
+  near_ei_.clear();
+  near_ej_.clear();
   broad_.for_each_candidate(P.x.data(), P.y.data(), r_skin_.data(), [&](std::uint32_t i, std::uint32_t j) {
     near_.emplace_back(i, j);
-    near_inv_l_.push_back(inv_l_of(i, j));
+    const std::ptrdiff_t q = nb_index(i, j);
+    if (q >= 0) {
+      near_inv_l_.push_back(nb_inv_l_[static_cast<std::size_t>(q)]);
+      near_ei_.push_back(nb_edge_[static_cast<std::size_t>(q)]);
+      near_ej_.push_back(nb_edge_[static_cast<std::size_t>(nb_index(j, i))]);
+    } else {
+      near_inv_l_.push_back(1.0 / contact.l_0);
+      near_ei_.push_back(-1);
+      near_ej_.push_back(-1);
+    }
   });
   x_built_ = P.x;
   y_built_ = P.y;
+  build_pair_incidence();
   ++near_list_builds;
 }
 
-double World::inv_l_of(std::uint32_t i, std::uint32_t j) const {
+std::ptrdiff_t World::nb_index(std::uint32_t i, std::uint32_t j) const {
   const auto* b = nb_j_.data() + nb_beg_[i];
   const auto* e = nb_j_.data() + nb_beg_[i + 1];
   const auto* it = std::lower_bound(b, e, j);
-  if (it != e && *it == j) return nb_inv_l_[static_cast<std::size_t>(it - nb_j_.data())];
-  return 1.0 / contact.l_0;
+  return it != e && *it == j ? it - nb_j_.data() : -1;
+}
+
+double World::inv_l_of(std::uint32_t i, std::uint32_t j) const {
+  const std::ptrdiff_t q = nb_index(i, j);
+  return q >= 0 ? nb_inv_l_[static_cast<std::size_t>(q)] : 1.0 / contact.l_0;
 }
 
 void World::damp_internal(std::span<const std::int32_t> label, std::size_t count, double factor) {
@@ -559,6 +744,7 @@ void World::step() {
   // the state it uses, the walls lose, so polygons' momentum + wall_impulse is conserved.
   // (drop_released_forces touches beam forces only: wall_force_ is the walls' alone.)
   if (!walls.empty()) wall_impulse = wall_impulse - h * wall_force_;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t k = 0; k < n; ++k) {
     P.vx[k] += h * P.fx[k] * P.inv_m[k];
     P.vy[k] += h * P.fy[k] * P.inv_m[k];
@@ -572,6 +758,7 @@ void World::step() {
   if (profiling) profile.integrate += seconds_since(t0);
   compute_forces_keep_released();
   const auto t1 = profiling ? Clock::now() : Clock::time_point{};
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t k = 0; k < n; ++k) {
     P.vx[k] += h * P.fx[k] * P.inv_m[k];
     P.vy[k] += h * P.fy[k] * P.inv_m[k];

@@ -82,6 +82,14 @@ class World {
   [[nodiscard]] Vec2 wall_force() const { return wall_force_; }
   StageProfile profile;
   bool profiling = false;      ///< time the stages into `profile` (costs a few clock reads per step)
+  /// Threads of one step (OpenMP; >= 1, default 1). Every per-pair and per-beam result is
+  /// computed on its own and summed per polygon in list order, so the state after any step
+  /// is the same bit for bit for every thread count.
+  int threads = 1;
+  /// true: the narrow phase gets each pair's hints (a bonded pair's shared edge as first axis,
+  /// the shallow rule, the precomputed circumradius); false: the general path for every pair.
+  /// Both give the same overlaps up to round-off (tests/dynamics/test_pair_hints.cpp).
+  bool pair_hints = true;
 
   /// Largest stable time step (MODEL.md section 5 with c_dt = 1): min over polygons
   /// of sqrt(m/k) and sqrt(J/k_rot) (unit: s).
@@ -179,9 +187,31 @@ class World {
   std::vector<double> near_inv_l_;              // 1 / l_ij of each near pair (unit: 1/cm)
   std::vector<std::uint32_t> nb_beg_, nb_j_;    // tessellation neighbours (CSR, sorted), shared edge w >= w_min
   std::vector<double> nb_inv_l_;                // 1 / max(w, l_0 / 4) of each neighbour pair
+  std::vector<std::int8_t> nb_edge_;            // the edge of the table's polygon on the shared edge (PairHint)
+  std::vector<std::int8_t> near_ei_, near_ej_;  // the shared edge of i and of j of each near pair; -1: no neighbours
+  std::vector<double> shallow_;                 // PairHint::shallow_j of every polygon edge (indexed like lx)
+  std::vector<double> ri2_;                     // r_bound^2, slightly enlarged (PairHint::ri2)
+  void build_pair_hints();                      // nb_edge_, shallow_, ri2_ from the set-up geometry
+  [[nodiscard]] std::ptrdiff_t nb_index(std::uint32_t i, std::uint32_t j) const;  // -1: not neighbours
   std::vector<double> g_m_, g_x_, g_y_, g_vx_, g_vy_, g_L_, g_I_;  // scratch of damp_internal, per group
   [[nodiscard]] double inv_l_of(std::uint32_t i, std::uint32_t j) const;
   std::vector<std::uint32_t> breaking_;  // scratch: positions (in beams) that break this step
+
+  // Per-item results of the parallel stages, reduced per polygon in list order (gather):
+  // the sum seen by each polygon is the one a serial loop over the list would make.
+  struct BeamResults {
+    std::vector<double> fx_i, fy_i, T_i, T_j, U;  // of each intact beam, in beam order
+    std::vector<std::uint8_t> breaks;             // 1: over its threshold and breakable
+  } beam_out_;
+  struct PairResults {
+    std::vector<double> fx_i, fy_i, T_i, T_j, U, P_diss;  // of each near pair, in list order
+    std::vector<std::uint8_t> flags;                      // kPairOverlaps | kPairContained
+  } pair_out_;
+  /// Incidence lists (CSR over polygons): entry (index << 1) | end, end 0 = i, 1 = j, in
+  /// ascending index. Beams: rebuilt after breaks; near pairs: at every near-list build.
+  std::vector<std::uint32_t> beam_inc_beg_, beam_inc_, pair_inc_beg_, pair_inc_;
+  void build_beam_incidence();
+  void build_pair_incidence();
 };
 
 }  // namespace fragsim

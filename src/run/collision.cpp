@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "analysis/fragments.hpp"
 #include "base/random.hpp"
@@ -21,6 +22,9 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
   const SetupPlan plan = setup_->plan(cfg_);
   world_ = std::make_unique<World>(plan.placements, mat);
   World& w = *world_;
+  // run.threads = 0: every core (a study sets 1 per event unless it says otherwise).
+  w.threads = cfg_.run.threads > 0 ? cfg_.run.threads
+                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (const HalfPlaneWall& wall : plan.walls) w.add_wall(wall);
   setup_->set_speed(w, cfg_, cfg_.collision.v0);
   engaged_at_start_ = plan.engaged_at_start;

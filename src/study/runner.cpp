@@ -33,6 +33,8 @@ RunConfig event_config(const StudyDef& def, int variant, double R, std::uint64_t
   c.collision.R_A = R;
   c.collision.R_B = 0.0;
   c.collision.seed = seed;
+  // One thread per event unless the study sets run.threads (the events fill the cores).
+  if (c.run.threads == 0) c.run.threads = 1;
   return c;
 }
 
@@ -426,7 +428,10 @@ std::vector<std::string> picture_tasks(const StudyDef& def, const std::filesyste
 
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt) {
   StudyOutcome out;
-  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Every core by default: events at a time = cores / threads per event (run.threads).
+  const int per_event = std::max(1, def.base.run.threads);
+  const int jobs = opt.jobs > 0 ? opt.jobs
+                                : std::max(1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) / per_event);
   const std::string hash = store.info().config_hash;
   auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
 
