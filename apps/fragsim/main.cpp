@@ -377,10 +377,10 @@ void add_run_command(CLI::App& app, Cli& c) {
 
 void add_study_command(CLI::App& app, Cli& c) {
   c.study = app.add_subcommand(
-      "study", "Run a damage-to-fragmentation study (docs/STUDY.md): calibration, threshold, the grid of events.\n"
+      "study", "Run a damage-to-fragmentation study (docs/STUDY.md): calibration, threshold, the grid of events, its refinement ([study.refine]).\n"
                "Resumable: run the same command again and it continues where it stopped.");
   c.study->add_option("STUDY", c.study_path, "study file (TOML): a [study] section plus material, lattice, run");
-  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 8 CPU hours: 4 hours on 2 cores), sensitivity (R = 15 cm, 12 model variants, about 45 min), offcentre (R_A = 15 cm, b / (R_A + R_B) = 0-0.75), unequal (R_A = 15 cm, R_B / R_A = 0.25-1) or paper (hours)");
+  c.study->add_option("--preset", c.preset, "a built-in study instead of a file: quick (minutes), sizes (R = 10-30 cm, about 8 CPU hours: 4 hours on 2 cores), critical (R = 20, 30, 40 cm, the sizes grid refined at 0.02 around the transition with 10 events per point: days), sensitivity (R = 15 cm, 12 model variants, about 45 min), offcentre (R_A = 15 cm, b / (R_A + R_B) = 0-0.75), unequal (R_A = 15 cm, R_B / R_A = 0.25-1) or paper (hours)");
   c.study->add_option("-j,--jobs", c.jobs, "events run in parallel (default: every core)")->check(CLI::NonNegativeNumber);
   c.study->add_option("--out", c.study_out, "study folder (default studies/<name>): results.db, pictures/, report/")
       ->type_name("DIR");

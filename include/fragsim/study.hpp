@@ -61,7 +61,7 @@ struct StudyResult {
 /// StoreError; a failed event is counted in events_failed, not thrown.
 StudyResult run_study_folder(const StudyRequest& request);
 
-/// The names of the built-in studies ("quick", "sizes", "sensitivity", "paper").
+/// The names of the built-in studies ("quick", "sizes", "critical", "paper", "sensitivity", "offcentre", "unequal").
 std::vector<std::string> study_preset_names();
 
 /// Analyses the store at `db` into `report_dir`/data (analysis.json and the CSV of every

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "fragsim/config.hpp"
@@ -15,7 +16,9 @@ namespace fragsim {
 
 namespace {
 
-std::string where(const std::string& origin, const std::string& key) { return origin + ": study." + key; }
+std::string where(const std::string& origin, const std::string& key, const std::string& table = "study") {
+  return origin + ": " + table + "." + key;
+}
 
 std::vector<double> read_list(const toml::table& t, const std::string& key, const std::string& origin,
                               const std::string& unit) {
@@ -50,30 +53,32 @@ void check_increasing(const std::vector<double>& v, const std::string& origin, c
 }
 
 long long read_int(const toml::table& t, const std::string& key, long long def, long long lo,
-                   const std::string& origin) {
+                   const std::string& origin, const std::string& table = "study", const std::string& unit = "") {
   const toml::node* n = t.get(key);
   if (!n) return def;
+  const std::string u = unit.empty() ? "" : " (unit: " + unit + ")";
   const auto v = n->value_exact<int64_t>();
-  if (!v) throw ConfigError(where(origin, key) + " must be an integer, e.g. " + std::to_string(def) + ".");
+  if (!v) throw ConfigError(where(origin, key, table) + " must be an integer, e.g. " + std::to_string(def) + ".");
   if (*v < lo) {
-    throw ConfigError(where(origin, key) + " = " + std::to_string(*v) + " is out of range: must be >= " +
-                      std::to_string(lo) + ". Fix the value or remove the key to use the default " +
+    throw ConfigError(where(origin, key, table) + " = " + std::to_string(*v) + " is out of range: must be >= " +
+                      std::to_string(lo) + u + ". Fix the value or remove the key to use the default " +
                       std::to_string(def) + ".");
   }
   return *v;
 }
 
 double read_double(const toml::table& t, const std::string& key, double def, double lo, bool lo_open, double hi,
-                   const std::string& origin) {
+                   const std::string& origin, const std::string& table = "study", const std::string& unit = "") {
   const toml::node* n = t.get(key);
   if (!n) return def;
   const auto v = n->value<double>();
-  if (!v) throw ConfigError(where(origin, key) + " must be a number, e.g. " + std::to_string(def) + ".");
+  if (!v) throw ConfigError(where(origin, key, table) + " must be a number, e.g. " + std::to_string(def) + ".");
   const bool ok = std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v < hi;
   if (!ok) {
     std::ostringstream m;
-    m << where(origin, key) << " = " << *v << " is out of range: must be " << (lo_open ? "> " : ">= ") << lo;
+    m << where(origin, key, table) << " = " << *v << " is out of range: must be " << (lo_open ? "> " : ">= ") << lo;
     if (std::isfinite(hi)) m << " and < " << hi;
+    if (!unit.empty()) m << " (unit: " << unit << ")";
     m << ". Fix the value or remove the key to use the default " << def << ".";
     throw ConfigError(m.str());
   }
@@ -82,7 +87,8 @@ double read_double(const toml::table& t, const std::string& key, double def, dou
 
 const char* kStudyKeys[] = {"name",           "radii",         "eta",         "v0",          "n_events",
                             "seed",           "calibration_events", "calibration_eta", "calibration_R", "threshold_events",
-                            "threshold_tol",  "picture_eta",   "picture_R",   "vary"};
+                            "threshold_tol",  "picture_eta",   "picture_R",   "vary",        "refine"};
+
 
 /// The shortest text that reads back to the same double ("0.15", not "0.14999999999999999").
 std::string num(double x) {
@@ -138,6 +144,58 @@ void read_vary(const toml::table& t, const std::string& prefix, const StudyDef& 
   }
 }
 
+/// Refuses a key of `t` (the table `table`) that is not one of `keys`, listing those that are.
+template <std::size_t N>
+void check_known_keys(const toml::table& t, const char* const (&keys)[N], const std::string& table,
+                      const std::string& origin) {
+  for (const auto& [k, v] : t) {
+    bool known = false;
+    for (const char* name : keys) known = known || k.str() == name;
+    if (!known) {
+      std::string m = origin + ": unknown key " + table + "." + std::string(k.str()) + ". Known keys in [" + table + "]:";
+      for (const char* name : keys) m += std::string(" ") + name;
+      throw ConfigError(m + ".");
+    }
+  }
+}
+
+const char* kRefineKeys[] = {"spacing", "half_width", "n_events", "rounds", "max_points"};
+
+/// [study.refine]: every key with its unit, default and range (RefineDef).
+RefineDef read_refine(const toml::node& node, const StudyDef& s, const std::string& origin) {
+  const toml::table* t = node.as_table();
+  if (!t)
+    throw ConfigError(origin + ": study.refine must be a table, e.g. [study.refine] spacing = 0.02, half_width = 0.02, "
+                               "n_events = 10.");
+  check_known_keys(*t, kRefineKeys, "study.refine", origin);
+  if (s.in_v0())
+    throw ConfigError(origin + ": study.refine adds eta points around the transition, but this study is given in v0 "
+                               "(study.v0): give the grid in eta (study.eta) or remove [study.refine].");
+  const std::string o = origin;
+  const char* table = "study.refine";
+  RefineDef r;
+  auto key = [](const char* k) { return std::string("refine.") + k; };
+  r.spacing = read_double(*t, "spacing", r.spacing, 0.0, true, 1.0, o, table, "-, eta");
+  r.half_width = read_double(*t, "half_width", r.half_width, 0.0, false, 1.0, o, table, "-, eta");
+  r.n_events = static_cast<int>(read_int(*t, "n_events", r.n_events, 1, o, table, "events per added point"));
+  r.rounds = static_cast<int>(read_int(*t, "rounds", r.rounds, 1, o, table, "-"));
+  if (r.rounds > 2)
+    throw ConfigError(where(o, key("rounds")) + " = " + std::to_string(r.rounds) +
+                      " is out of range: must be 1 or 2 (unit: -). Fix the value or remove the key to use the default 1.");
+  r.max_points = static_cast<int>(read_int(*t, "max_points", r.max_points, 1, o, table, "points per R and round"));
+  if (r.max_points > 1000)
+    throw ConfigError(where(o, key("max_points")) + " = " + std::to_string(r.max_points) +
+                      " is out of range: must be 1 to 1000 (unit: -). Fix the value or remove the key to use the "
+                      "default 25.");
+  if (s.eta.size() >= static_cast<std::size_t>(kRefineIndexBase))
+    throw ConfigError(where(o, "eta") + " has " + std::to_string(s.eta.size()) + " values; a refined study allows " +
+                      "fewer than " + std::to_string(kRefineIndexBase) + ".");
+  if (s.eta.back() / r.spacing >= static_cast<double>(std::numeric_limits<int>::max() - kRefineIndexBase))
+    throw ConfigError(where(o, key("spacing")) + " = " + num(r.spacing) +
+                      " is too small for the eta range of the study: give a spacing of at least 1e-4.");
+  return r;
+}
+
 }  // namespace
 
 RunConfig StudyDef::variant_config(int variant) const {
@@ -166,15 +224,7 @@ StudyDef parse_study(const std::string& text, const std::string& origin) {
   }
   const toml::table* st = root["study"].as_table();
   if (!st) throw ConfigError(origin + ": a study file needs a [study] section with at least radii and eta (or v0).");
-  for (const auto& [k, v] : *st) {
-    bool known = false;
-    for (const char* name : kStudyKeys) known = known || k.str() == name;
-    if (!known) {
-      std::string m = origin + ": unknown key study." + std::string(k.str()) + ". Known keys in [study]:";
-      for (const char* name : kStudyKeys) m += std::string(" ") + name;
-      throw ConfigError(m + ".");
-    }
-  }
+  check_known_keys(*st, kStudyKeys, "study", origin);
   if (auto n = (*st)["name"].value<std::string>()) s.name = *n;
   s.radii = read_list(*st, "radii", origin, "cm");
   s.eta = read_list(*st, "eta", origin, "-");
@@ -216,6 +266,7 @@ StudyDef parse_study(const std::string& text, const std::string& origin) {
                                         "\"material.t_theta_deg\" = [1.0, 16.0].");
     read_vary(*vt, "", s, s.variants, origin);
   }
+  if (const toml::node* r = st->get("refine")) s.refine = read_refine(*r, s, origin);
   return s;
 }
 
@@ -227,8 +278,20 @@ StudyDef load_study(const std::filesystem::path& path) {
   return parse_study(ss.str(), path.string());
 }
 
+/// The [study] keys of the sizes preset but its name and radii: the grid, 8 events per value
+/// near the transition, E_s calibrated at R = 20 cm. The critical preset refines the same grid.
+constexpr const char* kSizesGrid = R"(eta = [0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5]
+n_events = [3, 3, 3, 4, 8, 8, 8, 8, 8, 8, 8, 4, 3, 3, 3]
+seed = 1
+calibration_events = 3
+calibration_R = 20.0
+threshold_events = 3
+picture_eta = [0.09, 0.2, 0.3, 0.5]
+picture_R = 20.0
+)";
+
 std::vector<std::string> study_preset_names() {
-  return {"quick", "sizes", "paper", "sensitivity", "offcentre", "unequal"};
+  return {"quick", "sizes", "critical", "paper", "sensitivity", "offcentre", "unequal"};
 }
 
 StudyDef study_preset(const std::string& name) {
@@ -266,19 +329,23 @@ picture_R = 20.0
     // The transition at R = 10, 15, 20 and 30 cm, 8 events per value near it: about 8 CPU
     // hours, 6 of them at R = 30 (docs/STUDY.md section 8; docs/results/sizes/). E_s is calibrated at
     // R = 20 cm, so the smaller radii keep the events of the earlier R = 10-20 study.
-    std::string text = R"([study]
-name = "sizes"
-radii = [10.0, 15.0, 20.0, 30.0]
-eta = [0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5]
-n_events = [3, 3, 3, 4, 8, 8, 8, 8, 8, 8, 8, 4, 3, 3, 3]
-seed = 1
-calibration_events = 3
-calibration_R = 20.0
-threshold_events = 3
-picture_eta = [0.09, 0.2, 0.3, 0.5]
-picture_R = 20.0
-)";
-    return parse_study(text, "preset sizes");
+    return parse_study(std::string("[study]\nname = \"sizes\"\nradii = [10.0, 15.0, 20.0, 30.0]\n") + kSizesGrid,
+                       "preset sizes");
+  }
+  if (name == "critical") {
+    // The critical point measured (docs/STUDY.md sections 1 and 8): R = 20, 30 and 40 cm,
+    // E_s calibrated at R = 20 cm and the coarse grid of the sizes preset, then per R points
+    // at 0.02 across the window that holds both estimates of eta_c with their errors, 10
+    // events each, in two rounds. Days on two cores; the store resumes.
+    return parse_study(std::string("[study]\nname = \"critical\"\nradii = [20.0, 30.0, 40.0]\n") + kSizesGrid +
+                           R"(
+[study.refine]
+spacing = 0.02
+half_width = 0.02
+n_events = 10
+rounds = 2
+)",
+                       "preset critical");
   }
   if (name == "sensitivity") {
     // What moves the transition (docs/STUDY.md section 7; docs/results/sensitivity/): R = 15 cm,
@@ -377,6 +444,15 @@ std::string study_to_toml(const StudyDef& s) {
     }
     flush();
     o << "\n";
+  }
+  // Written only when set, so the hash of a study without it is unchanged.
+  if (s.refine) {
+    o << "[study.refine]\n";
+    o << "spacing = " << num(s.refine->spacing) << "\n";
+    o << "half_width = " << num(s.refine->half_width) << "\n";
+    o << "n_events = " << s.refine->n_events << "\n";
+    o << "rounds = " << s.refine->rounds << "\n";
+    o << "max_points = " << s.refine->max_points << "\n\n";
   }
   // The run configuration without the per-event collision keys.
   std::istringstream base(config_to_canonical_toml(s.base));

@@ -5,6 +5,7 @@
 // keys b and gap_rel of [collision]) plus a [study] section.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,23 @@ struct Variant {
 /// The material's calibration point (STUDY.md section 1, revision 2): E_s is measured at
 /// this eta, for every study of the material, and then fixes the eta axis.
 inline constexpr double kCalibrationEta = 1.0;
+
+/// [study.refine] (STUDY.md section 1, revision 3): after the coarse grid is stored, per
+/// variant and R, eta points at `spacing` across the window that holds both estimates of
+/// eta_c (the maxima of <eps_R> and <M_2/M_1>, each +- its bootstrap error), widened by
+/// half_width on each side and clipped to the coarse grid's range; n_events events each.
+/// Round 2 repeats it with the estimates of the coarse and round-1 points.
+struct RefineDef {
+  double spacing = 0.02;     ///< distance of the added points; they lie on k * spacing (unit: -, 0 < spacing < 1)
+  double half_width = 0.02;  ///< margin added on each side of the window (unit: -, 0 <= half_width < 1)
+  int n_events = 10;         ///< events per added point (unit: -, >= 1)
+  int rounds = 1;            ///< refinement rounds (unit: -, 1 or 2)
+  int max_points = 25;       ///< most points added per R and round, those nearest the window's centre (unit: -, 1 to 1000)
+};
+
+/// The eta_index of the added point eta = k * spacing: kRefineIndexBase + k (so that an index
+/// names its point at every R, and never meets a coarse grid index, which is below it).
+inline constexpr int kRefineIndexBase = 100000;
 
 struct StudyDef {
   std::string name = "study";          ///< used for the default output folder
@@ -47,6 +65,8 @@ struct StudyDef {
   /// [study.vary]: variant 0 is the base; then one variant per value of each varied key,
   /// one key at a time, keys in alphabetical order. Each has its own calibration and eta axis.
   std::vector<Variant> variants{Variant{}};
+  /// [study.refine]; empty: the study runs its coarse grid only.
+  std::optional<RefineDef> refine;
 
   /// The run configuration of a variant (the base with its overrides applied).
   [[nodiscard]] RunConfig variant_config(int variant) const;
@@ -65,7 +85,8 @@ struct StudyDef {
 /// Parses a study file; errors are ConfigError naming the key, value and range.
 StudyDef parse_study(const std::string& toml_text, const std::string& origin);
 StudyDef load_study(const std::filesystem::path& path);
-/// The built-in presets: "quick", "sizes", "paper" and "sensitivity" (STUDY.md section 8).
+/// The built-in presets: "quick", "sizes", "critical", "paper", "sensitivity", "offcentre" and
+/// "unequal" (STUDY.md section 8).
 /// Unknown: ConfigError.
 StudyDef study_preset(const std::string& name);
 // study_preset_names() is declared in fragsim/study.hpp.
