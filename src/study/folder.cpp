@@ -91,17 +91,39 @@ void set_aside_previous_results(const fs::path& dir, const fs::path& db, const S
 void note_study_header(const StudyDef& def, ResultsStore& store, const StudyRequest& rq) {
   if (!rq.on_note) return;
   char b[512];
-  std::snprintf(b, sizeof b, "fragsim %s: study '%s', %zu variant%s x %zu radii x %zu %s x %s%d events = %zu events; store %s holds %zu",
+  std::snprintf(b, sizeof b, "fragsim %s: study '%s', %zu variant%s x %zu radii x %zu %s x %s%d events = %zu events%s; store %s holds %zu",
                 std::string(code_version()).c_str(), def.name.c_str(), def.variants.size(),
                 def.variants.size() == 1 ? "" : "s", def.radii.size(), def.n_values(),
                 def.in_v0() ? "speeds" : "eta values", def.n_events_at.empty() ? "" : "up to ", def.n_events,
-                def.n_grid_events(), store.path().string().c_str(), store.size());
+                def.n_grid_events(), def.refine ? " before the refinement" : "", store.path().string().c_str(),
+                store.size());
   rq.on_note(b);
   if (mpi_size() > 1) {
     std::snprintf(b, sizeof b, "MPI: %d ranks, rank 0 writes the store and %d compute", mpi_size(), mpi_size() - 1);
     rq.on_note(b);
   } else if (!mpi_built()) {
     rq.on_note("(built without MPI: this study uses the threads of this machine only)");
+  }
+}
+
+/// What [study.refine] added, and what waits for missing events.
+void note_refinement(const StudyDef& def, const StudyOutcome& o, const StudyRequest& rq) {
+  if (!rq.on_note || !def.refine) return;
+  std::size_t points = 0, events = 0;
+  for (const RefineRound& r : o.refinements) {
+    points += r.points.size();
+    for (const RefinePoint& p : r.points) events += static_cast<std::size_t>(p.n_events);
+  }
+  char b[320];
+  std::snprintf(b, sizeof b, "refinement: %zu round%s planned, %zu eta points added (%zu events)", o.refinements.size(),
+                o.refinements.size() == 1 ? "" : "s", points, events);
+  rq.on_note(b);
+  if (o.refine_deferred > 0) {
+    std::snprintf(b, sizeof b,
+                  "refinement: %zu round%s not planned yet, because events they start from failed; run the study "
+                  "again to retry them and refine",
+                  o.refine_deferred, o.refine_deferred == 1 ? "" : "s");
+    rq.on_note(b);
   }
 }
 
@@ -138,6 +160,7 @@ StudyResult run_study_folder(const StudyRequest& rq) {
   opt.pictures_dir = res.dir / "pictures";
   opt.on_progress = rq.on_progress;
   const StudyOutcome o = run_study(def, store, opt);
+  note_refinement(def, o, rq);
   res.E_s_calibration = o.E_s_calibration;
   res.events_run = o.events_run;
   res.events_skipped = o.events_skipped;

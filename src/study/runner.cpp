@@ -1,5 +1,6 @@
 #include "study/runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -8,8 +9,10 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <type_traits>
 #include <variant>
 
@@ -422,6 +425,100 @@ std::vector<std::string> picture_tasks(const StudyDef& def, const std::filesyste
   return pics;
 }
 
+/// The eta of every point of (variant, R) before round `round`: the coarse grid and the
+/// points of the earlier rounds.
+std::vector<double> grid_eta_before(const StudyDef& def, const std::vector<RefineRound>& earlier) {
+  std::vector<double> eta = def.eta;
+  for (const RefineRound& r : earlier)
+    for (const RefinePoint& p : r.points) eta.push_back(p.eta);
+  return eta;
+}
+
+/// Whether every event that round `round` of (variant, R) starts from is stored: the coarse
+/// grid's and those of the earlier rounds.
+bool refine_inputs_stored(const StudyDef& def, ResultsStore& store, const std::string& hash, int var, double R,
+                          const std::vector<RefineRound>& earlier) {
+  auto stored = [&](int index, int n) {
+    for (int j = 0; j < n; ++j)
+      if (!store.has({hash, var, R, index, def.seed + static_cast<std::uint64_t>(j)})) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < def.n_values(); ++i)
+    if (!stored(static_cast<int>(i), def.events_at(i))) return false;
+  for (const RefineRound& r : earlier)
+    for (const RefinePoint& p : r.points)
+      if (!stored(p.eta_index, p.n_events)) return false;
+  return true;
+}
+
+/// The rounds of [study.refine]: per round, every (variant, R) whose inputs are stored gets its
+/// stored plan, or a new one planned from its stored events and stored before its events run.
+void refine_grid(const StudyDef& def, ResultsStore& store, const std::string& hash, const std::vector<double>& E_s,
+                 int jobs, const StudyOptions& opt, StudyOutcome& out) {
+  const int n_var = static_cast<int>(def.variants.size());
+  // rounds[var][R index]: the rounds planned so far.
+  std::vector<std::vector<std::vector<RefineRound>>> rounds(
+      static_cast<std::size_t>(n_var), std::vector<std::vector<RefineRound>>(def.radii.size()));
+  std::vector<std::vector<bool>> blocked(static_cast<std::size_t>(n_var), std::vector<bool>(def.radii.size(), false));
+  for (int round = 1; round <= def.refine->rounds; ++round) {
+    std::vector<EventRecord> all;  // loaded once per round, when a plan is needed
+    bool loaded = false;
+    std::vector<std::string> tasks;
+    for (int var = 0; var < n_var; ++var) {
+      for (std::size_t ri = 0; ri < def.radii.size(); ++ri) {
+        const double R = def.radii[ri];
+        std::vector<RefineRound>& done = rounds[static_cast<std::size_t>(var)][ri];
+        if (blocked[static_cast<std::size_t>(var)][ri]) continue;
+        const std::string key = refine_meta_key(var, R, round);
+        RefineRound plan;
+        if (const auto m = store.get_meta(key)) {
+          plan = refine_round_from_json(*m);
+        } else if (!refine_inputs_stored(def, store, hash, var, R, done)) {
+          blocked[static_cast<std::size_t>(var)][ri] = true;
+          out.refine_deferred += static_cast<std::size_t>(def.refine->rounds - round + 1);
+          continue;
+        } else {
+          if (!loaded) {
+            all = store.load_all();
+            loaded = true;
+          }
+          // Exactly the events the round starts from: the coarse grid's and the earlier rounds'.
+          std::set<int> inputs;
+          for (std::size_t i = 0; i < def.n_values(); ++i) inputs.insert(static_cast<int>(i));
+          for (const RefineRound& r : done)
+            for (const RefinePoint& p : r.points) inputs.insert(p.eta_index);
+          std::vector<EventRecord> here;
+          for (const EventRecord& e : all)
+            if (e.key.variant == var && e.key.R == R && inputs.count(e.key.eta_index)) here.push_back(e);
+          plan = plan_refinement(def, var, R, round, here, E_s[static_cast<std::size_t>(var)], grid_eta_before(def, done));
+          store.put_meta(key, refine_round_to_json(plan));
+        }
+        for (const RefinePoint& p : plan.points) {
+          for (int j = 0; j < p.n_events; ++j) {
+            const EventKey k{hash, var, R, p.eta_index, def.seed + static_cast<std::uint64_t>(j)};
+            if (store.has(k)) {
+              ++out.events_skipped;
+            } else {
+              tasks.push_back(event_task(k, p.eta, 0.0, E_s[static_cast<std::size_t>(var)]));
+            }
+          }
+        }
+        done.push_back(plan);
+        out.refinements.push_back(std::move(plan));
+      }
+    }
+    const std::size_t run_before = out.events_run;
+    run_stage("refine " + std::to_string(round), tasks, jobs, def, opt, out, [&](const std::string& r) {
+      store.put(event_from_json(r));
+      ++out.events_run;
+    });
+    out.events_failed += tasks.size() - (out.events_run - run_before);
+  }
+  std::sort(out.refinements.begin(), out.refinements.end(), [](const RefineRound& a, const RefineRound& b) {
+    return std::tie(a.variant, a.R, a.round) < std::tie(b.variant, b.R, b.round);
+  });
+}
+
 }  // namespace
 
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt) {
@@ -453,6 +550,9 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
     ++out.events_run;
   });
   out.events_failed = tasks.size() - out.events_run;
+
+  // 3a. The refinement around the transition, round by round.
+  if (def.refine) refine_grid(def, store, hash, E_s, jobs, opt, out);
 
   // 4. Final-state pictures (report figure 1), here: they write files of this machine.
   if (!opt.pictures_dir.empty() && !def.picture_eta.empty()) {

@@ -12,6 +12,7 @@
 #include "fragsim/run.hpp"
 #include "fragsim/study.hpp"
 #include "study/event.hpp"
+#include "study/refine.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
 
@@ -28,9 +29,14 @@ struct StudyOutcome {
   std::vector<double> E_s_variants;  ///< per variant (unit: erg)
   std::size_t events_run = 0, events_skipped = 0, events_failed = 0;
   std::string first_failure;     ///< message of the first failed event
+  /// [study.refine]: every round planned so far (this run or stored), by variant, R, round.
+  std::vector<RefineRound> refinements;
+  /// Rounds of a (variant, R) not planned because events they start from are missing (failed).
+  std::size_t refine_deferred = 0;
 };
 
-/// Runs what the store does not hold yet.
+/// Runs what the store does not hold yet: calibration, thresholds, the grid, then each
+/// round of [study.refine] (planned from the stored events, stored before its events run).
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt);
 
 /// One event of the study: the collision of two discs of radius R with the given seed, in
