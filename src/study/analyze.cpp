@@ -8,6 +8,7 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 #include "study/event_adapter.hpp"
 #include "analysis/scaling.hpp"
@@ -15,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "fragsim/config.hpp"
 #include "study/event_fields.hpp"
+#include "study/refine.hpp"
 #include "study/runner.hpp"
 #include "study/study.hpp"
 
@@ -941,6 +943,51 @@ json windows_json(const an::AnalysisParams& params) {
           {"min_fit_points", params.min_fit_points}};
 }
 
+/// The rounds of [study.refine] stored so far (refine.hpp), into data/refinement.csv (one row per
+/// added point) and the analysis.json member "refinement": the settings and, per variant, R and
+/// round, the two estimates of eta_c it started from, the window, the points added (with the
+/// events stored at each) and those of the window already in the grid. Null without [study.refine].
+json refinement_json(ResultsStore& store, const StudyDef& def, const std::vector<EventRecord>& all,
+                     const fs::path& data) {
+  if (!def.refine) return nullptr;
+  std::map<std::tuple<int, double, int>, std::size_t> stored;  // events per (variant, R, eta_index)
+  for (const EventRecord& e : all) ++stored[{e.key.variant, e.key.R, e.key.eta_index}];
+  json rounds = json::array();
+  Csv c(data / "refinement.csv",
+        "variant,R,round,eta_index,eta,n_events,events_stored,eta_c_epsR,eta_c_epsR_error,eta_c_M2M1,"
+        "eta_c_M2M1_error,window_lo,window_hi");
+  for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
+    for (double R : def.radii) {
+      for (int round = 1; round <= def.refine->rounds; ++round) {
+        const auto m = store.get_meta(refine_meta_key(var, R, round));
+        if (!m) break;
+        const RefineRound r = refine_round_from_json(*m);
+        json pts = json::array();
+        for (const RefinePoint& p : r.points) {
+          const auto it = stored.find({var, R, p.eta_index});
+          const std::size_t n = it == stored.end() ? 0 : it->second;
+          pts.push_back({{"eta_index", p.eta_index}, {"eta", p.eta}, {"n_events", p.n_events}, {"events_stored", n}});
+          c.row(var, R, round, p.eta_index, p.eta, p.n_events, n, r.eta_c_epsR, r.eta_c_epsR_error, r.eta_c_M2M1,
+                r.eta_c_M2M1_error, r.window_lo, r.window_hi);
+        }
+        rounds.push_back({{"variant", var},
+                          {"variant_name", def.variants[static_cast<std::size_t>(var)].name},
+                          {"R", R},
+                          {"round", round},
+                          {"eta_c_epsR", value_error(r.eta_c_epsR, r.eta_c_epsR_error)},
+                          {"eta_c_M2M1", value_error(r.eta_c_M2M1, r.eta_c_M2M1_error)},
+                          {"window", {or_null(r.window_lo), or_null(r.window_hi)}},
+                          {"points", pts},
+                          {"present", r.present},
+                          {"reason", r.reason}});
+      }
+    }
+  }
+  const RefineDef& rd = *def.refine;
+  return {{"spacing", rd.spacing},     {"half_width", rd.half_width}, {"n_events", rd.n_events},
+          {"rounds", rd.rounds},       {"max_points", rd.max_points}, {"planned", rounds}};
+}
+
 }  // namespace
 
 json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
@@ -965,6 +1012,7 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   run_checks(V.res, V.by_point, data, out);
   out.update(largest_fragments(var, data));
   out["capped_calibration_events"] = stored.capped_calibration;
+  out["refinement"] = refinement_json(store, def, all, data);
   write_events_csv(all, def, data);
   write_file_atomically(data / "analysis.json", out.dump(2) + '\n');
   return out;

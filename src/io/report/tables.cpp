@@ -407,6 +407,54 @@ std::string variants_table(const Ctx& ctx) {
   return s;
 }
 
+// ---------------------------------------------------------------- the refinement
+
+std::string refinement_table(const Ctx& ctx) {
+  const json* ref = member(ctx.a, "refinement");
+  if (!ref || !ref->is_object()) return {};
+  std::string body;
+  std::size_t n_points = 0;
+  const json* planned = member(*ref, "planned");
+  if (planned && planned->is_array()) {
+    for (const auto& r : *planned) {
+      const std::string variant =
+          num(r, "variant") != 0.0 ? escape_markup(r.value("variant_name", std::string("?"))) + ", " : "";
+      const std::string where = variant + "R = " + fmt_num(num(r, "R"), 4, Style::html) + " cm";
+      const std::string round = fmt_num(num(r, "round"), 2, Style::html);
+      const std::string why = escape_markup(r.value("reason", std::string()));
+      const json* pts = member(r, "points");
+      // The reason is text: left-aligned, unlike the number cells of row().
+      auto line = [&](const std::string& eta, const std::string& events) {
+        std::string cells = row({where, eta, round, events});
+        return cells.substr(0, cells.size() - 6) + "<td>" + why + "</td></tr>\n";
+      };
+      if (!pts || !pts->is_array() || pts->empty()) {
+        body += line("—", "—");
+        continue;
+      }
+      for (const auto& p : *pts) {
+        ++n_points;
+        body += line(fmt_num(num(p, "eta"), 4, Style::html), fmt_num(num(p, "events_stored"), 4, Style::html) +
+                                                                " / " + fmt_num(num(p, "n_events"), 4, Style::html));
+      }
+    }
+  }
+  std::string s =
+      "<section id=\"refinement\" class=\"table\">\n<h2>Points added by the refinement</h2>\n<p class=\"sub\">"
+      "[study.refine] (STUDY.md section 1): after the coarse grid, per R, eta points at spacing " +
+      fmt_num(num(*ref, "spacing"), 3, Style::html) +
+      " across the window that holds both estimates of η<sub>c</sub> (the maxima of ⟨ε<sub>R</sub>⟩ and "
+      "⟨M<sub>2</sub>/M<sub>1</sub>⟩, each ± its bootstrap error), widened by half_width " +
+      fmt_num(num(*ref, "half_width"), 3, Style::html) + " on each side, " +
+      fmt_num(num(*ref, "n_events"), 4, Style::html) + " events each, in up to " +
+      fmt_num(num(*ref, "rounds"), 2, Style::html) + " rounds; " + std::to_string(n_points) +
+      " points added so far (<code>data/refinement.csv</code>). Points already in the grid are not added "
+      "again.</p>\n";
+  if (body.empty()) return s + "<p class=\"note\">No round planned yet: the coarse grid is not complete.</p>\n</section>\n";
+  s += "<table>\n" + row({"R", "point η", "round", "events (stored / planned)", "reason"}, true) + body;
+  return s + "</table>\n</section>\n";
+}
+
 // ---------------------------------------------------------------- the largest fragments
 
 std::string largest_fragments_table(const Ctx& ctx) {

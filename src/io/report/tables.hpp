@@ -1,6 +1,6 @@
 #pragma once
 // The tables of the page, each an HTML section from analysis.json: the results at a
-// glance, tables 12 and 13, finite size and the fit windows, the variants, the largest fragments (tables.cpp),
+// glance, tables 12 and 13, finite size and the fit windows, the refinement, the variants, the largest fragments (tables.cpp),
 // and the run checks with the warning on capped events (run_checks.cpp).
 #include <initializer_list>
 #include <string>
@@ -30,6 +30,10 @@ std::string finite_size_tables(const Ctx& ctx);
 
 /// The variants of [study.vary] side by side (docs/STUDY.md section 9); empty without variants.
 std::string variants_table(const Ctx& ctx);
+
+/// The points added by [study.refine]: R, point, round, events and the reason (the estimates and
+/// the window); empty for a study without refinement.
+std::string refinement_table(const Ctx& ctx);
 
 /// The largest and second largest fragment of each eta at the largest R (base configuration):
 /// mass fraction, speed, |spin|, direction; empty when analysis.json has none.
