@@ -22,6 +22,7 @@
 #include "fragsim/run.hpp"
 #include "fragsim/config.hpp"
 #include "study/event_fixtures.hpp"
+#include "study/study_fixtures.hpp"
 #include "study/parallel.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
@@ -43,14 +44,7 @@ threshold_events = 1
 picture_eta = []
 )";
 
-std::string refusal(const std::string& text) {
-  try {
-    parse_study(text, "s.toml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_study::refusal;
 
 TEST(StudyDef, BadInputIsRefusedWithTheKey) {
   EXPECT_THAT(refusal("[study]\nradii = []\neta = [0.1]\n"), HasSubstr("study.radii"));
@@ -202,17 +196,7 @@ void expect_same(const std::vector<EventRecord>& a, const std::vector<EventRecor
   }
 }
 
-class Study : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fragsim_study_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using Study = testing_study::StudyFolderTest;
 
 TEST_F(Study, OneAndTwoWorkersStoreIdenticalResults) {
   const StudyDef s = parse_study(kTiny, "tiny");
@@ -387,33 +371,10 @@ TEST_F(Study, KilledStudyResumesToTheSameEvents) {
   const std::string bin = FRAGSIM_BINARY;
   ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "full").string()).c_str()), 0);
   // The same study, killed with SIGKILL as soon as the store holds a few grid events.
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    execl(bin.c_str(), bin.c_str(), "study", file.c_str(), "-q", "-j", "1", "--out", (dir_ / "cut").c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  bool killed = false;
-  for (int k = 0; k < 4000 && !killed; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    if (fs::exists(dir_ / "cut" / "results.db")) {
-      try {
-        ResultsStore peek = ResultsStore::open(dir_ / "cut" / "results.db", study_hash(s), study_to_toml(s), false,
-                                               std::chrono::milliseconds(50));
-        if (peek.size() >= 5) {
-          kill(child, SIGKILL);
-          killed = true;
-        }
-      } catch (const StoreError&) {
-        // being created or locked right now: look again
-      }
-    }
-  }
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_TRUE(killed) << "the study finished before it could be killed";
-  EXPECT_TRUE(WIFSIGNALED(status));
+  const testing_study::KilledStudy k =
+      testing_study::kill_study_when(file, dir_ / "cut", s, [](ResultsStore& st) { return st.size() >= 5; });
+  ASSERT_TRUE(k.killed) << "the study finished before it could be killed";
+  EXPECT_TRUE(WIFSIGNALED(k.status));
   const std::size_t before = stored_events(dir_ / "cut" / "results.db", s).size();
   EXPECT_LT(before, 14u);  // 2 calibration + 12 grid events when complete
   ASSERT_EQ(std::system((bin + " study " + file + " -q -j 2 --out " + (dir_ / "cut").string()).c_str()), 0);
