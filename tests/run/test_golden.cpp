@@ -7,7 +7,9 @@
 //   radii, calibration, threshold, grid), all but the wall-clock times and the code
 //   version. It was made by the code before the restructuring of the layers and records
 //   (FRAGSIM_GOLDEN_BINARY names the binary that runs the study; default, this build's),
-//   so it shows that the restructuring changed no result.
+//   so it showed that the restructuring changed no result. It was regenerated once since,
+//   for the narrow phase with hints (issue 20): only round-off moved (energies and ledger
+//   errors in the 13th to 9th digit); every broken beam, fragment and count stayed the same.
 // - collision_small.json is the summary of one small collision (unequal discs, off centre,
 //   with breaking). It has no independent derivation; it pins today's behaviour. After a
 //   deliberate change of the physics, regenerate it with
