@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Cost of one event at every radius of the paper preset, with the defaults: eta = 0.3, 0.7
 # and 1.5 (v0 from the target E_s = 1.4e6 erg and each event's own N_c and mass), seeds 1
-# and 2, one event per core. Prints the mean wall time per event (each event runs on one
+# and 2, one event per core (run.threads = 1). Prints the mean wall time per event (each event runs on one
 # core) and steps per R, and the paper preset's estimate: 28 eta x 10 events at each of
 # R = 10, 15, 20, 25, 30 cm, on the cores of this machine.
 # Usage: scripts/measure_cost.sh OUT [JOBS] [fragsim --set overrides...]
@@ -23,7 +23,7 @@ for R in 30 25 20 15 10; do
     read -r Nc M < <(python3 -c "import json; d=json.load(open('$probe/summary.json'))['derived']; print(d['N_c'], d['M_tot_g'])")
     for eta in 1.5 0.7 0.3; do
       v0=$(python3 -c "print(round($eta * (2 * $Nc * 1.4e6 / $M) ** 0.5, 3))")
-      echo "R${R}_eta${eta}_s${seed} --set collision.R_A=$R --set collision.seed=$seed --set collision.v0=$v0${extra:+ $extra}" >> "$list"
+      echo "R${R}_eta${eta}_s${seed} --set collision.R_A=$R --set collision.seed=$seed --set collision.v0=$v0 --set run.threads=1${extra:+ $extra}" >> "$list"
     done
   done
 done

@@ -527,7 +527,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version end the program with success; every usage error (an unknown
+    // option, a missing or unreadable file, a value out of range) exits 2, as bad input does.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
   }
   return dispatch(c, mpi.rank);
 }

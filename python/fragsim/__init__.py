@@ -14,6 +14,7 @@ arrays (Result.arrays() always gives the numpy form).
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import numbers
@@ -319,6 +320,24 @@ def print_progress(p: Progress) -> None:
     sys.stderr.flush()
 
 
+# The engine's refusals name the command line's options; from Python the same limit is a keyword.
+_OPTION_KEYWORDS = (("--max-polygons", "max_polygons="), ("--max-cpu-hours", "max_cpu_hours="))
+
+
+@contextlib.contextmanager
+def _python_keywords():
+    """Re-raise a ConfigError whose message names a command-line option with the keyword instead."""
+    try:
+        yield
+    except ConfigError as e:
+        msg = str(e)
+        if not any(opt in msg for opt, _ in _OPTION_KEYWORDS):
+            raise
+        for opt, kw in _OPTION_KEYWORDS:
+            msg = msg.replace(opt + " ", kw).replace(opt, "the keyword " + kw.rstrip("="))
+        raise ConfigError(msg) from None
+
+
 def run(config: Union[None, Config, Mapping[str, Any], PathLike] = None,
         progress: Union[None, bool, Callable[[Progress], Any]] = None,
         outputs: Optional[PathLike] = None, *, overwrite: bool = False, final: bool = True,
@@ -338,7 +357,8 @@ def run(config: Union[None, Config, Mapping[str, Any], PathLike] = None,
     cfg = _as_config(config)
     limits = (float(max_polygons or 0.0), float(max_cpu_hours or 0.0))
     # As fragsim run: the resource check before the folder is made, the folder before the run.
-    _core.check_resources(cfg, *limits, os.fspath(outputs) if outputs is not None else "")
+    with _python_keywords():
+        _core.check_resources(cfg, *limits, os.fspath(outputs) if outputs is not None else "")
     out_dir = _prepare_output_dir(outputs, overwrite) if outputs is not None else None
     if progress is True:
         progress = print_progress
@@ -564,7 +584,8 @@ def run_study(study: Union[None, PathLike, Mapping[str, Any]] = None, *, preset:
         study_file = str(path)
     elif study is not None:
         study_file = os.fspath(study)
-    res = _core.run_study(study_file, preset or "", os.fspath(out) if out is not None else "", int(jobs),
-                          bool(new_study), bool(report), float(max_polygons or 0.0), float(max_cpu_hours or 0.0),
-                          progress, note)
+    with _python_keywords():
+        res = _core.run_study(study_file, preset or "", os.fspath(out) if out is not None else "", int(jobs),
+                              bool(new_study), bool(report), float(max_polygons or 0.0),
+                              float(max_cpu_hours or 0.0), progress, note)
     return StudyRun(res)

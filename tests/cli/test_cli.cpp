@@ -54,6 +54,17 @@ TEST_F(Cli, VersionIsPrinted) {
   EXPECT_THAT(r.output, HasSubstr("fragsim 0."));
 }
 
+TEST_F(Cli, EveryUsageErrorExitsTwo) {
+  // A missing configuration file, no configuration, an unknown option, an unknown command,
+  // a value of the wrong type: each is bad input and exits 2, and the message says what.
+  expect_refused(run_cli("run " + (dir_ / "nonexist.toml").string()), "nonexist.toml");
+  expect_refused(run_cli("run"), "CONFIG");
+  expect_refused(run_cli("run " + small() + " --no-such-option"), "--no-such-option");
+  expect_refused(run_cli("no-such-command"), "subcommand");
+  expect_refused(run_cli("study --preset quick -j minus"), "minus");
+  expect_refused(run_cli(""), "subcommand");
+}
+
 TEST_F(Cli, EveryCommandsHelpEndsWithExamples) {
   // The commands are the ones `fragsim --help` lists, so a new command without examples fails.
   const CliResult top = run_cli("--help");

@@ -79,8 +79,11 @@ def test_run_refuses_bad_input_before_running(tmp_path):
         fragsim.run({"collision": {"v0": -5}})
     with pytest.raises(fragsim.ConfigError, match="polygons"):
         fragsim.run({"collision": {"R_A": 1e5}})  # the resource check: far more polygons than memory
-    with pytest.raises(fragsim.ConfigError, match="more than --max-polygons 100"):
+    # From Python the refusal names the keyword, not the command line's option.
+    with pytest.raises(fragsim.ConfigError, match="more than max_polygons=100") as refused:
         fragsim.run({"collision": {"R_A": 10}}, max_polygons=100)
+    assert "--max-polygons" not in str(refused.value)
+    assert "raise the keyword max_polygons" in str(refused.value)
     (tmp_path / "x").write_text("a file")
     with pytest.raises(fragsim.ConfigError, match="overwrite"):
         fragsim.run({"collision": {"R_A": 3}}, outputs=tmp_path)
