@@ -137,6 +137,16 @@ if(FRAGSIM_BUILD_TESTS)
             collision.R_A=3 collision.v0=1500)
   set_tests_properties(Example.EmbedRunsACollision PROPERTIES
     PASS_REGULAR_EXPRESSION "ended by \"relaxed\".*fragments.*wrote")
+  # The run's ParaView and OVITO files read by readers that are not fragsim's: VTK's XML
+  # reader and ASE's extended XYZ reader (Debian's python3-vtk9 and python3-ase, for Debian's
+  # python3), and a strict parser of LAMMPS's dump local format (tests/io/foreign_readers.py).
+  find_program(FRAGSIM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(FRAGSIM_SYSTEM_PYTHON)
+    add_test(NAME Io.ForeignReadersReadTheRunFiles
+      COMMAND ${FRAGSIM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/io/foreign_readers.py $<TARGET_FILE:fragsim>
+              ${CMAKE_BINARY_DIR}/foreign_readers)
+    set_tests_properties(Io.ForeignReadersReadTheRunFiles PROPERTIES TIMEOUT 300)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   include(cmake/viewer_test.cmake)  # the viewer in headless Chromium

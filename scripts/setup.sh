@@ -10,6 +10,7 @@ packages=(
   chromium ffmpeg
   help2man dpkg-dev
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
+  python3-vtk9 python3-ase
 )
 missing=()
 for p in "${packages[@]}"; do

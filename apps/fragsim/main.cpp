@@ -30,6 +30,7 @@
 #include "fragsim/report.hpp"
 #include "fragsim/resources.hpp"
 #include "fragsim/run.hpp"
+#include "fragsim/particles.hpp"
 #include "fragsim/snapshot.hpp"
 #include "fragsim/study.hpp"
 #include "fragsim/version.hpp"
@@ -144,16 +145,47 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
                  col.N_c(), col.dt(), col.dt_estimate(), col.E_0());
   }
   ProgressPrinter progress(col.polygons(), quiet);
-  std::vector<std::pair<double, std::string>> vtk_files;
-  FramesRecorder frames;  // with snapshots: frames.bin and viewer.html (docs/VIEWER.md)
-  if (cfg.run.snapshots > 0) fs::create_directories(dir / "vtk");
+  // With snapshots: per snapshot the polygons, the beams (and the walls) for ParaView
+  // (states.pvd, vtk/), the polygons and beams for OVITO (particles/), and frames.bin and
+  // viewer.html (docs/VIEWER.md); docs/OUTPUTS.md.
+  std::vector<PvdEntry> vtk_files;
+  std::size_t n_snapshots = 0;
+  FramesRecorder frames;
+  if (cfg.run.snapshots > 0) {
+    fs::create_directories(dir / "vtk");
+    fs::create_directories(dir / "particles");
+  }
+  // The walls are drawn across a square that holds both bodies and their flight.
+  const double wall_extent = 8.0 * (cfg.collision.R_A + cfg.collision.radius_B());
+  auto write_state = [&](const Snapshot& s, const std::string& tag) {
+    // The final polygons keep the name vtk/final.vtp of earlier versions.
+    const std::string state = tag == "final" ? "vtk/final.vtp" : "vtk/state_" + tag + ".vtp";
+    const std::string beams = "vtk/beams_" + tag + ".vtp";
+    write_vtp(s, dir / state);
+    write_beams_vtp(s, dir / beams);
+    vtk_files.push_back({s.time, 0, state});
+    vtk_files.push_back({s.time, 1, beams});
+    if (!s.walls.empty()) {
+      if (!fs::exists(dir / "vtk/walls.vtp")) {  // immovable: one file, drawn about the first state's centre
+        double mx = 0.0, my = 0.0;
+        for (std::size_t k = 0; k < s.size(); ++k) {
+          mx += s.cx[k];
+          my += s.cy[k];
+        }
+        const double inv = s.size() > 0 ? 1.0 / static_cast<double>(s.size()) : 0.0;
+        write_walls_vtp(s, mx * inv, my * inv, wall_extent, dir / "vtk/walls.vtp");
+      }
+      vtk_files.push_back({s.time, 2, "vtk/walls.vtp"});
+    }
+    write_extxyz(s, s.step, dir / ("particles/particles_" + tag + ".xyz"));
+    write_bonds_dump(s, s.step, dir / ("particles/bonds_" + tag + ".dump"));
+  };
   RunHooks hooks;
   hooks.on_progress = [&](const Progress& p) { progress(p); };
   hooks.on_snapshot = [&](const Snapshot& s) {
-    char name[64];
-    std::snprintf(name, sizeof name, "vtk/state_%05zu.vtp", vtk_files.size());
-    write_vtp(s, dir / name);
-    vtk_files.emplace_back(s.time, name);
+    char tag[32];
+    std::snprintf(tag, sizeof tag, "%05zu", n_snapshots++);
+    write_state(s, tag);
     frames.add(s);
   };
   std::optional<Snapshot> final_state;
@@ -164,10 +196,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   // last: a full disk costs pictures before results. Each file appears whole or not at all.
   write_energy_csv(dir / "energy.csv", r);
   write_breaks_csv(dir / "breaks.csv", r);
-  if (final_state && cfg.run.snapshots > 0) {
-    write_vtp(*final_state, dir / "vtk/final.vtp");
-    vtk_files.emplace_back(final_state->time, "vtk/final.vtp");
-  }
+  if (final_state && cfg.run.snapshots > 0) write_state(*final_state, "final");
   if (!vtk_files.empty()) write_pvd(vtk_files, dir / "states.pvd");
   std::string frames_bytes;
   FramesMeta frames_meta;
@@ -200,7 +229,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     if (r.wall_impulse_x != 0.0 || r.wall_impulse_y != 0.0)
       std::printf("impulse given to the wall (%.4e, %.4e) g cm/s\n", r.wall_impulse_x, r.wall_impulse_y);
     std::printf("wrote %s/{summary.json, energy.csv, breaks.csv, final.svg, final.png%s}\n", dir.string().c_str(),
-                vtk_files.empty() ? "" : ", states.pvd, vtk/, frames.bin, viewer.html");
+                vtk_files.empty() ? "" : ", states.pvd, vtk/, particles/, frames.bin, viewer.html");
   }
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "dynamics/beam.hpp"
+
 namespace fragsim {
 
 /// Rigid polygons. Index k is the same polygon in every array.
@@ -40,6 +42,10 @@ struct Beams {
   std::vector<double> k_q;           ///< 2 Y_b I / L0 (unit: dyn cm)
 
   [[nodiscard]] std::size_t size() const { return id.size(); }
+  /// The constants of beam b, as the beam law takes them.
+  [[nodiscard]] BeamConst constants(std::size_t b) const {
+    return BeamConst{L0[b], alpha0[b], phi_i0[b], phi_j0[b], k_a[b], k_s[b], k_q[b]};
+  }
 };
 
 }  // namespace fragsim

@@ -325,7 +325,7 @@ void World::beams_and_breaking() {
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t b = 0; b < nb; ++b) {
     const std::uint32_t i = B.i[b], j = B.j[b];
-    const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
+    const BeamConst c = B.constants(b);
     const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
     o.fx_i[b] = e.fx_i;
     o.fy_i[b] = e.fy_i;
@@ -347,7 +347,7 @@ void World::beams_and_breaking() {
     const std::uint32_t i = B.i[b], j = B.j[b];
     released_.push_back({i, j, o.fx_i[b], o.fy_i[b], o.T_i[b], o.T_j[b]});
     breaking_.push_back(static_cast<std::uint32_t>(b));
-    const BeamConst c{B.L0[b], B.alpha0[b], B.phi_i0[b], B.phi_j0[b], B.k_a[b], B.k_s[b], B.k_q[b]};
+    const BeamConst c = B.constants(b);
     const BeamEval e = eval_beam(P.x[j] - P.x[i], P.y[j] - P.y[i], P.phi[i], P.phi[j], c);
     BreakRecord r;
     r.time = time;

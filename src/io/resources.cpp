@@ -20,7 +20,9 @@ constexpr double kBaseMemory = 32e6;         ///< the process without a body (un
 constexpr double kBytesPerLatticeCell = 6e3; ///< tessellation and world, per cell of the lattice (unit: bytes)
 constexpr double kBytesPerSample = 80.0;     ///< one energy sample held in memory (unit: bytes)
 constexpr double kCsvBytesPerSample = 200.0; ///< one row of energy.csv (unit: bytes)
-constexpr double kVtkBytesPerPolygon = 400.0;///< one polygon in one VTK snapshot (unit: bytes)
+/// One polygon in one snapshot's files: its polygon and beams .vtp, XYZ line and bonds (measured
+/// at R = 10 cm: 335 + 326 + 164 + 280 bytes), rounded up (unit: bytes).
+constexpr double kVtkBytesPerPolygon = 1200.0;
 /// dt_estimate / (a sqrt(rho / Y)); measured 0.21 at R = 5 cm to 0.14 at R = 15 cm (the
 /// smallest cell sets it, so it falls slowly as the bodies grow); a low value errs towards
 /// more steps.
@@ -143,7 +145,7 @@ void check_resources(const RunConfig& cfg, const ResourceLimits& limits, const s
                       ". Raise run.sample_every (0 means 50 samples per wave crossing 2R/c).");
   if (e.vtk + e.energy_csv > disk)
     throw ConfigError("run.snapshots = " + std::to_string(cfg.run.snapshots) + " per wave crossing writes about " +
-                      num(e.vtk / (kVtkBytesPerPolygon * e.polygons)) + " VTK files, about " + bytes(e.vtk) +
+                      num(e.vtk / (kVtkBytesPerPolygon * e.polygons)) + " snapshots (VTK, XYZ and bond files), about " + bytes(e.vtk) +
                       ", more than the " + bytes(disk) + " free at " + limits.out.string() +
                       ". Lower run.snapshots or lower run.t_cap, or free disk space.");
 }

@@ -100,7 +100,8 @@ TEST_F(Viewer, RunWritesFramesOfEverySnapshotAndTheViewerHoldsThem) {
   const fragsim::Frames f = fragsim::read_frames(d / "frames.bin");
   // One frame per VTK file (the snapshots and the final state), in time order.
   std::size_t vtp = 0;
-  for (const auto& e : fs::directory_iterator(d / "vtk")) vtp += e.path().extension() == ".vtp";
+  for (const auto& e : fs::directory_iterator(d / "vtk"))  // the polygons' files (not beams_*.vtp)
+    vtp += e.path().extension() == ".vtp" && e.path().filename().string().rfind("beams_", 0) != 0;
   EXPECT_EQ(f.frames.size(), vtp);
   ASSERT_GE(f.frames.size(), 3u);
   for (std::size_t k = 1; k < f.frames.size(); ++k) EXPECT_GT(f.frames[k].time, f.frames[k - 1].time);

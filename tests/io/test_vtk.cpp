@@ -1,7 +1,9 @@
-// VTK output: a .vtp of a two-polygon snapshot and a .pvd collection.
+// VTK output: a .vtp of a two-polygon snapshot, its beams and walls, and a .pvd collection;
+// the particle files (extended XYZ, LAMMPS dump local) of the same snapshot.
 #include <unistd.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "fragsim/particles.hpp"
 #include "fragsim/vtk.hpp"
 
 namespace fragsim {
@@ -157,6 +160,90 @@ TEST(Vtk, PvdListsTheEntries) {
   EXPECT_NE(x.find("file=\"vtk/final &amp; last.vtp\""), std::string::npos);
   EXPECT_LT(x.find("state_00000"), x.find("state_00001"));  // in the given order
   fs::remove_all(d);
+}
+
+/// two_polygons() with one beam between them and the arrays the particle files need.
+Snapshot two_polygons_with_a_beam() {
+  Snapshot s = two_polygons();
+  s.step = 42;
+  s.phi = {0.5, -0.25};
+  s.mass = {1.5, 2.0};
+  s.radius = {0.3, 0.6};
+  s.beams = {{0, 1}};
+  s.beam_strain = {0.01};
+  s.beam_rotation = {0.02};
+  s.beam_stretch_term = {0.25};
+  s.beam_bend_term = {0.125};
+  s.beam_load = {0.375};
+  return s;
+}
+
+TEST(Vtk, BeamsAreLinesBetweenCentroidsWithTheBreakingTerms) {
+  const fs::path d = test_dir();
+  const Snapshot s = two_polygons_with_a_beam();
+  write_beams_vtp(s, d / "b.vtp");
+  const std::string x = slurp(d / "b.vtp");
+  EXPECT_NE(x.find("NumberOfPoints=\"2\""), std::string::npos);
+  EXPECT_NE(x.find("NumberOfLines=\"1\""), std::string::npos);
+  EXPECT_EQ(numbers<double>(array_text(x, "Points")), (std::vector<double>{0.144, 0.222, 0.0, 2.5, 0.5, 0.0}));
+  EXPECT_EQ(numbers<int>(array_text(x, "connectivity")), (std::vector<int>{0, 1}));
+  EXPECT_EQ(numbers<double>(array_text(x, "load")), std::vector<double>{0.375});
+  EXPECT_EQ(numbers<double>(array_text(x, "strain")), std::vector<double>{0.01});
+  EXPECT_EQ(count(x, "<DataArray"), count(x, "</DataArray>"));
+  // A beam that names a polygon the snapshot does not have is refused, not written.
+  Snapshot bad = s;
+  bad.beams = {{0, 2}};
+  EXPECT_THROW(write_beams_vtp(bad, d / "bad.vtp"), std::runtime_error);
+  EXPECT_FALSE(fs::exists(d / "bad.vtp"));
+}
+
+TEST(Vtk, WallLinesPassThroughTheWallWithItsNormal) {
+  const fs::path d = test_dir();
+  Snapshot s = two_polygons();
+  s.walls = {{{3.0, 0.0, -1.0, 0.0}}};  // the line x = 3, free space towards -x
+  write_walls_vtp(s, 0.0, 0.0, 10.0, d / "w.vtp");
+  const std::string x = slurp(d / "w.vtp");
+  const auto pts = numbers<double>(array_text(x, "Points"));
+  ASSERT_EQ(pts.size(), 6u);
+  EXPECT_EQ(pts[0], 3.0);
+  EXPECT_EQ(pts[3], 3.0);
+  EXPECT_NEAR(std::fabs(pts[1] - pts[4]), 10.0 * std::sqrt(2.0), 1e-12);  // the square's diagonal
+  EXPECT_EQ(numbers<double>(array_text(x, "normal")), (std::vector<double>{-1.0, 0.0, 0.0}));
+}
+
+TEST(Vtk, PvdPartsAreWritten) {
+  const fs::path d = test_dir();
+  write_pvd(std::vector<PvdEntry>{{0.5, 0, "a.vtp"}, {0.5, 1, "b.vtp"}}, d / "c.pvd");
+  const std::string x = slurp(d / "c.pvd");
+  EXPECT_NE(x.find("part=\"0\" file=\"a.vtp\""), std::string::npos);
+  EXPECT_NE(x.find("part=\"1\" file=\"b.vtp\""), std::string::npos);
+}
+
+TEST(Particles, XyzAndDumpHoldEveryColumn) {
+  const fs::path d = test_dir();
+  const Snapshot s = two_polygons_with_a_beam();
+  write_extxyz(s, s.step, d / "p.xyz");
+  write_bonds_dump(s, s.step, d / "b.dump");
+  std::istringstream xyz(slurp(d / "p.xyz"));
+  std::string line;
+  std::getline(xyz, line);
+  EXPECT_EQ(line, "2");
+  std::getline(xyz, line);
+  EXPECT_NE(line.find("Properties=id:I:1:body:I:1:fragment:I:1:pos:R:3:velo:R:3:omega:R:1:phi:R:1:mass:R:1:radius:R:1"),
+            std::string::npos);
+  EXPECT_NE(line.find("step=42"), std::string::npos);
+  std::getline(xyz, line);
+  EXPECT_EQ(numbers<double>(line), (std::vector<double>{1, 0, 0, 0.144, 0.222, 0, -1234.5678901234567, 0.1 + 0.2, 0,
+                                                        3.0, 0.5, 1.5, 0.3}));
+  const std::string dump = slurp(d / "b.dump");
+  EXPECT_EQ(dump.rfind("ITEM: TIMESTEP\n42\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS ff ff ff\n", 0), 0u);
+  EXPECT_NE(dump.find("ITEM: ENTRIES index batom1 batom2 strain rotation stretch_term bend_term load\n"
+                      "1 1 2 0.01 0.02 0.25 0.125 0.375\n"),
+            std::string::npos);
+  Snapshot bad = s;
+  bad.mass.pop_back();
+  EXPECT_THROW(write_extxyz(bad, 0, d / "bad.xyz"), std::runtime_error);
+  EXPECT_FALSE(fs::exists(d / "bad.xyz"));
 }
 
 TEST(Vtk, MissingFolderThrowsNamingThePath) {
