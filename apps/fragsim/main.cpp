@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@
 #include <vector>
 
 // The public API alone (include/fragsim/): the build gives this file no other include root.
+#include "fragsim/checkpoint.hpp"
 #include "fragsim/config.hpp"
 #include "fragsim/outputs.hpp"
 #include "fragsim/percolation.hpp"
@@ -126,15 +128,72 @@ class ProgressPrinter {
   double last_line_ = -1e300;
 };
 
+std::string slurp_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// fragsim run --resume DIR: the folder's configuration and, if there is one, its checkpoint,
+/// refused when it belongs to another code version or configuration.
+RunConfig resume_config(const fs::path& dir, std::optional<RunCheckpoint>& ck, std::string& config_text) {
+  const fs::path cfg_file = dir / "config.toml";
+  if (!fs::is_regular_file(cfg_file))
+    throw ConfigError("--resume " + dir.string() + ": there is no config.toml in that folder, so it is not the folder "
+                      "of a fragsim run (or of a version before 0.1.0+checkpoints). Give the --out folder of a run.");
+  config_text = slurp_text(cfg_file);
+  RunConfig cfg = load_config(cfg_file);
+  const fs::path ck_file = dir / "checkpoint.bin";
+  if (!fs::exists(ck_file)) return cfg;  // killed before its first checkpoint: start again
+  try {
+    ck = read_checkpoint(ck_file);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(std::string(e.what()) + ". Delete " + ck_file.string() + " to run again from the start.");
+  }
+  if (ck->code_version != code_version())
+    throw ConfigError("--resume " + dir.string() + ": the checkpoint was written by fragsim " + ck->code_version +
+                      ", this is fragsim " + std::string(code_version()) +
+                      "; a run continues only with the build that started it (results would differ). Resume with "
+                      "that build, or delete " + ck_file.string() + " to run again from the start.");
+  if (ck->config_toml != config_text)
+    throw ConfigError("--resume " + dir.string() + ": config.toml has changed since the checkpoint was written; a "
+                      "run continues only with its own configuration. Restore config.toml, or start a new run with "
+                      "fragsim run " + cfg_file.string() + " --out NEW_DIR.");
+  return cfg;
+}
+
 int cmd_run(const std::string& config_path, const std::vector<std::string>& overrides, std::string out_dir,
-            bool force, bool quiet, ResourceLimits limits) {
-  RunConfig cfg = load_config(config_path);
-  apply_overrides(cfg, overrides);
-  if (out_dir.empty()) out_dir = (fs::path("runs") / fs::path(config_path).stem()).string();
+            bool force, bool quiet, ResourceLimits limits, const std::string& resume_dir) {
+  RunConfig cfg;
+  std::optional<RunCheckpoint> ck;
+  std::string config_text;
+  if (!resume_dir.empty()) {
+    if (!config_path.empty() || !overrides.empty() || !out_dir.empty())
+      throw ConfigError("--resume DIR takes no CONFIG, --set or --out: the folder holds its configuration "
+                        "(DIR/config.toml) and is the output folder. Run fragsim run --resume DIR alone.");
+    out_dir = resume_dir;
+    if (fs::exists(fs::path(resume_dir) / "summary.json") && !fs::exists(fs::path(resume_dir) / "checkpoint.bin")) {
+      std::printf("the run in %s is complete (summary.json is there): nothing to resume\n", resume_dir.c_str());
+      return 0;
+    }
+    cfg = resume_config(resume_dir, ck, config_text);
+    remove_stale_temporaries(resume_dir);  // half-written files of the killed run
+  } else {
+    if (config_path.empty())
+      throw ConfigError("fragsim run needs a CONFIG file (TOML), or --resume DIR to continue a run. Example: "
+                        "fragsim run examples/reference.toml --out runs/ref");
+    cfg = load_config(config_path);
+    apply_overrides(cfg, overrides);
+    if (out_dir.empty()) out_dir = (fs::path("runs") / fs::path(config_path).stem()).string();
+  }
   const fs::path dir(out_dir);
   limits.out = dir;
   check_resources(cfg, limits);  // before the folder is made or anything allocated
-  prepare_output_dir(dir, force);
+  if (resume_dir.empty()) {
+    prepare_output_dir(dir, force);
+    // The configuration first, so that a run killed at any moment can be resumed from its folder.
+    config_text = config_to_toml(cfg);
+    write_run_config(dir, config_text);
+  }
 
   Collision col(cfg);
   if (!quiet) {
@@ -190,7 +249,18 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   };
   std::optional<Snapshot> final_state;
   hooks.on_final = [&](const Snapshot& s) { final_state = s; };
-  RunResult r = col.run(hooks);
+  hooks.checkpoint_every = static_cast<std::uint64_t>(cfg.run.checkpoint_every);
+  hooks.on_checkpoint = [&](const std::string& image) {
+    write_checkpoint(dir / "checkpoint.bin", RunCheckpoint{std::string(code_version()), config_text, image,
+                                                           n_snapshots, vtk_files, frames.state()});
+  };
+  if (ck) {
+    n_snapshots = ck->snapshots;
+    vtk_files = ck->vtk_files;
+    frames.restore(ck->frames_image);
+    if (!quiet) std::fprintf(stderr, "resuming %s from its checkpoint\n", dir.string().c_str());
+  }
+  RunResult r = col.run(hooks, ck ? &ck->run_image : nullptr);
   progress.finish();
   // The data first, the summary (which says the run is complete) after them, the pictures
   // last: a full disk costs pictures before results. Each file appears whole or not at all.
@@ -210,6 +280,8 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   write_summary(dir / "summary.json", run_summary(cfg, r));
   if (final_state) write_final_pictures(dir, cfg, *final_state);
   if (!frames_bytes.empty()) write_viewer_html(dir / "viewer.html", frames_bytes, frames_meta.title);
+  std::error_code ec;
+  fs::remove(dir / "checkpoint.bin", ec);  // the run is complete: nothing left to resume
   if (!quiet) {
     const double broken = r.broken_A + r.broken_B;
     std::printf("ended by %s after %.4e s simulated (%.1f wave crossings 2R/c), %llu steps, %.1f s wall\n",
@@ -351,6 +423,7 @@ struct MpiSession {
 /// Everything the command line sets, and the subcommands it chose.
 struct Cli {
   std::string config_path, out_dir;          // run
+  std::string resume_dir;                    // run --resume
   std::vector<std::string> overrides;
   bool force = false, quiet = false;
   ResourceLimits limits;                     // run and study
@@ -382,8 +455,12 @@ void add_examples(CLI::App* cmd, const char* text) { cmd->footer(std::string("\n
 void add_run_command(CLI::App& app, Cli& c) {
   c.run = app.add_subcommand("run", "Run one collision of two discs (or, with setup.kind, a disc on a wall, an explosion, a projectile) and write its results to --out.");
   c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); see README.md for every key")
-      ->required()
       ->check(CLI::ExistingFile);
+  c.run->add_option("--resume", c.resume_dir,
+                    "continue the run in DIR from its last checkpoint (run.checkpoint_every), or from the start "
+                    "if it has none; no CONFIG: DIR holds it")
+      ->type_name("DIR")
+      ->check(CLI::ExistingDirectory);
   c.run->add_option("--set", c.overrides, "override a key: --set collision.v0=800 (repeatable)");
   c.run->add_option("--out", c.out_dir, "output folder (default runs/<config name>); must not hold files")
       ->type_name("DIR");
@@ -491,7 +568,7 @@ int cmd_movie(const MovieOptions& m) {
 /// Runs the chosen subcommand; each kind of failure has its own message and exit status.
 int dispatch(const Cli& c, int rank) {
   try {
-    if (*c.run) return cmd_run(c.config_path, c.overrides, c.out_dir, c.force, c.quiet, c.limits);
+    if (*c.run) return cmd_run(c.config_path, c.overrides, c.out_dir, c.force, c.quiet, c.limits, c.resume_dir);
     if (*c.study) {
       StudyRequest rq;
       rq.study_file = c.study_path;

@@ -102,6 +102,10 @@ struct RunDef {
   /// Threads of one run, the passes of each step (unit: -, >= 0; 0 means every core for
   /// `fragsim run` and 1 per event in a study). Results are the same bit for bit for every value.
   int threads = 0;
+  /// Steps between the checkpoints of `fragsim run` (DIR/checkpoint.bin; `fragsim run --resume
+  /// DIR` continues from the last one) (unit: steps, >= 0; 0 means none). Results are the same
+  /// bit for bit for every value; studies resume by event instead and take none.
+  int checkpoint_every = 20000;
 };
 
 /// Everything that defines one collision run.

@@ -83,6 +83,11 @@ struct RunHooks {
   std::function<void(const Snapshot&)> on_snapshot;       ///< called at snapshot times (run.snapshots)
   std::function<void(const Snapshot&)> on_final;          ///< called once with the final state
   bool stop_at_first_break = false;  ///< end the run in the step of the first break (threshold search)
+  /// Every checkpoint_every steps (> 0; run.checkpoint_every), after the end rule has let the
+  /// run go on: the run's whole state as an opaque image. Collision::run(hooks, &image) on a
+  /// Collision of the same configuration and code version continues from there, bit for bit.
+  std::uint64_t checkpoint_every = 0;
+  std::function<void(const std::string&)> on_checkpoint;
 };
 
 /// A run set up and checked, not yet run: the bodies of cfg.setup.kind, placed and moving.
@@ -116,8 +121,11 @@ class Collision {
   /// r_0 of the explosion) before the run, and E_0 with it.
   void set_speed(double v0);
 
-  /// Runs to relaxation or to the time cap. Throws SimulationError on a blow-up.
-  RunResult run(const RunHooks& hooks = {});
+  /// Runs to relaxation or to the time cap. Throws SimulationError on a blow-up. With
+  /// `resume` (an image from RunHooks::on_checkpoint), continues from that state instead of
+  /// the start: the result, the snapshots and the checkpoints after it are those of the run
+  /// that was never stopped. Throws std::runtime_error for an image that does not fit.
+  RunResult run(const RunHooks& hooks = {}, const std::string* resume = nullptr);
 
  private:
   friend World& world_of(Collision& c);  // the engine's state, for the tests (src/run/world_access.hpp)

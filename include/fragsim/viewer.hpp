@@ -57,6 +57,11 @@ class FramesRecorder {
   [[nodiscard]] const Frames& frames() const { return frames_; }
   /// The frames file's bytes with this ledger and metadata.
   [[nodiscard]] std::string encode(const std::vector<EnergySample>& energy, const FramesMeta& meta) const;
+  /// Everything recorded so far as an opaque image (for a run's checkpoint), and back: a
+  /// recorder given the image records the next snapshots as the one that wrote it would.
+  [[nodiscard]] std::string state() const;
+  /// Throws std::runtime_error for a damaged image.
+  void restore(const std::string& image);
 
  private:
   Frames frames_;

@@ -161,6 +161,10 @@ const std::array kKeys{
             "0 means every core for fragsim run and 1 per event in a study; results are the same bit for bit "
             "for every value",
             {}, true, true},
+    KeyDesc{FRAGSIM_FIELD(run, checkpoint_every), ge(0), kNone, "", "steps",
+            "steps between the checkpoints of fragsim run (DIR/checkpoint.bin, continued by fragsim run --resume DIR)",
+            "0 means none; results are the same bit for bit for every value; studies take none",
+            {}, true, true},
 };
 #undef FRAGSIM_FIELD
 

@@ -614,8 +614,19 @@ void World::broad_phase() {
   near_inv_l_.clear();
   near_ei_.clear();
   near_ej_.clear();
-  broad_.for_each_candidate(P.x.data(), P.y.data(), r_skin_.data(), [&](std::uint32_t i, std::uint32_t j) {
-    near_.emplace_back(i, j);
+  broad_.for_each_candidate(P.x.data(), P.y.data(), r_skin_.data(),
+                            [&](std::uint32_t i, std::uint32_t j) { near_.emplace_back(i, j); });
+  x_built_ = P.x;
+  y_built_ = P.y;
+  near_pair_attributes();
+  ++near_list_builds;
+}
+
+void World::near_pair_attributes() {
+  near_inv_l_.clear();
+  near_ei_.clear();
+  near_ej_.clear();
+  for (const auto& [i, j] : near_) {
     const std::ptrdiff_t q = nb_index(i, j);
     if (q >= 0) {
       near_inv_l_.push_back(nb_inv_l_[static_cast<std::size_t>(q)]);
@@ -626,11 +637,98 @@ void World::broad_phase() {
       near_ei_.push_back(-1);
       near_ej_.push_back(-1);
     }
-  });
-  x_built_ = P.x;
-  y_built_ = P.y;
+  }
   build_pair_incidence();
-  ++near_list_builds;
+}
+
+// The checkpoint image of the state (docs/OUTPUTS.md, "A long run that survives"): everything
+// a step reads that the constructor does not rebuild from the configuration. Scratch that each
+// step overwrites before reading (per-item results, break lists, damping groups) is left out.
+void World::save_state(BlobWriter& b) const {
+  const Polygons& P = poly;
+  for (const auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq, &P.wx, &P.wy}) b.vec(*v);
+  b.vec(beams.id);
+  b.pod(time);
+  b.pod(steps);
+  b.pod(dt);
+  b.pod(E_R);
+  b.pod(E_diss_contact);
+  b.pod(E_diss_relax);
+  b.pod(contained_contacts);
+  b.pod(U_beams);
+  b.pod(U_contacts);
+  b.vec(breaks);
+  b.vec(contacts);
+  b.pod(bodies_touch);
+  b.pod(wall_impulse);
+  b.pod(wall_touch);
+  b.pod(wall_force_);
+  b.pod(near_list_builds);
+  b.pod(profile);
+  b.vec(x_built_);
+  b.vec(y_built_);
+  b.vec(near_);
+}
+
+void World::load_state(BlobReader& b) {
+  Polygons& P = poly;
+  const std::size_t n = P.size();
+  for (auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq}) {
+    b.vec(*v);
+    if (v->size() != n) throw std::runtime_error("the checkpoint holds another number of polygons");
+  }
+  for (auto* v : {&P.wx, &P.wy}) {
+    b.vec(*v);
+    if (v->size() != P.lx.size()) throw std::runtime_error("the checkpoint holds polygons of other shapes");
+  }
+  std::vector<std::uint32_t> intact;
+  b.vec(intact);
+  // The intact beams, in the index order the constructor made and apply_breaks keeps.
+  Beams& B = beams;
+  std::size_t w = 0, next = 0;
+  for (std::size_t r = 0; r < B.size() && next < intact.size(); ++r) {
+    if (B.id[r] != intact[next]) continue;
+    ++next;
+    B.id[w] = B.id[r];
+    B.i[w] = B.i[r];
+    B.j[w] = B.j[r];
+    B.L0[w] = B.L0[r];
+    B.alpha0[w] = B.alpha0[r];
+    B.phi_i0[w] = B.phi_i0[r];
+    B.phi_j0[w] = B.phi_j0[r];
+    B.k_a[w] = B.k_a[r];
+    B.k_s[w] = B.k_s[r];
+    B.k_q[w] = B.k_q[r];
+    ++w;
+  }
+  if (next != intact.size()) throw std::runtime_error("the checkpoint names beams this configuration does not have");
+  for (auto* v : {&B.id, &B.i, &B.j}) v->resize(w);
+  for (auto* v : {&B.L0, &B.alpha0, &B.phi_i0, &B.phi_j0, &B.k_a, &B.k_s, &B.k_q}) v->resize(w);
+  build_beam_incidence();
+  b.pod(time);
+  b.pod(steps);
+  b.pod(dt);
+  b.pod(E_R);
+  b.pod(E_diss_contact);
+  b.pod(E_diss_relax);
+  b.pod(contained_contacts);
+  b.pod(U_beams);
+  b.pod(U_contacts);
+  b.vec(breaks);
+  b.vec(contacts);
+  b.pod(bodies_touch);
+  b.pod(wall_impulse);
+  b.pod(wall_touch);
+  b.pod(wall_force_);
+  b.pod(near_list_builds);
+  b.pod(profile);
+  b.vec(x_built_);
+  b.vec(y_built_);
+  b.vec(near_);
+  if (x_built_.size() != n || y_built_.size() != n) throw std::runtime_error("the checkpoint's near list is damaged");
+  for (const auto& [i, j] : near_)
+    if (i >= n || j >= n) throw std::runtime_error("the checkpoint's near list is damaged");
+  near_pair_attributes();
 }
 
 std::ptrdiff_t World::nb_index(std::uint32_t i, std::uint32_t j) const {

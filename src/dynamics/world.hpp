@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/blob.hpp"
 #include "dynamics/beam.hpp"
 #include "dynamics/broadphase.hpp"
 #include "dynamics/state.hpp"
@@ -164,6 +165,12 @@ class World {
   [[nodiscard]] double inv_l(std::uint32_t i, std::uint32_t j) const { return inv_l_of(i, j); }
   std::uint64_t near_list_builds = 0;  ///< how often the near-pair list was rebuilt
 
+  /// The state at a step boundary as a binary image (a run's checkpoint), and back: a World
+  /// built from the same configuration and given the image continues bit for bit as the
+  /// world that wrote it. load_state throws std::runtime_error on an image that does not fit.
+  void save_state(BlobWriter& b) const;
+  void load_state(BlobReader& b);
+
  private:
   // Set-up steps of the constructor.
   void build_neighbour_table(std::vector<std::vector<std::pair<std::uint32_t, double>>>& nbrs);
@@ -192,6 +199,7 @@ class World {
   std::vector<double> shallow_;                 // PairHint::shallow_j of every polygon edge (indexed like lx)
   std::vector<double> ri2_;                     // r_bound^2, slightly enlarged (PairHint::ri2)
   void build_pair_hints();                      // nb_edge_, shallow_, ri2_ from the set-up geometry
+  void near_pair_attributes();                  // near_inv_l_, near_ei_, near_ej_ and the incidence of near_
   [[nodiscard]] std::ptrdiff_t nb_index(std::uint32_t i, std::uint32_t j) const;  // -1: not neighbours
   std::vector<double> g_m_, g_x_, g_y_, g_vx_, g_vy_, g_L_, g_I_;  // scratch of damp_internal, per group
   [[nodiscard]] double inv_l_of(std::uint32_t i, std::uint32_t j) const;

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/blob.hpp"
 #include "io/atomic_file.hpp"
 
 namespace fragsim {
@@ -150,6 +151,62 @@ void FramesRecorder::add(const Snapshot& s) {
   fr.beams.assign((F.beam_pairs.size() + 7) / 8, 0);
   for (std::uint32_t b : present) fr.beams[b / 8] = static_cast<std::uint8_t>(fr.beams[b / 8] | (1u << (b % 8)));
   F.frames.push_back(std::move(fr));
+}
+
+std::string FramesRecorder::state() const {
+  BlobWriter b;
+  const Frames& F = frames_;
+  b.vec(F.body);
+  b.vec(F.vbeg);
+  b.vec(F.ref_x);
+  b.vec(F.ref_y);
+  b.vec(F.beam_pairs);
+  b.vec(F.walls);
+  b.pod(static_cast<std::uint64_t>(F.frames.size()));
+  for (const Frame& fr : F.frames) {
+    b.pod(fr.time);
+    b.vec(fr.x);
+    b.vec(fr.y);
+    b.vec(fr.phi);
+    b.vec(fr.speed);
+    b.vec(fr.fragment);
+    b.vec(fr.beams);
+  }
+  b.vec(ref_x_);
+  b.vec(ref_y_);
+  b.vec(beam_keys_);
+  b.vec(beam_index_);
+  return b.bytes();
+}
+
+void FramesRecorder::restore(const std::string& image) {
+  BlobReader b(image);
+  FramesRecorder r;
+  Frames& F = r.frames_;
+  b.vec(F.body);
+  b.vec(F.vbeg);
+  b.vec(F.ref_x);
+  b.vec(F.ref_y);
+  b.vec(F.beam_pairs);
+  b.vec(F.walls);
+  const auto n = b.pod<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    Frame fr;
+    b.pod(fr.time);
+    b.vec(fr.x);
+    b.vec(fr.y);
+    b.vec(fr.phi);
+    b.vec(fr.speed);
+    b.vec(fr.fragment);
+    b.vec(fr.beams);
+    F.frames.push_back(std::move(fr));
+  }
+  b.vec(r.ref_x_);
+  b.vec(r.ref_y_);
+  b.vec(r.beam_keys_);
+  b.vec(r.beam_index_);
+  if (!b.done()) throw std::runtime_error("the checkpoint's frames are damaged");
+  *this = std::move(r);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "analysis/fragments.hpp"
+#include "base/blob.hpp"
 #include "base/random.hpp"
 #include "run/snapshot.hpp"
 #include "dynamics/world.hpp"
@@ -81,6 +82,9 @@ void Collision::set_speed(double v0) {
 }
 
 namespace {
+
+/// The first field of a run's checkpoint image (and its format's version).
+const std::string kCheckpointMagic = "fragsim run checkpoint 1";
 
 /// The derived quantities of a run's result, known before it starts.
 RunResult result_before_run(const World& w, const Collision& c, bool damped) {
@@ -162,9 +166,9 @@ Progress progress_of(const World& w, int phase, double t_cap, double earliest_en
 // The run loop is kept in one piece (about 100 lines): the end-of-run rule of MODEL.md
 // section 7 (first contact, quiet, t_1, relaxed, the cap) reads as one sequence over
 // the same few counters, and splitting it would pass them all around.
-RunResult Collision::run(const RunHooks& hooks) {
+RunResult Collision::run(const RunHooks& hooks, const std::string* resume) {
   using Clock = std::chrono::steady_clock;
-  const auto wall0 = Clock::now();
+  auto wall0 = Clock::now();
   World& w = *world_;
   const RunDef& rd = cfg_.run;
   const bool damped = rd.relax != "none";
@@ -177,11 +181,22 @@ RunResult Collision::run(const RunHooks& hooks) {
   const double decay = std::exp(-gamma_ * w.dt);  // relaxation: relative motion per step
   const double stored_limit = rd.E_stored_rel * E_0_;
 
-  w.compute_forces();
-  std::size_t n_breaks_seen = w.breaks.size();
+  std::size_t n_breaks_seen = 0;
   double last_break = 0.0;
   double last_wall_touch = -std::numeric_limits<double>::infinity();
   int phase = 1;
+  // The loop's own state, with the world's, is the checkpoint image (same order both ways).
+  auto loop_state = [&](auto& b, auto&& phase_end_io) {
+    b.vec(r.energy);
+    b.pod(r.max_rel_error);
+    b.pod(r.first_contact);
+    b.pod(r.breaks_phase2);
+    phase_end_io(r.phase1);
+    b.pod(next_snapshot);
+    b.pod(last_break);
+    b.pod(last_wall_touch);
+    b.pod(phase);
+  };
   Components comp;                // fragments of the current beams (recomputed only after a break)
   bool comp_stale = true;
   auto fragments = [&]() -> const Components& {
@@ -207,12 +222,46 @@ RunResult Collision::run(const RunHooks& hooks) {
     r.max_rel_error = std::max(r.max_rel_error, rel);
     check_blow_up(l, w, rd, E_0_);
   };
-  record();
-  if (engaged_at_start_) r.first_contact = 0.0;  // the explosion: engaged from the start
-  if (hooks.on_snapshot && snapshot_interval > 0.0) {
-    hooks.on_snapshot(take_snapshot(w));
-    next_snapshot = snapshot_interval;
+  if (resume != nullptr) {
+    BlobReader b(*resume);
+    if (b.str() != kCheckpointMagic) throw std::runtime_error("this is not a checkpoint of a fragsim run");
+    w.load_state(b);
+    double wall_before = 0.0;
+    b.pod(wall_before);
+    wall0 -= std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall_before));
+    loop_state(b, [&](PhaseEnd& e) {
+      b.pod(e.time);
+      e.rule = b.str();
+      b.pod(e.E_R);
+      b.pod(e.broken);
+      b.pod(e.fragments);
+    });
+    if (!b.done()) throw std::runtime_error("the checkpoint is longer than this run's state");
+    n_breaks_seen = w.breaks.size();
+  } else {
+    w.compute_forces();
+    n_breaks_seen = w.breaks.size();
+    record();
+    if (engaged_at_start_) r.first_contact = 0.0;  // the explosion: engaged from the start
+    if (hooks.on_snapshot && snapshot_interval > 0.0) {
+      hooks.on_snapshot(take_snapshot(w));
+      next_snapshot = snapshot_interval;
+    }
   }
+  auto checkpoint = [&]() {
+    BlobWriter b;
+    b.str(kCheckpointMagic);
+    w.save_state(b);
+    b.pod(std::chrono::duration<double>(Clock::now() - wall0).count());
+    loop_state(b, [&](const PhaseEnd& e) {
+      b.pod(e.time);
+      b.str(e.rule);
+      b.pod(e.E_R);
+      b.pod(e.broken);
+      b.pod(e.fragments);
+    });
+    hooks.on_checkpoint(b.bytes());
+  };
   auto last_progress = Clock::now();
   while (true) {
     w.step();
@@ -256,6 +305,7 @@ RunResult Collision::run(const RunHooks& hooks) {
       if (phase == 1) r.phase1 = r.end;
       break;
     }
+    if (hooks.on_checkpoint && hooks.checkpoint_every > 0 && w.steps % hooks.checkpoint_every == 0) checkpoint();
     if (hooks.on_progress && (w.steps & 255u) == 0) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_progress).count() >= 0.5) {

@@ -452,7 +452,7 @@ TEST(Output, JsonHasEveryKey) {
     for (const auto& k : ks) EXPECT_TRUE(j[sec].contains(k)) << sec << "." << k;
     n += ks.size();
   }
-  EXPECT_EQ(n, 44u);
+  EXPECT_EQ(n, 45u);
   EXPECT_EQ(j["material"]["t_eps"].get<double>(), 0.05);
   EXPECT_TRUE(j["material"]["euler_bernoulli"].is_boolean());
   EXPECT_TRUE(j["run"]["snapshots"].is_number_integer());
@@ -492,7 +492,7 @@ TEST(Output, MarkdownReferenceListsEveryKey) {
   EXPECT_CONTAINS(md, "\\|b\\| < R_A + R_B");  // pipes escaped inside the table
   std::size_t rows = 0;
   for (std::size_t p = md.find("\n| `"); p != std::string::npos; p = md.find("\n| `", p + 1)) ++rows;
-  EXPECT_EQ(rows, 44u);
+  EXPECT_EQ(rows, 45u);
 }
 
 TEST(Config, StringKeysTakeQuotedOrBareWordsAndNameTheChoices) {
