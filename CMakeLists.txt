@@ -147,6 +147,14 @@ if(FRAGSIM_BUILD_TESTS)
               ${CMAKE_BINARY_DIR}/foreign_readers)
     set_tests_properties(Io.ForeignReadersReadTheRunFiles PROPERTIES TIMEOUT 300)
   endif()
+  # fragsim run killed at random moments and resumed (--resume) writes what the run that was
+  # never stopped writes, bit for bit (tests/run/resume_after_kill.py).
+  if(FRAGSIM_SYSTEM_PYTHON)
+    add_test(NAME Run.ResumedAfterRandomKillsWritesTheSameFiles
+      COMMAND ${FRAGSIM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/run/resume_after_kill.py $<TARGET_FILE:fragsim>
+              ${CMAKE_BINARY_DIR}/resume_after_kill 4 1)
+    set_tests_properties(Run.ResumedAfterRandomKillsWritesTheSameFiles PROPERTIES TIMEOUT 300)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   include(cmake/viewer_test.cmake)  # the viewer in headless Chromium
