@@ -477,7 +477,9 @@ void add_run_command(CLI::App& app, Cli& c) {
                "  fragsim run examples/reference.toml --set setup.kind=wall --set collision.R_A=10 --out runs/wall\n"
                "      a disc on a rigid wall; also setup.kind=explosion and projectile (docs/EXPERIMENTS.md)\n"
                "  fragsim run examples/reference.toml --set run.snapshots=4 --out runs/watch\n"
-               "      also frames.bin, viewer.html (open it in a browser) and VTK files; then: fragsim movie runs/watch\n"
+               "      also frames.bin, viewer.html (open it in a browser), VTK and OVITO files; then: fragsim movie runs/watch\n"
+               "  fragsim run --resume runs/ref\n"
+               "      continue a killed run from its last checkpoint (run.checkpoint_every), to the same results\n"
                "  fragsim defaults > my.toml      every key at its default, to edit\n");
 }
 
