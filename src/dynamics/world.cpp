@@ -396,14 +396,23 @@ void World::beams_and_breaking() {
 
 void World::apply_breaks() {
   // Remove the broken beams from every array, keeping the rest in index order.
-  Beams& B = beams;
-  std::size_t w = 0, next = 0;
-  const std::size_t nb = B.size();
-  for (std::size_t r = 0; r < nb; ++r) {
+  std::size_t next = 0;
+  compact_beams([&](std::size_t r) {
     if (next < breaking_.size() && breaking_[next] == r) {
       ++next;
-      continue;
+      return false;
     }
+    return true;
+  });
+}
+
+template <class Keep>
+void World::compact_beams(Keep keep) {
+  Beams& B = beams;
+  std::size_t w = 0;
+  const std::size_t nb = B.size();
+  for (std::size_t r = 0; r < nb; ++r) {
+    if (!keep(r)) continue;
     if (w != r) {
       B.id[w] = B.id[r];
       B.i[w] = B.i[r];
@@ -644,30 +653,37 @@ void World::near_pair_attributes() {
 // The checkpoint image of the state (docs/OUTPUTS.md, "A long run that survives"): everything
 // a step reads that the constructor does not rebuild from the configuration. Scratch that each
 // step overwrites before reading (per-item results, break lists, damping groups) is left out.
+/// The fields of the checkpoint image after the polygons' arrays and the intact beams, in
+/// one order for writing (Self = const World, B = BlobWriter) and reading (World, BlobReader).
+template <class Self, class B>
+void World::state_fields(Self& s, B& b) {
+  b.pod(s.time);
+  b.pod(s.steps);
+  b.pod(s.dt);
+  b.pod(s.E_R);
+  b.pod(s.E_diss_contact);
+  b.pod(s.E_diss_relax);
+  b.pod(s.contained_contacts);
+  b.pod(s.U_beams);
+  b.pod(s.U_contacts);
+  b.vec(s.breaks);
+  b.vec(s.contacts);
+  b.pod(s.bodies_touch);
+  b.pod(s.wall_impulse);
+  b.pod(s.wall_touch);
+  b.pod(s.wall_force_);
+  b.pod(s.near_list_builds);
+  b.pod(s.profile);
+  b.vec(s.x_built_);
+  b.vec(s.y_built_);
+  b.vec(s.near_);
+}
+
 void World::save_state(BlobWriter& b) const {
   const Polygons& P = poly;
   for (const auto* v : {&P.x, &P.y, &P.phi, &P.vx, &P.vy, &P.w, &P.fx, &P.fy, &P.tq, &P.wx, &P.wy}) b.vec(*v);
   b.vec(beams.id);
-  b.pod(time);
-  b.pod(steps);
-  b.pod(dt);
-  b.pod(E_R);
-  b.pod(E_diss_contact);
-  b.pod(E_diss_relax);
-  b.pod(contained_contacts);
-  b.pod(U_beams);
-  b.pod(U_contacts);
-  b.vec(breaks);
-  b.vec(contacts);
-  b.pod(bodies_touch);
-  b.pod(wall_impulse);
-  b.pod(wall_touch);
-  b.pod(wall_force_);
-  b.pod(near_list_builds);
-  b.pod(profile);
-  b.vec(x_built_);
-  b.vec(y_built_);
-  b.vec(near_);
+  state_fields(*this, b);
 }
 
 void World::load_state(BlobReader& b) {
@@ -684,47 +700,16 @@ void World::load_state(BlobReader& b) {
   std::vector<std::uint32_t> intact;
   b.vec(intact);
   // The intact beams, in the index order the constructor made and apply_breaks keeps.
-  Beams& B = beams;
-  std::size_t w = 0, next = 0;
-  for (std::size_t r = 0; r < B.size() && next < intact.size(); ++r) {
-    if (B.id[r] != intact[next]) continue;
-    ++next;
-    B.id[w] = B.id[r];
-    B.i[w] = B.i[r];
-    B.j[w] = B.j[r];
-    B.L0[w] = B.L0[r];
-    B.alpha0[w] = B.alpha0[r];
-    B.phi_i0[w] = B.phi_i0[r];
-    B.phi_j0[w] = B.phi_j0[r];
-    B.k_a[w] = B.k_a[r];
-    B.k_s[w] = B.k_s[r];
-    B.k_q[w] = B.k_q[r];
-    ++w;
-  }
+  std::size_t next = 0;
+  compact_beams([&](std::size_t r) {
+    if (next < intact.size() && beams.id[r] == intact[next]) {
+      ++next;
+      return true;
+    }
+    return false;
+  });
   if (next != intact.size()) throw std::runtime_error("the checkpoint names beams this configuration does not have");
-  for (auto* v : {&B.id, &B.i, &B.j}) v->resize(w);
-  for (auto* v : {&B.L0, &B.alpha0, &B.phi_i0, &B.phi_j0, &B.k_a, &B.k_s, &B.k_q}) v->resize(w);
-  build_beam_incidence();
-  b.pod(time);
-  b.pod(steps);
-  b.pod(dt);
-  b.pod(E_R);
-  b.pod(E_diss_contact);
-  b.pod(E_diss_relax);
-  b.pod(contained_contacts);
-  b.pod(U_beams);
-  b.pod(U_contacts);
-  b.vec(breaks);
-  b.vec(contacts);
-  b.pod(bodies_touch);
-  b.pod(wall_impulse);
-  b.pod(wall_touch);
-  b.pod(wall_force_);
-  b.pod(near_list_builds);
-  b.pod(profile);
-  b.vec(x_built_);
-  b.vec(y_built_);
-  b.vec(near_);
+  state_fields(*this, b);
   if (x_built_.size() != n || y_built_.size() != n) throw std::runtime_error("the checkpoint's near list is damaged");
   for (const auto& [i, j] : near_)
     if (i >= n || j >= n) throw std::runtime_error("the checkpoint's near list is damaged");

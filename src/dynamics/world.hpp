@@ -200,6 +200,10 @@ class World {
   std::vector<double> ri2_;                     // r_bound^2, slightly enlarged (PairHint::ri2)
   void build_pair_hints();                      // nb_edge_, shallow_, ri2_ from the set-up geometry
   void near_pair_attributes();                  // near_inv_l_, near_ei_, near_ej_ and the incidence of near_
+  template <class Keep>
+  void compact_beams(Keep keep);                // keeps the beams at positions r with keep(r), in order
+  template <class Self, class B>
+  static void state_fields(Self& s, B& b);      // save_state / load_state after the arrays
   [[nodiscard]] std::ptrdiff_t nb_index(std::uint32_t i, std::uint32_t j) const;  // -1: not neighbours
   std::vector<double> g_m_, g_x_, g_y_, g_vx_, g_vy_, g_L_, g_I_;  // scratch of damp_internal, per group
   [[nodiscard]] double inv_l_of(std::uint32_t i, std::uint32_t j) const;

@@ -153,25 +153,37 @@ void FramesRecorder::add(const Snapshot& s) {
   F.frames.push_back(std::move(fr));
 }
 
+namespace {
+
+/// The recorder's image, in one order for writing (const, BlobWriter) and reading (BlobReader).
+template <class F, class B>
+void frames_fields(F& f, B& b) {
+  b.vec(f.body);
+  b.vec(f.vbeg);
+  b.vec(f.ref_x);
+  b.vec(f.ref_y);
+  b.vec(f.beam_pairs);
+  b.vec(f.walls);
+}
+
+template <class Fr, class B>
+void frame_fields(Fr& fr, B& b) {
+  b.pod(fr.time);
+  b.vec(fr.x);
+  b.vec(fr.y);
+  b.vec(fr.phi);
+  b.vec(fr.speed);
+  b.vec(fr.fragment);
+  b.vec(fr.beams);
+}
+
+}  // namespace
+
 std::string FramesRecorder::state() const {
   BlobWriter b;
-  const Frames& F = frames_;
-  b.vec(F.body);
-  b.vec(F.vbeg);
-  b.vec(F.ref_x);
-  b.vec(F.ref_y);
-  b.vec(F.beam_pairs);
-  b.vec(F.walls);
-  b.pod(static_cast<std::uint64_t>(F.frames.size()));
-  for (const Frame& fr : F.frames) {
-    b.pod(fr.time);
-    b.vec(fr.x);
-    b.vec(fr.y);
-    b.vec(fr.phi);
-    b.vec(fr.speed);
-    b.vec(fr.fragment);
-    b.vec(fr.beams);
-  }
+  frames_fields(frames_, b);
+  b.pod(static_cast<std::uint64_t>(frames_.frames.size()));
+  for (const Frame& fr : frames_.frames) frame_fields(fr, b);
   b.vec(ref_x_);
   b.vec(ref_y_);
   b.vec(beam_keys_);
@@ -182,24 +194,12 @@ std::string FramesRecorder::state() const {
 void FramesRecorder::restore(const std::string& image) {
   BlobReader b(image);
   FramesRecorder r;
-  Frames& F = r.frames_;
-  b.vec(F.body);
-  b.vec(F.vbeg);
-  b.vec(F.ref_x);
-  b.vec(F.ref_y);
-  b.vec(F.beam_pairs);
-  b.vec(F.walls);
+  frames_fields(r.frames_, b);
   const auto n = b.pod<std::uint64_t>();
   for (std::uint64_t k = 0; k < n; ++k) {
     Frame fr;
-    b.pod(fr.time);
-    b.vec(fr.x);
-    b.vec(fr.y);
-    b.vec(fr.phi);
-    b.vec(fr.speed);
-    b.vec(fr.fragment);
-    b.vec(fr.beams);
-    F.frames.push_back(std::move(fr));
+    frame_fields(fr, b);
+    r.frames_.frames.push_back(std::move(fr));
   }
   b.vec(r.ref_x_);
   b.vec(r.ref_y_);

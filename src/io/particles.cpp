@@ -11,21 +11,16 @@
 #include <string>
 
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 
 namespace fragsim {
 namespace {
 
-void put(std::string& out, double v) {
-  std::array<char, 32> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), res.ptr);
-}
+void put(std::string& out, double v) { put_number(out, v); }
 
 template <class Int>
 void put_int(std::string& out, Int v) {
-  std::array<char, 24> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), res.ptr);
+  put_integer(out, v);
 }
 
 [[noreturn]] void fail(const char* what, const std::filesystem::path& path, const std::string& why) {

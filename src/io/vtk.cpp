@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "io/markup.hpp"
 
 namespace fragsim {
@@ -33,18 +34,11 @@ void check_folder(const char* what, const std::filesystem::path& path) {
     fail(what, path, "the folder '" + dir.string() + "' does not exist");
 }
 
-/// Shortest round-trip text of a double.
-void put(std::string& out, double v) {
-  std::array<char, 32> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), res.ptr);
-}
+void put(std::string& out, double v) { put_number(out, v); }
 
 template <class Int>
 void put_int(std::string& out, Int v) {
-  std::array<char, 24> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), res.ptr);
+  put_integer(out, v);
 }
 
 /// Writes `text` to `path`, checking the open, the write and the close.
