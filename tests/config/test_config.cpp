@@ -442,7 +442,7 @@ TEST(Output, JsonHasEveryKey) {
       {"explosion", {"r0_rel"}},
       {"projectile", {"width", "height", "x_hit", "alpha_deg", "rigid"}},
       {"run", {"c_dt", "dt", "relax", "t_quiet", "t_1", "gamma", "E_stored_rel", "t_cap", "ledger_tol", "sample_every",
-               "snapshots", "threads"}},
+               "snapshots", "threads", "checkpoint_every"}},
   };
   ASSERT_EQ(j.size(), 8u);
   std::size_t n = 0;
