@@ -24,6 +24,7 @@
 
 // The public API alone (include/fragsim/): the build gives this file no other include root.
 #include "fragsim/config.hpp"
+#include "fragsim/measurement.hpp"
 #include "fragsim/outputs.hpp"
 #include "fragsim/percolation.hpp"
 #include "fragsim/picture.hpp"
@@ -206,16 +207,24 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 }
 
 
+/// One estimate of an analysis.json as the summary prints it: "0.4474 +- 0.011", or "not measured (why)"
+/// by the rule that the report and analysis.json follow (fragsim/measurement.hpp).
+std::string measured_text(const nlohmann::json& a, const char* key, Quantity q, const char* name) {
+  const auto it = a.find(key);
+  const Reading r = read_measurement(it == a.end() ? nullptr : &*it, q, name);
+  if (!r.measured) return "not measured (" + r.reason + ")";
+  char b[96];
+  if (std::isfinite(r.error)) {
+    std::snprintf(b, sizeof b, "%.4g +- %.2g", r.value, r.error);
+  } else {
+    std::snprintf(b, sizeof b, "%.4g", r.value);
+  }
+  return b;
+}
+
 /// Prints the study's main results from an analysis.json.
 void print_analysis(const nlohmann::json& a) {
   auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
-  auto ve = [&](const nlohmann::json& v) {
-    if (v.is_null()) return std::string("not measurable");
-    char b[96];
-    std::snprintf(b, sizeof b, "%.4g +- %.2g", num(v.value("value", nlohmann::json())),
-                  num(v.value("error", nlohmann::json())));
-    return std::string(b);
-  };
   std::printf("E_s: %.4e erg (calibration at eta = %g; it fixes the eta axis); pooled energy per break %.4e erg "
               "(%+.1f %%)\n",
               num(a["E_s_calibration"]), num(a["calibration_eta"]), num(a["E_s_pooled"]),
@@ -224,8 +233,11 @@ void print_analysis(const nlohmann::json& a) {
     std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%d events)\n", num(t["R"]), num(t["E_d"]), num(t["eta_0"]),
                 t["n"].get<int>());
   }
-  std::printf("eta_c from <eps_R>: %s; from <M2/M1>: %s\n", ve(a["eta_c_epsR"]).c_str(), ve(a["eta_c_M2M1"]).c_str());
-  std::printf("beta = %s, gamma = %s, tau = %s\n", ve(a["beta"]).c_str(), ve(a["gamma"]).c_str(), ve(a["tau"]).c_str());
+  std::printf("eta_c from <eps_R>: %s\n", measured_text(a, "eta_c_epsR", Quantity::eta_c, "eta_c").c_str());
+  std::printf("eta_c from <M2/M1>: %s\n", measured_text(a, "eta_c_M2M1", Quantity::eta_c, "eta_c").c_str());
+  std::printf("beta = %s\n", measured_text(a, "beta", Quantity::exponent, "beta").c_str());
+  std::printf("gamma = %s\n", measured_text(a, "gamma", Quantity::exponent, "gamma").c_str());
+  std::printf("tau = %s\n", measured_text(a, "tau", Quantity::tau, "tau").c_str());
 }
 
 int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {

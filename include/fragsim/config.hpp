@@ -40,6 +40,18 @@ std::string config_to_toml(const RunConfig& cfg);
 /// R_B_rel) while they have their defaults: the text that keys a study's store, so a study
 /// written before those keys existed keeps its key.
 std::string config_to_canonical_toml(const RunConfig& cfg);
+/// One key of the configuration as the reference describes it, from the parser's own key table.
+struct ConfigKeyInfo {
+  std::string section, key;    ///< the key is section.key ([section] key = ... in a file)
+  std::string type;            ///< "float", "integer", "boolean", "string", ...
+  std::string unit;            ///< "cm", "dyn/cm^2", "-" (dimensionless)
+  std::string default_value;   ///< as the reference prints it
+  std::string range;           ///< the allowed range, as text
+  std::string meaning;         ///< what it is, with its special values
+};
+/// Every key, in the order of the reference.
+std::vector<ConfigKeyInfo> config_keys();
+
 /// The configuration reference as a markdown table (key, type, unit, default,
 /// allowed range, meaning), rendered from the same key table the parser uses.
 std::string config_reference_markdown();

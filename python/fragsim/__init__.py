@@ -538,7 +538,9 @@ def _toml_document(doc: Mapping[str, Any]) -> str:
 class StudyRun:
     """What run_study did: dir, db, report_dir (paths), E_s_calibration_erg, events_run,
     events_skipped (already stored), events_failed, first_failure, analysis (the content
-    of report/data/analysis.json). study: the store, read with open_study."""
+    of report/data/analysis.json: an estimate that is not a measurement has value None, error
+    None and a "reason" string, e.g. analysis["gamma"]["reason"]). study: the store, read with
+    open_study."""
 
     def __init__(self, d: dict):
         self.__dict__.update(d)

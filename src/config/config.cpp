@@ -770,8 +770,19 @@ std::string config_to_toml(const RunConfig& cfg) { return toml_of(cfg, false); }
 
 std::string config_to_canonical_toml(const RunConfig& cfg) { return toml_of(cfg, true); }
 
+std::vector<ConfigKeyInfo> config_keys() {
+  std::vector<ConfigKeyInfo> keys;
+  keys.reserve(kKeys.size());
+  for (const auto& d : kKeys) {
+    std::string meaning = d.doc;
+    if (*d.note) meaning += std::string("; ") + d.note;
+    keys.push_back({d.section, d.key, type_name(kind_of(d)), d.unit, fmt_default(d), range_text(d), meaning});
+  }
+  return keys;
+}
+
 std::string config_reference_markdown() {
-  auto esc = [](std::string s) {
+  auto esc = [](const std::string& s) {
     std::string r;
     for (char c : s) {
       if (c == '|') r += '\\';
@@ -782,11 +793,9 @@ std::string config_reference_markdown() {
   std::string out =
       "| key | type | unit | default | allowed range | meaning |\n"
       "|-----|------|------|---------|---------------|---------|\n";
-  for (const auto& d : kKeys) {
-    std::string meaning = d.doc;
-    if (*d.note) meaning += std::string("; ") + d.note;
-    out += "| `" + full_name(d) + "` | " + type_name(kind_of(d)) + " | " + esc(d.unit) + " | " + fmt_default(d) +
-           " | " + esc(range_text(d)) + " | " + esc(meaning) + " |\n";
+  for (const ConfigKeyInfo& k : config_keys()) {
+    out += "| `" + k.section + "." + k.key + "` | " + k.type + " | " + esc(k.unit) + " | " + k.default_value +
+           " | " + esc(k.range) + " | " + esc(k.meaning) + " |\n";
   }
   return out;
 }

@@ -8,6 +8,9 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <optional>
+#include <span>
+#include <string>
 #include <tuple>
 
 #include "study/event_adapter.hpp"
@@ -15,6 +18,7 @@
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
 #include "fragsim/config.hpp"
+#include "fragsim/measurement.hpp"
 #include "study/event_fields.hpp"
 #include "study/refine.hpp"
 #include "study/runner.hpp"
@@ -63,19 +67,94 @@ json value_error(double v, double e) {
 /// there is one, else the fit's standard error.
 double fit_error(const an::ExponentFit& f) { return std::isfinite(f.boot_sd) ? f.boot_sd : f.se; }
 
-/// An exponent fit as the report reads it; null when the fit could not be made.
-json fit_json(const an::ExponentFit& f, double sign, double window_scale) {
-  if (!f.ok()) return nullptr;
-  const double err = fit_error(f);
-  return {{"value", f.value},
-          {"error", err},
-          {"fit_error", f.se},
-          {"bootstrap_mean", std::isfinite(f.boot_mean) ? json(f.boot_mean) : json(nullptr)},
-          {"intercept", f.line.intercept},
-          {"slope", f.line.slope},
-          {"sign", sign},
-          {"window", {f.window_lo * window_scale, f.window_hi * window_scale}},
-          {"n", f.n()}};
+json or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// ------------------------------------------------------------------ measured or not
+//
+// Every estimate of analysis.json goes through the one rule of fragsim/measurement.hpp: a
+// measurement is written {"value", "error", ...}, anything else {"value": null, "error": null,
+// "reason", ...} with the members that say why (window, n).
+
+/// "taken relative to eta_c (...), which is not measured: <why>": the upstream reason of what
+/// rests on an estimate that is not measured; empty when `why` is.
+std::string rests_on(const std::string& how, const std::string& what, const std::optional<std::string>& why) {
+  return why ? how + " " + what + ", which is not measured: " + *why : std::string();
+}
+
+/// The name of an eta_c estimator in the reasons.
+std::string eta_c_name(an::CriticalFrom from) {
+  return from == an::CriticalFrom::eps_R ? "eta_c (the maximum of <eps_R>)" : "eta_c (the maximum of <M2/M1>)";
+}
+
+/// A maximum over the grid as the rule sees it: eta_c with its bootstrap error, the grid points
+/// with a finite mean (a parabola needs 3), and whether the largest mean is the first or the
+/// last of them (then the maximum is not bracketed).
+Estimate eta_c_estimate(const an::CriticalPoint& c, std::span<const an::PointSummary> pts, an::CriticalFrom from) {
+  Estimate e;
+  e.value = c.value;
+  e.error = c.boot_sd;
+  std::size_t first = pts.size(), last = 0;
+  long n = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double y = from == an::CriticalFrom::eps_R ? pts[i].eps_R.value : pts[i].mean_size.value;
+    if (!std::isfinite(y) || !std::isfinite(pts[i].eta)) continue;
+    first = std::min(first, i);
+    last = i;
+    ++n;
+  }
+  e.points = n;
+  e.at_grid_edge = n > 0 && c.fit.ok() && (c.fit.i_max == first || c.fit.i_max == last);
+  return e;
+}
+
+/// eta_c of one estimator as analysis.json writes it.
+json eta_c_json(const an::CriticalPoint& c, std::span<const an::PointSummary> pts, an::CriticalFrom from) {
+  const Estimate e = eta_c_estimate(c, pts, from);
+  return measurement_json(Quantity::eta_c, "eta_c", e, {{"n", e.points}, {"at_grid_edge", e.at_grid_edge}});
+}
+
+/// Why the eta_c that the fits of a series use is not measured; nullopt when it is.
+std::optional<std::string> eta_c_reason(const an::SeriesAnalysis& a) {
+  const an::CriticalPoint& c = a.eta_c_source == an::CriticalFrom::eps_R ? a.eta_c_eps : a.eta_c_size;
+  return not_measured_reason(Quantity::eta_c, "eta_c", eta_c_estimate(c, a.points, a.eta_c_source));
+}
+
+/// The rule's view of an exponent fit: the exponent, its error, the points, the window (times
+/// window_scale, in `unit`).
+Estimate fit_estimate(const an::ExponentFit& f, double window_scale, const an::AnalysisParams& p,
+                      std::string upstream, std::string unit = "") {
+  Estimate e;
+  e.value = f.value;
+  e.error = fit_error(f);
+  e.points = static_cast<long>(f.n());
+  e.min_points = static_cast<long>(std::max<std::size_t>(p.min_fit_points, 2));
+  e.window = std::pair{f.window_lo * window_scale, f.window_hi * window_scale};
+  e.window_unit = std::move(unit);
+  e.upstream = std::move(upstream);
+  return e;
+}
+
+/// An exponent fit as the report reads it: the window, the points and the sign always; the
+/// exponent, its errors and the line when it is a measurement, else the reason.
+json fit_json(Quantity q, const std::string& name, const an::ExponentFit& f, double sign, double window_scale,
+              const an::AnalysisParams& p, std::string upstream, std::string unit = "") {
+  const Estimate e = fit_estimate(f, window_scale, p, std::move(upstream), std::move(unit));
+  json j = measurement_json(q, name, e,
+                            {{"sign", sign}, {"window", {or_null(e.window->first), or_null(e.window->second)}},
+                             {"n", f.n()}});
+  if (j.contains("reason")) return j;
+  j["fit_error"] = or_null(f.se);
+  j["bootstrap_mean"] = or_null(f.boot_mean);
+  j["intercept"] = f.line.intercept;
+  j["slope"] = f.line.slope;
+  return j;
+}
+
+/// The tau fit of a series: at the grid point nearest its eta_c, so not measured when that is not.
+json tau_json(const an::ExponentFit& f, const std::optional<std::string>& eta_c_why, an::CriticalFrom from,
+              const an::AnalysisParams& p) {
+  return fit_json(Quantity::tau, "tau", f, -1.0, 1.0, p,
+                  rests_on("taken at the grid point nearest", eta_c_name(from), eta_c_why), "g");
 }
 
 double mean_of(const std::vector<double>& v) { return an::mean_se(v).value; }
@@ -87,9 +166,6 @@ double median_of(std::vector<double> v) {
   const std::size_t h = v.size() / 2;
   return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
 }
-
-json or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 
 /// The index of the grid point whose eta is nearest x (0 for an empty list).
 std::size_t nearest_point(const std::vector<an::PointSummary>& pts, double x) {
@@ -213,14 +289,6 @@ VariantAnalysis analyse_variant(std::vector<EventRecord> grid, double E_s_cal, c
 template <class Events>
 double energy_per_break(const Events& evs) {
   return fragsim::energy_per_break(evs, [](const EventRecord&) { return true; });
-}
-
-/// A straight-line fit y = a + b x with the standard errors of a and b, as JSON.
-json line_json(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& sy) {
-  const an::LineFit f = sy.empty() ? an::fit_line(x, y) : an::fit_line(x, y, sy);
-  if (!f.ok()) return nullptr;
-  return {{"intercept", f.intercept}, {"intercept_error", or_null(f.intercept_se)}, {"slope", f.slope},
-          {"slope_error", or_null(f.slope_se)}, {"n", f.n}, {"weighted", !sy.empty()}};
 }
 
 /// The run checks of every grid point (events, capped events, largest ledger error) and
@@ -640,89 +708,148 @@ json thresholds_json(ResultsStore& store, const StudyDef& def, double E_s) {
   return thresholds;
 }
 
-/// The exponent relations (scaling table) from the measured tau, beta and gamma.
-json scaling_json(const an::SeriesAnalysis& A) {
+/// The pair of exponents a row of the scaling table starts from.
+std::array<const char*, 2> pair_inputs(an::ExponentPair p) {
+  switch (p) {
+    case an::ExponentPair::tau_beta:
+      return {"tau", "beta"};
+    case an::ExponentPair::tau_gamma:
+      return {"tau", "gamma"};
+    case an::ExponentPair::beta_gamma:
+      return {"beta", "gamma"};
+  }
+  return {"", ""};
+}
+
+/// The exponent relations (scaling table) from tau, beta and gamma. A row rests on the two exponents it starts
+/// from: where either is not measured, so is everything it derives; each derived value goes through the rule too
+/// (sigma and the exponents positive, 1 < tau < 3, alpha of any sign). Each entry is {"value", "error"} or
+/// {"value": null, "error": null, "reason"}; "deviation" is null unless both sides are measured.
+json scaling_json(const an::SeriesAnalysis& A, const std::map<std::string, Estimate>& inputs) {
   const an::ScalingTable table = an::scaling_table({A.tau.value, A.tau.se}, {A.beta.value, fit_error(A.beta)},
                                                    {A.gamma.value, fit_error(A.gamma)});
+  auto quantity = [](const std::string& k) {
+    return k == "tau" ? Quantity::tau : k == "alpha" ? Quantity::any_sign : Quantity::exponent;
+  };
   json scaling = json::array();
-  auto ve = [](const an::Value& v) { return json::array({or_null(v.value), or_null(v.se)}); };
   for (const an::ScalingRow& r : table.rows) {
-    scaling.push_back({{"from", an::pair_name(r.pair)},
-                       {"derived", an::derived_name(r.pair)},
-                       {"sigma", ve(r.sigma)},
-                       {"tau", ve(r.tau)},
-                       {"beta", ve(r.beta)},
-                       {"gamma", ve(r.gamma)},
-                       {"alpha", ve(r.alpha)},
-                       {"deviation", or_null(r.deviation)}});
+    const auto in = pair_inputs(r.pair);
+    std::string upstream;
+    for (const char* k : in) {
+      const Estimate& e = inputs.at(k);
+      if (upstream.empty()) upstream = rests_on("derived from", k, not_measured_reason(quantity(k), k, e));
+    }
+    json row = {{"from", an::pair_name(r.pair)}, {"derived", an::derived_name(r.pair)}};
+    const std::pair<const char*, const an::Value*> entries[] = {
+        {"sigma", &r.sigma}, {"tau", &r.tau}, {"beta", &r.beta}, {"gamma", &r.gamma}, {"alpha", &r.alpha}};
+    for (const auto& [k, v] : entries) {
+      const std::string key = k;
+      const bool is_input = key == in[0] || key == in[1];
+      Estimate e;
+      if (is_input) {
+        e = inputs.at(key);
+      } else {
+        e.value = v->value;
+        e.error = v->se;
+        e.upstream = upstream;
+      }
+      row[key] = measurement_json(quantity(key), key, e);
+    }
+    const std::string derived = an::derived_name(r.pair);
+    const bool both = !row[derived].contains("reason") &&
+                      !not_measured_reason(quantity(derived), derived, inputs.at(derived)).has_value();
+    row["deviation"] = both ? or_null(r.deviation) : json(nullptr);
+    scaling.push_back(row);
   }
   return scaling;
 }
 
-/// The moment-scatter slopes mu_3/mu_2 and mu_5/mu_2 with their predictions from tau; null when not fitted.
-json moments_json(const an::SeriesAnalysis& A) {
+/// The moment-scatter slopes mu_3/mu_2 and mu_5/mu_2, and their predictions (1 + k - tau) / (3 - tau) from
+/// tau (not measured when tau is not): {"value", "error", "slope", "intercept", "threshold", "n", "prediction"}.
+json moments_json(const an::SeriesAnalysis& A, const Estimate& tau, const an::AnalysisParams& p) {
   json moments = json::object();
+  const std::string tau_upstream = rests_on("predicted from", "tau", not_measured_reason(Quantity::tau, "tau", tau));
   for (const an::MomentScatter* m : {&A.scatter3, &A.scatter5}) {
-    if (!m->fit.ok()) {
-      moments[std::to_string(m->k)] = nullptr;
-      continue;
+    const std::string name = "mu_" + std::to_string(m->k) + "/mu_2";
+    Estimate e = fit_estimate(m->fit, 1.0, p, "");
+    e.window.reset();  // from the threshold to the largest M_2/M_1 of the events fitted: never inverted
+    Estimate pred;
+    pred.value = m->prediction;
+    pred.error = m->prediction_se;
+    pred.upstream = tau_upstream;
+    json j = measurement_json(Quantity::moment_ratio, name, e,
+                              {{"threshold", or_null(m->fit.window_lo)}, {"n", m->fit.n()}});
+    if (!j.contains("reason")) {
+      j["slope"] = m->fit.line.slope;
+      j["intercept"] = m->fit.line.intercept;
     }
-    moments[std::to_string(m->k)] = {{"slope", m->fit.line.slope},
-                                     {"error", fit_error(m->fit)},
-                                     {"intercept", m->fit.line.intercept},
-                                     {"threshold", m->fit.window_lo},
-                                     {"n", m->fit.n()},
-                                     {"prediction", m->prediction},
-                                     {"prediction_error", m->prediction_se}};
+    j["prediction"] = measurement_json(Quantity::moment_ratio, name, pred);
+    moments[std::to_string(m->k)] = j;
   }
   return moments;
 }
 
-/// tau for every choice of window edges.
-json tau_windows_json(const an::SeriesAnalysis& A) {
+/// tau for every choice of window edges, each judged by the rule (inverted windows, too few bins, tau outside
+/// 1 < tau < 3, and everything when eta_c is not measured).
+json tau_windows_json(const an::SeriesAnalysis& A, const std::string& upstream, const an::AnalysisParams& p) {
   json tau_scan = json::array();
   for (const an::TauWindow& w : A.tau_scan) {
-    tau_scan.push_back({{"lo_polygons", w.lo_units},
-                        {"hi_cutoff", w.hi_cutoff},
-                        {"window", {or_null(w.fit.window_lo), or_null(w.fit.window_hi)}},
-                        {"tau", or_null(w.fit.value)},
-                        {"error", or_null(w.fit.se)},
-                        {"n", w.fit.n()}});
+    const Estimate e = fit_estimate(w.fit, 1.0, p, upstream, "g");
+    tau_scan.push_back(measurement_json(Quantity::tau, "tau", e,
+                                        {{"lo_polygons", w.lo_units},
+                                         {"hi_cutoff", w.hi_cutoff},
+                                         {"window", {or_null(w.fit.window_lo), or_null(w.fit.window_hi)}},
+                                         {"n", w.fit.n()}}));
   }
   return tau_scan;
 }
 
-/// The moment-scatter slopes for every threshold.
-json moment_thresholds_json(const an::SeriesAnalysis& A) {
+/// The moment-scatter slopes for every threshold (the fits' standard errors: the scan is not bootstrapped).
+json moment_thresholds_json(const an::SeriesAnalysis& A, const an::AnalysisParams& p) {
   json scatter_scan = json::array();
+  auto slope = [&](const an::ExponentFit& f, int k) {
+    Estimate e = fit_estimate(f, 1.0, p, "");
+    e.error = f.se;
+    e.window.reset();
+    return measurement_json(Quantity::moment_ratio, "mu_" + std::to_string(k) + "/mu_2", e, {{"n", f.n()}});
+  };
   for (const an::ScatterThreshold& t : A.scatter_scan) {
     scatter_scan.push_back({{"fraction", t.fraction},
                             {"threshold", or_null(t.threshold)},
-                            {"mu3_mu2", value_error(t.fit3.value, t.fit3.se)},
-                            {"mu5_mu2", value_error(t.fit5.value, t.fit5.se)},
+                            {"mu3_mu2", slope(t.fit3, 3)},
+                            {"mu5_mu2", slope(t.fit5, 5)},
                             {"n", t.fit3.n()}});
   }
   return scatter_scan;
 }
 
 /// The critical point and the exponents of the base configuration at the largest R, into the analysis.json
-/// members "eta_c_epsR", "eta_c_M2M1", "beta", "gamma", "tau", "tau_eta", "tau_windows", "tau_cutoff_mass",
-/// "unit_mass", "moments", "moment_thresholds" and "scaling".
-void add_critical_point(const VariantAnalysis& V, json& out) {
+/// members "eta_c_epsR", "eta_c_M2M1", "eta_c_used", "beta", "gamma", "tau", "tau_eta", "tau_windows",
+/// "tau_cutoff_mass", "unit_mass", "moments", "moment_thresholds" and "scaling". beta and gamma are taken
+/// relative to eta_c, and tau at the grid point nearest it: none of them is measured when that eta_c is not.
+void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, json& out) {
   const an::SeriesAnalysis& A = V.res.back();
   const double eta_c = A.eta_c;
-  out["eta_c_epsR"] = value_error(A.eta_c_eps.value, A.eta_c_eps.boot_sd);
-  out["eta_c_M2M1"] = value_error(A.eta_c_size.value, A.eta_c_size.boot_sd);
-  out["beta"] = fit_json(A.beta, 1.0, std::fabs(eta_c));
-  out["gamma"] = fit_json(A.gamma, -1.0, std::fabs(eta_c));
-  out["tau"] = fit_json(A.tau, -1.0, 1.0);
+  const std::optional<std::string> why = eta_c_reason(A);
+  const std::string relative = rests_on("taken relative to", eta_c_name(A.eta_c_source), why);
+  const std::string nearest = rests_on("taken at the grid point nearest", eta_c_name(A.eta_c_source), why);
+  out["eta_c_epsR"] = eta_c_json(A.eta_c_eps, A.points, an::CriticalFrom::eps_R);
+  out["eta_c_M2M1"] = eta_c_json(A.eta_c_size, A.points, an::CriticalFrom::mean_size);
+  out["eta_c_used"] = A.eta_c_source == an::CriticalFrom::eps_R ? "eta_c_epsR" : "eta_c_M2M1";
+  out["beta"] = fit_json(Quantity::exponent, "beta", A.beta, 1.0, std::fabs(eta_c), p, relative);
+  out["gamma"] = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), p, relative);
+  out["tau"] = tau_json(A.tau, why, A.eta_c_source, p);
   out["tau_eta"] = A.points.empty() ? json(nullptr) : json(A.points[A.tau_point].eta);
-  out["tau_windows"] = tau_windows_json(A);
+  out["tau_windows"] = tau_windows_json(A, nearest, p);
   out["tau_cutoff_mass"] = or_null(A.tau_cutoff_mass);
   out["unit_mass"] = or_null(V.series.back().unit_mass);
-  out["moments"] = moments_json(A);
-  out["moment_thresholds"] = moment_thresholds_json(A);
-  out["scaling"] = scaling_json(A);
+  const std::map<std::string, Estimate> inputs = {
+      {"tau", fit_estimate(A.tau, 1.0, p, nearest, "g")},
+      {"beta", fit_estimate(A.beta, std::fabs(eta_c), p, relative)},
+      {"gamma", fit_estimate(A.gamma, std::fabs(eta_c), p, relative)}};
+  out["moments"] = moments_json(A, inputs.at("tau"), p);
+  out["moment_thresholds"] = moment_thresholds_json(A, p);
+  out["scaling"] = scaling_json(A, inputs);
 }
 
 /// Full width at half maximum of <M_2/M_1> against eta of one series.
@@ -736,15 +863,16 @@ double peak_width(const an::SeriesAnalysis& a) {
 }
 
 /// One R of the finite-size analysis: eta_c by both estimators, the <M_2/M_1> peak, tau and its grid point.
-json radius_json(const an::SeriesAnalysis& a, double unit_mass, double height, double width) {
+json radius_json(const an::SeriesAnalysis& a, double unit_mass, double height, double width,
+                 const an::AnalysisParams& p) {
   const an::PointSummary& pc = a.points[a.tau_point];
   return {{"R", a.R},
-          {"eta_c_epsR", value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd)},
-          {"eta_c_M2M1", value_error(a.eta_c_size.value, a.eta_c_size.boot_sd)},
+          {"eta_c_epsR", eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R)},
+          {"eta_c_M2M1", eta_c_json(a.eta_c_size, a.points, an::CriticalFrom::mean_size)},
           {"epsR_max", or_null(a.eta_c_eps.fit.y_max)},
           {"M2M1_peak_height", or_null(height)},
           {"M2M1_peak_width", or_null(width)},
-          {"tau", fit_json(a.tau, -1.0, 1.0)},
+          {"tau", tau_json(a.tau, eta_c_reason(a), a.eta_c_source, p)},
           {"tau_eta", or_null(pc.eta)},
           {"order_at_eta_c", value_error(pc.order.value, pc.order.se)},
           {"unit_mass", or_null(unit_mass)},
@@ -752,22 +880,42 @@ json radius_json(const an::SeriesAnalysis& a, double unit_mass, double height, d
           {"scatter_threshold", or_null(a.scatter_threshold)}};
 }
 
-/// What the finite-size fits take from every R: 1/R and R^-3/4; eta_c of each estimator where it has an error;
-/// log R and the logs of the <M_2/M_1> peak's height and width where both are positive.
-struct FiniteSizePoints {
-  std::vector<double> invR, invR34, ec_eps, ec_eps_e, ec_size, ec_size_e, logR, log_height, log_width;
+/// eta_c(R) of one estimator across the radii, for its extrapolation: the radii whose eta_c is measured with a
+/// positive error (the weights), and the first radius whose eta_c is not measured, with why.
+struct EtaCByR {
+  std::vector<double> invR, invR34, y, e;
+  std::size_t without_error = 0;      ///< measured, but with no positive error to weigh it by
+  std::string first_not_measured;     ///< "eta_c at R = 10 cm, which is not measured: ..."
 
-  void add(const an::SeriesAnalysis& a, double height, double width) {
-    if (std::isfinite(a.eta_c_eps.value) && a.eta_c_eps.boot_sd > 0) {
-      ec_eps.push_back(a.eta_c_eps.value);
-      ec_eps_e.push_back(a.eta_c_eps.boot_sd);
+  void add(const an::SeriesAnalysis& a, const an::CriticalPoint& c, an::CriticalFrom from) {
+    if (const auto why = not_measured_reason(Quantity::eta_c, "eta_c", eta_c_estimate(c, a.points, from))) {
+      if (first_not_measured.empty()) {
+        std::ostringstream r;
+        r << "rests on eta_c at R = " << a.R << " cm, which is not measured: " << *why;
+        first_not_measured = r.str();
+      }
+      return;
     }
-    if (std::isfinite(a.eta_c_size.value) && a.eta_c_size.boot_sd > 0) {
-      ec_size.push_back(a.eta_c_size.value);
-      ec_size_e.push_back(a.eta_c_size.boot_sd);
+    if (!(c.boot_sd > 0.0)) {
+      ++without_error;
+      return;
     }
     invR.push_back(1.0 / a.R);
     invR34.push_back(std::pow(a.R, -0.75));
+    y.push_back(c.value);
+    e.push_back(c.boot_sd);
+  }
+};
+
+/// What the finite-size fits take from every R: eta_c of each estimator, and log R and the logs of the
+/// <M_2/M_1> peak's height and width where both are positive.
+struct FiniteSizePoints {
+  EtaCByR eps, size;
+  std::vector<double> logR, log_height, log_width;
+
+  void add(const an::SeriesAnalysis& a, double height, double width) {
+    eps.add(a, a.eta_c_eps, an::CriticalFrom::eps_R);
+    size.add(a, a.eta_c_size, an::CriticalFrom::mean_size);
     if (height > 0 && width > 0) {
       logR.push_back(std::log(a.R));
       log_height.push_back(std::log(height));
@@ -776,38 +924,82 @@ struct FiniteSizePoints {
   }
 };
 
-/// eta_c(R) of each estimator extrapolated in 1/R and in R^-3/4, for the estimators that have an eta_c with an
-/// error at every one of the `n_radii` radii (at least 3).
-json extrapolation_json(const FiniteSizePoints& f, std::size_t n_radii) {
+/// A weighted line fit eta_c = a + b x across the radii, judged as eta_c(R -> inf) = a: {"value", "error" (of a),
+/// "intercept", "intercept_error", "slope", "slope_error", "n", "weighted"}, or the reason.
+json extrapolated_json(const std::vector<double>& x, const EtaCByR& c, std::size_t n_radii,
+                       const an::AnalysisParams& p) {
+  Estimate e;
+  e.upstream = c.first_not_measured;
+  e.min_points = static_cast<long>(std::max<std::size_t>(p.min_fit_points, 3));
+  e.points = static_cast<long>(c.y.size());
+  an::LineFit f;
+  if (e.upstream.empty() && c.y.size() == n_radii && c.y.size() >= 2) {
+    f = an::fit_line(x, c.y, c.e);
+    e.value = f.intercept;
+    e.error = f.intercept_se;
+  }
+  json j = measurement_json(Quantity::eta_c, "eta_c(R -> inf)", e, {{"n", e.points}, {"weighted", true}});
+  if (j.contains("reason")) return j;
+  j["intercept"] = f.intercept;
+  j["intercept_error"] = or_null(f.intercept_se);
+  j["slope"] = f.slope;
+  j["slope_error"] = or_null(f.slope_se);
+  return j;
+}
+
+/// eta_c(R) of each estimator extrapolated in 1/R and in R^-3/4, for studies of at least two radii; an
+/// estimator some of whose radii have a measured eta_c without an error is left out (no weight for it).
+json extrapolation_json(const FiniteSizePoints& f, std::size_t n_radii, const an::AnalysisParams& p) {
   json extrapolation = json::object();
-  auto extrapolate = [&](const std::vector<double>& y, const std::vector<double>& e, const std::string& est) {
-    if (y.size() != n_radii || y.size() < 3) return;  // every R needs an eta_c with an error
-    extrapolation[est] = {{"1/R", line_json(f.invR, y, e)}, {"R^-3/4", line_json(f.invR34, y, e)}};
+  if (n_radii < 2) return extrapolation;
+  auto extrapolate = [&](const EtaCByR& c, const std::string& est) {
+    if (c.without_error > 0 && c.first_not_measured.empty()) return;
+    extrapolation[est] = {{"1/R", extrapolated_json(c.invR, c, n_radii, p)},
+                          {"R^-3/4", extrapolated_json(c.invR34, c, n_radii, p)}};
   };
-  extrapolate(f.ec_eps, f.ec_eps_e, "epsR");
-  extrapolate(f.ec_size, f.ec_size_e, "M2M1");
+  extrapolate(f.eps, "epsR");
+  extrapolate(f.size, "M2M1");
   return extrapolation;
+}
+
+/// A power law of the <M_2/M_1> peak in R: the slope of log y against log R, judged as an exponent of any sign
+/// (at least min_fit_points radii): {"value", "error" (of the slope), "slope", "slope_error", "intercept",
+/// "intercept_error", "n"} or the reason.
+json peak_law_json(const std::vector<double>& logR, const std::vector<double>& logy, const an::AnalysisParams& p) {
+  const an::LineFit f = an::fit_line(logR, logy);
+  Estimate e;
+  e.value = f.ok() ? f.slope : NAN;
+  e.error = f.slope_se;
+  e.points = static_cast<long>(logR.size());
+  e.min_points = static_cast<long>(std::max<std::size_t>(p.min_fit_points, 3));
+  json j = measurement_json(Quantity::any_sign, "the exponent", e, {{"n", logR.size()}});
+  if (j.contains("reason")) return j;
+  j["slope"] = f.slope;
+  j["slope_error"] = or_null(f.slope_se);
+  j["intercept"] = f.intercept;
+  j["intercept_error"] = or_null(f.intercept_se);
+  return j;
 }
 
 /// Finite size (STUDY.md section 5): eta_c(R) by both estimators, its extrapolation, and
 /// the height and width of the <M_2/M_1> peak against R, into the analysis.json members
 /// "eta_c_by_R", "eta_c_extrapolation" and "M2M1_peak_scaling".
-void add_finite_size(const VariantAnalysis& V, json& out) {
+void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, json& out) {
   json per_R = json::array();
   FiniteSizePoints f;
   for (std::size_t r = 0; r < V.res.size(); ++r) {
     const an::SeriesAnalysis& a = V.res[r];
     const double height = a.eta_c_size.fit.y_max, width = peak_width(a);
-    per_R.push_back(radius_json(a, V.series[r].unit_mass, height, width));
+    per_R.push_back(radius_json(a, V.series[r].unit_mass, height, width, p));
     f.add(a, height, width);
   }
   json peak_scaling = nullptr;
   if (f.logR.size() >= 2) {
-    peak_scaling = {{"log_height_vs_log_R", line_json(f.logR, f.log_height, {})},
-                    {"log_width_vs_log_R", line_json(f.logR, f.log_width, {})}};
+    peak_scaling = {{"log_height_vs_log_R", peak_law_json(f.logR, f.log_height, p)},
+                    {"log_width_vs_log_R", peak_law_json(f.logR, f.log_width, p)}};
   }
   out["eta_c_by_R"] = per_R;
-  out["eta_c_extrapolation"] = extrapolation_json(f, V.res.size());
+  out["eta_c_extrapolation"] = extrapolation_json(f, V.res.size(), p);
   out["M2M1_peak_scaling"] = peak_scaling;
 }
 
@@ -837,7 +1029,7 @@ BreakCounts break_counts(const std::vector<EventRecord>& grid, double R) {
 /// The members of a variant's row in "variants" that are measured at its largest R, and that R's <eps_R>
 /// into data/variants_epsR.csv.
 void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::size_t v, const VariantAnalysis& W,
-                              Csv& c, json& row) {
+                              const an::AnalysisParams& params, Csv& c, json& row) {
   const an::SeriesAnalysis& a = W.res.back();
   for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
   const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
@@ -849,12 +1041,12 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
   const BreakCounts b = break_counts(W.grid, a.R);
   row["R"] = a.R;
   row["eta_0"] = value_error(t.eta_0, t.eta_0_error);
-  row["eta_c_epsR"] = value_error(a.eta_c_eps.value, a.eta_c_eps.boot_sd);
-  row["eta_c_M2M1"] = value_error(a.eta_c_size.value, a.eta_c_size.boot_sd);
+  row["eta_c_epsR"] = eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R);
+  row["eta_c_M2M1"] = eta_c_json(a.eta_c_size, a.points, an::CriticalFrom::mean_size);
   row["epsR_max"] = or_null(a.eta_c_eps.fit.y_max);
   row["order_at_eta_c"] = mean_at(pc.eta, pc.order);
   row["order_at_1.5"] = mean_at(p15.eta, p15.order);
-  row["tau"] = fit_json(a.tau, -1.0, 1.0);
+  row["tau"] = tau_json(a.tau, eta_c_reason(a), a.eta_c_source, params);
   row["jet_fraction_at_1"] = mean_at(p10.eta, jet);
   row["bending_share"] = or_null(b.broken > 0 ? b.bending / b.broken : NAN);
   row["compression_share"] = or_null(b.broken > 0 ? b.compression / b.broken : NAN);
@@ -864,14 +1056,14 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
 /// The variants side by side, at the largest R (docs/STUDY.md section 9): the analysis.json member "variants"
 /// and data/variants_epsR.csv.
 json variants_json(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
-                   const fs::path& data) {
+                   const an::AnalysisParams& p, const fs::path& data) {
   json variants = json::array();
   Csv c(data / "variants_epsR.csv", "variant,eta,mean,se");
   for (std::size_t v = 0; v < var.size(); ++v) {
     const VariantAnalysis& W = var[v];
     json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
     row["E_s"] = or_null(W.E_s_cal);
-    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, c, row);
+    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, p, c, row);
     variants.push_back(row);
   }
   return variants;
@@ -930,17 +1122,17 @@ void add_study(const StudyDef& def, const std::string& config_text, std::size_t 
   out["v0_range"] = v0_range_json(V.grid);
 }
 
-/// The analysis parameters, into the analysis.json member "windows".
+/// The analysis parameters, into the analysis.json member "windows": each name says its unit.
 json windows_json(const an::AnalysisParams& params) {
-  return {{"bins_per_decade", params.bins_per_decade},
-          {"parabola_half_window", params.parabola_half_window},
-          {"bootstrap_replicates", params.bootstrap_replicates},
-          {"beta_t (relative distance from eta_c)", {params.beta_t_min, params.beta_t_max}},
-          {"gamma_t (relative distance from eta_c)", {params.gamma_t_min, params.gamma_t_max}},
+  return {{"bins_per_decade (bins of F(m) per decade of mass)", params.bins_per_decade},
+          {"parabola_half_window (grid points on each side of the largest mean)", params.parabola_half_window},
+          {"bootstrap_replicates (resamplings of the events)", params.bootstrap_replicates},
+          {"beta_t (relative distance from eta_c, dimensionless)", {params.beta_t_min, params.beta_t_max}},
+          {"gamma_t (relative distance from eta_c, dimensionless)", {params.gamma_t_min, params.gamma_t_max}},
           {"tau (from tau_lo_units polygon masses to tau_hi_cutoff times m_xi = <M3/M2>)",
            {params.tau_lo_units, params.tau_hi_cutoff}},
-          {"scatter_fraction (of the largest M2/M1 of the series)", params.scatter_fraction},
-          {"min_fit_points", params.min_fit_points}};
+          {"scatter_fraction (of the largest M2/M1 of the series, dimensionless)", params.scatter_fraction},
+          {"min_fit_points (points a fit needs; fewer: not measured)", params.min_fit_points}};
 }
 
 /// The rounds of [study.refine] stored so far (refine.hpp), into data/refinement.csv (one row per
@@ -1004,9 +1196,9 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   write_figures(V, params, data);
   json out = json::object();
   out["threshold"] = thresholds_json(store, def, V.E_s_cal);
-  add_critical_point(V, out);
-  add_finite_size(V, out);
-  out["variants"] = variants_json(store, def, var, data);
+  add_critical_point(V, params, out);
+  add_finite_size(V, params, out);
+  out["variants"] = variants_json(store, def, var, params, data);
   add_study(def, store.info().config_text, all.size(), stored.cpu, V, out);
   out["windows"] = windows_json(params);
   run_checks(V.res, V.by_point, data, out);

@@ -441,10 +441,11 @@ TEST(Report, SyntheticStudyWithMissingCsvAndNullFit) {
   EXPECT_NE(html.find("<a href=\"#fig08\">Figure 8</a> skipped"), std::string::npos);
 
   // The null fit: figure 11 is drawn without a line and says so; the table too.
-  EXPECT_NE(html.find("No γ fit could be made"), std::string::npos);
+  EXPECT_NE(html.find("γ is <span class=\"nm\">not measured</span>: no estimate could be made; so no fit line is drawn"),
+            std::string::npos);
   const std::string gp11 = slurp(rep / "fig11_gamma.gp");
   EXPECT_EQ(gp11.find("fexp(x)"), std::string::npos);
-  EXPECT_NE(gp11.find("no γ fit could be made"), std::string::npos);
+  EXPECT_NE(gp11.find("γ not measured: no fit line"), std::string::npos);
   EXPECT_NE(slurp(rep / "fig10_beta.gp").find("fexp(x) with lines"), std::string::npos);
 
   // Curves picked per R from interleaved rows: one datablock per R.
@@ -589,7 +590,15 @@ TEST(Report, EnergyLinesAndEtaCMarksAreDrawnAtTheirValues) {
   // The caption names the E_s drawn: the calibrated one, never re-measured from the grid
   // (STUDY.md section 1).
   const std::string html = slurp(rep / "index.html");
-  EXPECT_NE(html.find("E<sub>s</sub> (calibrated, dashed)"), std::string::npos);
+  EXPECT_NE(html.find("E<sub>s</sub> (the calibrated energy per broken beam, dashed)"), std::string::npos);
+  // E_b is the binding energy of the pair, N_c E_s, not the energy of one beam: so the caption, the
+  // key of the line and Table 12 call it.
+  EXPECT_NE(html.find("E<sub>b</sub> = ⟨N<sub>c</sub>⟩ E<sub>s</sub> (the binding energy of the pair"),
+            std::string::npos);
+  EXPECT_NE(html.find("E<sub>b</sub> = ⟨N<sub>c</sub>⟩ E<sub>s</sub>, the binding energy of the pair"),
+            std::string::npos);
+  EXPECT_EQ(html.find("breaking energy of one beam"), std::string::npos);
+  EXPECT_NE(gp2.find("E_b = N_c E_s = "), std::string::npos);
   EXPECT_EQ(html.find("re-measured"), std::string::npos);
 
   for (const char* name : {"fig03_epsR", "fig04_order"}) {
@@ -633,8 +642,8 @@ TEST(Report, OneRadiusNoFitsNoPictures) {
   EXPECT_NE(html.find("no pictures folder"), std::string::npos);
   // The fits are null: figures still drawn, without lines, and the tables say so.
   EXPECT_TRUE(is_png(rep / "fig10_beta.png"));
-  EXPECT_NE(html.find("No β fit could be made"), std::string::npos);
-  EXPECT_NE(html.find("— (the fit could not be made)"), std::string::npos);
+  EXPECT_NE(html.find("β is <span class=\"nm\">not measured</span>: no estimate could be made"), std::string::npos);
+  EXPECT_NE(html.find("<li>Not measured: no estimate could be made.</li>"), std::string::npos);
   EXPECT_EQ(html.find("<th>tau,beta</th>"), std::string::npos);
   EXPECT_NE(html.find("exact, 2D percolation"), std::string::npos);
   EXPECT_TRUE(is_png(rep / "fig03_epsR.png"));

@@ -1,8 +1,11 @@
 """open_study reads a study's store read-only, also while the study writes it; run_study
 resumes it from Python."""
+import math
 import sqlite3
 import subprocess
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -103,6 +106,32 @@ def test_run_study_resumes_from_python(tiny_study):
     assert any("tiny" in n for n in notes), notes
     assert counts(out / "results.db") == before
     assert len(r.study.events) == before["events"]
+
+
+def test_analysis_says_what_is_not_measured(tiny_study):
+    """An estimate that is not a measurement (include/fragsim/measurement.hpp) reaches Python as
+    {"value": None, "error": None, "reason": "..."}: the tiny study's three eta leave beta and gamma
+    too few grid points on either side of eta_c. The script that quotes analysis.json in write-ups
+    copes with the nulls and prints the reasons."""
+    out, _ = tiny_study
+    a = fragsim.run_study(out.parent / "tiny.toml", out=out, jobs=2, report=False).analysis
+    not_measured = []
+    for k in ("eta_c_epsR", "eta_c_M2M1", "beta", "gamma", "tau"):
+        v = a[k]
+        if v["value"] is None:
+            assert v["error"] is None and isinstance(v["reason"], str) and v["reason"], (k, v)
+            not_measured.append(k)
+        else:
+            assert "reason" not in v and math.isfinite(v["value"]), (k, v)
+    assert {"beta", "gamma"} <= set(not_measured), a
+    for row in a["scaling"]:
+        for k in ("sigma", "tau", "beta", "gamma", "alpha"):
+            assert (row[k]["value"] is None) == ("reason" in row[k]), row
+    script = Path(__file__).resolve().parents[2] / "scripts" / "study_summary.py"
+    p = subprocess.run([sys.executable, str(script), str(out / "report" / "data" / "analysis.json")],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert f"beta = not measured ({a['beta']['reason']})" in p.stdout, p.stdout
 
 
 def test_run_study_from_a_dict_with_progress(tmp_path):

@@ -349,7 +349,7 @@ TEST(Analyze, CappedEventsAreCountedPerGridPointAndWarnedInTheReport) {
   EXPECT_NE(warning.find("R = 4 cm, η = " + eta.str() + " (1 of 2)"), std::string::npos) << warning << " / " << eta.str();
   EXPECT_EQ(warning.find("R = 3 cm"), std::string::npos) << warning;
   EXPECT_NE(html.find("<h3>Events per grid point</h3>"), std::string::npos);
-  EXPECT_NE(html.find("<th>largest ledger error</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>largest ledger error (fraction of E<sub>0</sub>)</th>"), std::string::npos);
   EXPECT_EQ(occurrences(html, "<tr class=\"capped\">"), 1u);
   EXPECT_NE(html.find("<td class=\"num\">19</td>"), std::string::npos);  // median wave crossings
   fs::remove_all(dir);

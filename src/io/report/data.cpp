@@ -53,6 +53,39 @@ std::string fmt_ve(const std::optional<ValErr>& v, Style st) {
 
 std::string ve_html(const json& j, const char* key) { return fmt_ve(val_err(member(j, key)), Style::html); }
 
+// ---------------------------------------------------------------- measured or not
+
+Reading reading(const json& j, const char* key, Quantity q, const char* name, const char* value_key,
+                const char* error_key) {
+  const json* m = j.is_object() ? member(j, key) : nullptr;
+  return fragsim::read_measurement(m, q, name, "no estimate could be made", value_key, error_key);
+}
+
+std::optional<ValErr> measured(const Reading& r) {
+  if (!r.measured) return std::nullopt;
+  return ValErr{r.value, r.error};
+}
+
+std::string not_measured_html(const Reading& r) {
+  return "<span class=\"nm\">not measured</span>: " + escape_markup(r.reason);
+}
+
+std::string Reasons::cell(const Reading& r) {
+  if (r.measured) return fmt_pm(r.value, r.error, Style::html);
+  std::size_t k = 0;
+  while (k < reasons_.size() && reasons_[k] != r.reason) ++k;
+  if (k == reasons_.size()) reasons_.push_back(r.reason);
+  return "<span class=\"nm\" title=\"" + escape_markup(r.reason) + "\">not measured</span><sup>" +
+         std::to_string(k + 1) + "</sup>";
+}
+
+std::string Reasons::list() const {
+  if (reasons_.empty()) return {};
+  std::string s = "<ol class=\"reasons\">\n";
+  for (const std::string& r : reasons_) s += "<li>Not measured: " + escape_markup(r) + ".</li>\n";
+  return s + "</ol>\n";
+}
+
 std::optional<std::pair<double, double>> range_of(const json* j) {
   if (j == nullptr || !j->is_array() || j->size() < 2) return std::nullopt;
   const double lo = num_or_nan(&(*j)[0]);
@@ -172,8 +205,10 @@ Ctx read_context(const fs::path& report_dir, const fs::path& pictures_dir) {
       if (r.is_number() && !(r.get<double>() <= ctx.R_max)) ctx.R_max = r.get<double>();
     }
   }
-  ctx.etac = val_err(member(ctx.a, "eta_c_epsR"));
-  ctx.etac_m2 = val_err(member(ctx.a, "eta_c_M2M1"));
+  ctx.etac_reading = reading(ctx.a, "eta_c_epsR", Quantity::eta_c, "eta_c");
+  ctx.etac_m2_reading = reading(ctx.a, "eta_c_M2M1", Quantity::eta_c, "eta_c");
+  ctx.etac = measured(ctx.etac_reading);
+  ctx.etac_m2 = measured(ctx.etac_m2_reading);
   return ctx;
 }
 

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fragsim/measurement.hpp"
 #include "io/report/format.hpp"
 
 namespace fragsim::report_detail {
@@ -48,6 +49,35 @@ std::string fmt_ve(const std::optional<ValErr>& v, Style st);
 
 /// "v ± e" of a {"value", "error"} member.
 std::string ve_html(const json& j, const char* key);
+
+// ---------------------------------------------------------------- measured or not
+
+using fragsim::Quantity;
+using fragsim::Reading;
+
+/// The member `key` of `j` read by the rule of fragsim/measurement.hpp: a measurement, or not
+/// measured with the reason that analysis.json gives (or that the rule finds).
+Reading reading(const json& j, const char* key, Quantity q, const char* name, const char* value_key = "value",
+                const char* error_key = "error");
+
+/// The value and error of a measurement; nullopt when it is not one.
+std::optional<ValErr> measured(const Reading& r);
+
+/// "not measured: why" for prose (captions, notes, two-column rows), HTML-escaped.
+std::string not_measured_html(const Reading& r);
+
+/// The reasons of one table's cells that are not measured: each such cell says "not measured" with the
+/// number of its reason, and the numbered list goes under the table (a reason given twice has one number).
+class Reasons {
+ public:
+  /// "v ± e" of a measurement; else "not measured" and the number of the reason.
+  std::string cell(const Reading& r);
+  /// The numbered reasons, to put under the table; empty when every cell was measured.
+  std::string list() const;
+
+ private:
+  std::vector<std::string> reasons_;
+};
 
 /// [lo, hi] from a two-number array.
 std::optional<std::pair<double, double>> range_of(const json* j);
@@ -117,8 +147,10 @@ struct Ctx {
   fs::path pictures_dir;  ///< the final-state pictures of figure 1
   json a;                 ///< data/analysis.json
   double R_max = kNaN;
-  std::optional<ValErr> etac;     ///< from the maximum of <eps_R>
-  std::optional<ValErr> etac_m2;  ///< from the maximum of <M2/M1>
+  Reading etac_reading;           ///< eta_c from the maximum of <eps_R>, measured or not
+  Reading etac_m2_reading;        ///< eta_c from the maximum of <M2/M1>, measured or not
+  std::optional<ValErr> etac;     ///< from the maximum of <eps_R>, when it is measured
+  std::optional<ValErr> etac_m2;  ///< from the maximum of <M2/M1>, when it is measured
 
   std::string largest_R_html() const;
 };

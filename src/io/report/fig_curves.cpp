@@ -27,7 +27,7 @@ void energy_lines(const Ctx& ctx, Figure& f, Script& s) {
   }
   if (finite_pos(Eb)) {
     s.items.push_back(g17(Eb) + " with lines dt 3 lw 2 lc rgb \"#762a83\" title " +
-                      gp_quote("E_b = " + fmt_num(Eb, 3, Style::gnuplot) + " erg"));
+                      gp_quote("E_b = N_c E_s = " + fmt_num(Eb, 3, Style::gnuplot) + " erg"));
   } else {
     f.notes.push_back("E<sub>b</sub> is not given (or not positive) in analysis.json: no E<sub>b</sub> line.");
   }
@@ -40,7 +40,9 @@ void draw_energies(const Ctx& ctx, Figure& f) {
       "Energy released by breaking, E<sub>R</sub>, and the rest E<sub>0</sub> − E<sub>R</sub>, against η at " +
       ctx.largest_R_html() +
       " (mean over events ± standard error), with the impact energy E<sub>0</sub> (solid line) and the "
-      "energies E<sub>s</sub> (calibrated, dashed) and E<sub>b</sub> (dotted) for comparison; log energy axis, erg.";
+      "energies E<sub>s</sub> (the calibrated energy per broken beam, dashed) and E<sub>b</sub> = ⟨N<sub>c</sub>⟩ "
+      "E<sub>s</sub> (the binding energy of the pair: every beam of both bodies broken, dotted) for comparison; "
+      "log energy axis, erg.";
   plot_csv(ctx, f, {"eta", "E_R_mean"}, [&](Script& s, const Csv& c) {
     const int eta = c.col("eta"), er = c.col("E_R_mean"), ers = c.col("E_R_se"), rest = c.col("E0_minus_ER_mean"),
               rests = c.col("E0_minus_ER_se"), e0 = c.col("E_0_mean");
@@ -75,7 +77,7 @@ void draw_energies(const Ctx& ctx, Figure& f) {
 
 void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel) {
   f.caption = caption + " at " + ctx.largest_R_html() + ", mean over events ± standard error." +
-              etac_caption(ctx.etac, "maximum of ⟨ε<sub>R</sub>⟩");
+              etac_caption(ctx.etac_reading, "maximum of ⟨ε<sub>R</sub>⟩");
   plot_csv(ctx, f, {"eta", "mean"}, [&](Script& s, const Csv& c) {
     s.items.push_back(
         mean_item(s, c.col("eta"), c.col("mean"), c.col("se"), "", 0, "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"",
@@ -89,11 +91,13 @@ void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std:
 // ---- figures 5, 8, 14 and 16: one mean against eta per R
 
 void draw_mean_by_R(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel,
-                    const std::optional<ValErr>& etac, const char* etac_how) {
+                    const Reading& etac_reading, const char* etac_how) {
+  const std::optional<ValErr> etac = measured(etac_reading);
   f.caption = caption + ", one curve per R (mean over events ± standard error)." +
               (etac ? " Dashed line and band: η<sub>c</sub> = " + fmt_pm(etac->value, etac->error, Style::html) + " (" +
                           etac_how + ") of " + ctx.largest_R_html() + "."
-                    : std::string());
+                    : " η<sub>c</sub> (" + std::string(etac_how) + ") of " + ctx.largest_R_html() + " is " +
+                          not_measured_html(etac_reading) + "; so it is not marked.");
   plot_csv(ctx, f, {"R", "eta", "mean"}, [&](Script& s, const Csv& c) {
     const int R = c.col("R"), eta = c.col("eta"), mean = c.col("mean"), se = c.col("se");
     const auto Rs =

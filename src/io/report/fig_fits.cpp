@@ -47,7 +47,8 @@ std::pair<std::string, std::string> eta_side(const Ctx& ctx, const std::vector<d
 /// The tau fit line of figure 7 over its window, or a note and a label that there is none.
 void tau_fit_line(const Ctx& ctx, Figure& f, Script& s) {
   const json* tau = member(ctx.a, "tau");
-  const auto tv = val_err(tau);
+  const Reading tr = reading(ctx.a, "tau", Quantity::tau, "tau");
+  const auto tv = measured(tr);
   const auto win = tau ? range_of(member(*tau, "window")) : std::nullopt;
   const double b0 = tau ? num(*tau, "intercept") : kNaN;
   if (tv && win && std::isfinite(b0)) {
@@ -60,8 +61,8 @@ void tau_fit_line(const Ctx& ctx, Figure& f, Script& s) {
                  " over its window m = " + fmt_num(win->first, 3, Style::html) + " … " +
                  fmt_num(win->second, 3, Style::html) + " g, τ = " + fmt_pm(tv->value, tv->error, Style::html) + ".";
   } else {
-    f.notes.push_back(fit_note_missing("τ"));
-    label_no_fit(s, "no τ fit could be made");
+    f.notes.push_back(fit_note_missing("τ", tr));
+    label_no_fit(s, "τ not measured: no fit line");
   }
 }
 
@@ -83,7 +84,9 @@ void draw_F_eta(const Ctx& ctx, Figure& f) {
       s.items.push_back(b + " using 1:2 with linespoints lw 1.6 " + point_style(i, "0.6", color) + " title " +
                         gp_quote("η = " + fmt_num(etas[i], 3, Style::gnuplot) + side));
     }
-    if (!ctx.etac) f.notes.push_back("η<sub>c</sub> is not available: the curves are not labelled below or above it.");
+    if (!ctx.etac)
+      f.notes.push_back("η<sub>c</sub> is " + not_measured_html(ctx.etac_reading) +
+                        "; so the curves are not labelled below or above it.");
     loglog_F_settings(s);
     s.settings << "set key top right\nset title \"F(m; η)\"\n";
     return true;
@@ -118,8 +121,11 @@ namespace {
 /// largest M2/M1 of its points, or a note that there is no fit.
 void moment_fit_line(Figure& f, Script& s, const Csv& c, const json* moments, std::size_t i, double kv,
                      const std::string& color) {
-  const json* fit = moments ? member(*moments, fmt_num(kv, 3, Style::html).c_str()) : nullptr;
-  const auto slope = slope_of(fit);
+  const std::string kname = fmt_num(kv, 3, Style::html);
+  const json* fit = moments ? member(*moments, kname.c_str()) : nullptr;
+  const Reading slope_reading = fragsim::read_measurement(fit, Quantity::moment_ratio, "mu_" + kname + "/mu_2",
+                                                          "no estimate could be made", "slope", "error");
+  const auto slope = measured(slope_reading);
   const double b0 = fit ? num(*fit, "intercept") : kNaN;
   if (slope && std::isfinite(b0)) {
     double thr = num(*fit, "threshold");
@@ -133,8 +139,8 @@ void moment_fit_line(Figure& f, Script& s, const Csv& c, const json* moments, st
     f.caption += " k = " + fmt_num(kv, 3, Style::html) + ": slope " + fmt_pm(slope->value, slope->error, Style::html) +
                  " for M<sub>2</sub>/M<sub>1</sub> ≥ " + fmt_num(thr, 3, Style::html) + ".";
   } else {
-    f.notes.push_back("No moment fit for k = " + fmt_num(kv, 3, Style::html) +
-                      " could be made (analysis.json gives none), so no line is drawn for it.");
+    f.notes.push_back("The slope for k = " + kname + " is " + not_measured_html(slope_reading) +
+                      "; so no line is drawn for it.");
   }
 }
 
@@ -176,7 +182,8 @@ namespace {
 void exponent_fit_line(const Ctx& ctx, Figure& f, Script& s, const char* key, const std::string& sym_html,
                        const std::string& sym_gp, double sign) {
   const json* fit = member(ctx.a, key);
-  const auto v = val_err(fit);
+  const Reading r = reading(ctx.a, key, Quantity::exponent, key);
+  const auto v = measured(r);
   const auto win = fit ? range_of(member(*fit, "window")) : std::nullopt;
   const double b0 = fit ? num(*fit, "intercept") : kNaN;
   if (v && win && std::isfinite(b0)) {
@@ -189,8 +196,8 @@ void exponent_fit_line(const Ctx& ctx, Figure& f, Script& s, const char* key, co
                  fmt_pm(v->value, v->error, Style::html) +
                  (std::isfinite(n) ? " (" + fmt_num(n, 6, Style::html) + " points)" : "") + ".";
   } else {
-    f.notes.push_back(fit_note_missing(sym_html.c_str()));
-    label_no_fit(s, "no " + sym_gp + " fit could be made");
+    f.notes.push_back(fit_note_missing(sym_html.c_str(), r));
+    label_no_fit(s, sym_gp + " not measured: no fit line");
   }
 }
 

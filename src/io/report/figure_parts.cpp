@@ -62,9 +62,10 @@ void mark_etac(Script& s, const std::optional<ValErr>& etac, const std::string& 
       gp_quote(label + " = " + fmt_pm(v, e, Style::gnuplot) + (std::isfinite(e) && e > 0.0 ? " (band: ± error)" : "")));
 }
 
-std::string etac_caption(const std::optional<ValErr>& etac, const char* how) {
-  if (!etac) return " η<sub>c</sub> (" + std::string(how) + ") is not available, so it is not marked.";
-  return " Dashed line and shaded band: η<sub>c</sub> = " + fmt_pm(etac->value, etac->error, Style::html) + " (" + how +
+std::string etac_caption(const Reading& etac, const char* how) {
+  if (!etac.measured)
+    return " η<sub>c</sub> (" + std::string(how) + ") is " + not_measured_html(etac) + "; so it is not marked.";
+  return " Dashed line and shaded band: η<sub>c</sub> = " + fmt_pm(etac.value, etac.error, Style::html) + " (" + how +
          ", bootstrap error).";
 }
 
@@ -79,9 +80,8 @@ std::string fit_key(const std::string& prefix, const ValErr& v, double n) {
                   (std::isfinite(n) ? " (n = " + fmt_num(n, 6, Style::gnuplot) + ")" : ""));
 }
 
-std::string fit_note_missing(const char* what) {
-  return "No " + std::string(what) +
-         " fit could be made for this study (analysis.json gives null), so no fit line is drawn.";
+std::string fit_note_missing(const char* what, const Reading& r) {
+  return std::string(what) + " is " + not_measured_html(r) + "; so no fit line is drawn.";
 }
 
 void label_no_fit(Script& s, const std::string& text) {

@@ -46,8 +46,9 @@ void eta_axes(Script& s, const std::string& ylabel, const char* headroom, const 
 /// The vertical line and error band of eta_c, named in the key (call after the data items).
 void mark_etac(Script& s, const std::optional<ValErr>& etac, const std::string& label, int id);
 
-/// The caption's sentence on the eta_c mark; `how` names the estimate.
-std::string etac_caption(const std::optional<ValErr>& etac, const char* how);
+/// The caption's sentence on the eta_c mark; `how` names the estimate. One that is not measured is not
+/// marked, and the caption says why.
+std::string etac_caption(const Reading& etac, const char* how);
 
 /// The definition of `fn(x) = exp(log_amplitude) * x**(exponent)` on [lo, hi], NaN outside.
 std::string power_law(const std::string& fn, double lo, double hi, const std::string& log_amplitude,
@@ -56,8 +57,9 @@ std::string power_law(const std::string& fn, double lo, double hi, const std::st
 /// The key of a fit line: `prefix` and the fitted value ± error, with its number of points n when finite.
 std::string fit_key(const std::string& prefix, const ValErr& v, double n);
 
-/// The figure's note when analysis.json gives no fit of `what`.
-std::string fit_note_missing(const char* what);
+/// The figure's note when the fit of `what` is not a measurement (fragsim/measurement.hpp): why, and that no
+/// line is drawn.
+std::string fit_note_missing(const char* what, const Reading& r);
 
 /// A label inside the graph saying that no fit is drawn.
 void label_no_fit(Script& s, const std::string& text);

@@ -32,7 +32,7 @@ const FigureEntry kFigures[] = {
      nullptr},
     {5, "fig05_epsR_by_R", "Released fraction for every R",
      [](const Ctx& ctx, Figure& f) {
-       draw_mean_by_R(ctx, f, "⟨ε<sub>R</sub>⟩ against η", "<ε_R>", ctx.etac, kEpsRMax);
+       draw_mean_by_R(ctx, f, "⟨ε<sub>R</sub>⟩ against η", "<ε_R>", ctx.etac_reading, kEpsRMax);
      },
      nullptr},
     {6, "fig06_F_eta", "Fragment mass distribution at several η", draw_F_eta, nullptr},
@@ -42,7 +42,7 @@ const FigureEntry kFigures[] = {
        draw_mean_by_R(ctx, f,
                       "Mean fragment size ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (largest fragment of each body excluded) "
                       "against η",
-                      "<M_2/M_1>", ctx.etac_m2, kM2M1Max);
+                      "<M_2/M_1>", ctx.etac_m2_reading, kM2M1Max);
      },
      nullptr},
     {9, "fig09_moments", "Moment scatter", draw_moments, nullptr},
@@ -69,7 +69,7 @@ const FigureEntry kFigures[] = {
                       "point) against η; the study's E<sub>s</sub>, from its calibration, is " +
                           fmt_num(num(ctx.a, "E_s_calibration"), 4, Style::html) +
                           " erg and fixes the η axis whatever this curve does",
-                      "E_R / N_{broken} (erg)", ctx.etac, kEpsRMax);
+                      "E_R / N_{broken} (erg)", ctx.etac_reading, kEpsRMax);
      },
      nullptr},
     {15, "fig15_energy_split", "Where the impact energy went", draw_energy_split, nullptr},
@@ -78,7 +78,7 @@ const FigureEntry kFigures[] = {
        draw_mean_by_R(ctx, f,
                       "Share of E<sub>0</sub> carried by jets, fragments faster than 2 v<sub>0</sub> in the "
                       "centre-of-mass frame (their whole kinetic energy over E<sub>0</sub>), against η",
-                      "jet kinetic energy / E_0", ctx.etac, kEpsRMax);
+                      "jet kinetic energy / E_0", ctx.etac_reading, kEpsRMax);
      },
      nullptr},
     {17, "variants_epsR", "Released fraction for every variant", draw_variants, has_variants},

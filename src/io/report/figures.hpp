@@ -40,9 +40,10 @@ void draw_energies(const Ctx& ctx, Figure& f);
 /// One mean against eta at the largest R, eta_c marked (figures 3 and 4).
 void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel);
 
-/// One mean against eta, a curve per R, `etac` (estimated by `etac_how`) marked (figures 5, 8, 14, 16).
+/// One mean against eta, a curve per R, `etac` (estimated by `etac_how`) marked when it is measured (figures 5,
+/// 8, 14, 16).
 void draw_mean_by_R(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel,
-                    const std::optional<ValErr>& etac, const char* etac_how);
+                    const Reading& etac, const char* etac_how);
 
 /// Figure 15: where E_0 went, at the largest R.
 void draw_energy_split(const Ctx& ctx, Figure& f);

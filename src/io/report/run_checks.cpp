@@ -26,7 +26,7 @@ std::vector<const json*> capped_points(const json& a) {
 
 std::string grid_point_table(const json& gp) {
   std::string s = "<div><h3>Events per grid point</h3>\n<table>\n" +
-                  row({"R (cm)", "η", "events", "capped", "largest ledger error"}, true);
+                  row({"R (cm)", "η", "events", "capped", "largest ledger error (fraction of E<sub>0</sub>)"}, true);
   for (const auto& g : gp) {
     std::string r =
         row({fmt_num(num(g, "R"), 4, Style::html), fmt_num(num(g, "eta"), 3, Style::html), whole(num(g, "events")),

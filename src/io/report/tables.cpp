@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "fragsim/config.hpp"
 
 namespace fragsim::report_detail {
 
@@ -25,6 +28,23 @@ std::string kv_table(const json* obj) {
   return s + "</table>\n";
 }
 
+std::string config_table(const json* obj, const char* section) {
+  if (obj == nullptr || !obj->is_object() || obj->empty()) return "<p class=\"note\">Not given in analysis.json.</p>\n";
+  std::map<std::string, ConfigKeyInfo> keys;
+  for (const ConfigKeyInfo& k : config_keys()) {
+    if (k.section == section) keys[k.key] = k;
+  }
+  std::string s = "<table class=\"compact\">\n" + row({"key", "value", "unit", "meaning"}, true);
+  for (const auto& [k, v] : obj->items()) {
+    const auto it = keys.find(k);
+    const std::string unit = it == keys.end() ? "?" : it->second.unit == "-" ? "dimensionless" : it->second.unit;
+    const std::string meaning = it == keys.end() ? "" : it->second.meaning;
+    s += "<tr><th><code>" + escape_markup(k) + "</code></th><td class=\"num\">" + json_html(v) + "</td><td>" +
+         escape_markup(unit) + "</td><td>" + escape_markup(meaning) + "</td></tr>\n";
+  }
+  return s + "</table>\n";
+}
+
 namespace {
 
 /// ", R = 20 cm" when the analysis names the radius of the calibration (older analyses do not).
@@ -39,9 +59,17 @@ std::string range_html(const std::optional<std::pair<double, double>>& w, const 
   return fmt_num(w->first, 3, Style::html) + " … " + fmt_num(w->second, 3, Style::html) + unit;
 }
 
-/// "value ± error" of a fit {"value", "error"}, "—" when there is none.
-std::string fit_value_html(const json* fit) {
-  return fit && !fit->is_null() ? fmt_pm(num(*fit, "value"), num(*fit, "error"), Style::html) : "—";
+/// The note under a table of dimensionless quantities.
+constexpr char kDimensionless[] =
+    "<p class=\"sub\">η, η<sub>0</sub>, η<sub>c</sub>, ε<sub>R</sub>, the exponents and the ratios of masses and "
+    "moments are dimensionless; errors are bootstrap (η<sub>c</sub>, β, γ, moment slopes) or fit standard errors "
+    "(τ, extrapolations).</p>\n";
+
+// The readings of the estimates the tables show (fragsim/measurement.hpp).
+Reading eta_c_of(const json& j, const char* key) { return reading(j, key, Quantity::eta_c, "eta_c"); }
+Reading tau_of(const json& j, const char* key = "tau") { return reading(j, key, Quantity::tau, "tau"); }
+Reading moment_of(const json& j, const char* key, const char* name) {
+  return reading(j, key, Quantity::moment_ratio, name, "slope", "error");
 }
 
 }  // namespace
@@ -51,7 +79,7 @@ std::string fit_value_html(const json* fit) {
 namespace {
 
 /// The rows of E_s, eta_0, eta_c per R and its extrapolations.
-std::string transition_rows(const json& a) {
+std::string transition_rows(const json& a, Reasons& why) {
   std::string s = row({"E<sub>s</sub> (calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
                            calibration_radius_text(a) + ", erg)",
                        fmt_num(num(a, "E_s_calibration"), 4, Style::html)});
@@ -62,40 +90,42 @@ std::string transition_rows(const json& a) {
   }
   if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) {
     for (const auto& r : *per) {
-      s += row({"η<sub>c</sub> at R = " + fmt_num(num(r, "R"), 4, Style::html) +
-                    " cm: max ⟨ε<sub>R</sub>⟩ / max ⟨M<sub>2</sub>/M<sub>1</sub>⟩",
-                ve_html(r, "eta_c_epsR") + " / " + ve_html(r, "eta_c_M2M1")});
+      const std::string at = "η<sub>c</sub> at R = " + fmt_num(num(r, "R"), 4, Style::html) + " cm, from the maximum of ";
+      s += row({at + "⟨ε<sub>R</sub>⟩", why.cell(eta_c_of(r, "eta_c_epsR"))});
+      s += row({at + "⟨M<sub>2</sub>/M<sub>1</sub>⟩", why.cell(eta_c_of(r, "eta_c_M2M1"))});
     }
   }
   if (const json* ex = member(a, "eta_c_extrapolation"); ex && ex->is_object()) {
     for (const auto& [est, forms] : ex->items()) {
       for (const auto& [form, fit] : forms.items()) {
-        if (fit.is_null()) continue;
+        const Reading r = fragsim::read_measurement(&fit, Quantity::eta_c, "eta_c(R -> inf)",
+                                                    "no estimate could be made", "intercept", "intercept_error");
         s += row({"η<sub>c</sub>(R → ∞), " + escape_markup(est) + ", fitted a + b " + escape_markup(form),
-                  fmt_pm(num(fit, "intercept"), num(fit, "intercept_error"), Style::html)});
+                  why.cell(r)});
       }
     }
   }
   return s;
 }
 
-/// The rows of beta, gamma, tau and the moment ratios mu_3/mu_2, mu_5/mu_2.
-std::string exponent_rows(const json& a) {
+/// The rows of beta, gamma, tau and the moment ratios mu_3/mu_2, mu_5/mu_2 with their gap-scaling predictions.
+std::string exponent_rows(const json& a, Reasons& why) {
   std::string s;
-  for (const char* k : {"beta", "gamma", "tau"}) {
+  const std::pair<const char*, Quantity> exps[] = {
+      {"beta", Quantity::exponent}, {"gamma", Quantity::exponent}, {"tau", Quantity::tau}};
+  for (const auto& [k, q] : exps) {
+    const Reading r = reading(a, k, q, k);
     const json* fit = member(a, k);
-    s += row({k, fit && !fit->is_null() ? fmt_pm(num(*fit, "value"), num(*fit, "error"), Style::html) +
-                                              " (n = " + fmt_num(num(*fit, "n"), 4, Style::html) + ")"
-                                        : "not measurable"});
+    s += row({k, why.cell(r) + (r.measured && fit ? " (n = " + fmt_num(num(*fit, "n"), 4, Style::html) + ")" : "")});
   }
   if (const json* m = member(a, "moments"); m && m->is_object()) {
     for (const char* k : {"3", "5"}) {
+      const std::string name = std::string("mu_") + k + "/mu_2";
       const json* f = member(*m, k);
-      s += row(
-          {std::string("μ<sub>") + k + "</sub>/μ<sub>2</sub> (gap scaling: " +
-               (f && !f->is_null() ? fmt_pm(num(*f, "prediction"), num(*f, "prediction_error"), Style::html) : "—") +
-               ")",
-           f && !f->is_null() ? fmt_pm(num(*f, "slope"), num(*f, "error"), Style::html) : "not measurable"});
+      const Reading pred = f ? reading(*f, "prediction", Quantity::moment_ratio, name.c_str()) : Reading{};
+      s += row({std::string("μ<sub>") + k + "</sub>/μ<sub>2</sub> (gap scaling from τ: " +
+                    (f ? why.cell(pred) : std::string("—")) + ")",
+                why.cell(moment_of(*m, k, name.c_str()))});
     }
   }
   return s;
@@ -105,14 +135,19 @@ std::string exponent_rows(const json& a) {
 
 std::string at_a_glance(const Ctx& ctx) {
   const json& a = ctx.a;
+  Reasons why;
   std::string s = "<section id=\"glance\" class=\"table\">\n<h2>Results at a glance</h2>\n<div class=\"tables\">\n";
   s += "<div><h3>Material and transition</h3>\n<table>\n";
-  s += transition_rows(a);
-  s += "</table>\n</div>\n<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
-  s += exponent_rows(a);
-  s += "</table>\n<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
+  s += transition_rows(a, why);
+  s += "</table>\n" + why.list() + "</div>\n";
+  Reasons why_exp;
+  s += "<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
+  s += exponent_rows(a, why_exp);
+  s += "</table>\n" + why_exp.list() +
+       "<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
        "<a href=\"#run-checks\">Run checks</a> (" +
-       fmt_num(num(a, "capped_events"), 6, Style::html) + " capped grid events).</p>\n</div>\n</div>\n</section>\n";
+       fmt_num(num(a, "capped_events"), 6, Style::html) + " capped grid events).</p>\n</div>\n</div>\n" +
+       kDimensionless + "</section>\n";
   return s;
 }
 
@@ -130,10 +165,14 @@ std::string energy_per_break_table(const json& a) {
   s += row({"mean energy per break of all grid events, pooled (erg): a diagnostic, see Figure 14",
             fmt_ve(pooled, Style::html)});
   const double rel = num(a, "E_s_pooled_relative_change");
-  s += row({"relative difference (pooled − calibration) / calibration",
+  s += row({"relative difference (pooled − calibration) / calibration (%)",
             std::isfinite(rel) ? fmt_num(100.0 * rel, 3, Style::html) + " %" : "—"});
   double Eb = scalar_for_largest_R(member(a, "E_b"), "E_b");
-  if (std::isfinite(Eb)) s += row({"E<sub>b</sub>, breaking energy of one beam (erg)", fmt_num(Eb, 4, Style::html)});
+  if (std::isfinite(Eb))
+    s += row({"E<sub>b</sub> = ⟨N<sub>c</sub>⟩ E<sub>s</sub>, the binding energy of the pair: E<sub>s</sub> times "
+              "the mean number N<sub>c</sub> of beams of both bodies (at the largest R), the energy that breaks "
+              "them all (erg); η = (E<sub>0</sub>/E<sub>b</sub>)<sup>1/2</sup>",
+              fmt_num(Eb, 4, Style::html)});
   s += "</table>\n</div>\n";
   return s;
 }
@@ -143,7 +182,8 @@ std::string threshold_table(const json& a) {
   const json* thr = member(a, "threshold");
   if (thr != nullptr && thr->is_array() && !thr->empty()) {
     s += "<table>\n" +
-         row({"R (cm)", "E<sub>d</sub> (erg)", "η<sub>0</sub> = (E<sub>d</sub>/E<sub>b</sub>)<sup>1/2</sup>", "events"},
+         row({"R (cm)", "E<sub>d</sub> (erg)",
+              "η<sub>0</sub> = (E<sub>d</sub>/E<sub>b</sub>)<sup>1/2</sup> (dimensionless)", "events"},
              true);
     for (const auto& t : *thr) {
       const double Ed = num(t, "E_d"), Ede = num(t, "E_d_error"), eta0 = num(t, "eta_0");
@@ -168,8 +208,8 @@ std::string table12(const Ctx& ctx) {
   std::string s =
       "<section id=\"table12\" class=\"table\">\n<h2>Table 12. Material, lattice and measured energies</h2>\n"
       "<div class=\"tables\">\n";
-  s += "<div><h3>Material</h3>\n" + kv_table(member(a, "material")) + "</div>\n";
-  s += "<div><h3>Lattice</h3>\n" + kv_table(member(a, "lattice")) + "</div>\n";
+  s += "<div><h3>Material</h3>\n" + config_table(member(a, "material"), "material") + "</div>\n";
+  s += "<div><h3>Lattice</h3>\n" + config_table(member(a, "lattice"), "lattice") + "</div>\n";
   s += energy_per_break_table(a);
   s += threshold_table(a);
   s += "<div><h3>Impact velocities</h3>\n<table>\n";
@@ -177,7 +217,7 @@ std::string table12(const Ctx& ctx) {
   s += row({"v<sub>0</sub> range (cm/s)",
             v0 ? fmt_num(v0->first, 4, Style::html) + " … " + fmt_num(v0->second, 4, Style::html) : "—"});
   if (const json* radii = member(a, "radii")) s += row({"radii R (cm)", json_html(*radii)});
-  if (const json* ev = member(a, "events")) s += row({"events", json_html(*ev)});
+  if (const json* ev = member(a, "events")) s += row({"events (count)", json_html(*ev)});
   s += "</table>\n</div>\n</div>\n</section>\n";
   return s;
 }
@@ -192,26 +232,20 @@ std::string window_text(const json* fit, const char* unit) {
 }
 
 /// The rows of the moment-scatter slopes, each with the gap-scaling prediction from tau.
-std::string moment_rows(const json& a) {
+std::string moment_rows(const json& a, Reasons& why) {
   std::string s;
-  const auto tau = val_err(member(a, "tau"));
   const json* moments = member(a, "moments");
   if (!moments || !moments->is_object()) return s;
   for (const auto& [k, fit] : moments->items()) {
-    const auto slope = slope_of(&fit);
-    const double kk = std::strtod(k.c_str(), nullptr);
+    const std::string name = "mu_" + k + "/mu_2";
     std::string label =
         "μ<sub>" + escape_markup(k) + "</sub>/μ<sub>2</sub>: slope of the k = " + escape_markup(k) + " moment scatter";
-    std::string value = slope ? fmt_ve(slope, Style::html) : "— (the fit could not be made)";
-    // Gap scaling: mu_k / mu_2 = (1 + k - tau) / (3 - tau); d/dtau = (k - 2) / (3 - tau)^2.
-    if (tau && tau->value != 3.0) {
-      const double q = 3.0 - tau->value;
-      const double pred = (1.0 + kk - tau->value) / q;
-      const double pe = std::fabs(kk - 2.0) / (q * q) * tau->error;
-      value += "<br><span class=\"sub\">from τ: (1 + k − τ)/(3 − τ) = " + fmt_pm(pred, pe, Style::html) + "</span>";
-    }
+    std::string value = why.cell(moment_of(*moments, k.c_str(), name.c_str()));
+    // The gap-scaling prediction (1 + k - tau) / (3 - tau), computed by the analysis from the fitted tau.
+    value += "<br><span class=\"sub\">from τ: (1 + k − τ)/(3 − τ) = " +
+             why.cell(reading(fit, "prediction", Quantity::moment_ratio, name.c_str())) + "</span>";
     const double thr = num(fit, "threshold");
-    s += row({label, value, std::isfinite(thr) ? "M<sub>2</sub>/M<sub>1</sub> ≥ " + fmt_num(thr, 3, Style::html) : "—",
+    s += row({label, value, std::isfinite(thr) ? "M<sub>2</sub>/M<sub>1</sub> ≥ " + fmt_num(thr, 3, Style::html) + " g" : "—",
               fmt_num(num(fit, "n"), 6, Style::html)});
   }
   return s;
@@ -219,38 +253,42 @@ std::string moment_rows(const json& a) {
 
 std::string measured_table(const Ctx& ctx) {
   const json& a = ctx.a;
-  std::string s =
-      "<div><h3>Measured</h3>\n<table>\n" + row({"quantity", "value ± error", "fit window", "points"}, true);
+  Reasons why;
+  std::string s = "<div><h3>Measured</h3>\n<table>\n" +
+                  row({"quantity", "value ± error", "fit window (τ: fragment mass m, g; β, γ: |η − η<sub>c</sub>|, "
+                       "dimensionless; moments: M<sub>2</sub>/M<sub>1</sub>, g)",
+                       "points"},
+                      true);
   struct Exp {
     const char* key;
+    Quantity q;
     const char* label;
     const char* unit;
   };
   static const Exp exps[] = {
-      {"tau", "τ: −slope of log F(m; η<sub>c</sub>) against log m (largest R)", " g"},
-      {"beta",
+      {"tau", Quantity::tau, "τ: −slope of log F(m; η<sub>c</sub>) against log m (largest R)", " g"},
+      {"beta", Quantity::exponent,
        "β: slope of log ⟨M<sub>max</sub>/M<sub>tot</sub>⟩ against log |η − η<sub>c</sub>|, η &lt; η<sub>c</sub>", ""},
-      {"gamma", "γ: −slope of log ⟨M<sub>2</sub>/M<sub>1</sub>⟩ against log |η − η<sub>c</sub>|, η &gt; η<sub>c</sub>",
-       ""},
+      {"gamma", Quantity::exponent,
+       "γ: −slope of log ⟨M<sub>2</sub>/M<sub>1</sub>⟩ against log |η − η<sub>c</sub>|, η &gt; η<sub>c</sub>", ""},
   };
   for (const auto& e : exps) {
     const json* fit = member(a, e.key);
-    const auto v = val_err(fit);
-    s += row({e.label, v ? fmt_ve(v, Style::html) : "— (the fit could not be made)", window_text(fit, e.unit),
+    s += row({e.label, why.cell(reading(a, e.key, e.q, e.key)), window_text(fit, e.unit),
               fit ? fmt_num(num(*fit, "n"), 6, Style::html) : "—"});
   }
-  s += row({"η<sub>c</sub> from the maximum of ⟨ε<sub>R</sub>⟩", fmt_ve(ctx.etac, Style::html), "", ""});
-  s += row(
-      {"η<sub>c</sub> from the maximum of ⟨M<sub>2</sub>/M<sub>1</sub>⟩", fmt_ve(ctx.etac_m2, Style::html), "", ""});
-  s += moment_rows(a);
-  s += "</table>\n</div>\n";
+  s += row({"η<sub>c</sub> from the maximum of ⟨ε<sub>R</sub>⟩", why.cell(ctx.etac_reading), "", ""});
+  s += row({"η<sub>c</sub> from the maximum of ⟨M<sub>2</sub>/M<sub>1</sub>⟩", why.cell(ctx.etac_m2_reading), "", ""});
+  s += moment_rows(a, why);
+  s += "</table>\n" + why.list() + "</div>\n";
   return s;
 }
 
 std::string scaling_table(const json& a) {
   std::string s =
       "<div><h3>Scaling relations</h3>\n<p class=\"sub\">Each row derives the other exponents from the pair it "
-      "names (STUDY.md section 4), with propagated errors.</p>\n";
+      "names (STUDY.md section 4), with propagated errors; all are dimensionless. A row whose pair is not "
+      "measured derives nothing.</p>\n";
   const json* sc = member(a, "scaling");
   const json* exact = member(a, "exact_percolation");
   const bool rows = sc && sc->is_array() && !sc->empty();
@@ -259,27 +297,34 @@ std::string scaling_table(const json& a) {
   if (rows) {
     for (const auto& r : *sc) with_dev = with_dev || member(r, "deviation") != nullptr;
   }
+  Reasons why;
   s += "<table>\n<tr><th>from</th><th>σ</th><th>τ</th><th>β</th><th>γ</th><th>α</th>" +
        std::string(with_dev ? "<th>deviation (σ units)</th>" : "") + "</tr>\n";
-  auto cells = [&](const json& r) {
+  auto cells = [&](const json& r, bool judged) {
     std::string t;
-    for (const char* k : {"sigma", "tau", "beta", "gamma", "alpha"})
-      t += "<td class=\"num\">" + fmt_ve(val_err(member(r, k)), Style::html) + "</td>";
+    const std::pair<const char*, Quantity> ks[] = {{"sigma", Quantity::exponent},
+                                                   {"tau", Quantity::tau},
+                                                   {"beta", Quantity::exponent},
+                                                   {"gamma", Quantity::exponent},
+                                                   {"alpha", Quantity::any_sign}};
+    for (const auto& [k, q] : ks)
+      t += "<td class=\"num\">" + (judged ? why.cell(reading(r, k, q, k)) : fmt_ve(val_err(member(r, k)), Style::html)) +
+           "</td>";
     return t;
   };
   if (rows) {
     for (const auto& r : *sc) {
       const json* from = member(r, "from");
-      s += "<tr><th>" + (from ? json_html(*from) : std::string("—")) + "</th>" + cells(r);
+      s += "<tr><th>" + (from ? json_html(*from) : std::string("—")) + "</th>" + cells(r, true);
       if (with_dev) s += "<td class=\"num\">" + fmt_num(num(r, "deviation"), 3, Style::html) + "</td>";
       s += "</tr>\n";
     }
   }
   if (exact) {
-    s += "<tr class=\"exact\"><th>exact, 2D percolation</th>" + cells(*exact) + (with_dev ? "<td></td>" : "") +
+    s += "<tr class=\"exact\"><th>exact, 2D percolation</th>" + cells(*exact, false) + (with_dev ? "<td></td>" : "") +
          "</tr>\n";
   }
-  return s + "</table>\n</div>\n";
+  return s + "</table>\n" + why.list() + "</div>\n";
 }
 
 }  // namespace
@@ -296,6 +341,7 @@ std::string table13(const Ctx& ctx) {
          "</summary>\n<pre>" +
          escape_markup(perc->dump(2)) + "</pre>\n</details>\n";
   }
+  s += kDimensionless;
   s += "</section>\n";
   return s;
 }
@@ -306,60 +352,69 @@ namespace {
 
 /// eta_c, the <M_2/M_1> peak and tau by R, with the power laws of the peak in R.
 std::string by_radius_tables(const json& per, const json& a) {
+  Reasons why;
   std::string s =
-      "<div><h3>By radius</h3>\n<table>\n" +
+      "<div class=\"wide\"><h3>By radius</h3>\n<table class=\"compact\">\n" +
       row({"R (cm)", "η<sub>c</sub> (max ⟨ε<sub>R</sub>⟩)", "η<sub>c</sub> (max ⟨M<sub>2</sub>/M<sub>1</sub>⟩)",
            "max ⟨ε<sub>R</sub>⟩", "peak ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (g)", "peak width (FWHM in η)",
            "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>", "τ", "τ window (g)"},
           true);
   for (const auto& r : per) {
-    const json* tau = member(r, "tau");
-    const auto win = tau && !tau->is_null() ? range_of(member(*tau, "window")) : std::nullopt;
-    s += row({fmt_num(num(r, "R"), 4, Style::html), ve_html(r, "eta_c_epsR"), ve_html(r, "eta_c_M2M1"),
-              fmt_num(num(r, "epsR_max"), 3, Style::html), fmt_num(num(r, "M2M1_peak_height"), 3, Style::html),
-              fmt_num(num(r, "M2M1_peak_width"), 3, Style::html), ve_html(r, "order_at_eta_c"), fit_value_html(tau),
-              range_html(win)});
+    const Reading tau = tau_of(r);
+    const json* fit = member(r, "tau");
+    const auto win = tau.measured && fit ? range_of(member(*fit, "window")) : std::nullopt;
+    s += row({fmt_num(num(r, "R"), 4, Style::html), why.cell(eta_c_of(r, "eta_c_epsR")),
+              why.cell(eta_c_of(r, "eta_c_M2M1")), fmt_num(num(r, "epsR_max"), 3, Style::html),
+              fmt_num(num(r, "M2M1_peak_height"), 3, Style::html), fmt_num(num(r, "M2M1_peak_width"), 3, Style::html),
+              ve_html(r, "order_at_eta_c"), why.cell(tau), range_html(win)});
   }
   s += "</table>\n";
   if (const json* ps = member(a, "M2M1_peak_scaling"); ps && ps->is_object()) {
-    s += "<table>\n" + row({"power law in R", "exponent", "points"}, true);
+    s += "<table>\n" + row({"power law in R (cm)", "exponent (dimensionless)", "radii"}, true);
     for (const auto& [k, fit] : ps->items()) {
       if (fit.is_null()) continue;
-      s += row({escape_markup(k), fmt_pm(num(fit, "slope"), num(fit, "slope_error"), Style::html),
-                fmt_num(num(fit, "n"), 3, Style::html)});
+      const Reading r =
+          fragsim::read_measurement(&fit, Quantity::any_sign, "the exponent", "no estimate could be made", "slope",
+                                    "slope_error");
+      s += row({escape_markup(k), why.cell(r), fmt_num(num(fit, "n"), 3, Style::html)});
     }
     s += "</table>\n";
   }
-  return s + "</div>\n";
+  return s + why.list() + "</div>\n";
 }
 
 std::string tau_window_table(const Ctx& ctx, const json& tw) {
+  Reasons why;
   std::string s =
       "<div><h3>τ against its window (" + ctx.largest_R_html() +
       ")</h3>\n<p class=\"sub\">Lower edge in mean "
       "polygon masses, upper edge in units of the cut-off mass m<sub>ξ</sub> = ⟨M<sub>3</sub>/M<sub>2</sub>⟩ = " +
       fmt_num(num(ctx.a, "tau_cutoff_mass"), 3, Style::html) +
-      " g at the grid point of F(m; η<sub>c</sub>).</p>\n<table>\n" +
+      " g at the grid point of F(m; η<sub>c</sub>). The τ of the page is the one of the default window "
+      "(4 polygons to 0.1 m<sub>ξ</sub>); the others show how it moves.</p>\n<table>\n" +
       row({"lower (polygons)", "upper (× m<sub>ξ</sub>)", "window (g)", "τ", "bins"}, true);
   for (const auto& w : tw) {
     s += row({fmt_num(num(w, "lo_polygons"), 3, Style::html), fmt_num(num(w, "hi_cutoff"), 3, Style::html),
-              range_html(range_of(member(w, "window"))), fmt_pm(num(w, "tau"), num(w, "error"), Style::html),
+              range_html(range_of(member(w, "window"))), why.cell(fragsim::read_measurement(&w, Quantity::tau, "tau")),
               fmt_num(num(w, "n"), 3, Style::html)});
   }
-  return s + "</table>\n</div>\n";
+  return s + "</table>\n" + why.list() + "</div>\n";
 }
 
 std::string moment_threshold_table(const Ctx& ctx, const json& mt) {
+  Reasons why;
   std::string s =
       "<div><h3>Moment-scatter slopes against the threshold</h3>\n<p class=\"sub\">Events with "
       "M<sub>2</sub>/M<sub>1</sub> at least the fraction of the largest one at " +
-      ctx.largest_R_html() + ".</p>\n<table>\n" +
+      ctx.largest_R_html() + "; the slopes are dimensionless, with their fit standard errors.</p>\n<table>\n" +
       row({"fraction", "threshold (g)", "μ<sub>3</sub>/μ<sub>2</sub>", "μ<sub>5</sub>/μ<sub>2</sub>", "events"}, true);
   for (const auto& t : mt) {
     s += row({fmt_num(num(t, "fraction"), 3, Style::html), fmt_num(num(t, "threshold"), 3, Style::html),
-              ve_html(t, "mu3_mu2"), ve_html(t, "mu5_mu2"), fmt_num(num(t, "n"), 4, Style::html)});
+              why.cell(reading(t, "mu3_mu2", Quantity::moment_ratio, "mu_3/mu_2")),
+              why.cell(reading(t, "mu5_mu2", Quantity::moment_ratio, "mu_5/mu_2")),
+              fmt_num(num(t, "n"), 4, Style::html)});
   }
-  return s + "</table>\n</div>\n";
+  return s + "</table>\n" + why.list() + "</div>\n";
 }
 
 }  // namespace
@@ -373,7 +428,7 @@ std::string finite_size_tables(const Ctx& ctx) {
   if (const json* tw = member(a, "tau_windows"); tw && tw->is_array() && !tw->empty()) s += tau_window_table(ctx, *tw);
   if (const json* mt = member(a, "moment_thresholds"); mt && mt->is_array() && !mt->empty())
     s += moment_threshold_table(ctx, *mt);
-  s += "</div>\n</section>\n";
+  s += "</div>\n" + std::string(kDimensionless) + "</section>\n";
   return s;
 }
 
@@ -382,28 +437,40 @@ std::string finite_size_tables(const Ctx& ctx) {
 std::string variants_table(const Ctx& ctx) {
   const json* v = member(ctx.a, "variants");
   if (!v || !v->is_array() || v->size() < 2) return {};
+  Reasons why;
   std::string s =
       "<section id=\"variants\" class=\"table\">\n<h2>Variants</h2>\n<p class=\"sub\">One key changed at a "
       "time from the base configuration; each variant has its own calibration of E<sub>s</sub> and its "
       "own η axis. At " +
-      ctx.largest_R_html() + "; errors are bootstrap (η<sub>c</sub>) or standard errors.</p>\n<table>\n";
-  s += row({"variant", "events", "E<sub>s</sub> (erg)", "η<sub>0</sub>", "η<sub>c</sub> (ε<sub>R</sub>)",
-            "η<sub>c</sub> (M<sub>2</sub>/M<sub>1</sub>)", "max ⟨ε<sub>R</sub>⟩",
-            "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>", "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η = 1.5", "τ",
-            "jet share of E<sub>0</sub> at η = 1", "bending-dominated breaks", "breaks under compression", "capped"},
-           true);
+      ctx.largest_R_html() +
+      "; errors are bootstrap (η<sub>c</sub>) or standard errors; η, the ratios and τ are "
+      "dimensionless.</p>\n";
+  // Two tables of the same rows, so that each fits the page: the transition, then how the beams broke.
+  std::string transition = "<table class=\"compact\">\n" +
+                           row({"variant", "events", "E<sub>s</sub> (erg)", "η<sub>0</sub>", "η<sub>c</sub> (ε<sub>R</sub>)",
+                                "η<sub>c</sub> (M<sub>2</sub>/M<sub>1</sub>)", "max ⟨ε<sub>R</sub>⟩",
+                                "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>",
+                                "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η = 1.5", "τ"},
+                               true);
+  std::string breaking = "<table class=\"compact\">\n" +
+                         row({"variant", "jet share of E<sub>0</sub> at η = 1 (fraction)", "bending-dominated breaks (%)",
+                              "breaks under compression (%)", "capped events"},
+                             true);
   for (const auto& r : *v) {
     auto share = [&](const char* k) {
       const double x = num(r, k);
       return std::isfinite(x) ? fmt_num(100.0 * x, 3, Style::html) + " %" : std::string("—");
     };
-    s += row({escape_markup(r.value("name", std::string("?"))), fmt_num(num(r, "events"), 5, Style::html),
-              fmt_num(num(r, "E_s"), 4, Style::html), ve_html(r, "eta_0"), ve_html(r, "eta_c_epsR"),
-              ve_html(r, "eta_c_M2M1"), fmt_num(num(r, "epsR_max"), 3, Style::html), ve_html(r, "order_at_eta_c"),
-              ve_html(r, "order_at_1.5"), fit_value_html(member(r, "tau")), ve_html(r, "jet_fraction_at_1"),
-              share("bending_share"), share("compression_share"), fmt_num(num(r, "capped"), 4, Style::html)});
+    const std::string name = escape_markup(r.value("name", std::string("?")));
+    transition += row({name, fmt_num(num(r, "events"), 5, Style::html), fmt_num(num(r, "E_s"), 4, Style::html),
+                       ve_html(r, "eta_0"), why.cell(eta_c_of(r, "eta_c_epsR")), why.cell(eta_c_of(r, "eta_c_M2M1")),
+                       fmt_num(num(r, "epsR_max"), 3, Style::html), ve_html(r, "order_at_eta_c"),
+                       ve_html(r, "order_at_1.5"), member(r, "R") ? why.cell(tau_of(r)) : std::string("—")});
+    breaking += row({name, ve_html(r, "jet_fraction_at_1"), share("bending_share"), share("compression_share"),
+                     fmt_num(num(r, "capped"), 4, Style::html)});
   }
-  s += "</table>\n</section>\n";
+  s += "<div class=\"tables single\">\n<div>\n" + transition + "</table>\n" + why.list() + "</div>\n<div>\n" +
+       breaking + "</table>\n</div>\n</div>\n</section>\n";
   return s;
 }
 

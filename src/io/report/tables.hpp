@@ -15,6 +15,10 @@ std::string row(std::initializer_list<std::string> cells, bool header = false);
 /// The members of an object as a two-column table, or a note that it is not given.
 std::string kv_table(const json* obj);
 
+/// The keys of one section of the configuration (analysis.json "material" or "lattice") with their
+/// values, units and meanings from the configuration's key table (fragsim/config.hpp).
+std::string config_table(const json* obj, const char* section);
+
 /// The results at a glance: what a reader looks for first (docs/STUDY.md section 6).
 std::string at_a_glance(const Ctx& ctx);
 
