@@ -21,10 +21,12 @@ struct PictureOptions {
   bool color_by_speed = false;  ///< fill by centroid speed |(ux, uy)| on a colour scale, with a colour bar
   double speed_max = 1;         ///< speed at the top of that scale (unit: cm/s)
   bool even_size = false;       ///< round the height up to an even number of pixels (video encoders need it)
-  /// Colour slot per polygon (the movie's colour_slots, src/io/frames.hpp), for colours that
-  /// stay with a fragment through time: a fragment among the twelve heaviest is filled with
-  /// palette colour slot % 12 instead of its mass rank's, a smaller one with the grey of its
-  /// slot; one-polygon fragments stay light grey. Empty (the default): colours by mass rank.
+  /// Colour slot per polygon (the movie's colour_slots over a run's frames, src/io/frames.hpp),
+  /// for colours that stay with a fragment through time: slots 0 and 1 are the discs' colours,
+  /// later slots the other palette colours in turn, for a fragment among the twelve heaviest; a
+  /// smaller one gets the grey of its slot; one-polygon fragments stay light grey. Empty (the
+  /// default): the slots of this picture's own frame (the same rule, a history of one frame), so
+  /// that the largest fragment of disc A is blue and that of disc B orange (docs/VIEWER.md).
   std::vector<std::int32_t> color_slot;
 };
 

@@ -399,17 +399,44 @@ std::array<double, 4> view_with_walls(const std::array<double, 4>& box,
   return b;
 }
 
+namespace {
+
+struct SlotFrag {
+  std::size_t first = 0;       // lowest polygon index
+  std::size_t count = 0;       // polygons
+  std::uint8_t body = 0;       // lowest body of its polygons
+  std::int32_t parent = -1;    // slot of the parent fragment (frame t-1), -1 none
+  std::int32_t slot = -1;
+};
+
+/// The discs' slots: slot b (0 for disc A, 1 for disc B) goes to the fragment of body b with the
+/// most polygons (ties: the one that holds it already, then the lowest polygon index; `frags` is in
+/// the order of lowest polygon indices); the fragment that held it takes the other's slot.
+void claim_disc_slots(std::vector<SlotFrag>& frags) {
+  for (std::uint8_t b = 0; b < 2; ++b) {
+    SlotFrag* best = nullptr;
+    for (SlotFrag& g : frags) {
+      if (g.body != b) continue;
+      if (!best || g.count > best->count || (g.count == best->count && g.slot == b && best->slot != b)) best = &g;
+    }
+    if (best == nullptr || best->slot == b) continue;
+    for (SlotFrag& g : frags) {
+      if (g.slot == b) {
+        g.slot = best->slot;
+        break;
+      }
+    }
+    best->slot = b;
+  }
+}
+
+}  // namespace
+
 std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f) {
   const std::size_t P = f.polygons();
   std::vector<std::vector<std::int32_t>> slots(f.frames.size());
-  struct Frag {
-    std::size_t first = 0;       // lowest polygon index
-    std::size_t count = 0;       // polygons
-    std::uint8_t body = 0;       // lowest body of its polygons
-    std::int32_t parent = -1;    // slot of the parent fragment (frame t-1), -1 none
-    std::int32_t slot = -1;
-  };
-  std::int32_t next = 0;
+  using Frag = SlotFrag;
+  std::int32_t next = 2;  // slots 0 and 1 are the discs
   for (std::size_t t = 0; t < f.frames.size(); ++t) {
     const std::vector<std::int32_t>& id = f.frames[t].fragment;
     // The fragments in the order of their lowest polygon index.
@@ -427,11 +454,13 @@ std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f) {
       of[k] = it->second;
     }
     if (t == 0) {
+      claim_disc_slots(frags);
       std::vector<std::size_t> order(frags.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::stable_sort(order.begin(), order.end(),
                        [&](std::size_t a, std::size_t b) { return frags[a].body < frags[b].body; });
-      for (std::size_t i : order) frags[i].slot = next++;
+      for (std::size_t i : order)
+        if (frags[i].slot < 0) frags[i].slot = next++;
     } else {
       const std::vector<std::int32_t>& before = slots[t - 1];
       // heir[parent slot] = the child that keeps it: most polygons, ties the lowest index
@@ -448,6 +477,7 @@ std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f) {
         Frag& g = frags[i];
         g.slot = g.parent >= 0 && heir.at(g.parent) == i ? g.parent : next++;
       }
+      claim_disc_slots(frags);
     }
     std::vector<std::int32_t>& s = slots[t];
     s.assign(P, -1);

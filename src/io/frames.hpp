@@ -64,18 +64,21 @@ std::string encode_frames(const Frames& f);
 /// (e.g. the path) in front.
 Frames decode_frames(std::string_view bytes, const std::string& what);
 
-/// Colour slots that follow the fragments through time (the movie and the viewer colour by
-/// them; src/io/viewer/viewer.js computes the same), per frame and polygon: the slot of the
-/// polygon's fragment, -1 for a polygon without one. Fragments only split, so:
-///  - frame 0: the fragments, ordered by the lowest body of their polygons, then by their
-///    lowest polygon index, get slots 0, 1, 2, ...;
+/// Colour slots (docs/VIEWER.md, "Colours"), by which every picture is coloured: the movie and
+/// the viewer (src/io/viewer/viewer.js computes the same) over a run's frames, final.png and the
+/// study's pictures as a history of one frame. Per frame and polygon: the slot of the polygon's
+/// fragment, -1 for a polygon without one. Slots 0 and 1 are the discs': in every frame, slot 0
+/// is the fragment of disc A (body 0) with the most polygons, slot 1 that of disc B (ties: the
+/// fragment that holds the slot already, then the lowest polygon index). Fragments only split, so:
+///  - frame 0: after the discs', the fragments, ordered by the lowest body of their polygons,
+///    then by their lowest polygon index, get slots 2, 3, ...;
 ///  - frame t > 0: a fragment's parent is the fragment of frame t-1 that held its lowest
 ///    polygon. Of the children of one parent, the one with the most polygons (ties: the
 ///    lowest polygon index) keeps the parent's slot; every other child, and a fragment whose
 ///    lowest polygon had no fragment, gets the next unused slot, in the order of the
-///    fragments' lowest polygon indices.
-/// The bulk of a disc keeps its slot through the run; a piece that breaks off gets a new one
-/// and keeps it.
+///    fragments' lowest polygon indices. Then each disc's slot goes to its largest fragment,
+///    which gives the fragment that held it its own slot in exchange.
+/// A piece that breaks off gets a new slot and keeps it (unless it becomes its disc's largest).
 std::vector<std::vector<std::int32_t>> colour_slots(const Frames& f);
 
 /// A view box (x0, y0, x1, y1; unit: cm) grown to show the walls (Snapshot::walls), for the

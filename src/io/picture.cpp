@@ -1,9 +1,12 @@
 // Pictures of a state with Cairo. World coordinates (cm, y up) are mapped onto the
 // page (px, y down) by one uniform scale; the world box is the bounding box of all
-// vertices with a 4% margin. Colours: the twelve heaviest fragments in a
-// qualitative palette, one-polygon fragments light grey, other small fragments in
-// mid greys varying with their id. With PictureOptions::color_slot (the movie) the slot
-// of a polygon's fragment picks its palette colour or grey instead of the id.
+// vertices with a 4% margin. Colours (docs/VIEWER.md, "Colours"; the viewer and the movie
+// follow the same rule): the colour slot of a polygon's fragment (colour_slots,
+// src/io/frames.hpp) picks its colour: slot 0, the largest fragment of disc A, blue; slot 1,
+// that of disc B, orange; later slots the other palette colours in turn. The mass rank decides
+// only whether a fragment gets a palette colour (the twelve heaviest) or a mid grey;
+// one-polygon fragments are light grey. The movie passes the slots of the run's history
+// (PictureOptions::color_slot); a single picture (final.png) takes them from its own frame.
 // Rigid walls (Snapshot::walls) are a dark slate-grey band with light hatching on their
 // side of the line, under the polygons, clipped to the page below the title; the world box
 // then holds a little of each wall (view_with_walls, src/io/frames.hpp).
@@ -97,9 +100,8 @@ Rgb fragment_colour(const Snapshot& s, std::size_t k, const std::vector<std::int
     if (color_slot[k] < 0) return kSingle;
     key = static_cast<std::uint32_t>(color_slot[k]);
   }
-  // The first two colours are the discs' (slots 0 and 1, or the two heaviest); a later slot
-  // cycles through the others, so that no piece that breaks off takes a disc's colour.
-  // (For a mass rank below kPalette.size() this is the rank itself.)
+  // The first two colours are the discs' (slots 0 and 1); a later slot cycles through the
+  // others, so that no piece that breaks off takes a disc's colour.
   if (uid < kPalette.size()) return kPalette[key < 2 ? key : 2 + (key - 2) % (kPalette.size() - 2)];
   // Small fragments: greys from 0.48 to 0.74, spread by the golden ratio so that
   // neighbouring ids differ.
@@ -393,10 +395,21 @@ void draw(cairo_t* cr, const Snapshot& s, const Layout& L, const PictureOptions&
     return true;
   };
 
+  // A single picture takes its colour slots from its own frame: the largest fragment of each
+  // disc gets the disc's colour, whichever is the heavier.
+  std::vector<std::int32_t> lone_slots;
+  if (!opt.color_by_speed && opt.color_slot.empty() && !s.fragment.empty()) {
+    Frames one;
+    one.body = s.body;
+    one.body.resize(s.fragment.size(), 0);
+    one.frames.emplace_back().fragment = s.fragment;
+    lone_slots = colour_slots(one).front();
+  }
+  const std::vector<std::int32_t>& slots = opt.color_slot.empty() ? lone_slots : opt.color_slot;
   // Fills first, then all outlines on top, so shared edges look the same everywhere.
   for (std::size_t k = 0; k < npoly; ++k) {
     if (!polygon_path(k)) continue;
-    set(cr, opt.color_by_speed ? speed_colour(s, k, opt.speed_max) : fragment_colour(s, k, opt.color_slot));
+    set(cr, opt.color_by_speed ? speed_colour(s, k, opt.speed_max) : fragment_colour(s, k, slots));
     cairo_fill(cr);
   }
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);

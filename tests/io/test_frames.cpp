@@ -369,19 +369,61 @@ TEST(Frames, ColourSlotsFollowTheFragmentsNotTheirMassRanks) {
   EXPECT_TRUE(colour_slots(Frames{}).empty());
 }
 
-TEST(Frames, PicturesColouredBySlotKeepTheColoursOfFrameZero) {
-  // Two fragments of two squares each swap mass ranks; by slot, frame 1 looks like frame 0.
+TEST(Frames, EachDiscsColourGoesToItsLargestFragment) {
+  // Polygons 0-9 are disc A, 10-13 disc B. The colour of a disc (slot 0 for A, 1 for B) follows
+  // its largest fragment, also when the heir of its slot (the larger child at each split) is no
+  // longer the largest: a picture of the last frame alone gives the discs the same colours.
+  const std::vector<std::uint8_t> body = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1};
+  const Frames f = row_of_squares(body, {
+      {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1},  // 0: two intact discs
+      {0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2},  // 1: A splits 6 + 4; the 6 keep slot 0
+      {2, 2, 2, 3, 3, 3, 1, 1, 1, 1, 0, 0, 0, 0},  // 2: the 6 split 3 + 3: the 4 are A's largest now
+  });
+  const auto slots = colour_slots(f);
+  ASSERT_EQ(slots.size(), 3u);
+  EXPECT_EQ(slots[0], (std::vector<std::int32_t>{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}));
+  EXPECT_EQ(slots[1], (std::vector<std::int32_t>{0, 0, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1}));
+  // The heir of slot 0 (polygons 0-2, the first of two equal children) gives it to the 4 and
+  // takes their slot 2; the other child gets the next new slot, 3.
+  EXPECT_EQ(slots[2], (std::vector<std::int32_t>{2, 2, 2, 3, 3, 3, 0, 0, 0, 0, 1, 1, 1, 1}));
+  // Frame 2 alone (a final.png): the largest of A slot 0, of B slot 1, then the others by lowest polygon.
+  Frames last = row_of_squares(body, {{2, 2, 2, 3, 3, 3, 1, 1, 1, 1, 0, 0, 0, 0}});
+  EXPECT_EQ(colour_slots(last)[0], (std::vector<std::int32_t>{2, 2, 2, 3, 3, 3, 0, 0, 0, 0, 1, 1, 1, 1}));
+  // One disc only (a wall or an explosion): slot 1 stays unused, so no piece takes disc B's colour.
+  const Frames one = row_of_squares({0, 0, 0, 0}, {{0, 0, 0, 0}, {0, 0, 1, 1}});
+  EXPECT_EQ(colour_slots(one)[1], (std::vector<std::int32_t>{0, 0, 2, 2}));
+}
+
+TEST(Frames, PicturesColourTheDiscsAlikeWhicheverIsHeavier) {
+  // Two fragments of two squares each swap mass ranks. A single picture (final.png) colours
+  // each disc's largest fragment with the disc's colour, whatever the ranks, so frame 1 looks
+  // like frame 0, as it does coloured by the slots of the run's history (the movie).
   const Frames f = row_of_squares({0, 0, 1, 1}, {{0, 0, 1, 1}, {1, 1, 0, 0}});
   const auto slots = colour_slots(f);
   PictureOptions opt;
   opt.width_px = 240;
   const PictureImage rank0 = render_picture(frame_snapshot(f, 0), opt);
   const PictureImage rank1 = render_picture(frame_snapshot(f, 1), opt);
-  EXPECT_NE(rank1.pixels, rank0.pixels);  // by mass rank (final.png) the colours swap
+  EXPECT_EQ(rank1.pixels, rank0.pixels);  // disc A blue, disc B orange in both
   opt.color_slot = slots[0];
-  EXPECT_EQ(render_picture(frame_snapshot(f, 0), opt).pixels, rank0.pixels);  // slot = rank in frame 0
+  EXPECT_EQ(render_picture(frame_snapshot(f, 0), opt).pixels, rank0.pixels);
   opt.color_slot = slots[1];
   EXPECT_EQ(render_picture(frame_snapshot(f, 1), opt).pixels, rank0.pixels);
+  // And the colour of disc A (polygons 0, 1) is the palette's first, blue #4E79A7; of B orange.
+  PictureOptions svg;
+  svg.width_px = 240;
+  const fs::path dir = fs::temp_directory_path() / ("fragsim_disc_colours_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_picture_svg(frame_snapshot(f, 1), dir / "p.svg", svg);
+  std::ifstream in(dir / "p.svg");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove_all(dir);
+  // Cairo writes fill colours as rgb(r%, g%, b%): 0x4E79A7 = (30.6%, 47.5%, 65.5%), 0xF28E2B = (94.9%, 55.7%, 16.9%).
+  const std::size_t blue = text.find("rgb(30.588235%,47.45098%,65.490196%)");
+  const std::size_t orange = text.find("rgb(94.901961%,55.686275%,16.862745%)");
+  ASSERT_NE(blue, std::string::npos) << text.substr(0, 2000);
+  ASSERT_NE(orange, std::string::npos);
+  EXPECT_LT(blue, orange);  // polygons are filled in index order: A's first
 }
 
 TEST(Frames, Base64MatchesRfc4648) {

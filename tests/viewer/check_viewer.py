@@ -15,7 +15,7 @@ Runs a small collision with snapshots, opens its viewer.html and checks:
      the checks above can fail;
   6. the colour slots the page computes (<body data-slots>, per polygon) equal those computed
      here from frames.bin by the rule of docs/VIEWER.md (colour_slots in src/io/frames.cpp;
-     this script's copy of the rule is first checked on the case of its C++ test,
+     this script's copy of the rule is first checked on the cases of its C++ tests,
      tests/io/test_frames.cpp): on the run at #frame=2 and at the last frame, and on a copy
      of the page whose fragment ids are replaced by a made-up history of many splits (ties
      in size, shuffled mass ranks, polygons without a fragment) at a middle and the last
@@ -123,9 +123,30 @@ def read_fragments(path):
     return body, frames
 
 
+def claim_disc_slots(frags):
+    """Slot b (0: disc A, 1: disc B) to the fragment of body b with the most polygons (ties: the
+    one that holds it, then the lowest polygon; frags are in that order); the holder takes the
+    other's slot."""
+    for b in (0, 1):
+        best = None
+        for g in frags:
+            if g["body"] != b:
+                continue
+            if best is None or g["count"] > best["count"] or (
+                    g["count"] == best["count"] and g["slot"] == b and best["slot"] != b):
+                best = g
+        if best is None or best["slot"] == b:
+            continue
+        for g in frags:
+            if g["slot"] == b:
+                g["slot"] = best["slot"]
+                break
+        best["slot"] = b
+
+
 def colour_slots(body, frames):
     """The colour slot of each polygon per frame, -1 without a fragment (docs/VIEWER.md)."""
-    out, nxt, prev = [], 0, None
+    out, nxt, prev = [], 2, None
     for ids in frames:
         frags, by_id = [], {}  # in the order of their lowest polygon
         for k, i in enumerate(ids):
@@ -138,8 +159,10 @@ def colour_slots(body, frames):
             g["count"] += 1
             g["body"] = min(g["body"], body[k])
         if prev is None:
+            claim_disc_slots(frags)
             for g in sorted(frags, key=lambda g: (g["body"], g["first"])):
-                g["slot"], nxt = nxt, nxt + 1
+                if g["slot"] < 0:
+                    g["slot"], nxt = nxt, nxt + 1
         else:
             heir = {}
             for g in frags:
@@ -152,6 +175,7 @@ def colour_slots(body, frames):
                     g["slot"] = p
                 else:
                     g["slot"], nxt = nxt, nxt + 1
+            claim_disc_slots(frags)
         slots = [by_id[i]["slot"] if i >= 0 else -1 for i in ids]
         out.append(slots)
         prev = slots
@@ -169,6 +193,13 @@ def check_rule():
     got = colour_slots(body, ids)
     if got != want:
         fail("this script's colour-slot rule disagrees with tests/io/test_frames.cpp: %s, not %s" % (got, want))
+    # Frames.EachDiscsColourGoesToItsLargestFragment: disc A's slot 0 moves to its largest fragment.
+    body = [0] * 10 + [1] * 4
+    ids = [[0] * 10 + [1] * 4, [0] * 6 + [1] * 4 + [2] * 4, [2, 2, 2, 3, 3, 3, 1, 1, 1, 1, 0, 0, 0, 0]]
+    want = [[0] * 10 + [1] * 4, [0] * 6 + [2] * 4 + [1] * 4, [2, 2, 2, 3, 3, 3, 0, 0, 0, 0, 1, 1, 1, 1]]
+    got = colour_slots(body, ids)
+    if got != want or colour_slots(body, ids[2:]) != want[2:]:
+        fail("this script's disc-slot rule disagrees with tests/io/test_frames.cpp: %s, not %s" % (got, want))
 
 
 def made_up_history(body, F, seed=20):

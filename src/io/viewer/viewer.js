@@ -100,16 +100,33 @@
   const SPEED_STEPS = 64;
   const SPEED_COLOURS = Array.from({ length: SPEED_STEPS }, (_, k) => viridis(k / (SPEED_STEPS - 1)));
 
-  // Colour slots that follow the fragments through time, as the movie's (colour_slots in
-  // src/io/frames.cpp; docs/VIEWER.md): fr.slot[k] is the slot of polygon k's fragment in
-  // frame fr, -1 without one. Fragments only split. Frame 0: the fragments, ordered by the
-  // lowest body of their polygons, then by their lowest polygon index, get slots 0, 1, ...
-  // Frame t > 0: a fragment's parent is the fragment of frame t-1 that held its lowest
-  // polygon; of one parent's children the one with the most polygons (ties: the lowest
-  // polygon index) keeps the parent's slot, every other child (and a fragment whose lowest
-  // polygon had none) gets the next unused slot, in the order of lowest polygon indices.
+  // Colour slots that follow the fragments through time, as the movie's and final.png's
+  // (colour_slots in src/io/frames.cpp; docs/VIEWER.md, "Colours"): fr.slot[k] is the slot of
+  // polygon k's fragment in frame fr, -1 without one. Slots 0 and 1 are the discs': in every
+  // frame, the fragment of disc A (body 0) with the most polygons holds slot 0, that of disc B
+  // slot 1 (ties: the one that holds it already, then the lowest polygon index), and the
+  // fragment it takes the slot from gets its slot in exchange (claimDiscSlots). Fragments only
+  // split. Frame 0: after the discs', the fragments, ordered by the lowest body of their
+  // polygons, then by their lowest polygon index, get slots 2, 3, ... Frame t > 0: a fragment's
+  // parent is the fragment of frame t-1 that held its lowest polygon; of one parent's children
+  // the one with the most polygons (ties: the lowest polygon index) keeps the parent's slot,
+  // every other child (and a fragment whose lowest polygon had none) gets the next unused slot,
+  // in the order of lowest polygon indices.
+  function claimDiscSlots(frags) {  // frags in the order of their lowest polygon
+    for (let b = 0; b < 2; ++b) {
+      let best = null;
+      for (const g of frags) {
+        if (g.body !== b) continue;
+        if (!best || g.count > best.count || (g.count === best.count && g.slot === b && best.slot !== b)) best = g;
+      }
+      if (!best || best.slot === b) continue;
+      const holder = frags.find((g) => g.slot === b);
+      if (holder) holder.slot = best.slot;
+      best.slot = b;
+    }
+  }
   function colourSlots(D) {
-    let next = 0, prev = null;
+    let next = 2, prev = null;
     for (const fr of D.frames) {
       const frags = [], byId = new Map();  // frags in the order of their lowest polygon
       for (let k = 0; k < D.P; ++k) {
@@ -121,7 +138,8 @@
         g.body = Math.min(g.body, D.body[k]);
       }
       if (!prev) {
-        frags.slice().sort((a, b) => a.body - b.body || a.first - b.first).forEach((g) => { g.slot = next++; });
+        claimDiscSlots(frags);
+        frags.slice().sort((a, b) => a.body - b.body || a.first - b.first).forEach((g) => { if (g.slot < 0) g.slot = next++; });
       } else {
         const heir = new Map();
         for (const g of frags) {
@@ -131,6 +149,7 @@
           if (!h || h.count < g.count) heir.set(g.parent, g);
         }
         for (const g of frags) g.slot = g.parent >= 0 && heir.get(g.parent) === g ? g.parent : next++;
+        claimDiscSlots(frags);
       }
       const slot = new Int32Array(D.P).fill(-1);
       for (let k = 0; k < D.P; ++k) if (fr.frag[k] >= 0) slot[k] = byId.get(fr.frag[k]).slot;
