@@ -21,16 +21,17 @@ import sys
 def event(folder):
     s = json.load(open(os.path.join(folder, "summary.json")))
     d, r, o, l = s["derived"], s["run"], s["outcome"], s["ledger"]
-    masses = {"A": [], "B": []}
+    masses = {0: [], 1: []}
     for f in s["fragments"]:
-        masses[f["body"]].append(f["mass_g"])
+        # body 0 = disc A, 1 = disc B; summary.json files written before issue 22 say "A" and "B".
+        masses[{"A": 0, "B": 1}.get(f["body"], f["body"])].append(f["mass_g"])
     rest = []
     for body in masses.values():
         body.sort(reverse=True)
         rest += body[1:]
     M1 = sum(rest)
     M2 = sum(m * m for m in rest)
-    all_m = masses["A"] + masses["B"]
+    all_m = masses[0] + masses[1]
     return {
         "eps_R": o["E_R_erg"] / d["E_0_erg"],
         "Mmax": max(all_m) / d["M_tot_g"],

@@ -139,7 +139,8 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   Collision col(cfg);
   if (!quiet) {
     std::fprintf(stderr,
-                 "fragsim %s: %s, %u polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
+                 "fragsim %s: %s, %u polygons (A %u, B %u), %u beams that can break, dt = %.3e s (estimate %.3e s), "
+                 "E_0 = %.4e erg\n",
                  std::string(code_version()).c_str(), cfg.setup.kind.c_str(), col.polygons(), col.polygons_of(0),
                  col.polygons_of(1),
                  col.N_c(), col.dt(), col.dt_estimate(), col.E_0());
@@ -193,8 +194,15 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
       std::printf("collision phase ended at %.4e s by %s: E_R = %.4e erg, %u broken, %u fragments; %u breaks after\n",
                   r.phase1.time, r.phase1.rule.c_str(), r.phase1.E_R, r.phase1.broken, r.phase1.fragments,
                   r.breaks_phase2);
-    std::printf("E_0 = %.4e erg, E_R = %.4e erg (eps_R = %.4f), broken beams %g of %u, E_R per break = %.4e erg\n",
-                r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_A + r.N_c_B, broken > 0 ? r.E_R / broken : 0.0);
+    // The beams that can break, as on the first line (a rigid projectile's beams cannot).
+    const unsigned all_beams = r.N_c_A + r.N_c_B;
+    char unbreakable[96] = "";
+    if (all_beams != r.N_c_breakable)
+      std::snprintf(unbreakable, sizeof unbreakable, " (%u beams in all: the rigid projectile's %u do not break)", all_beams,
+                    all_beams - r.N_c_breakable);
+    std::printf("E_0 = %.4e erg, E_R = %.4e erg (eps_R = %.4f), broken beams %g of the %u that can break%s, E_R per "
+                "break = %.4e erg\n",
+                r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_breakable, unbreakable, broken > 0 ? r.E_R / broken : 0.0);
     std::printf("fragments %zu, largest %.1f g of %.1f g; ledger error %.2e of E_0 (max %.2e)\n", r.fragments.size(),
                 r.fragments.empty() ? 0.0 : r.fragments[0].mass, r.M_A + r.M_B,
                 std::fabs(r.final_energy.error()) / r.E_0, r.max_rel_error);

@@ -11,9 +11,18 @@
 
 namespace fragsim {
 
-/// The summary of a run: every input, the derived quantities, the ledger, the fragments.
-/// `include_wall_time` false leaves out every wall-clock figure (for determinism checks).
-nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time = true);
+/// The study a run comes from (a study's final-state pictures): its name and calibrated E_s.
+struct StudyOfRun {
+  std::string name;
+  double E_s = 0.0;  ///< the study's energy per broken beam, which fixes its eta axis (unit: erg)
+};
+
+/// The summary of a run: every input, the derived quantities, the ledger, the outcome, the run's eta
+/// (its value with the E_s of `study`; without a study, null, the formula and why), the fragments
+/// (body 0 = disc A, 1 = disc B). `include_wall_time` false leaves out every wall-clock figure (for
+/// determinism checks).
+nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time = true,
+                           const StudyOfRun* study = nullptr);
 
 void write_summary(const std::filesystem::path& path, const nlohmann::json& summary);
 void write_energy_csv(const std::filesystem::path& path, const RunResult& r);

@@ -92,8 +92,10 @@ json outcome_json(const RunResult& r) {
           {"wall_impulse_g_cm_s", {r.wall_impulse_x, r.wall_impulse_y}}};
 }
 
+// body: 0 = disc A (the block, the single disc), 1 = disc B (the projectile), as in the store, the
+// VTK files, frames.bin and Python; summary.json and breaks.csv wrote "A" and "B" before.
 json fragment_json(const Fragment& f) {
-  return {{"body", f.body == 0 ? "A" : "B"},
+  return {{"body", static_cast<int>(f.body)},
           {"mass_g", f.mass},
           {"polygons", f.polygons},
           {"vx_cm_s", f.vx},
@@ -105,9 +107,31 @@ json fragment_json(const Fragment& f) {
           {"K_rot_erg", f.K_rot}};
 }
 
+/// The run's eta, the study's control variable (docs/STUDY.md section 1): eta = sqrt(E_0 / E_b),
+/// E_b = N_c_breakable E_s, with the E_s of the study the run comes from; without one, the formula
+/// and why there is no value.
+json eta_json(const RunResult& r, const StudyOfRun* study) {
+  constexpr char kFormula[] =
+      "eta = sqrt(E_0_erg / (N_c_breakable E_s)) = v0 / sqrt(2 N_c_breakable E_s / M_eff_g), E_s the energy per "
+      "broken beam of a study's calibration (docs/STUDY.md section 1)";
+  json j = {{"formula", kFormula}, {"E_0_erg", r.E_0}, {"N_c_breakable", r.N_c_breakable}};
+  if (study != nullptr && study->E_s > 0.0 && r.N_c_breakable > 0) {
+    j["value"] = std::sqrt(r.E_0 / (static_cast<double>(r.N_c_breakable) * study->E_s));
+    j["E_s_erg"] = study->E_s;
+    j["study"] = study->name;
+  } else {
+    j["value"] = nullptr;
+    j["E_s_erg"] = nullptr;
+    j["reason"] =
+        "not a run of a study, so no E_s is calibrated for it: with a study's E_s (its analysis.json \"E_s\"), "
+        "eta = sqrt(E_0_erg / (N_c_breakable E_s))";
+  }
+  return j;
+}
+
 }  // namespace
 
-nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time) {
+nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool include_wall_time, const StudyOfRun* study) {
   json s;
   s["code_version"] = std::string(code_version());
   s["inputs"] = config_to_json(cfg);
@@ -115,6 +139,7 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
   s["run"] = run_json(r, include_wall_time);
   s["ledger"] = ledger_json(r);
   s["outcome"] = outcome_json(r);
+  s["eta"] = eta_json(r, study);
   json frags = json::array();
   for (const Fragment& f : r.fragments) frags.push_back(fragment_json(f));
   s["fragments"] = frags;
@@ -152,7 +177,7 @@ void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
   out.precision(17);
   out << "time_s,step,beam,i,j,body,eps,theta_i_rad,theta_j_rad,U_erg,x_cm,y_cm\n";
   for (const BreakRecord& b : r.breaks) {
-    out << b.time << ',' << b.step << ',' << b.beam << ',' << b.i << ',' << b.j << ',' << (b.body == 0 ? 'A' : 'B')
+    out << b.time << ',' << b.step << ',' << b.beam << ',' << b.i << ',' << b.j << ',' << static_cast<int>(b.body)
         << ',' << b.eps << ',' << b.theta_i << ',' << b.theta_j << ',' << b.U << ',' << b.x << ',' << b.y << '\n';
   }
   file.commit();

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fragsim/outputs.hpp"
 #include "fragsim/run.hpp"
 #include "fragsim/version.hpp"
 #include "fragsim/picture.hpp"
@@ -300,8 +301,10 @@ std::string execute_study_task(const StudyDef& def, const std::string& task) {
   if (kind == "picture") {
     const double R = t.at("R"), eta = t.at("eta"), E_s = t.at("E_s");
     const std::filesystem::path png = t.at("png").get<std::string>();
-    Collision col(event_config(def, 0, R, def.seed));
-    col.set_speed(speed_for(col, eta, E_s));
+    const RunConfig cfg = event_config(def, 0, R, def.seed);
+    Collision col(cfg);
+    const double v0 = speed_for(col, eta, E_s);
+    col.set_speed(v0);
     RunHooks h;
     h.on_final = [&](const Snapshot& s) {
       PictureOptions po;
@@ -312,7 +315,12 @@ std::string execute_study_task(const StudyDef& def, const std::string& task) {
       write_picture_svg(s, std::filesystem::path(png).replace_extension(".svg"), po);
       write_picture_png(s, png, po);
     };
-    col.run(h);
+    const RunResult res = col.run(h);
+    // Beside the pictures, the run's summary: its eta with the study's E_s (docs/STUDY.md section 6).
+    RunConfig shown = cfg;  // the inputs as run: the speed that eta gave
+    shown.collision.v0 = v0;
+    const StudyOfRun study{def.name, E_s};
+    write_summary(std::filesystem::path(png).replace_extension(".json"), run_summary(shown, res, true, &study));
     return "{}";
   }
   throw std::runtime_error("unknown study task '" + kind + "'");

@@ -37,8 +37,10 @@ def test_tables_match_the_summary(small_result):
     for k, row in enumerate(s["fragments"]):
         assert f["mass_g"].iloc[k] == row["mass_g"]
         assert f["vx_cm_s"].iloc[k] == row["vx_cm_s"]
-        assert f["body"].iloc[k] == (0 if row["body"] == "A" else 1)
+        assert f["body"].iloc[k] == row["body"]  # 0 = disc A, 1 = disc B in both (one vocabulary)
         assert f["K_trans_erg"].iloc[k] == pytest.approx(0.5 * row["mass_g"] * (row["vx_cm_s"] ** 2 + row["vy_cm_s"] ** 2))
+    assert s["eta"]["value"] is None and "formula" in s["eta"]  # a run outside a study has no E_s
+    assert set(r.breaks["body"]) <= {0, 1}
     e = r.energy
     assert e["E_R_erg"].iloc[-1] == pytest.approx(s["outcome"]["E_R_erg"], rel=1e-12)
     assert (e["E_0_erg"] == s["derived"]["E_0_erg"]).all()

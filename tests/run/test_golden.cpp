@@ -140,7 +140,24 @@ TEST(Golden, SmallCollisionSummaryIsUnchanged) {
   }
   std::ifstream in(file);
   ASSERT_TRUE(in) << "missing " << file << ": run with FRAGSIM_UPDATE_GOLDEN=1 to create it";
-  const json want = json::parse(in);
+  json want = json::parse(in);
+  // What changed in the summary's form, not in the run, since the golden file was written
+  // (issue 22), checked here and then left out of the comparison of everything else:
+  // - "eta", added: a plain run has no study's E_s, so its eta is null with the formula;
+  // - a fragment's "body" is 0 (disc A) or 1 (disc B), as in the store, VTK and Python; the
+  //   golden file has "A" and "B".
+  if (!want.contains("eta")) {
+    const json& eta = s.at("eta");
+    EXPECT_TRUE(eta.at("value").is_null());
+    EXPECT_TRUE(eta.at("E_s_erg").is_null());
+    EXPECT_NE(eta.at("formula").get<std::string>().find("sqrt(E_0_erg / (N_c_breakable E_s))"), std::string::npos);
+    EXPECT_EQ(eta.at("N_c_breakable"), s.at("derived").at("N_c_breakable"));
+    EXPECT_DOUBLE_EQ(eta.at("E_0_erg").get<double>(), s.at("derived").at("E_0_erg").get<double>());
+    s.erase("eta");
+  }
+  for (json& f : want.at("fragments")) {
+    if (f.at("body").is_string()) f["body"] = f.at("body") == "A" ? 0 : 1;
+  }
   expect_same_json(s, want, "summary");
 }
 

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -492,6 +493,37 @@ TEST_F(Study, ADifferentStudyIsRefusedOnAnExistingStore) {
   } catch (const StoreError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("n_events"));
   }
+}
+
+}  // namespace
+}  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+// A run of a study records its eta with the study's E_s (issue 22): the final-state pictures of
+// a study get their run's summary beside them, whose eta is the picture's eta (the study's speed
+// v0 = eta sqrt(2 N_c E_s / M_eff) makes E_0 = eta^2 N_c E_s exactly, up to round-off) and whose
+// inputs give the speed that eta gave.
+using StudyPictures = testing_study::StudyFolderTest;
+
+TEST_F(StudyPictures, APicturesRunRecordsItsEtaWithTheStudysEs) {
+  const StudyDef def = parse_study(kTiny, "tiny.toml");
+  const fs::path png = dir_ / "final_R3_eta0.8.png";
+  const nlohmann::json task = {{"kind", "picture"}, {"R", 3.0}, {"eta", 0.8}, {"E_s", 1.3e6}, {"png", png.string()}};
+  EXPECT_EQ(execute_study_task(def, task.dump()), "{}");
+  ASSERT_TRUE(fs::exists(png));
+  ASSERT_TRUE(fs::exists(dir_ / "final_R3_eta0.8.json"));
+  nlohmann::json s;
+  std::ifstream(dir_ / "final_R3_eta0.8.json") >> s;
+  const nlohmann::json& eta = s.at("eta");
+  EXPECT_NEAR(eta.at("value").get<double>(), 0.8, 1e-12);
+  EXPECT_EQ(eta.at("E_s_erg").get<double>(), 1.3e6);
+  EXPECT_EQ(eta.at("study"), "tiny");
+  const double N_c = s.at("derived").at("N_c_breakable").get<double>();
+  const double M = s.at("derived").at("M_eff_g").get<double>();
+  EXPECT_NEAR(s.at("inputs").at("collision").at("v0").get<double>(), 0.8 * std::sqrt(2.0 * N_c * 1.3e6 / M),
+              1e-9 * s.at("inputs").at("collision").at("v0").get<double>());
 }
 
 }  // namespace
