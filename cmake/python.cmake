@@ -8,11 +8,26 @@
 # and `cmake --install` puts it into ${FRAGSIM_PYTHON_INSTALL_DIR} under the prefix.
 #
 # The interpreter is Debian's /usr/bin/python3 by default (its numpy, pandas, pytest and
-# matplotlib packages are the ones the tests use); give -DPython3_EXECUTABLE=... for another.
+# matplotlib packages are the ones the tests use); give -DPython3_EXECUTABLE=... for another
+# (pyenv, conda: it needs numpy, and its headers). The package records the interpreter in
+# _build.py and names it when another one fails to import it; -DPython3_EXECUTABLE=... given
+# to an existing build tree replaces the previous interpreter (tests/python/test_import.py).
 
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the fragsim module")
 endif()
+# Another interpreter given to an existing build tree: FindPython3 would keep the headers and
+# libraries it found for the previous one (its _Python3_* cache entries); forget them.
+if(DEFINED _FRAGSIM_PYTHON_OF_CACHE AND NOT "${_FRAGSIM_PYTHON_OF_CACHE}" STREQUAL "${Python3_EXECUTABLE}")
+  get_cmake_property(_fragsim_cache_vars CACHE_VARIABLES)
+  foreach(v IN LISTS _fragsim_cache_vars)
+    if(v MATCHES "^_Python3_")
+      unset(${v} CACHE)
+    endif()
+  endforeach()
+  message(STATUS "fragsim: the Python interpreter changed from ${_FRAGSIM_PYTHON_OF_CACHE}: finding its headers again")
+endif()
+set(_FRAGSIM_PYTHON_OF_CACHE "${Python3_EXECUTABLE}" CACHE INTERNAL "the interpreter the _Python3_* entries are of")
 find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module)
 if(Python3_FOUND)
   find_package(pybind11 2.6 CONFIG QUIET)
@@ -93,13 +108,25 @@ foreach(src IN LISTS FRAGSIM_PYTHON_SOURCES)
 endforeach()
 add_custom_target(fragsim_python_files ALL DEPENDS ${_fragsim_python_copies})
 add_dependencies(fragsim_python fragsim_python_files)
+# What the package says when an interpreter it was not built for imports it (another version,
+# or one without numpy: pyenv, conda): the interpreter of this build and the extension's name.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.prefix)"
+  OUTPUT_VARIABLE _fragsim_python_prefix OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+file(GENERATE OUTPUT ${FRAGSIM_PYTHON_PACKAGE_DIR}/_build.py CONTENT
+"# Written by cmake/python.cmake: the interpreter this build of the module is for.
+PYTHON = \"${Python3_EXECUTABLE}\"
+PYTHON_PREFIX = \"${_fragsim_python_prefix}\"
+PYTHON_VERSION = \"${Python3_VERSION}\"
+EXTENSION = \"$<TARGET_FILE_NAME:fragsim_python>\"
+")
 
 # Installed as <prefix>/lib/python3/dist-packages/fragsim (Debian's place for packages of
 # every Python 3; give -DFRAGSIM_PYTHON_INSTALL_DIR=... for a versioned site-packages).
 set(FRAGSIM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where `cmake --install` puts the Python package fragsim, relative to the prefix")
 install(TARGETS fragsim_python LIBRARY DESTINATION ${FRAGSIM_PYTHON_INSTALL_DIR}/fragsim COMPONENT python)
-install(FILES ${FRAGSIM_PYTHON_SOURCES} DESTINATION ${FRAGSIM_PYTHON_INSTALL_DIR}/fragsim COMPONENT python)
+install(FILES ${FRAGSIM_PYTHON_SOURCES} ${FRAGSIM_PYTHON_PACKAGE_DIR}/_build.py
+        DESTINATION ${FRAGSIM_PYTHON_INSTALL_DIR}/fragsim COMPONENT python)
 
 # The pytest suite (tests/python/), run by ctest against the build tree's package and
 # command line. Needs pytest, numpy and pandas for ${Python3_EXECUTABLE}.

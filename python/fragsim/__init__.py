@@ -25,10 +25,41 @@ import urllib.parse
 from pathlib import Path
 from typing import Any, Callable, Mapping, Optional, Union
 
-import numpy as np
 
-from . import _core
-from ._core import Config, ConfigError, Progress, SimulationError, StoreError, StudyProgress
+
+def _wrong_interpreter(e: ImportError) -> str:
+    """Why this interpreter cannot import the package, and what to do: the extension
+    fragsim._core and numpy are those of the interpreter it was built for (cmake/python.cmake
+    records it in fragsim/_build.py)."""
+    here = f"{sys.executable} (Python {sys.version.split()[0]})"
+    try:
+        from . import _build
+        built, built_version, extension = _build.PYTHON, _build.PYTHON_VERSION, _build.EXTENSION
+        built_prefix = _build.PYTHON_PREFIX
+    except ImportError:  # a package assembled by hand, without the build's record
+        built, built_version, extension, built_prefix = "", "", "_core*.so", ""
+    # The same interpreter: the same program and the same prefix (a venv of it has its own).
+    same = bool(built) and os.path.realpath(built) == os.path.realpath(sys.executable) and \
+        os.path.realpath(built_prefix) == os.path.realpath(sys.prefix)
+    if same:
+        return (f"fragsim cannot be imported: {e}. This is the interpreter the module was built for, {here}; "
+                "it needs numpy (and pandas for DataFrames): apt-get install python3-numpy python3-pandas, "
+                "or pip install numpy pandas for this interpreter.")
+    for_what = f"{built} (Python {built_version})" if built else "another Python"
+    return (f"fragsim cannot be imported by this Python, {here}: {e}. This build of the module ({extension}) is "
+            f"for {for_what}: run your script with that interpreter, or build the module for this one:\n"
+            f"    cmake --preset release -DPython3_EXECUTABLE={sys.executable} && cmake --build --preset release\n"
+            "(this interpreter then needs numpy, pandas for DataFrames, and its C headers; pybind11 must be found; "
+            "docs/PYTHON.md, \"Build and import\").")
+
+
+try:
+    import numpy as np
+
+    from . import _core
+    from ._core import Config, ConfigError, Progress, SimulationError, StoreError, StudyProgress
+except ImportError as _e:
+    raise ImportError(_wrong_interpreter(_e)) from _e
 
 try:  # pandas is optional: without it every table is a dict of numpy arrays
     import pandas as _pd
@@ -391,23 +422,76 @@ def _not_a_store(db: Path, e: Exception) -> StoreError:
                       "(fragsim study --out DIR writes DIR/results.db).")
 
 
-def _connect_read_only(db: Path) -> sqlite3.Connection:
-    """A read-only connection that never writes the file: the store is in WAL mode, so it
-    reads a consistent snapshot while a study keeps writing."""
-    uri = "file:" + urllib.parse.quote(str(db.resolve())) + "?mode=ro"
+def _writer_holds(db: Path) -> bool:
+    """Whether a study is writing the store: `fragsim study` holds an exclusive flock on
+    DIR/results.db.lock while it runs (src/study/folder.cpp; the kernel drops it when the
+    process ends). Looked up in /proc/locks, so that the look itself takes no lock (a study
+    starting at that moment would be refused); without /proc/locks, a shared lock tried and
+    dropped at once. When it cannot tell, it says yes (the reader that follows is the safe one)."""
+    lock = Path(str(db) + ".lock")
     try:
+        st = lock.stat()
+    except FileNotFoundError:
+        return False
+    except OSError:
+        return True
+    try:
+        with open("/proc/locks") as f:
+            lines = f.read().splitlines()
+        wanted = "%02x:%02x:%d" % (os.major(st.st_dev), os.minor(st.st_dev), st.st_ino)
+        return any(len(p) > 5 and p[1] == "FLOCK" and p[5] == wanted for p in (ln.split() for ln in lines))
+    except OSError:
+        pass
+    import fcntl
+    try:
+        fd = os.open(lock, os.O_RDONLY)
+    except OSError:
+        return True
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        fcntl.flock(fd, fcntl.LOCK_UN)
+        return False
+    except OSError:
+        return True
+    finally:
+        os.close(fd)
+
+
+def _connect_read_only(db: Path) -> sqlite3.Connection:
+    """A read-only connection that changes nothing of the store's folder when it can:
+    - no study writes the store (_writer_holds) and no write-ahead log is left beside it
+      (results.db-wal absent or empty): opened immutable (`?mode=ro&immutable=1`), which
+      reads the file alone and creates nothing;
+    - a study is writing it, or a log is left (a study killed by SIGKILL leaves its last
+      events there): opened `?mode=ro`, which reads the log too, so it sees every committed
+      event. SQLite then needs the shared-memory index results.db-shm and creates it, and an
+      empty results.db-wal, when they are not there and the folder is writable; a running
+      study has both already. In a read-only folder that cannot be, and the store is read
+      immutable (the log's events are then not seen) if no writer holds it."""
+    wal = Path(str(db) + "-wal")
+    try:
+        wal_size = wal.stat().st_size
+    except FileNotFoundError:
+        wal_size = 0
+    base = "file:" + urllib.parse.quote(str(db.resolve())) + "?mode=ro"
+
+    def connect(uri):
+        con = sqlite3.connect(uri, uri=True, isolation_level=None)
+        con.execute("SELECT 1 FROM sqlite_master LIMIT 1").fetchall()
+        return con
+
+    writer = _writer_holds(db)
+    try:
+        if not writer and wal_size == 0:
+            return connect(base + "&immutable=1")
         try:
-            con = sqlite3.connect(uri, uri=True, isolation_level=None)
-            con.execute("SELECT 1 FROM sqlite_master LIMIT 1").fetchall()
-            return con
+            return connect(base)
         except sqlite3.OperationalError:
             # A WAL database in a read-only folder, whose -shm cannot be created: readable as
-            # immutable when no writer has it open (no -wal file beside it).
-            if Path(str(db) + "-wal").exists():
+            # immutable when no writer has it open.
+            if writer:
                 raise
-            con = sqlite3.connect(uri + "&immutable=1", uri=True, isolation_level=None)
-            con.execute("SELECT 1 FROM sqlite_master LIMIT 1").fetchall()
-            return con
+            return connect(base + "&immutable=1")
     except sqlite3.DatabaseError as e:
         raise _not_a_store(db, e) from None
 
@@ -512,7 +596,9 @@ class Study:
 
 def open_study(path: PathLike) -> Study:
     """Reads a study's results store (a study folder or its results.db) read-only; safe
-    while the study is still writing it (the store uses SQLite's WAL mode)."""
+    while the study is still writing it (the store uses SQLite's WAL mode). It never changes
+    results.db; of a finished study it creates nothing beside it, while a study runs (or after
+    one was killed) SQLite's results.db-shm and -wal (see _connect_read_only, docs/PYTHON.md)."""
     return Study(_find_db(path))
 
 

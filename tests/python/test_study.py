@@ -1,6 +1,7 @@
 """open_study reads a study's store read-only, also while the study writes it; run_study
 resumes it from Python."""
 import math
+import shutil
 import sqlite3
 import subprocess
 import sys
@@ -82,6 +83,62 @@ def test_open_study_while_the_study_writes(tiny_study):
     for events, fragments, n_fragments in snapshots:
         assert fragments == n_fragments  # every snapshot consistent: an event with all its fragments
     assert [e for e, _, _ in snapshots] == sorted(e for e, _, _ in snapshots)
+
+
+def beside(db):
+    """The files in the store's folder whose names start with results.db."""
+    return sorted(p.name for p in db.parent.iterdir() if p.name.startswith("results.db"))
+
+
+def test_open_study_of_a_finished_study_creates_nothing(tiny_study, tmp_path):
+    """No writer holds the store and no log is left: open_study reads it immutable, and the
+    folder (writable) holds afterwards exactly what it held before: no results.db-wal or -shm."""
+    out, _ = tiny_study
+    d = tmp_path / "copy"
+    d.mkdir()
+    shutil.copy(out / "results.db", d / "results.db")
+    shutil.copy(out / "results.db.lock", d / "results.db.lock")  # the lock file stays; no one holds it
+    before = beside(d / "results.db")
+    assert before == ["results.db", "results.db.lock"]
+    data = (d / "results.db").read_bytes()
+    s = fragsim.open_study(d)
+    s.refresh()
+    assert len(s.events) == counts(out / "results.db")["events"]
+    assert beside(d / "results.db") == before
+    assert (d / "results.db").read_bytes() == data
+
+
+def test_open_study_beside_a_writer_reads_its_log(tiny_study, tmp_path):
+    """While a study holds the lock, or after one was killed with its last events in
+    results.db-wal, open_study reads the log too (mode=ro): the events there are seen. SQLite
+    needs results.db-shm for that; results.db is not changed."""
+    import fcntl
+    out, _ = tiny_study
+    d = tmp_path / "live"
+    d.mkdir()
+    shutil.copy(out / "results.db", d / "results.db")
+    # A writer's connection with an event's worth of data in its log, not checkpointed: a copy of
+    # the folder then is what a study killed at that moment leaves.
+    w = sqlite3.connect(d / "results.db", isolation_level=None)
+    w.execute("PRAGMA journal_mode=WAL")
+    w.execute("PRAGMA wal_autocheckpoint=0")
+    w.execute("INSERT INTO meta(key, value, updated_utc) VALUES ('test_key_in_the_log', '42', '2024-01-01T00:00:00Z')")
+    killed = tmp_path / "killed"
+    killed.mkdir()
+    for name in ("results.db", "results.db-wal"):
+        shutil.copy(d / name, killed / name)
+    data = (killed / "results.db").read_bytes()
+    s = fragsim.open_study(killed)
+    assert s.meta["test_key_in_the_log"] == 42  # read from the log: not immutable
+    assert (killed / "results.db").read_bytes() == data
+    assert "results.db-shm" in beside(killed / "results.db")  # SQLite's index of the log, as documented
+    # A running study: the lock held (flock, as fragsim study does) and its log there.
+    with open(d / "results.db.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        assert fragsim._writer_holds(d / "results.db")
+        assert fragsim.open_study(d).meta["test_key_in_the_log"] == 42
+    assert not fragsim._writer_holds(d / "results.db")
+    w.close()
 
 
 def test_open_study_refuses_what_is_not_a_store(tmp_path):
