@@ -4,6 +4,8 @@
 #   include/fragsim/*.hpp        the public headers
 #   bin/fragsim                  the command
 #   share/man/man1/fragsim*.1    its man pages, made by help2man from --help
+#   share/man/man5/fragsim-config.5  the configuration reference, from the key table
+#   share/doc/fragsim/           README.md, docs/*.md (which the pages and messages name)
 #   share/doc/fragsim/examples/  reference.toml and embed.cpp
 #   lib/cmake/fragsim/           the CMake package: find_package(fragsim), fragsim::fragsim
 #
@@ -76,6 +78,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/fragsim DESTINATION ${CMAKE_INST
   COMPONENT devel FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_SOURCE_DIR}/examples/reference.toml ${PROJECT_SOURCE_DIR}/examples/embed.cpp
   DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples COMPONENT runtime)
+# The documents that the man pages, the key table's notes and the messages name (README.md,
+# docs/MATERIAL.md, docs/STUDY.md, ...); not the published results under docs/results/.
+file(GLOB fragsim_docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+install(FILES ${fragsim_docs} DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT runtime)
 
 set(fragsim_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/fragsim)
 install(EXPORT fragsimTargets NAMESPACE fragsim:: DESTINATION ${fragsim_cmake_dir} COMPONENT devel)
@@ -88,24 +95,28 @@ install(FILES ${PROJECT_BINARY_DIR}/fragsimConfig.cmake ${PROJECT_BINARY_DIR}/fr
   DESTINATION ${fragsim_cmake_dir} COMPONENT devel)
 
 # The man pages, from the text of `fragsim --help` and of each `fragsim SUBCOMMAND --help`
+# (help2man), and fragsim-config(5) from `fragsim config-reference --man`, the key table
 # (cmake/manpages.cmake), remade whenever the command is. Not in sanitizer builds, which
 # are not for installing (and whose command reports MPI's leaks without tests/sanitizers/).
 find_program(HELP2MAN_EXECUTABLE help2man)
 if(FRAGSIM_SANITIZE)
   set(HELP2MAN_EXECUTABLE "")
 endif()
-if(HELP2MAN_EXECUTABLE)
+if(NOT FRAGSIM_SANITIZE)
+  if(NOT HELP2MAN_EXECUTABLE)
+    message(STATUS "fragsim: help2man not found: no man pages of the commands, only fragsim-config(5) "
+                   "(install help2man; scripts/setup.sh does)")
+  endif()
   set(fragsim_man_dir ${PROJECT_BINARY_DIR}/man)
-  add_custom_command(OUTPUT ${fragsim_man_dir}/fragsim.1
+  add_custom_command(OUTPUT ${fragsim_man_dir}/fragsim-config.5
     COMMAND ${CMAKE_COMMAND} -DFRAGSIM=$<TARGET_FILE:fragsim> -DHELP2MAN=${HELP2MAN_EXECUTABLE}
             -DOUT=${fragsim_man_dir} -P ${PROJECT_SOURCE_DIR}/cmake/manpages.cmake
     DEPENDS fragsim ${PROJECT_SOURCE_DIR}/cmake/manpages.cmake
-    COMMENT "Generating the man pages with help2man" VERBATIM)
-  add_custom_target(fragsim_man ALL DEPENDS ${fragsim_man_dir}/fragsim.1)
+    COMMENT "Generating the man pages" VERBATIM)
+  add_custom_target(fragsim_man ALL DEPENDS ${fragsim_man_dir}/fragsim-config.5)
   install(DIRECTORY ${fragsim_man_dir}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
     COMPONENT runtime FILES_MATCHING PATTERN "*.1")
-elseif(NOT FRAGSIM_SANITIZE)
-  message(STATUS "fragsim: help2man not found: no man pages (install help2man; scripts/setup.sh does)")
+  install(FILES ${fragsim_man_dir}/fragsim-config.5 DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 COMPONENT runtime)
 endif()
 
 # The .deb: `cpack` in the build folder (after the build) writes fragsim_<version>-1_<arch>.deb,
@@ -171,8 +182,33 @@ if(FRAGSIM_BUILD_TESTS AND NOT FRAGSIM_SANITIZE)
       COMMAND ${CMAKE_COMMAND} -E cat ${prefix}/${CMAKE_INSTALL_MANDIR}/man1/fragsim.1
                                       ${prefix}/${CMAKE_INSTALL_MANDIR}/man1/fragsim-run.1)
     set_tests_properties(Install.ManPagesInThePrefix PROPERTIES
-      FIXTURES_REQUIRED FragsimInstalled PASS_REGULAR_EXPRESSION "\\.TH FRAGSIM .*\\.TH FRAGSIM-RUN ")
+      FIXTURES_REQUIRED FragsimInstalled
+      PASS_REGULAR_EXPRESSION "\\.TH FRAGSIM .*fragsim-config \\(5\\).*\\.TH FRAGSIM-RUN .*fragsim-config \\(5\\)")
   endif()
+  # fragsim-config(5): installed, generated from the key table (an entry for every key of
+  # `fragsim config-reference`, the markdown made from the same table), and readable by man
+  # (through sh: ctest looks for a test's program when it lists the tests, before the install).
+  add_test(NAME Install.ConfigManPageInThePrefix
+    COMMAND sh -c [[
+      page=$1/fragsim-config.5; bin=$2
+      test -s "$page" || { echo "missing: $page"; exit 1; }
+      head -1 "$page"
+      keys=$("$bin" config-reference | grep -c '^| `'); entries=$(grep -c '^\.TP$' "$page")
+      for k in $("$bin" config-reference | sed -n 's/^| `[a-z_]*\.\([A-Za-z_0-9]*\)`.*/\1/p'); do
+        grep -qx "\.B $k" "$page" || echo "no entry for $k"
+      done
+      echo "keys $keys, entries $entries"; test "$keys" -gt 0 && test "$keys" = "$entries" && echo "every key has its entry"
+      if command -v man > /dev/null; then MANWIDTH=100 man -l "$page" 2>&1 | grep -m1 'lattice constant'; fi]]
+      sh ${prefix}/${CMAKE_INSTALL_MANDIR}/man5 ${prefix}/${CMAKE_INSTALL_BINDIR}/fragsim)
+  set_tests_properties(Install.ConfigManPageInThePrefix PROPERTIES
+    FIXTURES_REQUIRED FragsimInstalled
+    PASS_REGULAR_EXPRESSION "^\\.TH FRAGSIM-CONFIG 5 .*every key has its entry"
+    FAIL_REGULAR_EXPRESSION "no entry for")
+  add_test(NAME Install.DocumentsInThePrefix
+    COMMAND ${CMAKE_COMMAND} -E cat ${prefix}/${CMAKE_INSTALL_DOCDIR}/README.md
+                                    ${prefix}/${CMAKE_INSTALL_DOCDIR}/docs/MATERIAL.md)
+  set_tests_properties(Install.DocumentsInThePrefix PROPERTIES
+    FIXTURES_REQUIRED FragsimInstalled PASS_REGULAR_EXPRESSION "^# fragsim\n.*# ")
 
   set(options -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DFRAGSIM_EXPECTED_PREFIX=${prefix}
               -DFRAGSIM_EXAMPLES=${PROJECT_SOURCE_DIR}/examples -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
@@ -196,6 +232,8 @@ if(FRAGSIM_BUILD_TESTS AND NOT FRAGSIM_SANITIZE)
   if(DPKG_SHLIBDEPS_EXECUTABLE AND DPKG_DEB_EXECUTABLE)
     set(expected usr/bin/fragsim usr/include/fragsim/run.hpp usr/lib/libfragsim.so.${PROJECT_VERSION}
                  usr/lib/cmake/fragsim/fragsimConfig.cmake usr/lib/cmake/fragsim/fragsimTargets.cmake)
+    list(APPEND expected usr/share/man/man5/fragsim-config.5 usr/share/doc/fragsim/README.md
+                         usr/share/doc/fragsim/docs/STUDY.md)
     if(HELP2MAN_EXECUTABLE)
       list(APPEND expected usr/share/man/man1/fragsim.1)
     endif()

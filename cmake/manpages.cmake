@@ -4,10 +4,12 @@
 #   cmake -DFRAGSIM=<path of fragsim> -DHELP2MAN=<path of help2man> -DOUT=<folder> -P manpages.cmake
 #
 # writes OUT/fragsim.1 from `fragsim --help`, and OUT/fragsim-NAME.1 from
-# `fragsim NAME --help` for each subcommand that `fragsim --help` lists. The command is
-# run as plain `fragsim` (its folder first on PATH), so the pages' usage lines do not
-# name the build tree.
-foreach(var FRAGSIM HELP2MAN OUT)
+# `fragsim NAME --help` for each subcommand that `fragsim --help` lists; and, with or without
+# help2man (-DHELP2MAN= empty), OUT/fragsim-config.5, the configuration reference, from
+# `fragsim config-reference --man` (the key table of src/config/config.cpp, as the markdown
+# reference). The command is run as plain `fragsim` (its folder first on PATH), so the pages'
+# usage lines do not name the build tree.
+foreach(var FRAGSIM OUT)
   if(NOT ${var})
     message(FATAL_ERROR "manpages.cmake: -D${var}=... is missing")
   endif()
@@ -80,6 +82,17 @@ fragsim_output(help --help)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 
+# fragsim-config(5): the configuration reference, from the key table.
+fragsim_output(config_page config-reference --man)
+if(NOT config_page MATCHES "^\\.TH FRAGSIM-CONFIG 5 ")
+  message(FATAL_ERROR "manpages.cmake: `fragsim config-reference --man` did not give a man page")
+endif()
+file(WRITE "${OUT}/fragsim-config.5" "${config_page}")
+if(NOT HELP2MAN)
+  message(STATUS "man pages (${version}): fragsim-config (5) only: help2man not found")
+  return()
+endif()
+
 # The subcommands: the lines of the "Subcommands:" block that start with two spaces and a
 # name (";" and "[" as tokens first: CMake lists treat them specially).
 string(REGEX MATCH "\nSubcommands:\n.*" block "${help}")
@@ -100,8 +113,9 @@ foreach(sub IN LISTS subs)
   string(APPEND see_main "${sep}.BR \\%fragsim-${sub} (1)")  # \% no hyphenation
   set(sep ",\n")
 endforeach()
+string(APPEND see_main ",\n.BR \\%fragsim-config (5)")
 file(WRITE "${OUT}/.see-also-main" "${see_main}\n")
-file(WRITE "${OUT}/.see-also-sub" "[SEE ALSO]\n.BR fragsim (1)\n")
+file(WRITE "${OUT}/.see-also-sub" "[SEE ALSO]\n.BR fragsim (1),\n.BR fragsim-config (5)\n")
 
 # The main page: its description is the first line of --help, less the leading "fragsim: ".
 string(REGEX MATCH "^[^\n]*" first "${help}")
@@ -117,4 +131,4 @@ foreach(sub IN LISTS subs)
   list(APPEND pages fragsim-${sub})
 endforeach()
 file(REMOVE "${OUT}/.see-also-main" "${OUT}/.see-also-sub")
-message(STATUS "man pages (${version}): ${pages}")
+message(STATUS "man pages (${version}): ${pages}, fragsim-config (5)")

@@ -350,6 +350,7 @@ struct Cli {
   bool new_study = false;
   std::string db_path, analyze_out;          // analyze and report
   double bins_per_decade = 5.0;             // analyze_study_store's default
+  bool reference_man = false;               // config-reference --man
   int perc_L = 128, perc_n = 100;            // percolation
   std::uint64_t perc_seed = 1;
   MovieOptions movie;                        // movie
@@ -372,7 +373,7 @@ void add_examples(CLI::App* cmd, const char* text) { cmd->footer(std::string("\n
 
 void add_run_command(CLI::App& app, Cli& c) {
   c.run = app.add_subcommand("run", "Run one collision of two discs (or, with setup.kind, a disc on a wall, an explosion, a projectile) and write its results to --out.");
-  c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); see README.md for every key")
+  c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); every key: fragsim-config(5), fragsim config-reference")
       ->required()
       ->check(CLI::ExistingFile);
   c.run->add_option("--set", c.overrides, "override a key: --set collision.v0=800 (repeatable)");
@@ -503,7 +504,7 @@ int dispatch(const Cli& c, int rank) {
       return 0;
     }
     if (*c.reference) {
-      std::cout << config_reference_markdown();
+      std::cout << (c.reference_man ? config_reference_man(std::string(code_version())) : config_reference_markdown());
       return 0;
     }
   } catch (const ConfigError& e) {
@@ -542,8 +543,10 @@ int main(int argc, char** argv) {
   add_movie_command(app, c);
   c.defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   add_examples(c.defaults, "  fragsim defaults > my.toml && fragsim run my.toml --out runs/mine\n");
-  c.reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
-  add_examples(c.reference, "  fragsim config-reference | less    every key: type, unit, default, range, meaning\n");
+  c.reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown, or the man page fragsim-config(5)).");
+  c.reference->add_flag("--man", c.reference_man, "print it as the man page fragsim-config(5) (roff)");
+  add_examples(c.reference, "  fragsim config-reference | less    every key: type, unit, default, range, meaning\n"
+                            "  fragsim config-reference --man | man -l -    the same as a man page (installed: man 5 fragsim-config)\n");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -55,5 +55,8 @@ std::vector<ConfigKeyInfo> config_keys();
 /// The configuration reference as a markdown table (key, type, unit, default,
 /// allowed range, meaning), rendered from the same key table the parser uses.
 std::string config_reference_markdown();
+/// The same reference as the man page fragsim-config(5) (roff, man macros), from the same key
+/// table; `version` goes into its header. cmake/manpages.cmake installs it.
+std::string config_reference_man(const std::string& version);
 
 }  // namespace fragsim

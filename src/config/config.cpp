@@ -1,10 +1,11 @@
 // The configuration file: one table of key descriptors drives parsing, overrides,
-// validation, JSON and TOML output and the markdown reference, so that every key,
+// validation, JSON and TOML output, the markdown reference and the man page, so that every key,
 // range, unit and meaning is written exactly once.
 #include "fragsim/config.hpp"
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -798,6 +799,71 @@ std::string config_reference_markdown() {
            " | " + esc(k.range) + " | " + esc(k.meaning) + " |\n";
   }
   return out;
+}
+
+namespace {
+
+/// Text for a roff line: backslashes doubled as \e, a minus before a digit as \- (a hyphen would
+/// break there), and a leading "." or "'" guarded, so that no text reads as a request.
+std::string roff_text(const std::string& t) {
+  std::string r;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (c == '\\') {
+      r += "\\e";
+    } else if (c == '-' && i + 1 < t.size() && (std::isdigit(static_cast<unsigned char>(t[i + 1])) != 0)) {
+      r += "\\-";
+    } else {
+      r += c;
+    }
+  }
+  if (!r.empty() && (r[0] == '.' || r[0] == '\'')) r.insert(0, "\\&");
+  return r;
+}
+
+}  // namespace
+
+std::string config_reference_man(const std::string& version) {
+  std::string m;
+  m += ".TH FRAGSIM-CONFIG 5 \"\" \"fragsim " + roff_text(version) + "\" \"File Formats\"\n";
+  m += ".SH NAME\nfragsim-config \\- the configuration file of fragsim: every key with its unit, default and "
+       "allowed range\n";
+  m += ".SH SYNOPSIS\n.nf\n[section]\nkey = value\n.fi\n";
+  m += ".SH DESCRIPTION\n"
+       "A configuration is a TOML file read by\n.BR fragsim\\-run (1)\n"
+       "and, with a [study] section, by\n.BR fragsim\\-study (1).\n"
+       "Every key is optional: a key left out has its default. Units are CGS (cm, g, s, erg; a unit of\n"
+       ".B -\nis dimensionless). An unknown key, a value of the wrong type or out of its range is refused\n"
+       "before anything runs, with a message that names the key, the value, the range and the fix, and\n"
+       "exit status 2.\n"
+       ".PP\n"
+       ".B fragsim run CONFIG \\-\\-set section.key=value\n"
+       "overrides a key of the file, checked the same way.\n"
+       ".PP\n"
+       ".B fragsim defaults\n"
+       "prints a configuration with every key at its default;\n"
+       ".B fragsim config\\-reference\n"
+       "prints the table of this page as markdown. Both, and this page, are made from the key table\n"
+       "that the parser checks every file against.\n"
+       ".PP\n"
+       "The documents named docs/NAME.md below are installed with fragsim, in share/doc/fragsim/docs/\n"
+       "under its prefix (/usr/share/doc/fragsim/docs/ from the .deb), beside its README.md.\n";
+  m += ".SH KEYS\n";
+  std::string section;
+  for (const ConfigKeyInfo& k : config_keys()) {
+    if (k.section != section) {
+      section = k.section;
+      m += ".SS [" + roff_text(section) + "]\n";
+    }
+    m += ".TP\n.B " + roff_text(k.key) + "\n";
+    m += roff_text(k.meaning) + ".\n.br\n";
+    m += roff_text(k.type) + "; unit " + roff_text(k.unit) + "; default " + roff_text(k.default_value) +
+         "; allowed " + roff_text(k.range) + ".\n";
+  }
+  m += ".SH EXAMPLE\n.nf\n[collision]\nR_A = 8.0      # cm\nv0 = 2500.0    # cm/s\n\n[run]\nsnapshots = 4\n.fi\n";
+  m += ".SH SEE ALSO\n.BR fragsim (1),\n.BR fragsim\\-run (1),\n.BR fragsim\\-defaults (1),\n"
+       ".BR fragsim\\-config\\-reference (1)\n";
+  return m;
 }
 
 }  // namespace fragsim

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -493,6 +494,42 @@ TEST(Output, MarkdownReferenceListsEveryKey) {
   std::size_t rows = 0;
   for (std::size_t p = md.find("\n| `"); p != std::string::npos; p = md.find("\n| `", p + 1)) ++rows;
   EXPECT_EQ(rows, 44u);
+}
+
+TEST(Output, ManPageReferenceHasAnEntryForEveryKeyOfTheTable) {
+  // fragsim-config(5) is made from the same key table as the markdown: one entry (.TP, the key
+  // in bold, its meaning, then type, unit, default and range) per key, under its section.
+  const std::string man = config_reference_man("9.9.9-test");
+  EXPECT_EQ(man.rfind(".TH FRAGSIM-CONFIG 5 \"\" \"fragsim 9.9.9-test\" \"File Formats\"\n", 0), 0u);
+  const std::vector<ConfigKeyInfo> keys = config_keys();
+  ASSERT_EQ(keys.size(), 44u);
+  std::size_t entries = 0;
+  for (std::size_t p = man.find("\n.TP\n"); p != std::string::npos; p = man.find("\n.TP\n", p + 1)) ++entries;
+  EXPECT_EQ(entries, keys.size());
+  std::size_t last = 0;
+  for (const ConfigKeyInfo& k : keys) {
+    SCOPED_TRACE(k.section + "." + k.key);
+    const std::size_t sec = man.find("\n.SS [" + k.section + "]\n");
+    ASSERT_NE(sec, std::string::npos);
+    const std::size_t at = man.find("\n.TP\n.B " + k.key + "\n", sec);
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_GT(at, last);  // in the order of the table
+    last = at;
+    const std::string entry = man.substr(at, man.find("\n.TP", at + 1) - at);
+    EXPECT_CONTAINS(entry, "; unit " + k.unit + "; default ");
+  }
+  EXPECT_CONTAINS(man, ".TP\n.B t_eps\nfailure elongation.\n.br\nfloat; unit -; default 0.03; allowed > 0.\n");
+  // A minus before a digit is a minus sign, not a hyphen that could break the line.
+  EXPECT_CONTAINS(man, "allowed \\-1 < nu_b < 0.5.");
+  // No text line is read as a request: every line starting with "." is a macro of the page.
+  std::istringstream lines(man);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] != '.') continue;
+    const std::string macro = line.substr(0, line.find(' '));
+    EXPECT_TRUE(macro == ".TH" || macro == ".SH" || macro == ".SS" || macro == ".TP" || macro == ".B" ||
+                macro == ".BR" || macro == ".br" || macro == ".PP" || macro == ".nf" || macro == ".fi")
+        << line;
+  }
 }
 
 TEST(Config, StringKeysTakeQuotedOrBareWordsAndNameTheChoices) {
