@@ -26,6 +26,7 @@
 // The public API alone (include/fragsim/): the build gives this file no other include root.
 #include "fragsim/checkpoint.hpp"
 #include "fragsim/config.hpp"
+#include "fragsim/measurement.hpp"
 #include "fragsim/outputs.hpp"
 #include "fragsim/percolation.hpp"
 #include "fragsim/picture.hpp"
@@ -198,7 +199,8 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
   Collision col(cfg);
   if (!quiet) {
     std::fprintf(stderr,
-                 "fragsim %s: %s, %u polygons (A %u, B %u), %u beams, dt = %.3e s (estimate %.3e s), E_0 = %.4e erg\n",
+                 "fragsim %s: %s, %u polygons (A %u, B %u), %u beams that can break, dt = %.3e s (estimate %.3e s), "
+                 "E_0 = %.4e erg\n",
                  std::string(code_version()).c_str(), cfg.setup.kind.c_str(), col.polygons(), col.polygons_of(0),
                  col.polygons_of(1),
                  col.N_c(), col.dt(), col.dt_estimate(), col.E_0());
@@ -293,8 +295,15 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
       std::printf("collision phase ended at %.4e s by %s: E_R = %.4e erg, %u broken, %u fragments; %u breaks after\n",
                   r.phase1.time, r.phase1.rule.c_str(), r.phase1.E_R, r.phase1.broken, r.phase1.fragments,
                   r.breaks_phase2);
-    std::printf("E_0 = %.4e erg, E_R = %.4e erg (eps_R = %.4f), broken beams %g of %u, E_R per break = %.4e erg\n",
-                r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_A + r.N_c_B, broken > 0 ? r.E_R / broken : 0.0);
+    // The beams that can break, as on the first line (a rigid projectile's beams cannot).
+    const unsigned all_beams = r.N_c_A + r.N_c_B;
+    char unbreakable[96] = "";
+    if (all_beams != r.N_c_breakable)
+      std::snprintf(unbreakable, sizeof unbreakable, " (%u beams in all: the rigid projectile's %u do not break)", all_beams,
+                    all_beams - r.N_c_breakable);
+    std::printf("E_0 = %.4e erg, E_R = %.4e erg (eps_R = %.4f), broken beams %g of the %u that can break%s, E_R per "
+                "break = %.4e erg\n",
+                r.E_0, r.E_R, r.E_R / r.E_0, broken, r.N_c_breakable, unbreakable, broken > 0 ? r.E_R / broken : 0.0);
     std::printf("fragments %zu, largest %.1f g of %.1f g; ledger error %.2e of E_0 (max %.2e)\n", r.fragments.size(),
                 r.fragments.empty() ? 0.0 : r.fragments[0].mass, r.M_A + r.M_B,
                 std::fabs(r.final_energy.error()) / r.E_0, r.max_rel_error);
@@ -307,16 +316,24 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 }
 
 
+/// One estimate of an analysis.json as the summary prints it: "0.4474 +- 0.011", or "not measured (why)"
+/// by the rule that the report and analysis.json follow (fragsim/measurement.hpp).
+std::string measured_text(const nlohmann::json& a, const char* key, Quantity q, const char* name) {
+  const auto it = a.find(key);
+  const Reading r = read_measurement(it == a.end() ? nullptr : &*it, q, name);
+  if (!r.measured) return "not measured (" + r.reason + ")";
+  char b[96];
+  if (std::isfinite(r.error)) {
+    std::snprintf(b, sizeof b, "%.4g +- %.2g", r.value, r.error);
+  } else {
+    std::snprintf(b, sizeof b, "%.4g", r.value);
+  }
+  return b;
+}
+
 /// Prints the study's main results from an analysis.json.
 void print_analysis(const nlohmann::json& a) {
   auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
-  auto ve = [&](const nlohmann::json& v) {
-    if (v.is_null()) return std::string("not measurable");
-    char b[96];
-    std::snprintf(b, sizeof b, "%.4g +- %.2g", num(v.value("value", nlohmann::json())),
-                  num(v.value("error", nlohmann::json())));
-    return std::string(b);
-  };
   std::printf("E_s: %.4e erg (calibration at eta = %g; it fixes the eta axis); pooled energy per break %.4e erg "
               "(%+.1f %%)\n",
               num(a["E_s_calibration"]), num(a["calibration_eta"]), num(a["E_s_pooled"]),
@@ -325,8 +342,11 @@ void print_analysis(const nlohmann::json& a) {
     std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%d events)\n", num(t["R"]), num(t["E_d"]), num(t["eta_0"]),
                 t["n"].get<int>());
   }
-  std::printf("eta_c from <eps_R>: %s; from <M2/M1>: %s\n", ve(a["eta_c_epsR"]).c_str(), ve(a["eta_c_M2M1"]).c_str());
-  std::printf("beta = %s, gamma = %s, tau = %s\n", ve(a["beta"]).c_str(), ve(a["gamma"]).c_str(), ve(a["tau"]).c_str());
+  std::printf("eta_c from <eps_R>: %s\n", measured_text(a, "eta_c_epsR", Quantity::eta_c, "eta_c").c_str());
+  std::printf("eta_c from <M2/M1>: %s\n", measured_text(a, "eta_c_M2M1", Quantity::eta_c, "eta_c").c_str());
+  std::printf("beta = %s\n", measured_text(a, "beta", Quantity::exponent, "beta").c_str());
+  std::printf("gamma = %s\n", measured_text(a, "gamma", Quantity::exponent, "gamma").c_str());
+  std::printf("tau = %s\n", measured_text(a, "tau", Quantity::tau, "tau").c_str());
 }
 
 int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {
@@ -432,6 +452,7 @@ struct Cli {
   bool new_study = false;
   std::string db_path, analyze_out;          // analyze and report
   double bins_per_decade = 5.0;             // analyze_study_store's default
+  bool reference_man = false;               // config-reference --man
   int perc_L = 128, perc_n = 100;            // percolation
   std::uint64_t perc_seed = 1;
   MovieOptions movie;                        // movie
@@ -454,7 +475,7 @@ void add_examples(CLI::App* cmd, const char* text) { cmd->footer(std::string("\n
 
 void add_run_command(CLI::App& app, Cli& c) {
   c.run = app.add_subcommand("run", "Run one collision of two discs (or, with setup.kind, a disc on a wall, an explosion, a projectile) and write its results to --out.");
-  c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); see README.md for every key")
+  c.run->add_option("CONFIG", c.config_path, "configuration file (TOML); every key: fragsim-config(5), fragsim config-reference")
       ->check(CLI::ExistingFile);
   c.run->add_option("--resume", c.resume_dir,
                     "continue the run in DIR from its last checkpoint (run.checkpoint_every), or from the start "
@@ -591,7 +612,7 @@ int dispatch(const Cli& c, int rank) {
       return 0;
     }
     if (*c.reference) {
-      std::cout << config_reference_markdown();
+      std::cout << (c.reference_man ? config_reference_man(std::string(code_version())) : config_reference_markdown());
       return 0;
     }
   } catch (const ConfigError& e) {
@@ -630,8 +651,10 @@ int main(int argc, char** argv) {
   add_movie_command(app, c);
   c.defaults = app.add_subcommand("defaults", "Print a configuration with every key at its default.");
   add_examples(c.defaults, "  fragsim defaults > my.toml && fragsim run my.toml --out runs/mine\n");
-  c.reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown).");
-  add_examples(c.reference, "  fragsim config-reference | less    every key: type, unit, default, range, meaning\n");
+  c.reference = app.add_subcommand("config-reference", "Print the configuration reference (markdown, or the man page fragsim-config(5)).");
+  c.reference->add_flag("--man", c.reference_man, "print it as the man page fragsim-config(5) (roff)");
+  add_examples(c.reference, "  fragsim config-reference | less    every key: type, unit, default, range, meaning\n"
+                            "  fragsim config-reference --man | man -l -    the same as a man page (installed: man 5 fragsim-config)\n");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
