@@ -502,7 +502,7 @@ TEST(Output, ManPageReferenceHasAnEntryForEveryKeyOfTheTable) {
   const std::string man = config_reference_man("9.9.9-test");
   EXPECT_EQ(man.rfind(".TH FRAGSIM-CONFIG 5 \"\" \"fragsim 9.9.9-test\" \"File Formats\"\n", 0), 0u);
   const std::vector<ConfigKeyInfo> keys = config_keys();
-  ASSERT_EQ(keys.size(), 44u);
+  ASSERT_EQ(keys.size(), 45u);
   std::size_t entries = 0;
   for (std::size_t p = man.find("\n.TP\n"); p != std::string::npos; p = man.find("\n.TP\n", p + 1)) ++entries;
   EXPECT_EQ(entries, keys.size());

@@ -67,7 +67,7 @@ def main():
     cfg = os.path.join(work, "c.toml")
     with open(cfg, "w") as f:
         f.write("[collision]\nseed = 3\n")
-    common = ["--set", "run.snapshots=3", "--set", "run.checkpoint_every=150", "--set", "run.threads=1", "-q"]
+    common = ["--set", "run.snapshots=3", "--set", "run.checkpoint_every=60", "--set", "run.threads=1", "-q"]
     cases = {
         "pair": ["--set", "collision.R_A=7", "--set", "collision.R_B_rel=0.7", "--set", "collision.b_rel=0.2",
                  "--set", "collision.v0=2600"],
@@ -82,37 +82,34 @@ def main():
             fail(f"the reference run failed: {p.stdout}{p.stderr}")
         got = os.path.join(work, name)
         first = [binary, "run", cfg, "--out", got, "--force"] + args + common
-        killed = 0
-        resumes = 0
-        from_checkpoint = 0
-        tries = 0
-        while True:
-            if killed >= kills and from_checkpoint == 0 and tries < 20:
-                # Every kill came before the run had started: begin the case again.
-                shutil.rmtree(got, ignore_errors=True)
-                killed = 0
-                resumes = 0
-                tries += 1
-            started = os.path.isfile(os.path.join(got, "config.toml"))
-            cmd = [binary, "run", "--resume", got, "-q"] if started else first
-            resumes += started
-            from_checkpoint += started and os.path.isfile(os.path.join(got, "checkpoint.bin"))
-            proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-            if killed < kills:
-                try:
-                    out, _ = proc.communicate(timeout=rng.uniform(0.0, wall))
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.communicate()
-                    killed += 1
-                    continue
-            else:
-                out, _ = proc.communicate()
-            if proc.returncode != 0:
-                fail(f"{' '.join(cmd)} exited {proc.returncode}: {out}")
-            break
-        if from_checkpoint == 0:
-            fail(f"{name}: no kill came after the first checkpoint; raise the kills")
+        for attempt in range(20):
+            # A case counts when at least one resume started from a checkpoint; on a loaded
+            # machine all kills may land before the first one, and the case begins again.
+            shutil.rmtree(got, ignore_errors=True)
+            killed = resumes = from_checkpoint = 0
+            while True:
+                started = os.path.isfile(os.path.join(got, "config.toml"))
+                cmd = [binary, "run", "--resume", got, "-q"] if started else first
+                resumes += started
+                from_checkpoint += started and os.path.isfile(os.path.join(got, "checkpoint.bin"))
+                proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                if killed < kills:
+                    try:
+                        out, _ = proc.communicate(timeout=rng.uniform(0.0, wall))
+                    except subprocess.TimeoutExpired:
+                        proc.kill()
+                        proc.communicate()
+                        killed += 1
+                        continue
+                else:
+                    out, _ = proc.communicate()
+                if proc.returncode != 0:
+                    fail(f"{' '.join(cmd)} exited {proc.returncode}: {out}")
+                break
+            if from_checkpoint > 0:
+                break
+        else:
+            fail(f"{name}: in 20 attempts no kill came after the first checkpoint")
         compare(ref, got)
         print(f"{name}: killed {killed} times, resumed {resumes} times ({from_checkpoint} from a checkpoint): "
               "every file as the uninterrupted run's")
