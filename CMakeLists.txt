@@ -155,8 +155,7 @@ if(FRAGSIM_BUILD_TESTS)
               ${CMAKE_BINARY_DIR}/resume_after_kill 4 1)
     set_tests_properties(Run.ResumedAfterRandomKillsWritesTheSameFiles PROPERTIES TIMEOUT 300)
   endif()
-  include(GoogleTest)
-  gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  include(GoogleTest)  # the discovery is at the end, with the environment of every test
   include(cmake/viewer_test.cmake)  # the viewer in headless Chromium
 endif()
 
@@ -184,3 +183,15 @@ include(cmake/install.cmake)
 
 # The Python module fragsim (pybind11; docs/PYTHON.md): FRAGSIM_PYTHON, on when found.
 include(cmake/python.cmake)
+
+# ctest -j N runs N tests at once on N cores: a test whose run took every core as well would
+# make OpenMP's threads wait for each other across processes (a 3 s test took 75 s to more
+# than 900 s on 2 cores). Every test therefore runs with OMP_NUM_THREADS=1, the ceiling of
+# run.threads = 0 (src/dynamics/threads.hpp); a test of threads asks for them by run.threads.
+if(FRAGSIM_BUILD_TESTS)
+  gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+  get_property(fragsim_all_tests DIRECTORY PROPERTY TESTS)
+  if(fragsim_all_tests)
+    set_property(TEST ${fragsim_all_tests} APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
+endif()

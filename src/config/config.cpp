@@ -159,8 +159,8 @@ const std::array kKeys{
     KeyDesc{FRAGSIM_FIELD(run, snapshots), ge(0), kNone, "", "-", "VTK snapshots per wave-crossing time 2R/c",
             "0 means none"},
     KeyDesc{FRAGSIM_FIELD(run, threads), ge(0), kNone, "", "-", "threads of one run (the passes of a step)",
-            "0 means every core for fragsim run and 1 per event in a study; results are the same bit for bit "
-            "for every value",
+            "0 means, for fragsim run, OMP_NUM_THREADS if set or else every core, at most one per 500 "
+            "polygons, and 1 per event in a study; results are the same bit for bit for every value",
             {}, true, true},
     KeyDesc{FRAGSIM_FIELD(run, checkpoint_every), ge(0), kNone, "", "steps",
             "steps between the checkpoints of fragsim run (DIR/checkpoint.bin, continued by fragsim run --resume DIR)",

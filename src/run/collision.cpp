@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <thread>
 
 #include "analysis/fragments.hpp"
 #include "base/blob.hpp"
@@ -13,6 +12,7 @@
 #include "fragsim/run.hpp"
 #include "fragsim/config.hpp"
 #include "setup/setup.hpp"
+#include "dynamics/threads.hpp"
 
 namespace fragsim {
 
@@ -23,9 +23,9 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
   const SetupPlan plan = setup_->plan(cfg_);
   world_ = std::make_unique<World>(plan.placements, mat);
   World& w = *world_;
-  // run.threads = 0: every core (a study sets 1 per event unless it says otherwise).
-  w.threads = cfg_.run.threads > 0 ? cfg_.run.threads
-                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // run.threads = 0: OMP_NUM_THREADS or every core, one thread per kPolygonsPerThread
+  // polygons at most (a study sets 1 per event unless it says otherwise).
+  w.threads = resolve_threads(cfg_.run.threads, w.poly.size());
   for (const HalfPlaneWall& wall : plan.walls) w.add_wall(wall);
   setup_->set_speed(w, cfg_, cfg_.collision.v0);
   engaged_at_start_ = plan.engaged_at_start;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "dynamics/threads.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "run/world_access.hpp"
@@ -92,13 +93,14 @@ TEST(Threads, EveryThreadCountGivesTheSameStateBitForBit) {
   }
 }
 
-TEST(Threads, ZeroMeansEveryCoreForARun) {
+TEST(Threads, ZeroLeavesTheCountToTheRuleAndAPositiveCountIsKept) {
   RunConfig cfg;
   cfg.collision.R_A = 3.0;
   cfg.collision.v0 = 0.01 * wave_speed();
   cfg.run.threads = 0;
   Collision col(cfg);
-  EXPECT_EQ(world_of(col).threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(world_of(col).threads, automatic_threads(world_of(col).poly.size()));
+  EXPECT_EQ(world_of(col).threads, 1) << world_of(col).poly.size() << " polygons need no second thread";
   cfg.run.threads = 3;
   Collision three(cfg);
   EXPECT_EQ(world_of(three).threads, 3);
