@@ -1,6 +1,8 @@
 // The refinement plan of one (variant, R, round); see refine.hpp.
 #include "study/refine.hpp"
 
+#include "analysis/refine_window.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,7 +90,7 @@ RefineRound refine_round_from_json(const std::string& text) {
   return r;
 }
 
-double refine_eta(int k, double spacing) { return std::round(static_cast<double>(k) * spacing * 1e10) / 1e10; }
+double refine_eta(int k, double spacing) { return analysis::lattice_value(k, spacing); }
 
 int refine_index(int k) { return kRefineIndexBase + k; }
 
@@ -114,49 +116,26 @@ RefineRound plan_refinement(const StudyDef& def, int variant, double R, int roun
   const std::string estimates = "max <eps_R> at eta " + estimate_text(out.eta_c_epsR, out.eta_c_epsR_error) +
                                 ", max <M_2/M_1> at eta " + estimate_text(out.eta_c_M2M1, out.eta_c_M2M1_error);
 
-  // Both estimates with their errors: where they disagree, the window covers both.
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& [v, e] : {std::pair{out.eta_c_epsR, out.eta_c_epsR_error}, std::pair{out.eta_c_M2M1, out.eta_c_M2M1_error}}) {
-    if (!std::isfinite(v)) continue;
-    const double err = std::isfinite(e) ? e : 0.0;
-    lo = std::min(lo, v - err);
-    hi = std::max(hi, v + err);
-  }
-  if (!(lo <= hi)) {
+  // Both estimates with their errors: where they disagree, the window covers both; then the
+  // lattice points inside it (analysis/refine_window.hpp, the rule the percolation twin uses).
+  const analysis::TransitionEstimate est[2] = {{out.eta_c_epsR, out.eta_c_epsR_error},
+                                               {out.eta_c_M2M1, out.eta_c_M2M1_error}};
+  const analysis::RefineWindow w = analysis::refine_window(est, rd.half_width, rd.spacing, def.eta.front(),
+                                                           def.eta.back(), grid_eta, rd.max_points);
+  if (!w.ok) {
     out.reason = estimates + ": no window, nothing added";
     return out;
   }
-  const double centre = 0.5 * (lo + hi);
-  lo = std::max(lo - rd.half_width, def.eta.front());
-  hi = std::min(hi + rd.half_width, def.eta.back());
+  const double lo = w.lo, hi = w.hi, centre = w.centre;
   out.window_lo = lo;
   out.window_hi = hi;
-
-  // The points of the lattice k * spacing in the window that the grid does not hold yet.
-  const double tol = 1e-3 * rd.spacing;
+  out.present = w.present;
   std::vector<RefinePoint> cand;
-  const int k_lo = static_cast<int>(std::ceil(lo / rd.spacing - 1e-9));
-  const int k_hi = static_cast<int>(std::floor(hi / rd.spacing + 1e-9));
-  for (int k = k_lo; k <= k_hi; ++k) {
-    const double eta = refine_eta(k, rd.spacing);
-    if (!(eta > 0.0)) continue;
-    const bool held = std::any_of(grid_eta.begin(), grid_eta.end(), [&](double x) { return std::fabs(x - eta) <= tol; });
-    if (held) {
-      out.present.push_back(eta);
-    } else {
-      cand.push_back({refine_index(k), eta, rd.n_events});
-    }
-  }
+  for (int k : w.added) cand.push_back({refine_index(k), refine_eta(k, rd.spacing), rd.n_events});
   std::string trimmed;
-  if (cand.size() > static_cast<std::size_t>(rd.max_points)) {
-    // The max_points nearest the centre of the two estimates (ties: the lower eta).
-    std::stable_sort(cand.begin(), cand.end(), [&](const RefinePoint& a, const RefinePoint& b) {
-      return std::fabs(a.eta - centre) < std::fabs(b.eta - centre);
-    });
-    trimmed = " (trimmed from " + std::to_string(cand.size()) + " to max_points = " + std::to_string(rd.max_points) +
+  if (w.candidates > cand.size()) {
+    trimmed = " (trimmed from " + std::to_string(w.candidates) + " to max_points = " + std::to_string(rd.max_points) +
               ", nearest the centre " + g(centre) + ")";
-    cand.resize(static_cast<std::size_t>(rd.max_points));
-    std::sort(cand.begin(), cand.end(), [](const RefinePoint& a, const RefinePoint& b) { return a.eta < b.eta; });
   }
   out.points = std::move(cand);
   out.reason = estimates + ": window [" + g(lo) + ", " + g(hi) + "] (both estimates +- error, +- half_width " +
