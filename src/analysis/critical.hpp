@@ -3,14 +3,10 @@
 // `fragsim analyze` adds to the per-R analysis when a study has two or more radii.
 //
 // - Per R: tau from the events pooled within one spacing of eta_c (and the scan over the
-//   pooled width and the window's edges), beta and gamma with eta_c moved by its error,
-//   and the peak of < M_2 / M_1 >: its height (the largest point mean with its error) and
-//   its full width at half maximum (linear interpolation between grid points; NaN unless
-//   the curve falls below half its maximum on both sides).
-// - Across R: the peak height against R (~ R^(gamma/nu)), the width (~ R^(-1/nu)), the data
-//   collapse of < M_2 / M_1 >(eta, R) (finite_size.hpp) over the points with
-//   |eta - eta_c(R)| <= collapse_t_max eta_c(R), and eta_c(R) extrapolated with the
-//   collapse's 1/nu.
+//   pooled width and the window's edges), and beta and gamma with eta_c moved by its error.
+// - Across R: the data collapse of < M_2 / M_1 >(eta, R) (finite_size.hpp) over the points
+//   with |eta - eta_c(R)| <= collapse_t_max eta_c(R), and eta_c(R) extrapolated with the
+//   collapse's 1/nu. (The peak's height and width against R are in the study's analysis.)
 #include <string>
 #include <vector>
 
@@ -32,25 +28,15 @@ struct CriticalParams {
   double collapse_eta_margin = 0.2;
 };
 
-struct PeakShape {
-  Value height;                      ///< largest < M_2 / M_1 > with its standard error
-  double eta_at = kNaN;              ///< its eta
-  double fwhm = kNaN;                ///< full width at half maximum (control units)
-};
-PeakShape peak_shape(std::span<const PointSummary> points);
-
 struct SizeSummary {
   double R = 0.0;
   Value eta_c;                       ///< the eta_c the fits used, with its bootstrap error
-  PeakShape peak;
   std::vector<PooledTau> tau;        ///< one per CriticalParams::tau_pool_widths
   EtaCSensitivity sensitivity;       ///< beta and gamma at eta_c -+ its error
 };
 
 struct CriticalSummary {
   std::vector<SizeSummary> sizes;
-  PowerLaw height;                   ///< exponent gamma / nu
-  PowerLaw width;                    ///< exponent -1 / nu
   CollapseFit collapse;
   EtaCExtrapolation eta_inf;
 };

@@ -1,5 +1,5 @@
-// The finite-size summary across sizes (src/analysis/critical.hpp): the peak's height and
-// width by hand, and the summary recovering the exponents of synthetic scaling data.
+// The finite-size summary across sizes (src/analysis/critical.hpp): the summary recovering
+// the exponents of synthetic scaling data.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,24 +18,9 @@ PointSummary point(double eta, double y, double se) {
   return q;
 }
 
-// y = 1, 2, 4, 3, 1 at eta = 0.1 ... 0.5: the peak 4 at 0.3, half of it 2. Left: y = 2 at
-// 0.2 is the crossing. Right: between (0.4, 3) and (0.5, 1), y = 2 halfway: 0.45. FWHM 0.25.
-TEST(Peak, HeightAndWidthByHand) {
-  const std::vector<PointSummary> p{point(0.1, 1, 0.1), point(0.2, 2, 0.1), point(0.3, 4, 0.3), point(0.4, 3, 0.1),
-                                    point(0.5, 1, 0.1)};
-  const PeakShape s = peak_shape(p);
-  EXPECT_EQ(s.height.value, 4.0);
-  EXPECT_EQ(s.height.se, 0.3);
-  EXPECT_EQ(s.eta_at, 0.3);
-  EXPECT_NEAR(s.fwhm, 0.25, 1e-12);
-  // A curve that never falls to half on one side has no width.
-  const std::vector<PointSummary> q{point(0.1, 3, 0.1), point(0.2, 4, 0.1), point(0.3, 1, 0.1)};
-  EXPECT_TRUE(std::isnan(peak_shape(q).fwhm));
-}
-
 // < M_2 / M_1 > = R^a (0.3 + exp(-x^2)), x = (eta - eta_c(R)) R^b, eta_c(R) = 0.4 exactly
 // (no shift), a = 1.2, b = 0.75, 2 % errors, no noise: the summary finds a and b from the
-// collapse, gamma/nu = a from the peak heights and -1/nu = -b from the widths.
+// collapse and extrapolates eta_c with b.
 TEST(CriticalSummary, ExponentsOfSyntheticScalingData) {
   std::vector<Series> series;
   std::vector<SeriesAnalysis> an;
@@ -63,11 +48,6 @@ TEST(CriticalSummary, ExponentsOfSyntheticScalingData) {
   EXPECT_NEAR(s.collapse.a.value, 1.2, 0.05);
   EXPECT_NEAR(s.collapse.b.value, 0.75, 0.05);
   EXPECT_NEAR(s.collapse.eta_c.value, 0.4, 0.005);
-  ASSERT_TRUE(s.height.ok()) << s.height.reason;
-  EXPECT_NEAR(s.height.exponent.value, 1.2, 0.02);
-  ASSERT_TRUE(s.width.ok()) << s.width.reason;
-  // The FWHM of 0.3 + exp(-x^2) in x is fixed, so in eta it scales as R^-b (up to the grid).
-  EXPECT_NEAR(s.width.exponent.value, -0.75, 0.05);
   // eta_c(R) does not move: the extrapolation gives 0.4.
   ASSERT_TRUE(s.eta_inf.ok()) << s.eta_inf.reason;
   EXPECT_NEAR(s.eta_inf.eta_inf.value, 0.4, 1e-9);
