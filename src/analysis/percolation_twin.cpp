@@ -75,24 +75,18 @@ TwinResult percolation_twin(const TwinSpec& spec, const AnalysisParams& params) 
   }
   out.series = std::move(s);
   out.analysis = analyse(out.series, p);
-  const SeriesAnalysis& a = out.analysis;
-  out.tau = tau_pooled(out.series, a.eta_c, spec.spacing, p);
-  using X = PercolationExact;
-  out.bias_x_c = a.eta_c - (1.0 - X::p_c);
-  out.bias_tau = out.tau.fit.value - X::tau;
-  out.bias_beta = a.beta.value - X::beta;
-  out.bias_gamma = a.gamma.value - X::gamma;
-  out.bias_mu3 = a.scatter3.fit.value - (4.0 - X::tau) / (3.0 - X::tau);
-  out.bias_mu5 = a.scatter5.fit.value - (6.0 - X::tau) / (3.0 - X::tau);
+  out.tau = tau_pooled(out.series, out.analysis.eta_c, spec.spacing, p);
   return out;
 }
 
-std::vector<CollapseCurve> twin_curves(const std::vector<TwinResult>& twins) {
+std::vector<CollapseCurve> twin_curves(const std::vector<TwinResult>& twins, double t_max) {
   std::vector<CollapseCurve> out;
   for (const TwinResult& t : twins) {
     CollapseCurve c;
     c.L = t.L;
+    const double xc = t.analysis.eta_c;
     for (const PointSummary& q : t.analysis.points) {
+      if (std::isfinite(t_max) && !(std::fabs(q.eta - xc) <= t_max * std::fabs(xc))) continue;
       c.eta.push_back(q.eta);
       c.y.push_back(q.mean_size.value);
       c.se.push_back(q.mean_size.se);

@@ -3,8 +3,8 @@
 // system whose answer is known. For each size of the study, bond percolation on an L x L
 // lattice with about as many sites as one disc has polygons runs through the same grid
 // design, the same refinement rule (refine_window.hpp), the same events per point and the
-// same analysis (analyse(), tau_pooled(), the collapse), and each exponent's bias is its
-// measured value minus the exact one.
+// same analysis (analyse(), tau_pooled(), the collapse); each exponent's bias is its
+// measured value minus the exact one (PercolationExact), where it is measured.
 //
 // The grid. The twin's control variable is x = 1 - p (percolation.hpp). The study's grid,
 // refinement spacing and widths are carried over scaled by x_c / eta_ref, where eta_ref is
@@ -12,6 +12,7 @@
 // around its transition as the study's sits around its own, with the same relative
 // resolution. This places the grid only; every estimate on it is made blind, as the study's.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,9 +55,6 @@ struct TwinResult {
   Series series;                        ///< every realisation (mass quantum 1)
   SeriesAnalysis analysis;              ///< with CriticalFrom::mean_size
   PooledTau tau;                        ///< pooled within one spacing of x_c
-  /// Bias = measured - exact (NaN where the measurement is missing).
-  double bias_x_c = kNaN, bias_tau = kNaN, bias_beta = kNaN, bias_gamma = kNaN;
-  double bias_mu3 = kNaN, bias_mu5 = kNaN;
 };
 
 /// Runs the twin: the coarse grid, then `rounds` refinements, then the analysis. Realisation
@@ -64,7 +62,9 @@ struct TwinResult {
 /// i * 2^32 + r, so the result is a function of the spec alone.
 TwinResult percolation_twin(const TwinSpec& spec, const AnalysisParams& p);
 
-/// The curves of < M_2 / M_1 >(x) of several twins (L as the size), for fit_collapse.
-std::vector<CollapseCurve> twin_curves(const std::vector<TwinResult>& twins);
+/// The curves of < M_2 / M_1 >(x) of several twins (L as the size), for fit_collapse: the
+/// points with |x - x_c(L)| <= t_max x_c(L), x_c(L) each twin's own estimate.
+std::vector<CollapseCurve> twin_curves(const std::vector<TwinResult>& twins,
+                                       double t_max = std::numeric_limits<double>::infinity());
 
 }  // namespace fragsim::analysis

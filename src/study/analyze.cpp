@@ -13,6 +13,7 @@
 #include <string>
 #include <tuple>
 
+#include "study/analyze_critical.hpp"
 #include "study/event_adapter.hpp"
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
@@ -1198,6 +1199,9 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   out["threshold"] = thresholds_json(store, def, V.E_s_cal);
   add_critical_point(V, params, out);
   add_finite_size(V, params, out);
+  std::vector<std::optional<std::string>> eta_c_why;
+  for (const an::SeriesAnalysis& a : V.res) eta_c_why.push_back(eta_c_reason(a));
+  out["critical"] = critical_json(def, V.series, V.res, eta_c_why, params, data);
   out["variants"] = variants_json(store, def, var, params, data);
   add_study(def, store.info().config_text, all.size(), stored.cpu, V, out);
   out["windows"] = windows_json(params);

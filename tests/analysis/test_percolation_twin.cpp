@@ -1,7 +1,6 @@
 // The refinement rule shared by the study and its percolation twin
 // (src/analysis/refine_window.hpp), and the twin itself (percolation_twin.hpp): the grid
-// carried over, the refinement inside the window, the same result for the same spec, and
-// the bias as measured minus exact.
+// carried over, the refinement inside the window, and the same result for the same spec.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,18 +82,6 @@ TEST(PercolationTwin, RefinesAroundItsOwnEstimateAndRepeatsBitForBit) {
   EXPECT_EQ(a.analysis.points.size(), s.x.size() + added);
   // The transition of bond percolation on an open 24 x 24 lattice lies near x = 1/2.
   EXPECT_NEAR(a.analysis.eta_c, 0.5, 0.08);
-  EXPECT_EQ(a.bias_x_c, a.analysis.eta_c - 0.5);
-  // Measured minus exact, and no number where nothing was measured.
-  auto bias_of = [](double measured, double exact, double bias) {
-    if (std::isfinite(measured)) {
-      EXPECT_EQ(bias, measured - exact);
-    } else {
-      EXPECT_TRUE(std::isnan(bias));
-    }
-  };
-  bias_of(a.tau.fit.value, PercolationExact::tau, a.bias_tau);
-  bias_of(a.analysis.gamma.value, PercolationExact::gamma, a.bias_gamma);
-  bias_of(a.analysis.beta.value, PercolationExact::beta, a.bias_beta);
   EXPECT_TRUE(std::isfinite(a.analysis.gamma.value)) << "gamma is measured on this grid";
   const TwinResult b = percolation_twin(s, p);
   auto same = [](double u, double v) { return (std::isnan(u) && std::isnan(v)) || u == v; };

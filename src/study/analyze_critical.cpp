@@ -1,0 +1,232 @@
+#include "study/analyze_critical.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "analysis/critical.hpp"
+#include "analysis/percolation_twin.hpp"
+#include "fragsim/measurement.hpp"
+#include "io/atomic_file.hpp"
+
+namespace fragsim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace an = analysis;
+
+namespace {
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// The spacing of the points near the transition: the refinement's, else the smallest gap of
+/// the coarse grid (unit: -).
+double grid_spacing(const StudyDef& def) {
+  if (def.refine) return def.refine->spacing;
+  double s = INFINITY;
+  for (std::size_t i = 1; i < def.eta.size(); ++i) s = std::min(s, def.eta[i] - def.eta[i - 1]);
+  return std::isfinite(s) ? s : 0.0;
+}
+
+json fit_measurement(Quantity q, const std::string& name, const an::ExponentFit& f, const an::AnalysisParams& p,
+                     const std::string& upstream = "") {
+  Estimate e;
+  e.value = f.value;
+  e.error = std::isfinite(f.boot_sd) ? f.boot_sd : f.se;
+  e.points = static_cast<long>(f.n());
+  e.min_points = static_cast<long>(std::max<std::size_t>(p.min_fit_points, 2));
+  if (std::isfinite(f.window_lo) && std::isfinite(f.window_hi)) e.window = std::pair{f.window_lo, f.window_hi};
+  e.upstream = upstream;
+  return measurement_json(q, name, e, {{"n", f.n()}});
+}
+
+json value_measurement(Quantity q, const std::string& name, an::Value v, const std::string& reason) {
+  Estimate e;
+  e.value = v.value;
+  e.error = v.se;
+  if (!reason.empty()) e.upstream = reason;
+  return measurement_json(q, name, e);
+}
+
+json pooled_json(const an::PooledTau& t, const an::AnalysisParams& p, const std::string& upstream) {
+  json scan = json::array();
+  for (const an::TauWindow& w : t.scan) {
+    scan.push_back({{"lo_units", w.lo_units}, {"hi_cutoff", w.hi_cutoff},
+                    {"tau", fit_measurement(Quantity::tau, "tau", w.fit, p, upstream)}});
+  }
+  return {{"half_width", num(t.half_width)}, {"points", t.points}, {"events", t.events},
+          {"cutoff_mass", num(t.cutoff_mass)}, {"tau", fit_measurement(Quantity::tau, "tau", t.fit, p, upstream)},
+          {"window_scan", scan}};
+}
+
+json collapse_json(const an::CollapseFit& c, double t_max) {
+  const std::string why = c.ok() ? "" : "the collapse is not measured: " + c.reason;
+  return {{"quality_S", num(c.S)},
+          {"points", c.n},
+          {"rule", "Houdayer-Hartmann S over the points with |eta - eta_c(R)| <= " + std::to_string(t_max).substr(0, 4) +
+                       " eta_c(R); errors where S rises by max(1, S_min) / n, the other parameters held"},
+          {"eta_c", value_measurement(Quantity::eta_c, "eta_c", c.eta_c, why)},
+          {"gamma_over_nu", value_measurement(Quantity::exponent, "gamma/nu", c.a, why)},
+          {"inv_nu", value_measurement(Quantity::exponent, "1/nu", c.b, why)},
+          {"reason", c.ok() ? json(nullptr) : json(c.reason)}};
+}
+
+/// The scaled points of the best collapse, for its figure.
+void write_collapse_csv(const fs::path& file, const std::vector<an::SeriesAnalysis>& res, const an::CollapseFit& c,
+                        double t_max) {
+  AtomicFile f(file);
+  std::ostream& o = f.stream();
+  o.precision(10);
+  o << "R,eta,x_scaled,y_scaled,se_scaled\n";
+  if (std::isfinite(c.eta_c.value)) {
+    for (const an::SeriesAnalysis& a : res) {
+      if (!std::isfinite(a.eta_c)) continue;
+      const double Lb = std::pow(a.R, c.b.value), La = std::pow(a.R, -c.a.value);
+      for (const an::PointSummary& q : a.points) {
+        if (!(std::fabs(q.eta - a.eta_c) <= t_max * std::fabs(a.eta_c))) continue;
+        o << a.R << ',' << q.eta << ',' << (q.eta - c.eta_c.value) * Lb << ',' << q.mean_size.value * La << ','
+          << q.mean_size.se * La << '\n';
+      }
+    }
+  }
+  f.commit();
+}
+
+}  // namespace
+
+json critical_json(const StudyDef& def, const std::vector<an::Series>& series, const std::vector<an::SeriesAnalysis>& res,
+                   const std::vector<std::optional<std::string>>& eta_c_why, const an::AnalysisParams& p,
+                   const fs::path& data) {
+  an::CriticalParams cp;
+  cp.spacing = grid_spacing(def);
+  const an::CriticalSummary cs = an::critical_summary(series, res, p, cp);
+  json out = json::object();
+  out["spacing"] = cp.spacing;
+  out["collapse"] = collapse_json(cs.collapse, cp.collapse_t_max);
+  write_collapse_csv(data / "collapse.csv", res, cs.collapse, cp.collapse_t_max);
+  const std::string inf_why = cs.eta_inf.ok() ? "" : cs.eta_inf.reason;
+  out["eta_c_inf"] = value_measurement(Quantity::eta_c, "eta_c(R -> inf)", cs.eta_inf.eta_inf, inf_why);
+
+  json by_R = json::array();
+  {
+    AtomicFile f(data / "tau_pooled.csv");
+    std::ostream& o = f.stream();
+    o.precision(10);
+    o << "R,half_width,points,events,lo_units,hi_cutoff,tau,se,n\n";
+    for (std::size_t r = 0; r < cs.sizes.size(); ++r) {
+      const an::SizeSummary& s = cs.sizes[r];
+      const std::optional<std::string> why = r < eta_c_why.size() ? eta_c_why[r] : std::nullopt;
+      const std::string up = why ? "rests on eta_c at R = " + num(s.R).dump() + " cm, which is not measured: " + *why : "";
+      json pooled = json::array();
+      for (const an::PooledTau& t : s.tau) {
+        pooled.push_back(pooled_json(t, p, up));
+        o << s.R << ',' << t.half_width << ',' << t.points << ',' << t.events << ',' << p.tau_lo_units << ','
+          << p.tau_hi_cutoff << ',' << t.fit.value << ',' << t.fit.se << ',' << t.fit.n() << '\n';
+      }
+      const auto& z = s.sensitivity;
+      auto three = [&](Quantity q, const char* name, const an::ExponentFit& lo, const an::ExponentFit& mid,
+                       const an::ExponentFit& hi) {
+        return json{{"eta_c_minus", fit_measurement(q, name, lo, p, up)},
+                    {"eta_c", fit_measurement(q, name, mid, p, up)},
+                    {"eta_c_plus", fit_measurement(q, name, hi, p, up)}};
+      };
+      by_R.push_back({{"R", s.R},
+                      {"eta_c", num(s.eta_c.value)},
+                      {"eta_c_error", num(s.eta_c.se)},
+                      {"tau_pooled", pooled},
+                      {"eta_c_shift", num(z.shift)},
+                      {"beta", three(Quantity::exponent, "beta", z.beta_lo, z.beta_mid, z.beta_hi)},
+                      {"gamma", three(Quantity::exponent, "gamma", z.gamma_lo, z.gamma_mid, z.gamma_hi)}});
+    }
+    f.commit();
+  }
+  out["by_R"] = by_R;
+
+  // The percolation twin of every R with a measured eta_c.
+  json twin = json::array();
+  std::vector<an::TwinResult> twins;
+  for (std::size_t i = 0; i < res.size() && i < series.size(); ++i) {
+    const an::SeriesAnalysis& a = res[i];
+    double polygons = NAN;
+    for (const an::GridPoint& g : series[i].points) {
+      if (!g.events.empty() && g.events.front().unit_mass > 0.0) {
+        polygons = g.events.front().M_tot / g.events.front().unit_mass / 2.0;  // one disc of the two
+        break;
+      }
+    }
+    if (!std::isfinite(a.eta_c) || !(a.eta_c > 0.0) || !std::isfinite(polygons)) {
+      twin.push_back({{"R", a.R}, {"reason", "no twin: eta_c or the polygons of a disc at this R are not known"}});
+      continue;
+    }
+    std::vector<int> n;
+    for (std::size_t k = 0; k < def.eta.size(); ++k) n.push_back(def.events_at(k));
+    const bool refine = def.refine.has_value();
+    const an::TwinSpec spec = an::twin_spec(an::twin_side(polygons), def.eta, n, cp.spacing,
+                                            refine ? def.refine->half_width : 0.0, refine ? def.refine->n_events : 0,
+                                            refine ? def.refine->rounds : 0, refine ? def.refine->max_points : 0,
+                                            a.eta_c, def.seed);
+    twins.push_back(an::percolation_twin(spec, p));
+    const an::TwinResult& t = twins.back();
+    const an::SeriesAnalysis& ta = t.analysis;
+    json rounds = json::array();
+    for (const an::TwinRound& r : t.rounds) {
+      rounds.push_back({{"round", r.round}, {"x_c", num(r.x_c)}, {"x_c_error", num(r.x_c_error)},
+                        {"window", {num(r.window.lo), num(r.window.hi)}}, {"added", r.added}});
+    }
+    json m = {{"x_c", value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_size.boot_sd}, "")},
+              {"tau", fit_measurement(Quantity::tau, "tau", t.tau.fit, p)},
+              {"beta", fit_measurement(Quantity::exponent, "beta", ta.beta, p)},
+              {"gamma", fit_measurement(Quantity::exponent, "gamma", ta.gamma, p)},
+              {"mu3_mu2", fit_measurement(Quantity::moment_ratio, "mu3/mu2", ta.scatter3.fit, p)},
+              {"mu5_mu2", fit_measurement(Quantity::moment_ratio, "mu5/mu2", ta.scatter5.fit, p)}};
+    using X = an::PercolationExact;
+    const json exact = {{"x_c", 1.0 - X::p_c},
+                        {"tau", X::tau},
+                        {"beta", X::beta},
+                        {"gamma", X::gamma},
+                        {"mu3_mu2", (4.0 - X::tau) / (3.0 - X::tau)},
+                        {"mu5_mu2", (6.0 - X::tau) / (3.0 - X::tau)}};
+    // The bias of a measured quantity: measured - exact; none where nothing was measured.
+    json bias = json::object();
+    for (const auto& [k, v] : m.items()) {
+      if (v.at("value").is_number()) {
+        bias[k] = {{"value", v.at("value").get<double>() - exact.at(k).get<double>()}, {"error", v.at("error")}};
+      } else {
+        bias[k] = {{"value", nullptr}, {"reason", k + " of the twin is not measured"}};
+      }
+    }
+    json row = {{"R", a.R}, {"L", t.L}, {"sites", t.L * t.L}, {"polygons_per_disc", polygons},
+                {"points", ta.points.size()}, {"rounds", rounds}, {"bias", bias}, {"exact", exact}};
+    row.update(m);
+    twin.push_back(row);
+  }
+  out["twin"] = twin;
+  {
+    AtomicFile f(data / "twin.csv");
+    std::ostream& o = f.stream();
+    o.precision(10);
+    o << "L,x,mean_size,se,events\n";
+    for (const an::TwinResult& t : twins) {
+      for (const an::PointSummary& q : t.analysis.points) {
+        o << t.L << ',' << q.eta << ',' << q.mean_size.value << ',' << q.mean_size.se << ',' << q.n_events << '\n';
+      }
+    }
+    f.commit();
+  }
+  // The twin's own collapse, in L: exact 1/nu = 3/4 and gamma/nu = 43/24.
+  if (twins.size() >= 2) {
+    const std::vector<an::CollapseCurve> curves = an::twin_curves(twins, cp.collapse_t_max);
+    an::CollapseSearch box;
+    box.eta_c_lo = 0.3;
+    box.eta_c_hi = 0.7;
+    const an::CollapseFit tc = an::fit_collapse(curves, box);
+    out["twin_collapse"] = collapse_json(tc, cp.collapse_t_max);
+    out["twin_collapse"]["exact"] = {{"inv_nu", 0.75}, {"gamma_over_nu", 43.0 / 24.0}, {"x_c", 0.5}};
+  } else {
+    out["twin_collapse"] = nullptr;
+  }
+  return out;
+}
+
+}  // namespace fragsim
