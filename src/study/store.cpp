@@ -855,21 +855,27 @@ std::vector<EventKey> ResultsStore::keys() {
   return out;
 }
 
-void ResultsStore::put(const EventRecord& r) {
+void ResultsStore::put(const EventRecord& r) { put_many(std::span<const EventRecord>(&r, 1)); }
+
+void ResultsStore::put_many(std::span<const EventRecord> records) {
   Impl& I = *impl_;
   std::lock_guard lock(I.mutex);
   const std::string where = "results store " + quoted(I.path);
-  if (r.key.config_hash != I.info.config_hash)
-    throw StoreError(where + ": event " + describe(r.key) + " has configuration hash " +
-                     r.key.config_hash + " but the store holds study " + I.info.config_hash +
-                     "; nothing was written. Events of another configuration belong in another "
-                     "store (another study folder).");
-  if (std::isnan(r.key.R))
-    throw StoreError(where + ": event " + describe(r.key) + " has R = NaN, which cannot be a "
-                     "key; nothing was written. Check the study grid.");
+  for (const EventRecord& r : records) {
+    if (r.key.config_hash != I.info.config_hash)
+      throw StoreError(where + ": event " + describe(r.key) + " has configuration hash " +
+                       r.key.config_hash + " but the store holds study " + I.info.config_hash +
+                       "; nothing was written. Events of another configuration belong in another "
+                       "store (another study folder).");
+    if (std::isnan(r.key.R))
+      throw StoreError(where + ": event " + describe(r.key) + " has R = NaN, which cannot be a "
+                       "key; nothing was written. Check the study grid.");
+  }
+  if (records.empty()) return;
 
   if (!I.insert_event) I.migrate(where);  // open_existing of a store of an older schema
-  I.transaction("BEGIN IMMEDIATE", "storing an event", [&] {
+  I.transaction("BEGIN IMMEDIATE", records.size() == 1 ? "storing an event" : "storing a batch of events", [&] {
+   for (const EventRecord& r : records) {
     {
       Use u(I, I.insert_event, "storing an event");
       u.on_constraint([&](int rc) {
@@ -902,6 +908,7 @@ void ResultsStore::put(const EventRecord& r) {
       bind_fields(u, c, r.fragments[k], kStoredFragmentFields);
       u.step();
     }
+   }
   });
 }
 
@@ -954,6 +961,27 @@ std::vector<EventRecord> ResultsStore::load_all() {
                          ". Restore the file from a backup, or use another study folder (fragsim study --out DIR).");
     return out;
   });
+}
+
+std::vector<StoredTiming> ResultsStore::timings() {
+  Impl& I = *impl_;
+  std::lock_guard lock(I.mutex);
+  auto s = I.prepare(std::string("SELECT config_hash, variant, R, eta_index, seed, eta_nominal, t_sim, wave_time, steps, "
+                                 "wall, n_fragments FROM events") + kEventOrder);
+  Use u(I, s, "reading the events' timings");
+  std::vector<StoredTiming> out;
+  while (u.step()) {
+    StoredTiming t;
+    t.key = {u.text(0), static_cast<int>(u.i64(1)), u.real(2), static_cast<int>(u.i64(3)), u.u64(4)};
+    t.eta_nominal = u.real(5);
+    t.t_sim = u.real(6);
+    t.wave_time = u.real(7);
+    t.steps = u.u64(8);
+    t.wall = u.real(9);
+    t.n_fragments = u.u64(10);
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 // ------------------------------------------------------------------ meta

@@ -55,6 +55,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -72,6 +73,17 @@ struct StoreInfo {
   std::string config_text;   ///< the full configuration (TOML) as given at creation
   std::string code_version;  ///< fragsim version that created the store
   std::string created_utc;   ///< creation time, ISO 8601 UTC ("2024-05-01T12:00:00Z")
+};
+
+/// The cost of one stored event: its key and what its run took.
+struct StoredTiming {
+  EventKey key;
+  double eta_nominal = 0.0;   ///< (unit: -; 0 for an event given by v0)
+  double t_sim = 0.0;         ///< simulated time (unit: s)
+  double wave_time = 0.0;     ///< one wave crossing 2R/c (unit: s)
+  std::uint64_t steps = 0;    ///< time steps (unit: -)
+  double wall = 0.0;          ///< wall-clock time of its run (unit: s)
+  std::uint64_t n_fragments = 0;  ///< (unit: -)
 };
 
 class ResultsStore {
@@ -135,6 +147,13 @@ class ResultsStore {
   /// when key.config_hash is not the store's, or when key.R is NaN. A store not yet
   /// migrated (open_existing of a schema-3 store) is migrated first.
   void put(const EventRecord& record);
+  /// Stores several events in one transaction: all of them or, when any is refused (as
+  /// put() refuses), none. A killed process loses only the batch being written.
+  void put_many(std::span<const EventRecord> records);
+
+  /// What each stored event cost, without its fragments (for the cost model of --plan and
+  /// of the order of the tasks): in the order of keys().
+  std::vector<StoredTiming> timings();
 
   /// Every stored event, ordered by (variant, R, eta_index, seed as uint64), fragments by
   /// rank (the order given to put()). A fragment stored before a migration to schema 4 has

@@ -276,6 +276,34 @@ TEST_F(StoreTest, DuplicateOrForeignEventIsRefusedAndNothingChanges) {
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments"), 3);
 }
 
+TEST_F(StoreTest, PutManyStoresABatchInOneTransactionOrNothing) {
+  auto s = ResultsStore::open(db_, kHash, kText, false);
+  const std::vector<EventRecord> batch = {make_event(1, 2), make_event(2, 0), make_event(3, 4)};
+  s.put_many(batch);
+  EXPECT_EQ(s.size(), 3u);
+  // A batch with one event already stored is refused whole: the new events are not stored.
+  const std::vector<EventRecord> bad = {make_event(7, 1), make_event(2, 3), make_event(8, 1)};
+  const std::string msg = store_error([&] { s.put_many(bad); });
+  EXPECT_NE(msg.find("already stored"), std::string::npos) << msg;
+  EXPECT_FALSE(s.has(make_event(7, 1).key));
+  EXPECT_FALSE(s.has(make_event(8, 1).key));
+  const auto loaded = s.load_all();
+  ASSERT_EQ(loaded.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) expect_same(loaded[k], batch[k]);
+  RawDb raw(db_);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM fragments"), 6);
+  // The timings of the cost model: one per event, in key order, with their wall times.
+  const auto t = s.timings();
+  ASSERT_EQ(t.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t[k].key.seed, batch[k].key.seed);
+    EXPECT_EQ(bits(t[k].wall), bits(batch[k].wall));
+    EXPECT_EQ(t[k].steps, batch[k].steps);
+    EXPECT_EQ(t[k].n_fragments, batch[k].fragments.size());
+    EXPECT_EQ(bits(t[k].t_sim), bits(batch[k].t_sim));
+  }
+}
+
 TEST_F(StoreTest, MetaStoresReplacesAndPersists) {
   {
     auto s = ResultsStore::open(db_, kHash, kText, false);
