@@ -449,6 +449,7 @@ struct Cli {
   ResourceLimits limits;                     // run and study
   std::string study_path, preset, study_out; // study
   int jobs = 0;
+  int plan_ranks = 0;                        // study --plan N (0: run the study)
   bool new_study = false;
   std::string db_path, analyze_out;          // analyze and report
   double bins_per_decade = 5.0;             // analyze_study_store's default
@@ -516,6 +517,11 @@ void add_study_command(CLI::App& app, Cli& c) {
   c.study->add_flag("--new-study", c.new_study,
                     "start a new store in DIR; an existing DIR/results.db is kept, renamed results-<time>.db");
   c.study->add_flag("-q,--quiet", c.quiet, "no progress, no summary");
+  c.study->add_option("--plan", c.plan_ranks,
+                      "run nothing: print the CPU hours, the wall time on N ranks (1: this machine's -j), the memory "
+                      "per rank and the store's size, from the cost model refined by the events the store holds "
+                      "(docs/CLUSTER.md)")
+      ->type_name("N");
   add_limits(c.study, c.limits);
   add_examples(c.study,
                "  fragsim study --preset quick\n"
@@ -523,7 +529,9 @@ void add_study_command(CLI::App& app, Cli& c) {
                "  fragsim study --preset sizes -j 2 --out studies/sizes\n"
                "      R = 10-30 cm; stop it at any time and run the same command again to resume\n"
                "  mpirun -n 9 fragsim study my_study.toml --out studies/mine\n"
-               "      a study file on 8 MPI workers (rank 0 writes the store)\n");
+               "      a study file on 8 MPI workers (rank 0 writes the store)\n"
+               "  fragsim study --preset critical --plan 64 --out studies/critical\n"
+               "      what the rest of the critical study costs on 64 ranks (nothing runs)\n");
 }
 
 void add_analysis_commands(CLI::App& app, Cli& c) {
@@ -600,6 +608,11 @@ int dispatch(const Cli& c, int rank) {
       rq.jobs = c.jobs;
       rq.new_study = c.new_study;
       rq.limits = c.limits;
+      if (c.plan_ranks != 0 || c.study->count("--plan") > 0) {
+        if (rank > 0) return 0;
+        std::fputs(plan_text(plan_study(rq, c.plan_ranks)).c_str(), stdout);
+        return 0;
+      }
       return cmd_study(rq, c.quiet, rank);
     }
     if (rank > 0) return 0;  // only studies use the other ranks

@@ -18,6 +18,7 @@ struct ResourceEstimate {
   double body_memory = 0.0;   ///< of which the lattice, the bodies and the world (unit: bytes)
   double dt = 0.0;            ///< time step, from the configuration or a measured fit of the estimate (unit: s)
   double t_cap = 0.0;         ///< cap on simulated time (unit: s)
+  double wave_time = 0.0;     ///< one wave crossing L / c of the largest body (unit: s)
   double steps = 0.0;         ///< steps to the cap (unit: -)
   double cpu_seconds = 0.0;   ///< one core, to the cap (unit: s)
   double samples = 0.0;       ///< energy samples to the cap (unit: -)

@@ -61,6 +61,46 @@ struct StudyResult {
 /// StoreError; a failed event is counted in events_failed, not thrown.
 StudyResult run_study_folder(const StudyRequest& request);
 
+/// What a study will cost (`fragsim study --plan N`, docs/CLUSTER.md), from the cost model
+/// calibrated on measured events and refined from the events its store already holds.
+/// Nothing runs and nothing is written.
+struct StudyPlan {
+  struct Stage {
+    std::string name;            ///< "calibration", "threshold", "events", "refine 1", ...
+    std::size_t tasks = 0;       ///< left to run (unit: -)
+    bool estimated = false;      ///< a refinement round not planned yet: its points are guessed
+    double cpu_seconds = 0.0;    ///< one core per thread (unit: s)
+    double wall_seconds = 0.0;   ///< makespan on the plan's ranks (unit: s)
+  };
+  std::string study;             ///< its name
+  int ranks = 1;                 ///< MPI ranks; 1: the threads of one machine (unit: -)
+  int workers = 1;               ///< events at once: ranks - 1 (rank 0 writes the store), or jobs (unit: -)
+  int threads = 1;               ///< per event, run.threads (unit: -)
+  std::size_t events_stored = 0; ///< in the store now (unit: -)
+  std::size_t calibrated_on = 0; ///< stored events the cost model was refined with (unit: -)
+  double seconds_per_polygon_step = 0.0;  ///< the model's, one core (unit: s)
+  double steps_scale = 0.0;      ///< the model's measured steps per crossing / the estimate's (unit: -)
+  double crossings_0 = 0.0, crossings_per_eta = 0.0;  ///< the model's crossings = c0 + c1 eta (unit: -)
+  double fragments_per_polygon = 0.0;  ///< the model's, at eta = 1 (unit: -)
+  std::vector<Stage> stages;
+  double cpu_seconds = 0.0;          ///< left to run, one core per thread (unit: s)
+  double cpu_seconds_stored = 0.0;   ///< measured: the stored events' wall times x their threads (unit: s)
+  double wall_seconds = 0.0;         ///< on `ranks` ranks, the stages one after the other (unit: s)
+  double allocation_core_hours = 0.0;  ///< ranks x threads x wall (unit: h)
+  double efficiency = 0.0;           ///< cpu_seconds / (workers x threads x wall) (unit: -)
+  double rank0_busy_seconds = 0.0;   ///< rank 0's time on results (unit: s)
+  double memory_per_rank = 0.0;      ///< a compute rank: its largest event (unit: bytes)
+  double memory_rank0 = 0.0;         ///< rank 0: every event and fragment in the analysis (unit: bytes)
+  double store_bytes = 0.0;          ///< the store at the end (unit: bytes)
+  std::string note;                  ///< what the plan rests on, when it is not the obvious
+};
+
+/// The plan of `request` on `ranks` ranks (>= 1; 1 means request.jobs threads of this machine).
+/// Reads the study folder's store when there is one (never writes it). Bad input: ConfigError.
+StudyPlan plan_study(const StudyRequest& request, int ranks);
+/// The plan as the lines `fragsim study --plan` prints.
+std::string plan_text(const StudyPlan& plan);
+
 /// The names of the built-in studies ("quick", "sizes", "critical", "paper", "sensitivity", "offcentre", "unequal").
 std::vector<std::string> study_preset_names();
 

@@ -91,6 +91,7 @@ ResourceEstimate estimate_resources(const RunConfig& cfg) {
   }
   e.polygons = area / (a * a);
   const double wave_time = L / std::sqrt(m.Y_b / m.rho);
+  e.wave_time = wave_time;
   e.dt = run.dt > 0.0 ? run.dt
                       : run.c_dt * kDtCoefficient * a * std::sqrt(m.rho / std::max(m.Y_b, m.polygon_modulus()));
   e.t_cap = run.t_cap > 0.0 ? run.t_cap : 40.0 * wave_time;

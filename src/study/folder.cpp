@@ -18,6 +18,7 @@
 #include "fragsim/version.hpp"
 #include "study/analyze.hpp"
 #include "study/parallel.hpp"
+#include "study/plan.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
@@ -127,6 +128,22 @@ void note_refinement(const StudyDef& def, const StudyOutcome& o, const StudyRequ
   }
 }
 
+/// What rank 0 (the writer) spent on the results: the dispatch overhead and the store's rate
+/// that docs/CLUSTER.md's simulation of a cluster starts from.
+void note_rank0(const RankZeroStats& r, const StudyRequest& rq) {
+  if (!rq.on_note || r.results == 0) return;
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "rank 0: %zu results in %.1f s of stages, %.3f s handling them (%.3g ms each: decoding %.3g, storing %.3g); "
+                "store: %zu events and %zu fragments in %zu transactions, %.0f events/s and %.0f fragments/s of its time",
+                r.results, r.stage_wall, r.consume_seconds, 1e3 * r.consume_seconds / static_cast<double>(r.results),
+                r.events ? 1e3 * r.decode_seconds / static_cast<double>(r.events) : 0.0,
+                r.events ? 1e3 * r.store_seconds / static_cast<double>(r.events) : 0.0, r.events, r.fragments,
+                r.transactions, r.store_seconds > 0 ? static_cast<double>(r.events) / r.store_seconds : 0.0,
+                r.store_seconds > 0 ? static_cast<double>(r.fragments) / r.store_seconds : 0.0);
+  rq.on_note(b);
+}
+
 /// The study of a request: its file or its preset, exactly one of the two.
 StudyDef study_of(const StudyRequest& rq) {
   if (rq.study_file.empty() == rq.preset.empty()) {
@@ -161,6 +178,7 @@ StudyResult run_study_folder(const StudyRequest& rq) {
   opt.on_progress = rq.on_progress;
   const StudyOutcome o = run_study(def, store, opt);
   note_refinement(def, o, rq);
+  note_rank0(o.rank0, rq);
   res.E_s_calibration = o.E_s_calibration;
   res.events_run = o.events_run;
   res.events_skipped = o.events_skipped;
@@ -169,6 +187,40 @@ StudyResult run_study_folder(const StudyRequest& rq) {
   res.analysis = analyze_study(store, res.report_dir);
   if (rq.report) write_report(res.report_dir, opt.pictures_dir);
   return res;
+}
+
+StudyPlan plan_study(const StudyRequest& rq, int ranks) {
+  if (ranks < 1)
+    throw ConfigError("--plan " + std::to_string(ranks) + ": the number of ranks must be at least 1 (1 plans the "
+                      "threads of this machine; N > 1 plans an MPI job of N ranks, rank 0 writing the store)");
+  const StudyDef def = study_of(rq);
+  const fs::path dir = rq.out_dir.empty() ? fs::path("studies") / def.name : rq.out_dir;
+  const fs::path db = dir / "results.db";
+  std::error_code ec;
+  std::string note;
+  if (fs::exists(db, ec) && fs::file_size(db, ec) > 0) {
+    ResultsStore store = ResultsStore::open_existing(db);
+    if (store.info().config_hash == study_hash(def)) {
+      StudyPlan p = plan_of(def, store, ranks, rq.jobs);
+      p.note = "(from the store " + db.string() + ", read only)";
+      return p;
+    }
+    note = "(the store " + db.string() + " holds another study, which this study would refuse: planned as a new store)";
+  }
+  // No store of this study: plan from an empty one in a temporary folder, removed at once.
+  const fs::path tmp = fs::temp_directory_path() / ("fragsim-plan-" + std::to_string(static_cast<long>(::getpid())));
+  fs::create_directories(tmp);
+  StudyPlan p;
+  try {
+    ResultsStore empty = ResultsStore::open(tmp / "plan.db", study_hash(def), study_to_toml(def), true);
+    p = plan_of(def, empty, ranks, rq.jobs);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  fs::remove_all(tmp, ec);
+  p.note = note;
+  return p;
 }
 
 void serve_study(const StudyRequest& rq) {

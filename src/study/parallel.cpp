@@ -15,7 +15,8 @@ namespace fragsim {
 
 namespace {
 
-void run_on_threads(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume) {
+void run_on_threads(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume,
+                    const IdleFn& idle) {
   struct Done {
     std::size_t index = 0;
     std::string result, error;
@@ -57,6 +58,14 @@ void run_on_threads(const std::vector<std::string>& tasks, int jobs, const TaskF
     }
     try {
       consume(d.index, d.result, d.error);
+      if (idle) {
+        bool waiting = false;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          waiting = !finished.empty();
+        }
+        if (!waiting) idle();
+      }
     } catch (...) {
       // E.g. the store failed (a full disk): hand out no more tasks, let the workers finish
       // the ones they hold, and stop. Waiting for every task here would wait for tasks that
@@ -89,7 +98,7 @@ void send_string(const std::string& s, int dest, int tag) {
 
 /// Rank 0: hands tasks to the workers, one at a time each, and consumes the results.
 /// A result message is "0" + result or "1" + error text.
-void run_on_ranks(const std::vector<std::string>& tasks, const ConsumeFn& consume) {
+void run_on_ranks(const std::vector<std::string>& tasks, const ConsumeFn& consume, const IdleFn& idle) {
   const int size = mpi_size();
   std::vector<std::size_t> holding(static_cast<std::size_t>(size), 0);
   std::size_t next = 0, in_flight = 0;
@@ -114,6 +123,11 @@ void run_on_ranks(const std::vector<std::string>& tasks, const ConsumeFn& consum
     try {
       const bool ok = !msg.empty() && msg[0] == '0';
       consume(index, ok ? msg.substr(1) : std::string(), ok ? std::string() : msg.substr(1));
+      if (idle) {
+        int waiting = 0;
+        MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &waiting, MPI_STATUS_IGNORE);
+        if (!waiting) idle();
+      }
     } catch (...) {
       failed = std::current_exception();
     }
@@ -124,19 +138,21 @@ void run_on_ranks(const std::vector<std::string>& tasks, const ConsumeFn& consum
 
 }  // namespace
 
-void run_tasks(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume) {
+void run_tasks(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume,
+               const IdleFn& idle) {
   if (tasks.empty()) return;
 #ifdef FRAGSIM_HAVE_MPI
   if (g_mpi && mpi_size() > 1) {
-    run_on_ranks(tasks, consume);
+    run_on_ranks(tasks, consume, idle);
     return;
   }
 #endif
-  run_on_threads(tasks, jobs, work, consume);
+  run_on_threads(tasks, jobs, work, consume, idle);
 }
 
-void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume) {
-  if (!tasks.empty()) run_on_threads(tasks, jobs, work, consume);
+void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume,
+                    const IdleFn& idle) {
+  if (!tasks.empty()) run_on_threads(tasks, jobs, work, consume, idle);
 }
 
 #ifdef FRAGSIM_HAVE_MPI

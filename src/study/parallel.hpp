@@ -17,11 +17,17 @@ using TaskFn = std::function<std::string(const std::string& task)>;
 /// `error` means success.
 using ConsumeFn = std::function<void(std::size_t index, const std::string& result, const std::string& error)>;
 
+/// Called on the calling thread after a result was consumed when no other result is waiting:
+/// the consumer would be idle, so a batch of results held back can be written now.
+using IdleFn = std::function<void()>;
+
 /// Runs every task on `jobs` threads, or on the MPI workers when this process is rank 0
-/// of an MPI job with more than one rank.
-void run_tasks(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume);
+/// of an MPI job with more than one rank. Tasks are handed out in the order given.
+void run_tasks(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume,
+               const IdleFn& idle = {});
 /// Runs every task on `jobs` threads of this process, MPI or not.
-void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume);
+void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskFn& work, const ConsumeFn& consume,
+                    const IdleFn& idle = {});
 
 // --- MPI (all no-ops in a build without MPI; mpi_built, mpi_init, mpi_size and mpi_finish
 // are declared in fragsim/study.hpp) ---

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -23,6 +24,7 @@
 #include "fragsim/version.hpp"
 #include "fragsim/picture.hpp"
 #include "fragsim/snapshot.hpp"
+#include "study/cost.hpp"
 #include "study/event_fields.hpp"
 #include "study/parallel.hpp"
 
@@ -223,34 +225,81 @@ std::string event_task(const EventKey& k, double eta, double v0, double E_s) {
       .dump();
 }
 
-/// Runs tasks and keeps count; `store_result` takes each successful result.
-void run_stage(const std::string& stage, const std::vector<std::string>& tasks, int jobs, const StudyDef& def,
-               const StudyOptions& opt, StudyOutcome& out, const std::function<void(const std::string&)>& store_result,
+/// The events of a stage on their way into the store: decoded as they arrive, held while
+/// more results wait for rank 0 (at most kMaxBatch), and written in one transaction when
+/// none waits, when the batch is full and at the end of the stage. A study that is not
+/// rank 0's bottleneck so writes every event the moment it arrives, as before; one whose
+/// results queue up writes them kMaxBatch at a time, and a kill loses at most that batch.
+class EventBatch {
+ public:
+  static constexpr std::size_t kMaxBatch = 32;
+  EventBatch(ResultsStore& store, StudyOutcome& out, bool count_run) : store_(store), out_(out), count_run_(count_run) {}
+  void add(const std::string& json) {
+    const auto t0 = Clock::now();
+    held_.push_back(event_from_json(json));
+    out_.rank0.decode_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (held_.size() >= kMaxBatch) flush();
+  }
+  void flush() {
+    if (held_.empty()) return;
+    const auto t0 = Clock::now();
+    store_.put_many(held_);
+    out_.rank0.store_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++out_.rank0.transactions;
+    out_.rank0.events += held_.size();
+    for (const EventRecord& e : held_) out_.rank0.fragments += e.fragments.size();
+    if (count_run_) out_.events_run += held_.size();
+    held_.clear();
+  }
+
+ private:
+  ResultsStore& store_;
+  StudyOutcome& out_;
+  bool count_run_;
+  std::vector<EventRecord> held_;
+};
+
+/// Runs tasks, longest first by the cost model, and keeps count; `store_result` takes each
+/// successful result, or `events` (for a stage of events) stores them in batches.
+void run_stage(const std::string& stage, std::vector<std::string> tasks, int jobs, const StudyDef& def,
+               const CostModel& model, const StudyOptions& opt, StudyOutcome& out,
+               const std::function<void(const std::string&)>& store_result, EventBatch* events = nullptr,
                bool here = false) {
   StudyProgress p;
   p.stage = stage;
   p.total = tasks.size();
   const auto t0 = Clock::now();
-  // ETA from a cost model: an event of radius R costs about c R^3 CPU seconds (polygons
-  // as R^2, steps as R), c fitted to the events done so far, at the throughput seen so
-  // far. Events of different R and eta differ tenfold, so a plain count would mislead.
+  // Longest first (the cost model: polygons x steps per crossing x crossings at the event's
+  // eta), so that the slowest events do not start last; the order changes no result. The
+  // ETA weighs what is left by the same costs, at the throughput seen so far.
+  // FRAGSIM_TASK_ORDER=built keeps the order the stages build (the order before the cost
+  // model: grid by R and eta descending, thresholds and refinement by R ascending), for
+  // measuring what the longest-first order gains (docs/CLUSTER.md).
+  const char* order = std::getenv("FRAGSIM_TASK_ORDER");
+  if (!order || std::string(order) != "built") order_longest_first(def, model, tasks);
   std::vector<double> weight(tasks.size(), 1.0);
   double weight_left = 0.0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const nlohmann::json t = nlohmann::json::parse(tasks[i]);
-    if (t.contains("R")) weight[i] = std::pow(static_cast<double>(t.at("R")), 3);
+    weight[i] = std::max(1e-9, task_cost(def, model, tasks[i]).cpu_seconds);
     weight_left += weight[i];
   }
   double weight_done = 0.0;
   const TaskFn work = [&def](const std::string& t) { return execute_study_task(def, t); };
   const ConsumeFn consume = [&](std::size_t index, const std::string& result, const std::string& error) {
+    const auto c0 = Clock::now();
     if (error.empty()) {
-      store_result(result);
+      if (events) {
+        events->add(result);
+      } else {
+        store_result(result);
+      }
       ++p.done;
     } else {
       ++p.failed;
       if (out.first_failure.empty()) out.first_failure = stage + ": " + error;
     }
+    ++out.rank0.results;
+    out.rank0.consume_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
     weight_done += weight[index];
     weight_left -= weight[index];
     p.wall = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -259,11 +308,19 @@ void run_stage(const std::string& stage, const std::vector<std::string>& tasks, 
     p.eta_seconds = std::max(0.0, weight_left) * p.wall / std::max(weight_done, 1e-300);
     if (opt.on_progress) opt.on_progress(p);
   };
+  const IdleFn idle = [&] {
+    if (!events) return;
+    const auto c0 = Clock::now();
+    events->flush();
+    out.rank0.consume_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
+  };
   if (here) {
-    run_tasks_here(tasks, jobs, work, consume);
+    run_tasks_here(tasks, jobs, work, consume, idle);
   } else {
-    run_tasks(tasks, jobs, work, consume);
+    run_tasks(tasks, jobs, work, consume, idle);
   }
+  if (events) events->flush();
+  out.rank0.stage_wall += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 double picture_radius(const StudyDef& def) {
@@ -465,6 +522,7 @@ bool refine_inputs_stored(const StudyDef& def, ResultsStore& store, const std::s
 /// stored plan, or a new one planned from its stored events and stored before its events run.
 void refine_grid(const StudyDef& def, ResultsStore& store, const std::string& hash, const std::vector<double>& E_s,
                  int jobs, const StudyOptions& opt, StudyOutcome& out) {
+  const CostModel model = calibrate_cost_model(def, store.timings());
   const int n_var = static_cast<int>(def.variants.size());
   // rounds[var][R index]: the rounds planned so far.
   std::vector<std::vector<std::vector<RefineRound>>> rounds(
@@ -518,10 +576,8 @@ void refine_grid(const StudyDef& def, ResultsStore& store, const std::string& ha
       }
     }
     const std::size_t run_before = out.events_run;
-    run_stage("refine " + std::to_string(round), tasks, jobs, def, opt, out, [&](const std::string& r) {
-      store.put(event_from_json(r));
-      ++out.events_run;
-    });
+    EventBatch batch(store, out, true);
+    run_stage("refine " + std::to_string(round), tasks, jobs, def, model, opt, out, {}, &batch);
     out.events_failed += tasks.size() - (out.events_run - run_before);
   }
   std::sort(out.refinements.begin(), out.refinements.end(), [](const RefineRound& a, const RefineRound& b) {
@@ -531,6 +587,51 @@ void refine_grid(const StudyDef& def, ResultsStore& store, const std::string& ha
 
 }  // namespace
 
+std::vector<PendingStage> pending_stages(const StudyDef& def, ResultsStore& store) {
+  const std::string hash = store.info().config_hash;
+  std::vector<PendingStage> stages;
+  stages.push_back({"calibration", calibration_tasks(def, store, hash), false});
+  // The stored E_s, else the prior (the cost of a task does not depend on it).
+  std::vector<double> E_s;
+  for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
+    const auto m = store.get_meta(calibration_meta_key(var));
+    E_s.push_back(m ? std::stod(*m) : prior_E_s(def.variant_config(var)));
+  }
+  if (def.threshold_events > 0) stages.push_back({"threshold", threshold_tasks(def, store, E_s), false});
+  std::size_t skipped = 0;
+  stages.push_back({"events", grid_tasks(def, store, hash, E_s, skipped), false});
+  if (!def.refine) return stages;
+  // Each round: its stored plan, else points guessed around eta = kRefineEtaGuess, across
+  // the window of both estimates of eta_c taken as +- kRefineWindowGuess, plus half_width.
+  constexpr double kRefineEtaGuess = 0.6, kRefineWindowGuess = 0.05;
+  for (int round = 1; round <= def.refine->rounds; ++round) {
+    PendingStage st{"refine " + std::to_string(round), {}, false};
+    for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
+      for (double R : def.radii) {
+        std::vector<RefinePoint> points;
+        if (const auto m = store.get_meta(refine_meta_key(var, R, round))) {
+          points = refine_round_from_json(*m).points;
+        } else {
+          st.estimated = true;
+          const RefineDef& rd = *def.refine;
+          const int half = static_cast<int>(std::ceil((rd.half_width + kRefineWindowGuess) / rd.spacing));
+          const int k0 = static_cast<int>(std::lround(kRefineEtaGuess / rd.spacing));
+          for (int k = std::max(1, k0 - half); k <= k0 + half && static_cast<int>(points.size()) < rd.max_points; ++k)
+            points.push_back({kRefineIndexBase + k, k * rd.spacing, rd.n_events});
+        }
+        for (const RefinePoint& p : points) {
+          for (int j = 0; j < p.n_events; ++j) {
+            const EventKey k{hash, var, R, p.eta_index, def.seed + static_cast<std::uint64_t>(j)};
+            if (!store.has(k)) st.tasks.push_back(event_task(k, p.eta, 0.0, E_s[static_cast<std::size_t>(var)]));
+          }
+        }
+      }
+    }
+    stages.push_back(std::move(st));
+  }
+  return stages;
+}
+
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt) {
   StudyOutcome out;
   // Every core by default: events at a time = cores / threads per event (run.threads).
@@ -538,30 +639,35 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
   const int jobs = opt.jobs > 0 ? opt.jobs
                                 : std::max(1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) / per_event);
   const std::string hash = store.info().config_hash;
-  auto put_event = [&](const std::string& r) { store.put(event_from_json(r)); };
+  // The cost model, refined from what the store holds (docs/CLUSTER.md): it orders each stage.
+  CostModel model = calibrate_cost_model(def, store.timings());
 
   // 1. Calibration of E_s per variant at study.calibration_R (the largest radius unless set; STUDY.md section 1), at
   // eta = calibration_eta of the prior E_s. The calibrated E_s then fixes the variant's
   // eta axis for the whole study.
-  run_stage("calibration", calibration_tasks(def, store, hash), jobs, def, opt, out, put_event);
+  {
+    EventBatch calibration(store, out, false);
+    run_stage("calibration", calibration_tasks(def, store, hash), jobs, def, model, opt, out, {}, &calibration);
+  }
   const std::vector<double> E_s = calibrated_E_s(def, store);
   out.E_s_calibration = E_s.front();
   out.E_s_variants = E_s;
 
   // 2. Damage threshold per variant, radius and seed: bisection on v0.
   if (def.threshold_events > 0) {
-    run_stage("threshold", threshold_tasks(def, store, E_s), jobs, def, opt, out, [&](const std::string& r) {
+    run_stage("threshold", threshold_tasks(def, store, E_s), jobs, def, model, opt, out, [&](const std::string& r) {
       const nlohmann::json j = nlohmann::json::parse(r);
       store.put_meta(threshold_meta_key(j.at("R"), j.at("seed"), j.at("variant")), r);
     });
   }
 
   // 3. The grid.
+  model = calibrate_cost_model(def, store.timings());
   const std::vector<std::string> tasks = grid_tasks(def, store, hash, E_s, out.events_skipped);
-  run_stage("events", tasks, jobs, def, opt, out, [&](const std::string& r) {
-    put_event(r);
-    ++out.events_run;
-  });
+  {
+    EventBatch grid(store, out, true);
+    run_stage("events", tasks, jobs, def, model, opt, out, {}, &grid);
+  }
   out.events_failed = tasks.size() - out.events_run;
 
   // 3a. The refinement around the transition, round by round.
@@ -569,8 +675,8 @@ StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOpti
 
   // 4. Final-state pictures (report figure 1), here: they write files of this machine.
   if (!opt.pictures_dir.empty() && !def.picture_eta.empty()) {
-    run_stage("pictures", picture_tasks(def, opt.pictures_dir, E_s.front()), jobs, def, opt, out,
-              [](const std::string&) {}, true);
+    run_stage("pictures", picture_tasks(def, opt.pictures_dir, E_s.front()), jobs, def, model, opt, out,
+              [](const std::string&) {}, nullptr, true);
   }
   return out;
 }

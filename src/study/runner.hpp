@@ -1,8 +1,10 @@
 #pragma once
 // Runs a study: E_s calibration, damage-threshold search, the grid of events, the
-// final-state pictures. Events run in parallel (one thread each, results identical
-// whatever the number of threads); one thread writes the store, one event per
-// transaction, as soon as it finishes, so a killed study loses only events in flight.
+// final-state pictures. Events run in parallel (run.threads each, results identical
+// whatever the number of threads), longest first by the cost model (study/cost.hpp); one
+// thread writes the store as results arrive: each event in its own transaction when no
+// other result waits, else up to 32 in one, so a killed study loses only the events in
+// flight and at most one such batch.
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -24,6 +26,16 @@ struct StudyOptions {
   std::function<void(const StudyProgress&)> on_progress;
 };
 
+/// What rank 0 (or the thread that writes the store) spent on the results (docs/CLUSTER.md).
+struct RankZeroStats {
+  std::size_t results = 0;       ///< results received, events or not (unit: -)
+  std::size_t events = 0, fragments = 0, transactions = 0;  ///< stored (unit: -)
+  double consume_seconds = 0.0;  ///< handling the results: decoding, storing, counting (unit: s)
+  double decode_seconds = 0.0;   ///< of which decoding the events' JSON (unit: s)
+  double store_seconds = 0.0;    ///< of which the store's transactions (unit: s)
+  double stage_wall = 0.0;       ///< wall time of the stages that ran tasks (unit: s)
+};
+
 struct StudyOutcome {
   double E_s_calibration = 0.0;  ///< of the base configuration, variant 0 (unit: erg)
   std::vector<double> E_s_variants;  ///< per variant (unit: erg)
@@ -33,11 +45,21 @@ struct StudyOutcome {
   std::vector<RefineRound> refinements;
   /// Rounds of a (variant, R) not planned because events they start from are missing (failed).
   std::size_t refine_deferred = 0;
+  RankZeroStats rank0;
 };
 
 /// Runs what the store does not hold yet: calibration, thresholds, the grid, then each
 /// round of [study.refine] (planned from the stored events, stored before its events run).
 StudyOutcome run_study(const StudyDef& def, ResultsStore& store, const StudyOptions& opt);
+
+/// The tasks of one stage that the store does not hold yet (for the plan, docs/CLUSTER.md).
+struct PendingStage {
+  std::string name;                ///< "calibration", "threshold", "events", "refine 1", ...
+  std::vector<std::string> tasks;  ///< as run_study would hand them out
+  bool estimated = false;          ///< a refinement round not planned yet: its points are a guess
+};
+/// Every stage's pending tasks, from what `store` holds; runs nothing and writes nothing.
+std::vector<PendingStage> pending_stages(const StudyDef& def, ResultsStore& store);
 
 /// One event of the study: the collision of two discs of radius R with the given seed, in
 /// the configuration of key.variant, at speed v0 (when > 0) or at eta with
