@@ -155,6 +155,17 @@ if(FRAGSIM_BUILD_TESTS)
               ${CMAKE_BINARY_DIR}/resume_after_kill 4 1)
     set_tests_properties(Run.ResumedAfterRandomKillsWritesTheSameFiles PROPERTIES TIMEOUT 300)
   endif()
+  # A study under mpirun whose ranks are SIGKILLed at random (rank 0 or a worker: MPI ends the
+  # job) and relaunched ends with the store of a study never stopped: no event lost, none
+  # repeated (scripts/kill_campaign.py --mpirun; docs/CLUSTER.md).
+  find_program(FRAGSIM_MPIRUN NAMES mpirun)
+  if(FRAGSIM_SYSTEM_PYTHON AND MPI_CXX_FOUND AND FRAGSIM_MPIRUN)
+    add_test(NAME Study.MpiJobKilledAtARankResumesWithoutLossOrRepeat
+      COMMAND ${FRAGSIM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/kill_campaign.py --mpirun 3 --small --kills 4
+              --report-kills 0 --seed 3 --binary $<TARGET_FILE:fragsim>)
+    set_tests_properties(Study.MpiJobKilledAtARankResumesWithoutLossOrRepeat PROPERTIES TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "kill campaign: PASSED")
+  endif()
   include(GoogleTest)  # the discovery is at the end, with the environment of every test
   include(cmake/viewer_test.cmake)  # the viewer in headless Chromium
 endif()

@@ -14,6 +14,13 @@ same store as an uninterrupted run (docs/RELIABILITY.md).
      without a kill.
 
   scripts/kill_campaign.py [--kills 20] [--binary build/release/fragsim] [--seed 1]
+  scripts/kill_campaign.py --mpirun 3 --small --kills 4 --report-kills 0
+
+With --mpirun NP every study runs as `mpirun -np NP fragsim study ...` (OpenMPI; as root
+and on fewer cores than ranks, with --allow-run-as-root --oversubscribe), and each kill is a
+SIGKILL of one of the job's ranks, rank 0 or a worker, at random: MPI then ends the whole job
+(mpirun's exit status is not 0), and the relaunched job resumes from the store (docs/CLUSTER.md).
+--small runs a smaller study (14 events), for CI.
 
 Prints the figures and exits 0 when nothing was lost, duplicated or changed.
 """
@@ -44,6 +51,16 @@ threshold_events = 1
 picture_eta = []
 """
 
+SMALL = """[study]
+name = "kill"
+radii = [3.0, 4.0]
+eta = [0.5, 1.0]
+n_events = 3
+calibration_events = 2
+threshold_events = 1
+picture_eta = []
+"""
+
 # Columns that record when or how fast, not what: they differ between any two runs.
 TIMING = {"id", "wall", "stored_utc"}
 
@@ -65,9 +82,80 @@ def events(db: Path) -> tuple[dict, int]:
     return {"events": out, "meta": meta}, len(rows)
 
 
+MPIRUN = 0  # ranks of `mpirun -np`; 0: the study runs on threads (-j 2)
+
+
 def study(binary: str, file: Path, out: Path) -> subprocess.Popen:
-    return subprocess.Popen([binary, "study", str(file), "-q", "-j", "2", "--out", str(out)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cmd = [binary, "study", str(file), "-q", "--out", str(out)]
+    if MPIRUN:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(MPIRUN)] + cmd
+    else:
+        cmd += ["-j", "2"]
+    # Its own session: whatever is left of a job after a kill can be ended by its group.
+    return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+
+
+def ranks_of(p: subprocess.Popen, binary: str) -> list[int]:
+    """The pids of the job's fragsim processes: descendants of `p` running `binary`."""
+    children: dict[int, list[int]] = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            stat = Path(f"/proc/{entry}/stat").read_text()
+            ppid = int(stat.rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        children.setdefault(ppid, []).append(int(entry))
+    found, todo = [], [p.pid]
+    while todo:
+        pid = todo.pop()
+        for c in children.get(pid, []):
+            todo.append(c)
+            try:
+                if os.path.realpath(f"/proc/{c}/exe") == os.path.realpath(binary):
+                    found.append(c)
+            except OSError:
+                pass
+    return sorted(found)
+
+
+def kill_one(p: subprocess.Popen, binary: str, rng: random.Random) -> str:
+    """SIGKILLs the study: the process itself, or under MPI one of its ranks at random.
+    Returns what was killed ("" when the study had already ended)."""
+    if p.poll() is not None:
+        return ""
+    if not MPIRUN:
+        p.send_signal(signal.SIGKILL)
+        return "study"
+    ranks = ranks_of(p, binary)
+    if not ranks:  # mpirun has not started them yet, or they have ended
+        p.send_signal(signal.SIGKILL)
+        return "mpirun"
+    victim = rng.choice(ranks)
+    try:
+        os.kill(victim, signal.SIGKILL)
+    except ProcessLookupError:
+        return ""
+    return "rank 0" if victim == ranks[0] else "a worker rank"
+
+
+def end_job(p: subprocess.Popen) -> None:
+    """Waits for the job to end after a kill (MPI ends every rank when one dies); what is left
+    after 60 s is SIGKILLed by its process group (the group of this job only)."""
+    try:
+        p.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        print("kill_campaign: the job outlived its killed rank by 60 s; ending its process group")
+        os.killpg(p.pid, signal.SIGKILL)
+        p.wait()
+    try:  # nothing of the job may outlive it: ranks left behind would write the store
+        os.killpg(p.pid, 0)
+        time.sleep(1.0)
+        os.killpg(p.pid, signal.SIGKILL)
+        print("kill_campaign: processes of a finished job were still running; ended them")
+    except ProcessLookupError:
+        pass
 
 
 def main() -> int:
@@ -76,12 +164,17 @@ def main() -> int:
     ap.add_argument("--report-kills", type=int, default=5)
     ap.add_argument("--binary", default=str(ROOT / "build/release/fragsim"))
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--mpirun", type=int, default=0, metavar="NP",
+                    help="run every study under mpirun -np NP and kill one of its ranks")
+    ap.add_argument("--small", action="store_true", help="a smaller study (14 events), for CI")
     args = ap.parse_args()
+    global MPIRUN
+    MPIRUN = args.mpirun
     rng = random.Random(args.seed)
     work = Path(tempfile.mkdtemp(prefix="fragsim_kill_"))
     try:
         file = work / "kill.toml"
-        file.write_text(STUDY)
+        file.write_text(SMALL if args.small else STUDY)
         t0 = time.monotonic()
         if study(args.binary, file, work / "ref").wait() != 0:
             sys.exit("kill_campaign: the reference study failed")
@@ -90,15 +183,20 @@ def main() -> int:
 
         killed = 0
         stored = []  # events in the store after each kill: the kills fall at every stage
+        victims = []
+        job_status = []
         for k in range(args.kills):
             p = study(args.binary, file, work / "cut")
             # On average the kills together leave the study about its uninterrupted run
             # time, so they fall all along it: calibration, threshold and grid.
             time.sleep(rng.uniform(0.05, max(0.1, 2.0 * t_ref / args.kills)))
-            if p.poll() is None:
-                p.send_signal(signal.SIGKILL)
+            what = kill_one(p, args.binary, rng)
+            if what:
                 killed += 1
-            p.wait()
+                victims.append(what)
+            end_job(p)
+            if what:
+                job_status.append(p.returncode)
             db = work / "cut" / "results.db"
             stored.append(events(db)[1] if db.exists() else 0)
         if study(args.binary, file, work / "cut").wait() != 0:
@@ -110,8 +208,12 @@ def main() -> int:
         changed = [k for k in ref["events"] if k in cut["events"] and cut["events"][k] != ref["events"][k]]
         duplicated = cut_rows - len(cut["events"])
         meta_diff = sorted(k for k in set(ref["meta"]) | set(cut["meta"]) if ref["meta"].get(k) != cut["meta"].get(k))
-        print(f"study: {len(ref['events'])} events in {t_ref:.1f} s uninterrupted; {killed} of {args.kills} "
-              f"starts SIGKILLed before they finished; events stored after each kill: {stored}")
+        print(f"study{f' under mpirun -np {MPIRUN}' if MPIRUN else ''}: {len(ref['events'])} events in {t_ref:.1f} s "
+              f"uninterrupted; {killed} of {args.kills} starts SIGKILLed before they finished; events stored after "
+              f"each kill: {stored}")
+        survived = sum(1 for st in job_status if st == 0)
+        if MPIRUN:
+            print(f"  killed: {', '.join(victims) or 'nothing'}; exit status of each killed job: {job_status}")
         print(f"  lost {len(lost)}, duplicated {duplicated}, extra {len(extra)}, changed {len(changed)}, "
               f"study results differing {len(meta_diff)} {meta_diff if meta_diff else ''}")
 
@@ -145,11 +247,16 @@ def main() -> int:
             return differ, missing
 
         mismatch, errors = [], []
-        for command in ("analyze", "report"):
+        for command in ("analyze", "report") if args.report_kills > 0 else ():
             differ, missing = later_stage(command)
             mismatch += differ
             errors += missing
-        ok = not (lost or extra or changed or duplicated or meta_diff or mismatch or errors)
+        if survived:
+            print(f"  {survived} killed job(s) exited 0: a dead rank must end the job")
+        if killed == 0 and args.kills > 0:
+            print("  no kill landed before its study finished: nothing was tested")
+        ok = not (lost or extra or changed or duplicated or meta_diff or mismatch or errors or survived
+                  or (killed == 0 and args.kills > 0))
         print("kill campaign:", "PASSED" if ok else "FAILED")
         return 0 if ok else 1
     finally:

@@ -458,6 +458,35 @@ TEST_F(Study, MpiRanksStoreTheSameResultsAsThreads) {
   }
 }
 
+TEST_F(Study, MpiRanksWithTwoThreadsPerEventStoreWhatOneThreadStores) {
+  if (!mpi_built()) GTEST_SKIP() << "built without MPI (install libopenmpi-dev and openmpi-bin)";
+  // run.threads = 2: every event of every rank on two OpenMP threads (docs/CLUSTER.md).
+  const char* kSmall = "[study]\nname = \"threads\"\nradii = [4.0]\neta = [0.5, 1.2]\nn_events = 2\n"
+                       "calibration_events = 1\nthreshold_events = 0\npicture_eta = []\n";
+  const std::string one = std::string(kSmall) + "[run]\nthreads = 1\n", two = std::string(kSmall) + "[run]\nthreads = 2\n";
+  std::ofstream(dir_ / "one.toml") << one;
+  std::ofstream(dir_ / "two.toml") << two;
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string env = asan ? "ASAN_OPTIONS='" + std::string(asan) + ":detect_leaks=0' " : "";
+  const std::string bin = FRAGSIM_BINARY;
+  for (const char* name : {"one", "two"}) {
+    const std::string mpi = env + "mpirun --allow-run-as-root --oversubscribe -np 2 " + bin + " study " +
+                            (dir_ / (std::string(name) + ".toml")).string() + " -q --out " + (dir_ / name).string();
+    ASSERT_EQ(std::system(mpi.c_str()), 0) << mpi;
+  }
+  auto events = [&](const char* name, const std::string& text) {
+    std::vector<EventRecord> v = stored_events(dir_ / name / "results.db", parse_study(text, name));
+    for (EventRecord& e : v) e.key.config_hash.clear();  // run.threads is part of the study's hash
+    return v;
+  };
+  const auto a = events("one", one), b = events("two", two);
+  EXPECT_EQ(a.size(), 5u);
+  expect_same(a, b);
+  std::uint64_t broken = 0;
+  for (const EventRecord& e : a) broken += e.broken;
+  EXPECT_GT(broken, 0u) << "events without breaks would test less";
+}
+
 TEST_F(Study, CliRefusesAnotherStudyAndNewStudyKeepsTheOldResults) {
   const std::string a = (dir_ / "a.toml").string(), b = (dir_ / "b.toml").string();
   std::ofstream(a) << "[study]\nradii = [3.0]\neta = [0.5]\nn_events = 1\ncalibration_events = 1\n"
