@@ -76,7 +76,8 @@ namespace {
 
 std::string duration(double s) {
   char b[64];
-  if (s < 120.0) std::snprintf(b, sizeof b, "%.0f s", s);
+  if (s < 1.0) std::snprintf(b, sizeof b, "%.0f ms", 1e3 * s);
+  else if (s < 120.0) std::snprintf(b, sizeof b, "%.0f s", s);
   else if (s < 7200.0) std::snprintf(b, sizeof b, "%.1f min", s / 60.0);
   else if (s < 172800.0) std::snprintf(b, sizeof b, "%.2f h", s / 3600.0);
   else std::snprintf(b, sizeof b, "%.2f days", s / 86400.0);

@@ -19,6 +19,17 @@
 
 namespace fragsim::testing_study {
 
+/// A study of 14 events (2 calibration, 12 on the grid) and 2 threshold searches, seconds.
+inline const char* const kTinyStudy = R"([study]
+name = "tiny"
+radii = [3.0, 4.0]
+eta = [0.2, 0.5, 1.0]
+n_events = 2
+calibration_events = 2
+threshold_events = 1
+picture_eta = []
+)";
+
 /// The message with which parse_study refuses `text`; empty when it accepts it.
 inline std::string refusal(const std::string& text) {
   try {

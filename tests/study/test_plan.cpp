@@ -21,15 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const char* kTiny = R"([study]
-name = "tiny"
-radii = [3.0, 4.0]
-eta = [0.2, 0.5, 1.0]
-n_events = 2
-calibration_events = 2
-threshold_events = 1
-picture_eta = []
-)";
+const char* kTiny = testing_study::kTinyStudy;
 
 using Plan = testing_study::StudyFolderTest;
 
