@@ -49,8 +49,9 @@ def load(path: str) -> list[dict]:
                  fragments=frags.get(e["event"], 0)) for e in events]
 
 
-def simulate(walls: list[float], rank0: list[float], workers: int) -> tuple[float, float]:
-    """(makespan, rank 0 busy time) of list scheduling with a serial rank 0."""
+def simulate(walls: list[float], rank0: list[float], workers: int, latency: float = 0.0) -> tuple[float, float]:
+    """(makespan, rank 0 busy time) of list scheduling with a serial rank 0; a task starts
+    `latency` after rank 0 handed it out (the round trip of the messages)."""
     running = [(walls[i], i) for i in range(min(workers, len(walls)))]
     heapq.heapify(running)
     nxt = len(running)
@@ -59,7 +60,7 @@ def simulate(walls: list[float], rank0: list[float], workers: int) -> tuple[floa
         t, i = heapq.heappop(running)
         handled = max(free_at, t)
         if nxt < len(walls):
-            heapq.heappush(running, (handled + walls[nxt], nxt))
+            heapq.heappush(running, (handled + latency + walls[nxt], nxt))
             nxt += 1
         free_at = handled + rank0[i]
         busy += rank0[i]
@@ -75,10 +76,15 @@ def main() -> int:
     ap.add_argument("--ranks", type=int, nargs="+", default=[2, 3, 16, 64, 256, 1024])
     ap.add_argument("--order", choices=["longest", "today"], default="longest")
     ap.add_argument("--replicate", type=int, default=1)
+    ap.add_argument("--wall-scale", type=float, default=1.0,
+                    help="multiply every stored wall time (e.g. CPU time / wall time of a study run on a loaded machine)")
+    ap.add_argument("--latency-ms", type=float, default=0.0,
+                    help="from rank 0 handing out a task to the worker starting it (unit: ms)")
     ap.add_argument("--data", help="write 'ranks makespan efficiency rank0_utilisation' rows here")
     ap.add_argument("--label", default="", help="a name for the table's first column")
     args = ap.parse_args()
-    ev = [e for e in load(args.events) if e["wall"] and e["wall"] > 0] * args.replicate
+    ev = [dict(e, wall=e["wall"] * args.wall_scale) for e in load(args.events) if e["wall"] and e["wall"] > 0]
+    ev = ev * args.replicate
     # The stages run one after the other: calibration (eta_index -1), the grid, the
     # refinement (eta_index >= 100000, kRefineIndexBase).
     def stage(e: dict) -> int:
@@ -103,7 +109,7 @@ def main() -> int:
         for st in stages:
             ts, bs = simulate([e["wall"] for e in st],
                               [1e-3 * args.rank0_ms + 1e-6 * args.rank0_us_per_fragment * e["fragments"] for e in st],
-                              workers)
+                              workers, 1e-3 * args.latency_ms)
             t += ts
             busy += bs
         eff = total / (workers * t)

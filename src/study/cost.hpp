@@ -20,8 +20,10 @@ namespace fragsim {
 
 /// The coefficients, each measured on this code (docs/CLUSTER.md, "The cost model").
 struct CostModel {
-  /// One core's time per polygon per step (unit: s). Measured: the quick study, 2026-12-22.
-  double seconds_per_polygon_step = 1.0e-6;
+  /// One core's time per polygon per step (unit: s). Measured: BENCHMARKS.md (R = 20, one thread:
+  /// 1.87 M polygon-steps/s, 5.3e-7), the quick study's CPU time (at most 4.3e-7: 143 s for its
+  /// 3.3e8 polygon-steps) and the critical study's calibration events (4.9e-7).
+  double seconds_per_polygon_step = 5.0e-7;
   /// Measured steps per wave crossing over estimate_resources' wave_time / dt (unit: -).
   double steps_scale = 1.0;
   /// Wave crossings of an event to the end of its run, crossings_0 + crossings_per_eta * eta
