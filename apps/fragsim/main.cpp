@@ -380,7 +380,7 @@ int cmd_percolation(int L, int realisations, std::uint64_t seed) {
   return 0;
 }
 
-/// Ctrl-C during a study: every stored event is complete (one transaction each), so
+/// Ctrl-C during a study: every stored event is complete (one transaction each, or per batch), so
 /// stopping at once loses only the events in flight. Say so, and how to go on.
 extern "C" void on_study_interrupt(int) {
   static const char msg[] =

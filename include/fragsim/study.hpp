@@ -1,6 +1,6 @@
 #pragma once
 // A study of the transition from damage to fragmentation (docs/STUDY.md), run in a study
-// folder: DIR/results.db (the SQLite store, one transaction per event), DIR/pictures/ and
+// folder: DIR/results.db (the SQLite store, one transaction per event or per batch of events), DIR/pictures/ and
 // DIR/report/ (the analysis data, the figures and index.html). A study is resumable: the
 // same request on the same folder runs only what the store does not hold yet.
 #include <cstddef>

@@ -47,9 +47,11 @@ struct CostModel {
   /// Of which per fragment (unit: s).
   double dispatch_seconds_per_fragment = 2.0e-6;
   /// The store's size (unit: bytes): per event row, per fragment row, and the empty file.
-  double store_bytes_per_event = 700.0;
-  double store_bytes_per_fragment = 90.0;
-  double store_bytes_base = 100.0e3;
+  /// Measured: the quick store (173 events, 6181 fragments: 684 032 bytes) and one of 301
+  /// tiny events (969 fragments: 245 760 bytes).
+  double store_bytes_per_event = 410.0;
+  double store_bytes_per_fragment = 94.0;
+  double store_bytes_base = 30.0e3;
   /// Rank 0's memory for the analysis, which holds every event and fragment (unit: bytes).
   double rank0_bytes_base = 64.0e6;
   double rank0_bytes_per_event = 2.0e3;

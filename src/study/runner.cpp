@@ -314,10 +314,20 @@ void run_stage(const std::string& stage, std::vector<std::string> tasks, int job
     events->flush();
     out.rank0.consume_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
   };
-  if (here) {
-    run_tasks_here(tasks, jobs, work, consume, idle);
-  } else {
-    run_tasks(tasks, jobs, work, consume, idle);
+  try {
+    if (here) {
+      run_tasks_here(tasks, jobs, work, consume, idle);
+    } else {
+      run_tasks(tasks, jobs, work, consume, idle);
+    }
+  } catch (...) {
+    // A result that could not be decoded, or the store failing: keep what was decoded before
+    // it if the store still takes it, then stop as before.
+    try {
+      if (events) events->flush();
+    } catch (...) {
+    }
+    throw;
   }
   if (events) events->flush();
   out.rank0.stage_wall += std::chrono::duration<double>(Clock::now() - t0).count();

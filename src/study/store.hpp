@@ -32,9 +32,9 @@
 //       -> refused; the message names the path and what to do (for an older
 //          schema: read it with the fragsim that wrote it, or start a new store).
 //
-// Durability: journal_mode=WAL, synchronous=NORMAL. Every put() is one
-// transaction, so a process killed at any instant leaves each event either
-// complete or absent; a committed event survives the death of the process (a
+// Durability: journal_mode=WAL, synchronous=NORMAL. Every put() and every
+// put_many() is one transaction, so a process killed at any instant leaves each
+// event (each batch) either complete or absent; a committed event survives the death of the process (a
 // power cut may lose the last few commits, never the file's consistency).
 //
 // Storage of values (also for readers using sqlite3 or Python directly):
