@@ -1,7 +1,7 @@
 #pragma once
-// One event (docs/STUDY.md sections 1 and 2): a collision and every per-event quantity
-// of the study, derived from its RunResult by event_record(). The same record is what
-// the study runs, sends between threads and MPI ranks, stores and analyses.
+// One event (docs/STUDY.md sections 1 and 2): a collision's RunResult and every per-event
+// quantity of the study derived from it by event_record(). The same record is what the
+// study runs, sends between threads and MPI ranks, stores and analyses.
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -22,39 +22,25 @@ struct EventKey {
   std::uint64_t seed = 0;      ///< seed of the event
 };
 
-/// One collision as the study sees it: its key, its inputs and every per-event quantity.
-/// The run makes it (event_record), the study adds the key, the store keeps it.
-struct EventRecord {
+/// One collision as the study sees it: the run's own result (RunResult, the one record of a
+/// run's outcome: the record is one, not a copy field by field), its key, its inputs and the
+/// per-event quantities derived from the result. The run makes it (event_record), the study
+/// adds the key, the store keeps it: the fields of kEventFields (src/study/event_fields.hpp).
+/// A record read from a store or sent between ranks holds those fields only: the series
+/// (energy, breaks), the per-body split of the counts and the set-up's sizes are empty or 0.
+struct EventRecord : RunResult {
   EventKey key;
   // Inputs.
   double eta_nominal = 0.0;    ///< requested eta (from the calibration E_s); 0 when given in v0
   double v0 = 0.0;             ///< (unit: cm/s)
   std::string code_version;
-  // Per-event quantities (STUDY.md section 2).
-  std::uint32_t N_c = 0;       ///< beams that can break, of the intact bodies (E_b = N_c E_s)
-  double M_A = 0.0, M_B = 0.0, M_tot = 0.0;  ///< (unit: g)
-  /// 2 E_0 / v0^2, the mass of the set-up's motion: eta = v0 / sqrt(2 N_c E_s / M_eff) (unit: g);
-  /// NaN in records stored before it was kept (then M_tot, right for two discs).
-  double M_eff = std::numeric_limits<double>::quiet_NaN();
-  double E_0 = 0.0, E_R = 0.0; ///< (unit: erg)
-  std::uint32_t broken = 0;
-  double K = 0.0, U_beams = 0.0, U_contacts = 0.0, E_diss = 0.0, ledger_error = 0.0;  ///< final ledger (unit: erg)
-  double E_diss_relax = 0.0;   ///< the relaxation part of E_diss; the rest is contact damping and friction (unit: erg)
-  double max_rel_error = 0.0;  ///< largest |ledger error| / E_0 over the run (unit: -)
-  double t_sim = 0.0;          ///< simulated time, the end of the run (unit: s)
-  double wave_time = 0.0;      ///< 2 R / c with c = sqrt(Y_b / rho): t_sim / wave_time is the run in wave crossings (unit: s)
-  std::uint64_t steps = 0;
-  double wall = 0.0;           ///< (unit: s)
-  bool relaxed = false;        ///< false: the time cap ended the run (see capped())
-  // The two-phase end of the run (MODEL.md section 7).
-  std::string end_rule;        ///< what ended the run: "relaxed", "quiet" (relax = none) or "time cap"
-  double phase1_time = -1.0;   ///< end of the collision phase (unit: s)
-  std::string phase1_rule;     ///< what ended it: "quiet", "t_1" or "time cap"
-  double phase1_E_R = 0.0;     ///< released energy at the end of phase 1 (unit: erg)
-  std::uint32_t phase1_broken = 0;     ///< beams broken by the end of phase 1
-  std::uint32_t phase1_fragments = 0;  ///< fragments at the end of phase 1
-  std::uint32_t breaks_phase2 = 0;     ///< beams broken in the relaxation phase
-  std::uint64_t contained_contacts = 0;  ///< contact evaluations that used the non-conservative containment fallback
+  // Per-event quantities derived from the result (STUDY.md section 2). The rest are the
+  // RunResult's: N_c_breakable (E_b = N_c_breakable E_s), M_A, M_B, M_eff, E_0, E_R, the final
+  // ledger (final_energy), max_rel_error, t_sim, wave_time, steps, wall, relaxed, the two-phase
+  // end (phase1, end: MODEL.md section 7), breaks_phase2, contained_contacts, fragments.
+  double M_tot = 0.0;          ///< M_A + M_B (unit: g)
+  std::uint32_t broken = 0;    ///< broken_A + broken_B (a stored record has no split by body)
+  double ledger_error = 0.0;   ///< final_energy.error() (unit: erg)
   // Where E_0 went (STUDY.md section 2): at the end of the run
   //   E_0 = E_R + K_trans + K_rot + K_internal + U_beams + U_contacts + E_diss + ledger_error,
   // with K = K_trans + K_rot + K_internal split over the final fragments.
@@ -70,20 +56,22 @@ struct EventRecord {
   // bending term of its load exceeds the stretching term; it is under compression when eps < 0.
   std::uint32_t breaks_bending = 0;
   std::uint32_t breaks_compression = 0;
-  /// Heaviest first. The results store keeps each fragment's body, mass, polygons, vx and
-  /// vy (kStoredFragmentFields); a record read from a store has NaN in the other fields.
-  std::vector<Fragment> fragments;
+
+  /// M_eff is NaN in a record until it is set: a record stored before M_eff was kept (schema
+  /// 3) reads NaN, and then M_tot stands in for it (right for two discs).
+  EventRecord() { M_eff = std::numeric_limits<double>::quiet_NaN(); }
 
   /// The time cap ended the run: such an event is kept in the averages but always flagged.
-  [[nodiscard]] bool capped() const { return end_rule == kTimeCapRule; }
+  [[nodiscard]] bool capped() const { return end.rule == kTimeCapRule; }
   static constexpr const char* kTimeCapRule = "time cap";  ///< PhaseEnd::rule of a capped run
   static constexpr double kJetSpeed = 2.0;  ///< jet threshold in units of v0 (unit: -)
 };
 
-/// The record of a finished run: the per-event quantities of docs/STUDY.md section 2
-/// (the final ledger, the split of the kinetic energy over the fragments, the jets, the
-/// breaking modes, the fragments), with the code version and v0 = cfg.collision.v0. The key
-/// and eta_nominal are left for the study to fill in.
-EventRecord event_record(const RunConfig& cfg, const RunResult& r);
+/// The record of a finished run: the run's result itself, the per-event quantities of
+/// docs/STUDY.md section 2 derived from it (the split of the kinetic energy over the
+/// fragments, the jets, the breaking modes), the code version and v0 = cfg.collision.v0. The
+/// key and eta_nominal are left for the study to fill in. Pass the result as an rvalue to
+/// move it in.
+EventRecord event_record(const RunConfig& cfg, RunResult r);
 
 }  // namespace fragsim

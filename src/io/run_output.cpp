@@ -9,6 +9,7 @@
 #include "fragsim/picture.hpp"
 #include "fragsim/snapshot.hpp"
 #include "fragsim/version.hpp"
+#include "base/member.hpp"
 #include "io/atomic_file.hpp"
 #include "fragsim/config.hpp"
 
@@ -18,94 +19,125 @@ namespace {
 
 using nlohmann::json;
 
-json derived_json(const RunResult& r) {
-  return {
-      {"setup", r.setup},             {"N_c_breakable", r.N_c_breakable},
-      {"M_eff_g", r.M_eff},
-      {"polygons_A", r.polygons_A},   {"polygons_B", r.polygons_B},
-      {"N_c_A", r.N_c_A},             {"N_c_B", r.N_c_B},
-      {"N_c", r.N_c_A + r.N_c_B},     {"M_A_g", r.M_A},
-      {"M_B_g", r.M_B},               {"M_tot_g", r.M_A + r.M_B},
-      {"E_0_erg", r.E_0},             {"dt_s", r.dt},
-      {"dt_estimate_s", r.dt_estimate}, {"wave_time_s", r.wave_time},
-      {"t_quiet_s", r.t_quiet},       {"t_cap_s", r.t_cap},
-      {"t_1_s", r.t_1},               {"gamma_per_s", r.gamma},
-  };
+/// A member of summary.json of a run: its section, its key (which says its unit) and its
+/// value. A row is one member: of<&RunResult::x> for a member of the result, a function for
+/// what is derived from it.
+struct SummaryField {
+  const char* section;
+  const char* key;
+  json (*value)(const RunResult&);
+  bool wall_time = false;  ///< a wall-clock figure: left out when the summary must be deterministic
+};
+
+/// The value of the member path Ms... of a record, as JSON.
+template <auto... Ms, class Record>
+json of(const Record& r) {
+  return follow<Ms...>(r);
 }
 
-json phase_json(const PhaseEnd& p) {
+double rel(const RunResult& r, double x) { return r.E_0 > 0 ? x / r.E_0 : 0.0; }
+std::uint32_t broken(const RunResult& r) { return r.broken_A + r.broken_B; }
+
+/// The end of a phase, {"time_s", "rule", "E_R_erg", "broken", "fragments"}.
+template <PhaseEnd RunResult::*P>
+json phase_of(const RunResult& r) {
+  const PhaseEnd& p = r.*P;
   return json{{"time_s", p.time}, {"rule", p.rule}, {"E_R_erg", p.E_R}, {"broken", p.broken},
               {"fragments", p.fragments}};
 }
 
-json run_json(const RunResult& r, bool include_wall_time) {
-  json run = {{"steps", r.steps},
-              {"t_sim_s", r.t_sim},
-              {"relax", r.relax},
-              {"relaxed", r.relaxed},
-              {"end", r.end.rule},
-              {"end_s", r.end.time},
-              {"wave_crossings", r.wave_time > 0 ? r.t_sim / r.wave_time : 0.0},
-              {"first_contact_s", r.first_contact},
-              {"phase1", phase_json(r.phase1)},
-              {"at_end", phase_json(r.end)},
-              {"breaks_phase2", r.breaks_phase2},
-              {"contained_contacts", r.contained_contacts}};
-  if (include_wall_time) {
-    run["wall_s"] = r.wall;
-    run["polygon_steps_per_s"] = r.wall > 0 ? static_cast<double>(r.steps) * (r.polygons_A + r.polygons_B) / r.wall : 0.0;
-  }
-  return run;
-}
+using RR = RunResult;
+using ES = EnergySample;
 
-json ledger_json(const RunResult& r) {
-  const EnergySample& e = r.final_energy;
-  const auto rel = [&](double x) { return r.E_0 > 0 ? x / r.E_0 : 0.0; };
-  return {{"E_0_erg", r.E_0},
-          {"K_erg", e.K},
-          {"U_beams_erg", e.U_beams},
-          {"U_contacts_erg", e.U_contacts},
-          {"E_R_erg", e.E_R},
-          {"E_diss_erg", e.E_diss},
-          {"E_diss_contact_erg", e.E_diss_contact},
-          {"E_diss_relax_erg", e.E_diss_relax},
-          {"error_erg", e.error()},
-          {"K_rel", rel(e.K)},
-          {"U_beams_rel", rel(e.U_beams)},
-          {"U_contacts_rel", rel(e.U_contacts)},
-          {"E_R_rel", rel(e.E_R)},
-          {"E_diss_rel", rel(e.E_diss)},
-          {"rel_error", std::fabs(rel(e.error()))},
-          {"max_rel_error", r.max_rel_error}};
-}
+const SummaryField kSummaryFields[] = {
+    // What the set-up and the time step make of the configuration, known before the run.
+    {"derived", "setup", of<&RR::setup>},
+    {"derived", "N_c_breakable", of<&RR::N_c_breakable>},
+    {"derived", "M_eff_g", of<&RR::M_eff>},
+    {"derived", "polygons_A", of<&RR::polygons_A>},
+    {"derived", "polygons_B", of<&RR::polygons_B>},
+    {"derived", "N_c_A", of<&RR::N_c_A>},
+    {"derived", "N_c_B", of<&RR::N_c_B>},
+    {"derived", "N_c", [](const RR& r) -> json { return r.N_c_A + r.N_c_B; }},
+    {"derived", "M_A_g", of<&RR::M_A>},
+    {"derived", "M_B_g", of<&RR::M_B>},
+    {"derived", "M_tot_g", [](const RR& r) -> json { return r.M_A + r.M_B; }},
+    {"derived", "E_0_erg", of<&RR::E_0>},
+    {"derived", "dt_s", of<&RR::dt>},
+    {"derived", "dt_estimate_s", of<&RR::dt_estimate>},
+    {"derived", "wave_time_s", of<&RR::wave_time>},
+    {"derived", "t_quiet_s", of<&RR::t_quiet>},
+    {"derived", "t_cap_s", of<&RR::t_cap>},
+    {"derived", "t_1_s", of<&RR::t_1>},
+    {"derived", "gamma_per_s", of<&RR::gamma>},
+    // The run and its end (MODEL.md section 7).
+    {"run", "steps", of<&RR::steps>},
+    {"run", "t_sim_s", of<&RR::t_sim>},
+    {"run", "relax", of<&RR::relax>},
+    {"run", "relaxed", of<&RR::relaxed>},
+    {"run", "end", of<&RR::end, &PhaseEnd::rule>},
+    {"run", "end_s", of<&RR::end, &PhaseEnd::time>},
+    {"run", "wave_crossings", [](const RR& r) -> json { return r.wave_time > 0 ? r.t_sim / r.wave_time : 0.0; }},
+    {"run", "first_contact_s", of<&RR::first_contact>},
+    {"run", "phase1", phase_of<&RR::phase1>},
+    {"run", "at_end", phase_of<&RR::end>},
+    {"run", "breaks_phase2", of<&RR::breaks_phase2>},
+    {"run", "contained_contacts", of<&RR::contained_contacts>},
+    {"run", "wall_s", of<&RR::wall>, true},
+    {"run", "polygon_steps_per_s",
+     [](const RR& r) -> json {
+       return r.wall > 0 ? static_cast<double>(r.steps) * (r.polygons_A + r.polygons_B) / r.wall : 0.0;
+     },
+     true},
+    // The final ledger (MODEL.md section 9), absolute and relative to E_0.
+    {"ledger", "E_0_erg", of<&RR::E_0>},
+    {"ledger", "K_erg", of<&RR::final_energy, &ES::K>},
+    {"ledger", "U_beams_erg", of<&RR::final_energy, &ES::U_beams>},
+    {"ledger", "U_contacts_erg", of<&RR::final_energy, &ES::U_contacts>},
+    {"ledger", "E_R_erg", of<&RR::final_energy, &ES::E_R>},
+    {"ledger", "E_diss_erg", of<&RR::final_energy, &ES::E_diss>},
+    {"ledger", "E_diss_contact_erg", of<&RR::final_energy, &ES::E_diss_contact>},
+    {"ledger", "E_diss_relax_erg", of<&RR::final_energy, &ES::E_diss_relax>},
+    {"ledger", "error_erg", [](const RR& r) -> json { return r.final_energy.error(); }},
+    {"ledger", "K_rel", [](const RR& r) -> json { return rel(r, r.final_energy.K); }},
+    {"ledger", "U_beams_rel", [](const RR& r) -> json { return rel(r, r.final_energy.U_beams); }},
+    {"ledger", "U_contacts_rel", [](const RR& r) -> json { return rel(r, r.final_energy.U_contacts); }},
+    {"ledger", "E_R_rel", [](const RR& r) -> json { return rel(r, r.final_energy.E_R); }},
+    {"ledger", "E_diss_rel", [](const RR& r) -> json { return rel(r, r.final_energy.E_diss); }},
+    {"ledger", "rel_error", [](const RR& r) -> json { return std::fabs(rel(r, r.final_energy.error())); }},
+    {"ledger", "max_rel_error", of<&RR::max_rel_error>},
+    // What broke.
+    {"outcome", "E_R_erg", of<&RR::E_R>},
+    {"outcome", "eps_R", [](const RR& r) -> json { return r.E_0 > 0 ? r.E_R / r.E_0 : 0.0; }},
+    {"outcome", "broken", [](const RR& r) -> json { return broken(r); }},
+    {"outcome", "broken_A", of<&RR::broken_A>},
+    {"outcome", "broken_B", of<&RR::broken_B>},
+    {"outcome", "E_R_per_break_erg", [](const RR& r) -> json { return broken(r) > 0 ? r.E_R / broken(r) : 0.0; }},
+    {"outcome", "fragments", [](const RR& r) -> json { return r.fragments.size(); }},
+    // The wall is immovable: the bodies' momentum plus this impulse is conserved.
+    {"outcome", "wall_impulse_g_cm_s", [](const RR& r) -> json { return {r.wall_impulse_x, r.wall_impulse_y}; }},
+    // Where the wall time went.
+    {"profile_s", "beams", of<&RR::profile_beams>, true},
+    {"profile_s", "contacts", of<&RR::profile_contacts>, true},
+    {"profile_s", "broad_phase", of<&RR::profile_broad>, true},
+    {"profile_s", "integrate", of<&RR::profile_integrate>, true},
+};
 
-json outcome_json(const RunResult& r) {
-  const std::uint32_t broken = r.broken_A + r.broken_B;
-  return {{"E_R_erg", r.E_R},
-          {"eps_R", r.E_0 > 0 ? r.E_R / r.E_0 : 0.0},
-          {"broken", broken},
-          {"broken_A", r.broken_A},
-          {"broken_B", r.broken_B},
-          {"E_R_per_break_erg", broken > 0 ? r.E_R / broken : 0.0},
-          {"fragments", r.fragments.size()},
-          // The wall is immovable: the bodies' momentum plus this impulse is conserved.
-          {"wall_impulse_g_cm_s", {r.wall_impulse_x, r.wall_impulse_y}}};
-}
+/// A member of each fragment of summary.json. body: 0 = disc A (the block, the single disc),
+/// 1 = disc B (the projectile), as in the store, the VTK files, frames.bin and Python;
+/// summary.json and breaks.csv wrote "A" and "B" before.
+struct FragmentJsonField {
+  const char* key;
+  json (*value)(const Fragment&);
+};
 
-// body: 0 = disc A (the block, the single disc), 1 = disc B (the projectile), as in the store, the
-// VTK files, frames.bin and Python; summary.json and breaks.csv wrote "A" and "B" before.
-json fragment_json(const Fragment& f) {
-  return {{"body", static_cast<int>(f.body)},
-          {"mass_g", f.mass},
-          {"polygons", f.polygons},
-          {"vx_cm_s", f.vx},
-          {"vy_cm_s", f.vy},
-          {"cx_cm", f.cx},
-          {"cy_cm", f.cy},
-          {"kinetic_erg", f.kinetic},
-          {"spin_rad_s", f.spin},
-          {"K_rot_erg", f.K_rot}};
-}
+const FragmentJsonField kSummaryFragmentFields[] = {
+    {"body", of<&Fragment::body>},         {"mass_g", of<&Fragment::mass>},
+    {"polygons", of<&Fragment::polygons>}, {"vx_cm_s", of<&Fragment::vx>},
+    {"vy_cm_s", of<&Fragment::vy>},        {"cx_cm", of<&Fragment::cx>},
+    {"cy_cm", of<&Fragment::cy>},          {"kinetic_erg", of<&Fragment::kinetic>},
+    {"spin_rad_s", of<&Fragment::spin>},   {"K_rot_erg", of<&Fragment::K_rot>},
+};
 
 /// The run's eta, the study's control variable (docs/STUDY.md section 1): eta = sqrt(E_0 / E_b),
 /// E_b = N_c_breakable E_s, with the E_s of the study the run comes from; without one, the formula
@@ -135,20 +167,16 @@ nlohmann::json run_summary(const RunConfig& cfg, const RunResult& r, bool includ
   json s;
   s["code_version"] = std::string(code_version());
   s["inputs"] = config_to_json(cfg);
-  s["derived"] = derived_json(r);
-  s["run"] = run_json(r, include_wall_time);
-  s["ledger"] = ledger_json(r);
-  s["outcome"] = outcome_json(r);
+  for (const SummaryField& f : kSummaryFields) {
+    if (include_wall_time || !f.wall_time) s[f.section][f.key] = f.value(r);
+  }
   s["eta"] = eta_json(r, study);
   json frags = json::array();
-  for (const Fragment& f : r.fragments) frags.push_back(fragment_json(f));
-  s["fragments"] = frags;
-  if (include_wall_time) {
-    s["profile_s"] = {{"beams", r.profile_beams},
-                      {"contacts", r.profile_contacts},
-                      {"broad_phase", r.profile_broad},
-                      {"integrate", r.profile_integrate}};
+  for (const Fragment& g : r.fragments) {
+    json& j = frags.emplace_back(json::object());
+    for (const FragmentJsonField& f : kSummaryFragmentFields) j[f.key] = f.value(g);
   }
+  s["fragments"] = frags;
   return s;
 }
 

@@ -359,14 +359,14 @@ void write_events_csv(const std::vector<EventRecord>& all, const StudyDef& def, 
     for (char ch : vname) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
     ev << k << ',' << e.key.variant << ",\"" << q << "\"," << e.key.R << ',' << e.key.eta_index << ',' << e.key.seed;
     for (const EventField& f : kEventFields) {
-      std::visit([&](auto m) { ev << ',' << e.*m; }, f.member);
+      std::visit([&](auto m) { ev << ',' << m(e); }, f.member);
     }
     ev << '\n';
     for (std::size_t r = 0; r < e.fragments.size(); ++r) {
       const Fragment& g = e.fragments[r];
       fr << k << ',' << r;
       for (const FragmentField& f : kStoredFragmentFields) {
-        std::visit([&](auto m) { fr << ',' << g.*m; }, f.member);
+        std::visit([&](auto m) { fr << ',' << m(g); }, f.member);
       }
       fr << '\n';
     }
@@ -524,8 +524,8 @@ void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, cons
       const an::Mean kt = frac([](const EventRecord& e) { return e.K_trans; });
       const an::Mean kr = frac([](const EventRecord& e) { return e.K_rot; });
       const an::Mean ki = frac([](const EventRecord& e) { return e.K_internal; });
-      const an::Mean us = frac([](const EventRecord& e) { return e.U_beams + e.U_contacts; });
-      const an::Mean ed = frac([](const EventRecord& e) { return e.E_diss; });
+      const an::Mean us = frac([](const EventRecord& e) { return e.final_energy.U_beams + e.final_energy.U_contacts; });
+      const an::Mean ed = frac([](const EventRecord& e) { return e.final_energy.E_diss; });
       const an::Mean le = frac([](const EventRecord& e) { return e.ledger_error; });
       c.row(a.R, p.eta, er.value, er.se, kt.value, kt.se, kr.value, kr.se, ki.value, ki.se, us.value, us.se, ed.value,
             ed.se, le.value);
@@ -1076,7 +1076,7 @@ double energy_to_break_all(const VariantAnalysis& V) {
   double Nc_max = 0.0, n_max = 0.0;
   for (const EventRecord& e : V.grid) {
     if (e.key.R == R_max) {
-      Nc_max += e.N_c;
+      Nc_max += e.N_c_breakable;
       n_max += 1.0;
     }
   }

@@ -16,8 +16,8 @@ std::vector<Event> events_from_records(std::span<const EventRecord> records, std
     e.point = r.key.eta_index;
     e.eta = r.eta_nominal;
     const double M = std::isfinite(r.M_eff) ? r.M_eff : r.M_A + r.M_B;
-    if (E_s && *E_s > 0.0 && r.v0 > 0.0 && r.N_c > 0 && M > 0.0) {
-      e.eta = eta_for(r.v0, r.N_c, M, *E_s);
+    if (E_s && *E_s > 0.0 && r.v0 > 0.0 && r.N_c_breakable > 0 && M > 0.0) {
+      e.eta = eta_for(r.v0, r.N_c_breakable, M, *E_s);
     }
     e.E_0 = r.E_0;
     e.E_R = r.E_R;

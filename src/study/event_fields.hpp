@@ -13,14 +13,15 @@
 #include <string>
 #include <variant>
 
+#include "base/member.hpp"
 #include "study/event.hpp"
 
 namespace fragsim {
 
-/// A member of a record, of one of the types a store column or a JSON value holds.
+/// A field of a record, of one of the types a store column or a JSON value holds.
 template <class Record>
-using FieldMember = std::variant<double Record::*, std::uint32_t Record::*, std::uint64_t Record::*,
-                                 bool Record::*, std::string Record::*, int Record::*>;
+using FieldMember = std::variant<Member<Record, double>, Member<Record, std::uint32_t>, Member<Record, std::uint64_t>,
+                                 Member<Record, bool>, Member<Record, std::string>, Member<Record, int>>;
 
 template <class Record>
 struct Field {
@@ -35,47 +36,56 @@ struct Field {
 using EventField = Field<EventRecord>;
 using FragmentField = Field<Fragment>;
 
+template <auto... Ms>
+inline constexpr auto ev = member<EventRecord, Ms...>;
+template <auto... Ms>
+inline constexpr auto fr = member<Fragment, Ms...>;
+
+/// The stored fields of an event besides the key: the RunResult's outcome (the final ledger
+/// K, U_beams, ... from final_energy, the two-phase end from phase1 and end) and the record's
+/// inputs and derived quantities, each under the name it has in the store, the JSON between
+/// ranks and data/events.csv.
 inline const EventField kEventFields[] = {
-    {"eta_nominal", &EventRecord::eta_nominal},
-    {"v0", &EventRecord::v0},
-    {"code_version", &EventRecord::code_version},
-    {"N_c", &EventRecord::N_c},
-    {"M_A", &EventRecord::M_A},
-    {"M_B", &EventRecord::M_B},
-    {"M_tot", &EventRecord::M_tot},
-    {"E_0", &EventRecord::E_0},
-    {"E_R", &EventRecord::E_R},
-    {"broken", &EventRecord::broken},
-    {"K", &EventRecord::K},
-    {"U_beams", &EventRecord::U_beams},
-    {"U_contacts", &EventRecord::U_contacts},
-    {"E_diss", &EventRecord::E_diss},
-    {"E_diss_relax", &EventRecord::E_diss_relax},
-    {"ledger_error", &EventRecord::ledger_error},
-    {"max_rel_error", &EventRecord::max_rel_error},
-    {"t_sim", &EventRecord::t_sim},
-    {"wave_time", &EventRecord::wave_time},
-    {"steps", &EventRecord::steps},
-    {"wall", &EventRecord::wall},
-    {"relaxed", &EventRecord::relaxed},
-    {"end_rule", &EventRecord::end_rule},
-    {"phase1_time", &EventRecord::phase1_time},
-    {"phase1_rule", &EventRecord::phase1_rule},
-    {"phase1_E_R", &EventRecord::phase1_E_R},
-    {"phase1_broken", &EventRecord::phase1_broken},
-    {"phase1_fragments", &EventRecord::phase1_fragments},
-    {"breaks_phase2", &EventRecord::breaks_phase2},
-    {"contained_contacts", &EventRecord::contained_contacts},
-    {"K_trans", &EventRecord::K_trans},
-    {"K_rot", &EventRecord::K_rot},
-    {"K_internal", &EventRecord::K_internal},
-    {"jet_fragments", &EventRecord::jet_fragments},
-    {"jet_mass", &EventRecord::jet_mass},
-    {"jet_K", &EventRecord::jet_K},
-    {"breaks_bending", &EventRecord::breaks_bending},
-    {"breaks_compression", &EventRecord::breaks_compression},
+    {"eta_nominal", ev<&EventRecord::eta_nominal>},
+    {"v0", ev<&EventRecord::v0>},
+    {"code_version", ev<&EventRecord::code_version>},
+    {"N_c", ev<&RunResult::N_c_breakable>},
+    {"M_A", ev<&RunResult::M_A>},
+    {"M_B", ev<&RunResult::M_B>},
+    {"M_tot", ev<&EventRecord::M_tot>},
+    {"E_0", ev<&RunResult::E_0>},
+    {"E_R", ev<&RunResult::E_R>},
+    {"broken", ev<&EventRecord::broken>},
+    {"K", ev<&RunResult::final_energy, &EnergySample::K>},
+    {"U_beams", ev<&RunResult::final_energy, &EnergySample::U_beams>},
+    {"U_contacts", ev<&RunResult::final_energy, &EnergySample::U_contacts>},
+    {"E_diss", ev<&RunResult::final_energy, &EnergySample::E_diss>},
+    {"E_diss_relax", ev<&RunResult::final_energy, &EnergySample::E_diss_relax>},
+    {"ledger_error", ev<&EventRecord::ledger_error>},
+    {"max_rel_error", ev<&RunResult::max_rel_error>},
+    {"t_sim", ev<&RunResult::t_sim>},
+    {"wave_time", ev<&RunResult::wave_time>},
+    {"steps", ev<&RunResult::steps>},
+    {"wall", ev<&RunResult::wall>},
+    {"relaxed", ev<&RunResult::relaxed>},
+    {"end_rule", ev<&RunResult::end, &PhaseEnd::rule>},
+    {"phase1_time", ev<&RunResult::phase1, &PhaseEnd::time>},
+    {"phase1_rule", ev<&RunResult::phase1, &PhaseEnd::rule>},
+    {"phase1_E_R", ev<&RunResult::phase1, &PhaseEnd::E_R>},
+    {"phase1_broken", ev<&RunResult::phase1, &PhaseEnd::broken>},
+    {"phase1_fragments", ev<&RunResult::phase1, &PhaseEnd::fragments>},
+    {"breaks_phase2", ev<&RunResult::breaks_phase2>},
+    {"contained_contacts", ev<&RunResult::contained_contacts>},
+    {"K_trans", ev<&EventRecord::K_trans>},
+    {"K_rot", ev<&EventRecord::K_rot>},
+    {"K_internal", ev<&EventRecord::K_internal>},
+    {"jet_fragments", ev<&EventRecord::jet_fragments>},
+    {"jet_mass", ev<&EventRecord::jet_mass>},
+    {"jet_K", ev<&EventRecord::jet_K>},
+    {"breaks_bending", ev<&EventRecord::breaks_bending>},
+    {"breaks_compression", ev<&EventRecord::breaks_compression>},
     // The set-ups (docs/EXPERIMENTS.md): 2 E_0 / v0^2, so eta can be recomputed from v0.
-    {"M_eff", &EventRecord::M_eff, 4},
+    {"M_eff", ev<&RunResult::M_eff>, 4},
 };
 
 /// The fields of each fragment in the store's `fragments` table (after event_id and rank)
@@ -83,16 +93,16 @@ inline const EventField kEventFields[] = {
 /// Fragment. Schema 4 added the last five; a migrated schema-3 store has NULL (NaN) there
 /// for the fragments stored before the migration.
 inline const FragmentField kStoredFragmentFields[] = {
-    {"body", &Fragment::body},
-    {"mass", &Fragment::mass},
-    {"polygons", &Fragment::polygons},
-    {"vx", &Fragment::vx},
-    {"vy", &Fragment::vy},
-    {"cx", &Fragment::cx, 4},
-    {"cy", &Fragment::cy, 4},
-    {"kinetic", &Fragment::kinetic, 4},
-    {"spin", &Fragment::spin, 4},
-    {"K_rot", &Fragment::K_rot, 4},
+    {"body", fr<&Fragment::body>},
+    {"mass", fr<&Fragment::mass>},
+    {"polygons", fr<&Fragment::polygons>},
+    {"vx", fr<&Fragment::vx>},
+    {"vy", fr<&Fragment::vy>},
+    {"cx", fr<&Fragment::cx>, 4},
+    {"cy", fr<&Fragment::cy>, 4},
+    {"kinetic", fr<&Fragment::kinetic>, 4},
+    {"spin", fr<&Fragment::spin>, 4},
+    {"K_rot", fr<&Fragment::K_rot>, 4},
 };
 
 }  // namespace fragsim

@@ -160,10 +160,10 @@ template <class Record>
 nlohmann::json field_json(const Record& r, const FieldMember<Record>& member) {
   return std::visit(
       [&](auto m) -> nlohmann::json {
-        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(r.*m)>, double>) {
-          return double_json(r.*m);
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(m(r))>, double>) {
+          return double_json(m(r));
         } else {
-          return r.*m;
+          return m(r);
         }
       },
       member);
@@ -173,10 +173,10 @@ template <class Record>
 void field_from_json(Record& r, const FieldMember<Record>& member, const nlohmann::json& j) {
   std::visit(
       [&](auto m) {
-        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(r.*m)>, double>) {
-          r.*m = double_of(j);
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(m(r))>, double>) {
+          m(r) = double_of(j);
         } else {
-          j.get_to(r.*m);
+          j.get_to(m(r));
         }
       },
       member);

@@ -673,13 +673,13 @@ void bind_fields(Use& u, int& c, const Record& r, const Field<Record> (&fields)[
   for (const Field<Record>& f : fields) {
     std::visit(
         [&](auto m) {
-          using T = std::remove_cvref_t<decltype(r.*m)>;
+          using T = std::remove_cvref_t<decltype(m(r))>;
           if constexpr (std::is_same_v<T, bool>)
-            u.bind(c, std::int64_t{r.*m ? 1 : 0});
+            u.bind(c, std::int64_t{m(r) ? 1 : 0});
           else if constexpr (std::is_same_v<T, std::uint32_t> || std::is_same_v<T, int>)
-            u.bind(c, std::int64_t{r.*m});
+            u.bind(c, std::int64_t{m(r)});
           else
-            u.bind(c, r.*m);
+            u.bind(c, m(r));
         },
         f.member);
     ++c;
@@ -692,13 +692,13 @@ void read_fields(const Use& u, int& c, Record& r, const Field<Record> (&fields)[
   for (const Field<Record>& f : fields) {
     std::visit(
         [&](auto m) {
-          using T = std::remove_cvref_t<decltype(r.*m)>;
-          if constexpr (std::is_same_v<T, double>) r.*m = u.real(c);
-          else if constexpr (std::is_same_v<T, bool>) r.*m = u.i64(c) != 0;
-          else if constexpr (std::is_same_v<T, std::uint32_t>) r.*m = static_cast<std::uint32_t>(u.i64(c));
-          else if constexpr (std::is_same_v<T, int>) r.*m = static_cast<int>(u.i64(c));
-          else if constexpr (std::is_same_v<T, std::uint64_t>) r.*m = u.u64(c);
-          else r.*m = u.text(c);
+          using T = std::remove_cvref_t<decltype(m(r))>;
+          if constexpr (std::is_same_v<T, double>) m(r) = u.real(c);
+          else if constexpr (std::is_same_v<T, bool>) m(r) = u.i64(c) != 0;
+          else if constexpr (std::is_same_v<T, std::uint32_t>) m(r) = static_cast<std::uint32_t>(u.i64(c));
+          else if constexpr (std::is_same_v<T, int>) m(r) = static_cast<int>(u.i64(c));
+          else if constexpr (std::is_same_v<T, std::uint64_t>) m(r) = u.u64(c);
+          else m(r) = u.text(c);
         },
         f.member);
     ++c;

@@ -135,7 +135,7 @@ TEST(AnalysisAdapter, RecordsToEvents) {
   r.key.R = 15.0;
   r.key.eta_index = 3;
   r.eta_nominal = 0.25;
-  r.N_c = 100;
+  r.N_c_breakable = 100;
   r.M_A = 1.5;
   r.M_B = 2.5;
   r.M_tot = 4.0;

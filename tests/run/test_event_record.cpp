@@ -44,15 +44,15 @@ TEST_P(EventRecordOfARun, CopiesTheRunAndItsSumsAddUp) {
   const RunResult r = col.run();
   const EventRecord e = event_record(cfg, r);
 
-  EXPECT_EQ(e.N_c, r.N_c_A + r.N_c_B);
+  EXPECT_EQ(e.N_c_breakable, r.N_c_A + r.N_c_B);
   EXPECT_EQ(e.broken, r.broken_A + r.broken_B);
   EXPECT_EQ(e.E_0, r.E_0);
   EXPECT_EQ(e.E_R, r.E_R);
   EXPECT_EQ(e.v0, k.v0);
   EXPECT_EQ(e.M_tot, r.M_A + r.M_B);
   EXPECT_EQ(e.ledger_error, r.final_energy.error());
-  EXPECT_EQ(e.end_rule, r.end.rule);
-  EXPECT_EQ(e.phase1_broken, r.phase1.broken);
+  EXPECT_EQ(e.end.rule, r.end.rule);
+  EXPECT_EQ(e.phase1.broken, r.phase1.broken);
   ASSERT_GT(e.broken, 0u) << k.name << ": every case must break beams, or the break modes test nothing";
 
   // The fragments are the run's, field for field, and their masses are the bodies' mass.
@@ -67,8 +67,8 @@ TEST_P(EventRecordOfARun, CopiesTheRunAndItsSumsAddUp) {
   }
   EXPECT_NEAR(mass, e.M_tot, 1e-12 * e.M_tot);
   // The split of K over the fragments adds up to the final ledger's K.
-  EXPECT_NEAR(e.K_trans + e.K_rot + e.K_internal, e.K, 1e-9 * e.E_0) << k.name;
-  EXPECT_NEAR(K_frag, e.K, 1e-9 * e.E_0) << k.name;
+  EXPECT_NEAR(e.K_trans + e.K_rot + e.K_internal, e.final_energy.K, 1e-9 * e.E_0) << k.name;
+  EXPECT_NEAR(K_frag, e.final_energy.K, 1e-9 * e.E_0) << k.name;
   EXPECT_GE(e.K_internal, -1e-9 * e.E_0);
 
   // The breaking modes, counted again from the breaks.

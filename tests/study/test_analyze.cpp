@@ -80,7 +80,7 @@ TEST(Analyze, FromTheStoreAlone) {
   // Every event's eta is v0 / sqrt(2 N_c E_s / M) with the calibrated E_s: the nominal eta.
   for (const EventRecord& e : st.load_all()) {
     if (e.key.eta_index < 0) continue;
-    EXPECT_NEAR(e.v0 / std::sqrt(2.0 * e.N_c * a.at("E_s").get<double>() / (e.M_A + e.M_B)), e.eta_nominal,
+    EXPECT_NEAR(e.v0 / std::sqrt(2.0 * e.N_c_breakable * a.at("E_s").get<double>() / (e.M_A + e.M_B)), e.eta_nominal,
                 1e-12 * e.eta_nominal);
   }
   EXPECT_EQ(a.at("events").get<int>(), 18);       // 2 calibration + 16 grid events
@@ -122,7 +122,7 @@ std::size_t occurrences(const std::string& s, const std::string& what) {
 EventRecord synthetic_event(const std::string& hash, double R, int eta_index, std::uint64_t seed) {
   EventRecord e = testing_events::make_event(seed, 0, R, eta_index, hash);
   const double i = std::max(eta_index, 0);
-  e.N_c = 1000;
+  e.N_c_breakable = 1000;
   e.M_A = e.M_B = 1.0;
   e.M_tot = e.M_eff = 2.0;
   e.v0 = 100.0 * (i + 1.0);
@@ -133,7 +133,7 @@ EventRecord synthetic_event(const std::string& hash, double R, int eta_index, st
   e.wave_time = 2.0 * R / 1e5;
   e.t_sim = e.wave_time * (10.0 + 5.0 * static_cast<double>(seed) + i);
   e.relaxed = true;
-  e.end_rule = "relaxed";
+  e.end.rule = "relaxed";
   for (int body = 0; body < 2; ++body) {
     e.fragments.push_back({body, 0.9 - 0.2 * i, 40, 1.0, 0.0});
     for (int k = 0; k <= eta_index; ++k) e.fragments.push_back({body, (0.1 + 0.2 * i) / (i + 1.0), 5, 2.0, 1.0});
@@ -287,7 +287,7 @@ TEST(Analyze, CappedEventsAreCountedPerGridPointAndWarnedInTheReport) {
         if (R == 4.0 && i == 2) {
           worst_capped_point = std::max(worst_capped_point, e.max_rel_error);
           if (seed == 1) {  // the capped event is not the one with the largest error
-            e.end_rule = EventRecord::kTimeCapRule;
+            e.end.rule = EventRecord::kTimeCapRule;
             e.relaxed = false;
           }
         }
@@ -368,8 +368,8 @@ TEST(Analyze, EventRecordsSplitTheKineticEnergyAndFindTheJets) {
   const EventKey key{"h", 0, 4.0, 0, 7};
   const EventRecord e = run_event(s, key, 1.4, 0.0, prior_E_s(s.base));
   ASSERT_GT(e.broken, 10u);
-  EXPECT_NEAR(e.K_trans + e.K_rot + e.K_internal, e.K, 1e-9 * e.K);
-  EXPECT_GE(e.K_internal, -1e-9 * e.K);
+  EXPECT_NEAR(e.K_trans + e.K_rot + e.K_internal, e.final_energy.K, 1e-9 * e.final_energy.K);
+  EXPECT_GE(e.K_internal, -1e-9 * e.final_energy.K);
   EXPECT_GE(e.K_rot, 0.0);
   double Kt = 0.0, px = 0.0, py = 0.0, M = 0.0;
   for (const Fragment& f : e.fragments) {
@@ -389,10 +389,11 @@ TEST(Analyze, EventRecordsSplitTheKineticEnergyAndFindTheJets) {
   }
   EXPECT_EQ(e.jet_fragments, jets);
   EXPECT_NEAR(e.jet_mass, jet_mass, 1e-12 * M);
-  EXPECT_LE(e.jet_K, e.K * (1.0 + 1e-12));
+  EXPECT_LE(e.jet_K, e.final_energy.K * (1.0 + 1e-12));
   EXPECT_EQ(e.jet_K > 0.0, jets > 0);
   // The ledger closes with the split: E_0 = E_R + K + U + E_diss + error.
-  EXPECT_NEAR(e.E_R + e.K_trans + e.K_rot + e.K_internal + e.U_beams + e.U_contacts + e.E_diss + e.ledger_error, e.E_0,
+  const EnergySample& l = e.final_energy;
+  EXPECT_NEAR(e.E_R + e.K_trans + e.K_rot + e.K_internal + l.U_beams + l.U_contacts + l.E_diss + e.ledger_error, e.E_0,
               1e-9 * e.E_0);
   EXPECT_LE(e.breaks_bending, e.broken);
   EXPECT_LE(e.breaks_compression, e.broken);

@@ -32,8 +32,8 @@ TEST(Calibration, EsIsTheTotalReleasedEnergyOverTheTotalBrokenBeamsOfTheCalibrat
       EventRecord r = testing_events::make_event(def.seed + j, 2, 3.0, -1, study_hash(def));
       r.E_R = E_R[j];
       r.broken = broken[j];
-      r.phase1_E_R = 0.25 * E_R[j];
-      r.phase1_broken = 1;
+      r.phase1.E_R = 0.25 * E_R[j];
+      r.phase1.broken = 1;
       st.put(r);
     }
     const StudyOutcome out = run_study(def, st, {});

@@ -32,10 +32,10 @@ TEST(StudyEventJson, NonFiniteAndExtremeValuesRoundTrip) {
   e.key.seed = std::numeric_limits<std::uint64_t>::max();
   e.ledger_error = std::numeric_limits<double>::quiet_NaN();
   e.max_rel_error = std::numeric_limits<double>::infinity();
-  e.phase1_E_R = -std::numeric_limits<double>::infinity();
-  e.E_diss_relax = -0.0;
+  e.phase1.E_R = -std::numeric_limits<double>::infinity();
+  e.final_energy.E_diss_relax = -0.0;
   e.wave_time = std::numeric_limits<double>::denorm_min();
-  e.phase1_time = -1.0;  // the phase did not end
+  e.phase1.time = -1.0;  // the phase did not end
   e.fragments[1].vx = std::numeric_limits<double>::quiet_NaN();
   e.fragments[1].spin = std::numeric_limits<double>::quiet_NaN();  // a fragment read from a schema-3 store
   e.fragments[0].K_rot = -0.0;
@@ -44,7 +44,7 @@ TEST(StudyEventJson, NonFiniteAndExtremeValuesRoundTrip) {
   e.fragments[1].cy = -std::numeric_limits<double>::max();
   e.contained_contacts = std::numeric_limits<std::uint64_t>::max();
   e.breaks_phase2 = std::numeric_limits<std::uint32_t>::max();
-  e.end_rule = EventRecord::kTimeCapRule;
+  e.end.rule = EventRecord::kTimeCapRule;
   e.relaxed = false;
   const EventRecord back = event_from_json(event_to_json(e));
   expect_same(back, e);

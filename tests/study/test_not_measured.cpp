@@ -48,7 +48,7 @@ StudyDef edge_study() {
 EventRecord edge_event(const std::string& hash, double R, int i, std::uint64_t seed) {
   EventRecord e = testing_events::make_event(seed, 0, R, i, hash);
   const double s = static_cast<double>(seed);
-  e.N_c = 1000;
+  e.N_c_breakable = 1000;
   e.M_A = e.M_B = 2.0;
   e.M_tot = e.M_eff = 4.0;
   e.eta_nominal = i < 0 ? 1.0 : kEta[i];
@@ -58,7 +58,7 @@ EventRecord edge_event(const std::string& hash, double R, int i, std::uint64_t s
   e.E_R = e.E_0 * 0.05 * (std::max(i, 0) + 1.0) * (1.0 + 0.01 * s);
   e.broken = static_cast<std::uint32_t>(e.E_R / 100.0);
   e.relaxed = true;
-  e.end_rule = "relaxed";
+  e.end.rule = "relaxed";
   e.fragments.clear();
   const double small = (i == 2 ? 0.3 : i == 1 || i == 3 ? 0.15 : 0.05) * (1.0 + 0.02 * s);
   for (int body = 0; body < 2; ++body) {

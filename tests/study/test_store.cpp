@@ -190,23 +190,24 @@ TEST_F(StoreTest, DoublesAndIntegersRoundTripBitForBit) {
   for (const double v : tricky) {
     EventRecord r = make_event(seed++, 2, 1.0 / 3.0, 1);
     r.eta_nominal = r.v0 = r.M_A = r.M_B = r.M_tot = r.E_0 = r.E_R = v;
-    r.K = r.U_beams = r.U_contacts = r.E_diss = r.E_diss_relax = r.ledger_error = r.max_rel_error = v;
-    r.t_sim = r.wave_time = r.wall = r.phase1_time = r.phase1_E_R = v;
+    EnergySample& l = r.final_energy;
+    l.K = l.U_beams = l.U_contacts = l.E_diss = l.E_diss_relax = r.ledger_error = r.max_rel_error = v;
+    r.t_sim = r.wave_time = r.wall = r.phase1.time = r.phase1.E_R = v;
     r.fragments[0].mass = r.fragments[0].vx = r.fragments[0].vy = v;
     r.fragments[0].cx = r.fragments[0].cy = r.fragments[0].kinetic = r.fragments[0].spin = r.fragments[0].K_rot = v;
     r.fragments[1].vy = r.fragments[1].spin = r.fragments[1].cy = -v;
     r.steps = std::numeric_limits<std::uint64_t>::max() - seed;
-    r.N_c = r.broken = std::numeric_limits<std::uint32_t>::max();
-    r.phase1_broken = r.phase1_fragments = r.breaks_phase2 = std::numeric_limits<std::uint32_t>::max();
+    r.N_c_breakable = r.broken = std::numeric_limits<std::uint32_t>::max();
+    r.phase1.broken = r.phase1.fragments = r.breaks_phase2 = std::numeric_limits<std::uint32_t>::max();
     r.contained_contacts = std::numeric_limits<std::uint64_t>::max() - 2 * seed;  // >= 2^63 for some
-    r.phase1_rule = seed % 2 ? "" : "t_1 \"quoted\" ü";  // empty and awkward text
+    r.phase1.rule = seed % 2 ? "" : "t_1 \"quoted\" ü";  // empty and awkward text
     r.fragments[1].polygons = std::numeric_limits<std::uint32_t>::max();
     r.fragments[1].body = -1;
     put.push_back(r);
   }
   EventRecord nan_event = make_event(3, 1);
   nan_event.ledger_error = std::numeric_limits<double>::quiet_NaN();
-  nan_event.phase1_E_R = std::numeric_limits<double>::quiet_NaN();
+  nan_event.phase1.E_R = std::numeric_limits<double>::quiet_NaN();
   nan_event.fragments[0].vx = std::numeric_limits<double>::quiet_NaN();
   nan_event.fragments[0].spin = std::numeric_limits<double>::quiet_NaN();
   put.push_back(nan_event);
@@ -495,7 +496,7 @@ EventRecord as_stored_by_schema3(EventRecord e) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (Fragment& f : e.fragments) f.cx = f.cy = f.kinetic = f.spin = f.K_rot = nan;
   for (const EventField& f : kEventFields)
-    if (f.added_in_schema > 3) e.*std::get<double EventRecord::*>(f.member) = nan;
+    if (f.added_in_schema > 3) std::get<Member<EventRecord, double>>(f.member)(e) = nan;
   return e;
 }
 

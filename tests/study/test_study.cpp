@@ -216,16 +216,16 @@ TEST_F(Study, OneAndTwoWorkersStoreIdenticalResults) {
   // The end of each run is stored as the engine reported it (MODEL.md section 7).
   for (const EventRecord& e : stored_events(dir_ / "j1.db", s)) {
     SCOPED_TRACE("R " + std::to_string(e.key.R) + " eta_index " + std::to_string(e.key.eta_index));
-    EXPECT_THAT(e.end_rule, ::testing::AnyOf("relaxed", "quiet", "time cap"));
+    EXPECT_THAT(e.end.rule, ::testing::AnyOf("relaxed", "quiet", "time cap"));
     EXPECT_EQ(e.capped(), !e.relaxed);
-    EXPECT_THAT(e.phase1_rule, ::testing::AnyOf("quiet", "t_1", "time cap"));
-    EXPECT_GT(e.phase1_time, 0.0);
-    EXPECT_LE(e.phase1_time, e.t_sim);
-    EXPECT_EQ(e.phase1_broken + e.breaks_phase2, e.broken);
-    EXPECT_LE(e.phase1_E_R, e.E_R);
-    EXPECT_GE(e.phase1_fragments, 2u);  // two discs at least
-    EXPECT_GE(e.E_diss_relax, 0.0);
-    EXPECT_LE(e.E_diss_relax, e.E_diss);
+    EXPECT_THAT(e.phase1.rule, ::testing::AnyOf("quiet", "t_1", "time cap"));
+    EXPECT_GT(e.phase1.time, 0.0);
+    EXPECT_LE(e.phase1.time, e.t_sim);
+    EXPECT_EQ(e.phase1.broken + e.breaks_phase2, e.broken);
+    EXPECT_LE(e.phase1.E_R, e.E_R);
+    EXPECT_GE(e.phase1.fragments, 2u);  // two discs at least
+    EXPECT_GE(e.final_energy.E_diss_relax, 0.0);
+    EXPECT_LE(e.final_energy.E_diss_relax, e.final_energy.E_diss);
     EXPECT_GT(e.wave_time, 0.0);
     EXPECT_GT(e.t_sim / e.wave_time, 1.0);
   }
@@ -282,13 +282,14 @@ TEST_F(Study, GridSpeedsComeFromEachEventsOwnBeamsAndMasses) {
   for (const EventRecord& e : st.load_all()) {
     SCOPED_TRACE("R " + std::to_string(e.key.R) + " eta_index " + std::to_string(e.key.eta_index) + " seed " +
                  std::to_string(e.key.seed));
-    ASSERT_GT(e.N_c, 0u);
+    ASSERT_GT(e.N_c_breakable, 0u);
     ASSERT_GT(e.M_A, 0.0);
     ASSERT_GT(e.M_B, 0.0);
     const double M = e.M_A + e.M_B;
     const bool calibration = e.key.eta_index == -1;
     const double eta = calibration ? s.calibration_eta : s.eta.at(static_cast<std::size_t>(e.key.eta_index));
-    const double expected = eta * std::sqrt(2.0 * static_cast<double>(e.N_c) * (calibration ? prior : E_s) / M);
+    const double expected =
+        eta * std::sqrt(2.0 * static_cast<double>(e.N_c_breakable) * (calibration ? prior : E_s) / M);
     EXPECT_NEAR(e.v0, expected, 1e-12 * expected);
     // Each disc moves at v0, so E_0 = M v0^2 / 2 and eta = sqrt(E_0 / (N_c E_s)): the
     // inversion the analysis makes.
@@ -296,8 +297,8 @@ TEST_F(Study, GridSpeedsComeFromEachEventsOwnBeamsAndMasses) {
     if (!calibration) {
       ++grid;
       EXPECT_EQ(e.eta_nominal, eta);
-      EXPECT_NEAR(std::sqrt(e.E_0 / (static_cast<double>(e.N_c) * E_s)), eta, 1e-12);
-      N_c_per_R[e.key.R == 3.0 ? 0 : 1].insert(e.N_c);
+      EXPECT_NEAR(std::sqrt(e.E_0 / (static_cast<double>(e.N_c_breakable) * E_s)), eta, 1e-12);
+      N_c_per_R[e.key.R == 3.0 ? 0 : 1].insert(e.N_c_breakable);
     }
   }
   EXPECT_EQ(grid, 8u);
