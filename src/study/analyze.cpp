@@ -17,6 +17,7 @@
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/report/data_files.hpp"
 #include "fragsim/config.hpp"
 #include "fragsim/measurement.hpp"
 #include "study/event_fields.hpp"
@@ -32,14 +33,17 @@ namespace an = analysis;
 
 namespace {
 
-/// A CSV file written row by row with full precision; NaN is written as "nan". It appears
-/// under its name, complete, when the Csv goes out of scope (an AtomicFile), and not at all
-/// when an exception ends the scope. A failed write (disk full) throws from the destructor.
+/// A data file of the report (data_files.hpp) written row by row with full precision; NaN is
+/// written as "nan". A row must have a value for every column of its file (checked at compile
+/// time). It appears under its name, complete, when the Csv goes out of scope (an AtomicFile),
+/// and not at all when an exception ends the scope. A failed write (disk full) throws from the
+/// destructor.
+template <std::size_t N>
 class Csv {
  public:
-  Csv(const fs::path& p, const std::string& header) : file_(p), out_(file_.stream()) {
+  Csv(const fs::path& dir, const data_files::DataFile<N>& f) : file_(dir / f.file()), out_(file_.stream()) {
     out_.precision(10);
-    out_ << header << '\n';
+    out_ << f.header() << '\n';
   }
   Csv(const Csv&) = delete;
   Csv& operator=(const Csv&) = delete;
@@ -48,6 +52,7 @@ class Csv {
   }
   template <class... T>
   void row(const T&... v) {
+    static_assert(sizeof...(T) == N, "a row of a data file has one value per column (data_files.hpp)");
     bool first = true;
     ((out_ << (first ? "" : ",") << v, first = false), ...);
     out_ << '\n';
@@ -299,7 +304,7 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_po
                 json& out) {
   json points = json::array(), lengths = json::array();
   std::size_t capped_total = 0;
-  Csv c(data / "grid_points.csv", "R,eta_index,eta,events,capped,max_rel_error");
+  Csv c(data, data_files::kGridPoints);
   for (const an::SeriesAnalysis& a : res) {
     std::vector<double> crossings, steps;
     std::size_t capped_R = 0;
@@ -416,7 +421,7 @@ std::vector<VariantAnalysis> analyse_variants(ResultsStore& store, std::vector<s
 
 /// Figure 2: energies against eta, largest R.
 void write_energy_figure(const an::SeriesAnalysis& A, const ByPoint& by_point, double R_max, const fs::path& data) {
-  Csv c(data / "fig02_energy.csv", "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean");
+  Csv c(data, data_files::kEnergy);
   for (const an::PointSummary& p : A.points) {
     std::vector<double> er, rest, e0;
     for (const EventRecord* e : events_at(by_point, R_max, p.index)) {
@@ -430,8 +435,8 @@ void write_energy_figure(const an::SeriesAnalysis& A, const ByPoint& by_point, d
 
 /// Figures 3 and 4: <eps_R> and the order parameter against eta, largest R.
 void write_order_figures(const an::SeriesAnalysis& A, const fs::path& data) {
-  Csv c3(data / "fig03_epsR.csv", "eta,mean,se");
-  Csv c4(data / "fig04_order.csv", "eta,mean,se");
+  Csv c3(data, data_files::kEpsR);
+  Csv c4(data, data_files::kOrder);
   for (const an::PointSummary& p : A.points) {
     c3.row(p.eta, p.eps_R.value, p.eps_R.se);
     c4.row(p.eta, p.order.value, p.order.se);
@@ -440,9 +445,9 @@ void write_order_figures(const an::SeriesAnalysis& A, const fs::path& data) {
 
 /// Figures 5, 7 and 8: <eps_R>, F(m) at eta_c and <M_2/M_1>, every R.
 void write_figures_by_R(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
-  Csv c5(data / "fig05_epsR_by_R.csv", "R,eta,mean,se");
-  Csv c8(data / "fig08_M2M1_by_R.csv", "R,eta,mean,se");
-  Csv c7(data / "fig07_F_etac_by_R.csv", "R,m,F,count");
+  Csv c5(data, data_files::kEpsRByR);
+  Csv c8(data, data_files::kMeanSizeByR);
+  Csv c7(data, data_files::kFEtacByR);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::PointSummary& p : a.points) {
       c5.row(a.R, p.eta, p.eps_R.value, p.eps_R.se);
@@ -458,7 +463,7 @@ void write_figures_by_R(const std::vector<an::SeriesAnalysis>& res, const fs::pa
 
 /// Figure 6: F(m) at up to six eta of the largest R, spread over the grid.
 void write_F_eta_figure(const an::Series& S, const an::AnalysisParams& params, const fs::path& data) {
-  Csv c(data / "fig06_F_eta.csv", "eta,m,F,count");
+  Csv c(data, data_files::kFEta);
   const std::size_t n = S.points.size();
   const std::size_t stride = std::max<std::size_t>(1, (n + 5) / 6);
   for (std::size_t i = 0; i < n; i += stride) {
@@ -469,7 +474,7 @@ void write_F_eta_figure(const an::Series& S, const an::AnalysisParams& params, c
 
 /// Figure 9: moment scatter, every event of the largest R.
 void write_moment_figure(const an::Series& S, const an::SeriesAnalysis& A, const fs::path& data) {
-  Csv c(data / "fig09_moments.csv", "k,x,y,used");
+  Csv c(data, data_files::kMoments);
   for (int k : {3, 5}) {
     for (const an::GridPoint& g : S.points) {
       for (const an::EventStats& e : g.events) {
@@ -483,8 +488,8 @@ void write_moment_figure(const an::Series& S, const an::SeriesAnalysis& A, const
 /// Figures 10 and 11: the beta and gamma fits.
 void write_exponent_figures(const an::SeriesAnalysis& A, const an::AnalysisParams& params, const fs::path& data) {
   const double eta_c = A.eta_c;
-  Csv c10(data / "fig10_beta.csv", "d,y,used");
-  Csv c11(data / "fig11_gamma.csv", "d,y,used");
+  Csv c10(data, data_files::kBeta);
+  Csv c11(data, data_files::kGamma);
   for (const an::PointSummary& p : A.points) {
     const double d = std::fabs(p.eta - eta_c), t = d / std::fabs(eta_c);
     if (!(d > 0.0)) continue;
@@ -499,7 +504,7 @@ void write_exponent_figures(const an::SeriesAnalysis& A, const an::AnalysisParam
 
 /// Figure 14: E_s(eta), the mean energy per break at every grid point, by R.
 void write_Es_eta_figure(const VariantAnalysis& V, const fs::path& data) {
-  Csv c(data / "fig14_Es_eta.csv", "R,eta,E_per_break,mean,se,E_s_calibration");
+  Csv c(data, data_files::kEsEta);
   for (const an::SeriesAnalysis& a : V.res) {
     for (const an::PointSummary& p : a.points) {
       const auto& evs = events_at(V.by_point, a.R, p.index);
@@ -512,10 +517,8 @@ void write_Es_eta_figure(const VariantAnalysis& V, const fs::path& data) {
 /// Figure 15: where E_0 went at the end; figure 16: the jets.
 void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_point,
                                 const fs::path& data) {
-  Csv c(data / "fig15_energy_split.csv",
-        "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
-        "E_diss_se,ledger_error");
-  Csv j(data / "fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments");
+  Csv c(data, data_files::kEnergySplit);
+  Csv j(data, data_files::kJets);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::PointSummary& p : a.points) {
       const auto& evs = events_at(by_point, a.R, p.index);
@@ -539,8 +542,8 @@ void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, cons
 
 /// How tau moves with its window, and the scatter slopes with their threshold.
 void write_window_scans(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
-  Csv c(data / "tau_windows.csv", "R,lo_polygons,hi_cutoff,m_xi,m_lo,m_hi,tau,se,n");
-  Csv d(data / "scatter_thresholds.csv", "R,fraction,threshold,k,slope,se,n");
+  Csv c(data, data_files::kTauWindows);
+  Csv d(data, data_files::kScatterThresholds);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::TauWindow& w : a.tau_scan)
       c.row(a.R, w.lo_units, w.hi_cutoff, a.tau_cutoff_mass, w.fit.window_lo, w.fit.window_hi, w.fit.value, w.fit.se,
@@ -641,9 +644,7 @@ an::Mean mean_direction(const std::vector<double>& deg) {
 json largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& data) {
   json rows = json::array();
   std::size_t without_spin = 0;
-  Csv c(data / "largest_fragments.csv",
-        "variant,R,eta_index,eta,rank,events,mass_fraction,mass_fraction_se,speed,speed_se,spin,spin_se,spin_events,"
-        "spin_missing,angle_deg,angle_deg_se");
+  Csv c(data, data_files::kLargestFragments);
   for (std::size_t v = 0; v < var.size(); ++v) {
     const VariantAnalysis& W = var[v];
     for (const EventRecord& e : W.grid)
@@ -1029,7 +1030,7 @@ BreakCounts break_counts(const std::vector<EventRecord>& grid, double R) {
 /// The members of a variant's row in "variants" that are measured at its largest R, and that R's <eps_R>
 /// into data/variants_epsR.csv.
 void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::size_t v, const VariantAnalysis& W,
-                              const an::AnalysisParams& params, Csv& c, json& row) {
+                              const an::AnalysisParams& params, Csv<data_files::kVariantsEpsR.width>& c, json& row) {
   const an::SeriesAnalysis& a = W.res.back();
   for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
   const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
@@ -1058,7 +1059,7 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
 json variants_json(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
                    const an::AnalysisParams& p, const fs::path& data) {
   json variants = json::array();
-  Csv c(data / "variants_epsR.csv", "variant,eta,mean,se");
+  Csv c(data, data_files::kVariantsEpsR);
   for (std::size_t v = 0; v < var.size(); ++v) {
     const VariantAnalysis& W = var[v];
     json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
@@ -1145,9 +1146,7 @@ json refinement_json(ResultsStore& store, const StudyDef& def, const std::vector
   std::map<std::tuple<int, double, int>, std::size_t> stored;  // events per (variant, R, eta_index)
   for (const EventRecord& e : all) ++stored[{e.key.variant, e.key.R, e.key.eta_index}];
   json rounds = json::array();
-  Csv c(data / "refinement.csv",
-        "variant,R,round,eta_index,eta,n_events,events_stored,eta_c_epsR,eta_c_epsR_error,eta_c_M2M1,"
-        "eta_c_M2M1_error,window_lo,window_hi");
+  Csv c(data, data_files::kRefinement);
   for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
     for (double R : def.radii) {
       for (int round = 1; round <= def.refine->rounds; ++round) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "io/report/data_files.hpp"
 #include "io/report/figure_parts.hpp"
 #include "io/report/figures.hpp"
 
@@ -43,9 +44,11 @@ void draw_energies(const Ctx& ctx, Figure& f) {
       "energies E<sub>s</sub> (the calibrated energy per broken beam, dashed) and E<sub>b</sub> = ⟨N<sub>c</sub>⟩ "
       "E<sub>s</sub> (the binding energy of the pair: every beam of both bodies broken, dotted) for comparison; "
       "log energy axis, erg.";
-  plot_csv(ctx, f, {"eta", "E_R_mean"}, [&](Script& s, const Csv& c) {
-    const int eta = c.col("eta"), er = c.col("E_R_mean"), ers = c.col("E_R_se"), rest = c.col("E0_minus_ER_mean"),
-              rests = c.col("E0_minus_ER_se"), e0 = c.col("E_0_mean");
+  static constexpr const auto& D = data_files::kEnergy;
+  plot_csv(ctx, f, {D.column("eta"), D.column("E_R_mean")}, [&](Script& s, const Csv& c) {
+    const int eta = c.col(D.column("eta")), er = c.col(D.column("E_R_mean")), ers = c.col(D.column("E_R_se")),
+              rest = c.col(D.column("E0_minus_ER_mean")), rests = c.col(D.column("E0_minus_ER_se")),
+              e0 = c.col(D.column("E_0_mean"));
     auto any_pos = [&](int col) {
       if (!col) return false;
       for (std::size_t r = 0; r < c.rows.size(); ++r) {
@@ -125,13 +128,21 @@ void draw_energy_split(const Ctx& ctx, Figure& f) {
               "rotation of the fragments, their internal vibration, elastic energy still stored in beams and "
               "contacts, and dissipation (contact damping, friction, relaxation damping). The parts sum to 1 "
               "up to the ledger error.";
-  plot_csv(ctx, f, {"R", "eta", "E_R", "K_trans", "K_rot", "K_internal", "U_stored", "E_diss"},
+  static constexpr const auto& D = data_files::kEnergySplit;
+  // Each part has its column and the column of its standard error, <part>_se.
+  static_assert(data_files::provides(D, {"E_R_se", "K_trans_se", "K_rot_se", "K_internal_se", "U_stored_se", "E_diss_se"}));
+  plot_csv(ctx, f,
+           {D.column("R"), D.column("eta"), D.column("E_R"), D.column("K_trans"), D.column("K_rot"),
+            D.column("K_internal"), D.column("U_stored"), D.column("E_diss")},
            [&](Script& s, const Csv& c) {
-             const int R = c.col("R"), eta = c.col("eta");
+             const int R = c.col(D.column("R")), eta = c.col(D.column("eta"));
              const std::string filter = eq_filter(R, ctx.R_max);
-             const char* parts[][2] = {{"E_R", "E_R (breaking)"},      {"K_trans", "fragment translation"},
-                                       {"K_rot", "fragment rotation"}, {"K_internal", "internal vibration"},
-                                       {"U_stored", "stored elastic"}, {"E_diss", "dissipated"}};
+             const char* parts[][2] = {{D.column("E_R"), "E_R (breaking)"},
+                                       {D.column("K_trans"), "fragment translation"},
+                                       {D.column("K_rot"), "fragment rotation"},
+                                       {D.column("K_internal"), "internal vibration"},
+                                       {D.column("U_stored"), "stored elastic"},
+                                       {D.column("E_diss"), "dissipated"}};
              for (std::size_t i = 0; i < std::size(parts); ++i) {
                const std::string col = parts[i][0];
                const std::string style = "lw 2 " + point_style(i, "0.8", seq_color(i, std::size(parts)));
@@ -163,8 +174,10 @@ void draw_variants(const Ctx& ctx, Figure& f) {
     return;
   }
   const json& names = *member(ctx.a, "variants");
-  plot_csv(ctx, f, {"variant", "eta", "mean"}, [&](Script& s, const Csv& c) {
-    const int v = c.col("variant"), eta = c.col("eta"), mean = c.col("mean"), se = c.col("se");
+  static constexpr const auto& D = data_files::kVariantsEpsR;
+  plot_csv(ctx, f, {D.column("variant"), D.column("eta"), D.column("mean")}, [&](Script& s, const Csv& c) {
+    const int v = c.col(D.column("variant")), eta = c.col(D.column("eta")), mean = c.col(D.column("mean")),
+              se = c.col(D.column("se"));
     const auto vs = groups(c, v, [&](std::size_t r) { return std::isfinite(c.at(r, mean)); });
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const auto k = static_cast<std::size_t>(vs[i]);

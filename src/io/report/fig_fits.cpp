@@ -3,12 +3,16 @@
 #include <cmath>
 #include <utility>
 
+#include "io/report/data_files.hpp"
 #include "io/report/figure_parts.hpp"
 #include "io/report/figures.hpp"
 
 namespace fragsim::report_detail {
 
 // ---- figures 6 and 7: F(m), log-log
+
+static_assert(data_files::provides(data_files::kFEta, {"eta", "m", "F"}) &&
+              data_files::provides(data_files::kFEtacByR, {"R", "m", "F"}));
 
 namespace {
 
@@ -152,8 +156,9 @@ void draw_moments(const Ctx& ctx, Figure& f) {
       "(one point per event, largest fragment of each body excluded), log-log, with the least-squares lines "
       "fitted above the stated threshold of M<sub>2</sub>/M<sub>1</sub>; their slopes estimate "
       "μ<sub>k</sub>/μ<sub>2</sub>.";
-  plot_csv(ctx, f, {"k", "x", "y"}, [&](Script& s, const Csv& c) {
-    const int k = c.col("k"), x = c.col("x"), y = c.col("y");
+  static constexpr const auto& D = data_files::kMoments;
+  plot_csv(ctx, f, {D.column("k"), D.column("x"), D.column("y")}, [&](Script& s, const Csv& c) {
+    const int k = c.col(D.column("k")), x = c.col(D.column("x")), y = c.col(D.column("y"));
     const auto ks = groups(c, k, [&](std::size_t r) { return finite_pos(c.at(r, x)) && finite_pos(c.at(r, y)); });
     if (ks.empty()) {
       f.reason = "no positive (x, y) pairs to draw on log axes.";

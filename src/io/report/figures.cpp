@@ -3,6 +3,8 @@
 
 #include <utility>
 
+#include "io/report/data_files.hpp"
+
 namespace fragsim::report_detail {
 namespace {
 
@@ -14,15 +16,24 @@ std::string exponent_caption(const Ctx& ctx, const char* what) {
          ", log-log; filled points are in the fit window, open ones outside it.";
 }
 
+// The drawers that several figures share read these columns of each figure's file (a file
+// that lost one does not build); the other drawers name their file's columns through it.
+using namespace data_files;
+static_assert(provides(kEpsR, {"eta", "mean", "se"}) && provides(kOrder, {"eta", "mean", "se"}), "draw_mean");
+static_assert(provides(kEpsRByR, {"R", "eta", "mean", "se"}) && provides(kMeanSizeByR, {"R", "eta", "mean", "se"}) &&
+                  provides(kEsEta, {"R", "eta", "mean", "se"}) && provides(kJets, {"R", "eta", "mean", "se"}),
+              "draw_mean_by_R");
+static_assert(provides(kBeta, {"d", "y", "used"}) && provides(kGamma, {"d", "y", "used"}), "draw_exponent_fit");
+
 const FigureEntry kFigures[] = {
     {1, "fig01_final", "Final states", draw_final_states, nullptr},
-    {2, "fig02_energy", "Released and remaining energy", draw_energies, nullptr},
-    {3, "fig03_epsR", "Released fraction",
+    {2, data_files::kEnergy.stem, "Released and remaining energy", draw_energies, nullptr},
+    {3, data_files::kEpsR.stem, "Released fraction",
      [](const Ctx& ctx, Figure& f) {
        draw_mean(ctx, f, "Mean released fraction ⟨ε<sub>R</sub>⟩ = ⟨E<sub>R</sub>/E<sub>0</sub>⟩ against η", "<ε_R>");
      },
      nullptr},
-    {4, "fig04_order", "Order parameter",
+    {4, data_files::kOrder.stem, "Order parameter",
      [](const Ctx& ctx, Figure& f) {
        draw_mean(ctx, f,
                  "Order parameter ⟨M<sub>max</sub>/M<sub>tot</sub>⟩ (largest fragment of each body, summed, over the "
@@ -30,14 +41,14 @@ const FigureEntry kFigures[] = {
                  "<M_{max}/M_{tot}>");
      },
      nullptr},
-    {5, "fig05_epsR_by_R", "Released fraction for every R",
+    {5, data_files::kEpsRByR.stem, "Released fraction for every R",
      [](const Ctx& ctx, Figure& f) {
        draw_mean_by_R(ctx, f, "⟨ε<sub>R</sub>⟩ against η", "<ε_R>", ctx.etac_reading, kEpsRMax);
      },
      nullptr},
-    {6, "fig06_F_eta", "Fragment mass distribution at several η", draw_F_eta, nullptr},
-    {7, "fig07_F_etac_by_R", "F(m; η<sub>c</sub>) for every R", draw_F_etac_by_R, nullptr},
-    {8, "fig08_M2M1_by_R", "Mean fragment size for every R",
+    {6, data_files::kFEta.stem, "Fragment mass distribution at several η", draw_F_eta, nullptr},
+    {7, data_files::kFEtacByR.stem, "F(m; η<sub>c</sub>) for every R", draw_F_etac_by_R, nullptr},
+    {8, data_files::kMeanSizeByR.stem, "Mean fragment size for every R",
      [](const Ctx& ctx, Figure& f) {
        draw_mean_by_R(ctx, f,
                       "Mean fragment size ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (largest fragment of each body excluded) "
@@ -45,8 +56,8 @@ const FigureEntry kFigures[] = {
                       "<M_2/M_1>", ctx.etac_m2_reading, kM2M1Max);
      },
      nullptr},
-    {9, "fig09_moments", "Moment scatter", draw_moments, nullptr},
-    {10, "fig10_beta", "The β fit",
+    {9, data_files::kMoments.stem, "Moment scatter", draw_moments, nullptr},
+    {10, data_files::kBeta.stem, "The β fit",
      [](const Ctx& ctx, Figure& f) {
        draw_exponent_fit(ctx, f, "beta", "β", "β", 1.0, "<M_{max}/M_{tot}>",
                          exponent_caption(ctx,
@@ -54,7 +65,7 @@ const FigureEntry kFigures[] = {
                                           "η<sub>c</sub>| for η &lt; η<sub>c</sub> at "));
      },
      nullptr},
-    {11, "fig11_gamma", "The γ fit",
+    {11, data_files::kGamma.stem, "The γ fit",
      [](const Ctx& ctx, Figure& f) {
        draw_exponent_fit(ctx, f, "gamma", "γ", "γ", -1.0, "<M_2/M_1>",
                          exponent_caption(ctx,
@@ -62,7 +73,7 @@ const FigureEntry kFigures[] = {
                                           "for η &gt; η<sub>c</sub> at "));
      },
      nullptr},
-    {14, "fig14_Es_eta", "Energy per broken beam against η",
+    {14, data_files::kEsEta.stem, "Energy per broken beam against η",
      [](const Ctx& ctx, Figure& f) {
        draw_mean_by_R(ctx, f,
                       "Mean energy per broken beam E<sub>R</sub>/N<sub>broken</sub> (the E<sub>s</sub> of each grid "
@@ -72,8 +83,8 @@ const FigureEntry kFigures[] = {
                       "E_R / N_{broken} (erg)", ctx.etac_reading, kEpsRMax);
      },
      nullptr},
-    {15, "fig15_energy_split", "Where the impact energy went", draw_energy_split, nullptr},
-    {16, "fig16_jets", "Jets",
+    {15, data_files::kEnergySplit.stem, "Where the impact energy went", draw_energy_split, nullptr},
+    {16, data_files::kJets.stem, "Jets",
      [](const Ctx& ctx, Figure& f) {
        draw_mean_by_R(ctx, f,
                       "Share of E<sub>0</sub> carried by jets, fragments faster than 2 v<sub>0</sub> in the "
@@ -81,7 +92,7 @@ const FigureEntry kFigures[] = {
                       "jet kinetic energy / E_0", ctx.etac_reading, kEpsRMax);
      },
      nullptr},
-    {17, "variants_epsR", "Released fraction for every variant", draw_variants, has_variants},
+    {17, data_files::kVariantsEpsR.stem, "Released fraction for every variant", draw_variants, has_variants},
 };
 
 }  // namespace

@@ -1,0 +1,94 @@
+#pragma once
+// The report's data files (report/data/<stem>.csv), each named once with its columns in the
+// order they are written: the analysis writes them through these (src/study/analyze.cpp: a
+// row of another width does not compile) and the report's figures take their stems from them
+// (src/io/report/figures.cpp) and ask them for the columns they read (a column a file does
+// not have does not compile). The names and columns are those of every study folder written
+// so far: they are a file format (docs/STUDY.md), read by the report, Python and users.
+#include <array>
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+namespace fragsim::data_files {
+
+template <std::size_t N>
+struct DataFile {
+  const char* stem;  ///< data/<stem>.csv; a figure drawn from it shares the stem (.gp, .svg, .png)
+  std::array<const char*, N> columns;
+
+  static constexpr std::size_t width = N;
+  /// data/<stem>.csv's file name.
+  [[nodiscard]] std::string file() const { return std::string(stem) + ".csv"; }
+  /// The header line: the columns, comma separated.
+  [[nodiscard]] std::string header() const {
+    std::string h;
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i > 0) h += ',';
+      h += columns[i];
+    }
+    return h;
+  }
+  /// `name`, checked at compile time to be one of the columns (a figure that reads a column its
+  /// file lacks does not build).
+  consteval const char* column(std::string_view name) const {
+    for (const char* c : columns)
+      if (std::string_view(c) == name) return c;
+    throw "not a column of this data file";  // not a constant expression: the build fails
+  }
+};
+
+/// Whether `f` has every column of `names` (for the drawers that several files share).
+template <std::size_t N>
+consteval bool provides(const DataFile<N>& f, std::initializer_list<std::string_view> names) {
+  for (std::string_view n : names) {
+    bool found = false;
+    for (const char* c : f.columns) found = found || std::string_view(c) == n;
+    if (!found) return false;
+  }
+  return true;
+}
+
+template <class... C>
+consteval DataFile<sizeof...(C)> data_file(const char* stem, C... columns) {
+  return {stem, {columns...}};
+}
+
+// The figures' data (figure NN reads figNN_*.csv).
+inline constexpr auto kEnergy =
+    data_file("fig02_energy", "eta", "E_R_mean", "E_R_se", "E0_minus_ER_mean", "E0_minus_ER_se", "E_0_mean");
+inline constexpr auto kEpsR = data_file("fig03_epsR", "eta", "mean", "se");
+inline constexpr auto kOrder = data_file("fig04_order", "eta", "mean", "se");
+inline constexpr auto kEpsRByR = data_file("fig05_epsR_by_R", "R", "eta", "mean", "se");
+inline constexpr auto kFEta = data_file("fig06_F_eta", "eta", "m", "F", "count");
+inline constexpr auto kFEtacByR = data_file("fig07_F_etac_by_R", "R", "m", "F", "count");
+/// The mean fragment size <M_2/M_1> (mean_size in the code) against eta, every R.
+inline constexpr auto kMeanSizeByR = data_file("fig08_M2M1_by_R", "R", "eta", "mean", "se");
+inline constexpr auto kMoments = data_file("fig09_moments", "k", "x", "y", "used");
+inline constexpr auto kBeta = data_file("fig10_beta", "d", "y", "used");
+inline constexpr auto kGamma = data_file("fig11_gamma", "d", "y", "used");
+inline constexpr auto kEsEta = data_file("fig14_Es_eta", "R", "eta", "E_per_break", "mean", "se", "E_s_calibration");
+inline constexpr auto kEnergySplit =
+    data_file("fig15_energy_split", "R", "eta", "E_R", "E_R_se", "K_trans", "K_trans_se", "K_rot", "K_rot_se",
+              "K_internal", "K_internal_se", "U_stored", "U_stored_se", "E_diss", "E_diss_se", "ledger_error");
+inline constexpr auto kJets =
+    data_file("fig16_jets", "R", "eta", "mean", "se", "jet_mass", "jet_mass_se", "jet_fragments");
+inline constexpr auto kVariantsEpsR = data_file("variants_epsR", "variant", "eta", "mean", "se");
+
+// The tables' data and the checks.
+inline constexpr auto kGridPoints =
+    data_file("grid_points", "R", "eta_index", "eta", "events", "capped", "max_rel_error");
+inline constexpr auto kTauWindows =
+    data_file("tau_windows", "R", "lo_polygons", "hi_cutoff", "m_xi", "m_lo", "m_hi", "tau", "se", "n");
+inline constexpr auto kScatterThresholds =
+    data_file("scatter_thresholds", "R", "fraction", "threshold", "k", "slope", "se", "n");
+inline constexpr auto kLargestFragments =
+    data_file("largest_fragments", "variant", "R", "eta_index", "eta", "rank", "events", "mass_fraction",
+              "mass_fraction_se", "speed", "speed_se", "spin", "spin_se", "spin_events", "spin_missing", "angle_deg",
+              "angle_deg_se");
+inline constexpr auto kRefinement =
+    data_file("refinement", "variant", "R", "round", "eta_index", "eta", "n_events", "events_stored", "eta_c_epsR",
+              "eta_c_epsR_error", "eta_c_M2M1", "eta_c_M2M1_error", "window_lo", "window_hi");
+
+}  // namespace fragsim::data_files
