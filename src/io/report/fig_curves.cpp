@@ -130,7 +130,8 @@ void draw_energy_split(const Ctx& ctx, Figure& f) {
               "up to the ledger error.";
   static constexpr const auto& D = data_files::kEnergySplit;
   // Each part has its column and the column of its standard error, <part>_se.
-  static_assert(data_files::provides(D, {"E_R_se", "K_trans_se", "K_rot_se", "K_internal_se", "U_stored_se", "E_diss_se"}));
+  static_assert(
+      data_files::provides(D, {"E_R_se", "K_trans_se", "K_rot_se", "K_internal_se", "U_stored_se", "E_diss_se"}));
   plot_csv(ctx, f,
            {D.column("R"), D.column("eta"), D.column("E_R"), D.column("K_trans"), D.column("K_rot"),
             D.column("K_internal"), D.column("U_stored"), D.column("E_diss")},
