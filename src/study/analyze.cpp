@@ -434,12 +434,14 @@ void write_energy_figure(const an::SeriesAnalysis& A, const ByPoint& by_point, d
   }
 }
 
-/// Figures 3 and 4: <eps_R> and the order parameter against eta, largest R.
-void write_order_figures(const an::SeriesAnalysis& A, const fs::path& data) {
+/// Figures 3 and 4: <eps_R> (with 1 - K_rigid/E_0 beside it) and the order parameter against eta, largest R.
+void write_order_figures(const an::SeriesAnalysis& A, const ByPoint& by_point, double R_max, const fs::path& data) {
   Csv c3(data, data_files::kEpsR);
   Csv c4(data, data_files::kOrder);
   for (const an::PointSummary& p : A.points) {
-    c3.row(p.eta, p.eps_R.value, p.eps_R.se);
+    const an::Mean nr =
+        over(events_at(by_point, R_max, p.index), [](const EventRecord& e) { return 1.0 - (e.K_trans + e.K_rot) / e.E_0; });
+    c3.row(p.eta, p.eps_R.value, p.eps_R.se, nr.value, nr.se);
     c4.row(p.eta, p.order.value, p.order.se);
   }
 }
@@ -515,11 +517,12 @@ void write_Es_eta_figure(const VariantAnalysis& V, const fs::path& data) {
   }
 }
 
-/// Figure 15: where E_0 went at the end; figure 16: the jets.
+/// Figure 15: where E_0 went at the end; figure 16: the jets; figure 18: the split in four, stacked.
 void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_point,
                                 const fs::path& data) {
   Csv c(data, data_files::kEnergySplit);
   Csv j(data, data_files::kJets);
+  Csv st(data, data_files::kEnergyStack);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::PointSummary& p : a.points) {
       const auto& evs = events_at(by_point, a.R, p.index);
@@ -533,6 +536,7 @@ void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, cons
       const an::Mean le = frac([](const EventRecord& e) { return e.ledger_error; });
       c.row(a.R, p.eta, er.value, er.se, kt.value, kt.se, kr.value, kr.se, ki.value, ki.se, us.value, us.se, ed.value,
             ed.se, le.value);
+      st.row(a.R, p.eta, er.value, kt.value + kr.value, ed.value, ki.value + us.value, le.value);
       const an::Mean jk = frac([](const EventRecord& e) { return e.jet_K; });
       const an::Mean jm = over(evs, [](const EventRecord& e) { return e.jet_mass / e.M_tot; });
       const an::Mean jn = over(evs, [](const EventRecord& e) { return static_cast<double>(e.jet_fragments); });
@@ -561,7 +565,7 @@ void write_figures(const VariantAnalysis& V, const an::AnalysisParams& params, c
   const an::Series& S = V.series.back();  // the largest radius
   const an::SeriesAnalysis& A = V.res.back();
   write_energy_figure(A, V.by_point, S.R, data);
-  write_order_figures(A, data);
+  write_order_figures(A, V.by_point, S.R, data);
   write_figures_by_R(V.res, data);
   write_F_eta_figure(S, params, data);
   write_moment_figure(S, A, data);

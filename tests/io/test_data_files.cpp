@@ -31,6 +31,7 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
       {kEsEta.file(), kEsEta.header()},
       {kEnergySplit.file(), kEnergySplit.header()},
       {kJets.file(), kJets.header()},
+      {kEnergyStack.file(), kEnergyStack.header()},
       {kVariantsEpsR.file(), kVariantsEpsR.header()},
       {kGridPoints.file(), kGridPoints.header()},
       {kTauWindows.file(), kTauWindows.header()},
@@ -40,7 +41,7 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
   };
   const std::vector<std::pair<std::string, std::string>> want = {
       {"fig02_energy.csv", "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean"},
-      {"fig03_epsR.csv", "eta,mean,se"},
+      {"fig03_epsR.csv", "eta,mean,se,one_minus_K_rigid,one_minus_K_rigid_se"},
       {"fig04_order.csv", "eta,mean,se"},
       {"fig05_epsR_by_R.csv", "R,eta,mean,se"},
       {"fig06_F_eta.csv", "eta,m,F,count"},
@@ -54,6 +55,7 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
        "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
        "E_diss_se,ledger_error"},
       {"fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments"},
+      {"fig18_energy_stack.csv", "R,eta,E_R,K_rigid,E_diss,left,ledger_error"},
       {"variants_epsR.csv", "variant,eta,mean,se"},
       {"grid_points.csv", "R,eta_index,eta,events,capped,max_rel_error"},
       {"tau_windows.csv", "R,lo_polygons,hi_cutoff,m_xi,m_lo,m_hi,tau,se,n"},
@@ -77,7 +79,7 @@ TEST(DataFiles, EveryFigureOfACsvReadsADataFileOfTheTable) {
   const std::set<std::string> stems = {kEnergy.stem,      kEpsR.stem,       kOrder.stem,  kEpsRByR.stem,
                                        kFEta.stem,        kFEtacByR.stem,   kMeanSizeByR.stem, kMoments.stem,
                                        kBeta.stem,        kGamma.stem,      kEsEta.stem,  kEnergySplit.stem,
-                                       kJets.stem,        kVariantsEpsR.stem};
+                                       kJets.stem,        kVariantsEpsR.stem, kEnergyStack.stem};
   std::size_t drawn_from_csv = 0;
   for (const report_detail::FigureEntry& e : report_detail::figure_table()) {
     if (e.number == 1) continue;  // the final-state pictures: no CSV

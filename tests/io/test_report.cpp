@@ -182,13 +182,13 @@ void write_synthetic(const fs::path& root, const Synthetic& opt) {
 
   std::ostringstream f2, f3, f4;
   f2 << "eta,E_R_mean,E_R_se,E0_minus_ER_mean,E0_minus_ER_se,E_0_mean\n";
-  f3 << "eta,mean,se\n";
+  f3 << "eta,mean,se,one_minus_K_rigid,one_minus_K_rigid_se\n";
   f4 << "eta,mean,se\n";
   for (const double eta : etas) {
     const double E0 = eta * eta * Nc * E_s * 4.0, ER = eps_R(eta, Rmax) * E0;
     f2 << num(eta) << "," << num(ER) << "," << num(0.05 * ER) << "," << num(E0 - ER) << "," << num(0.03 * (E0 - ER))
        << "," << num(E0) << "\n";
-    f3 << num(eta) << "," << num(eps_R(eta, Rmax)) << "," << num(0.012) << "\n";
+    f3 << num(eta) << "," << num(eps_R(eta, Rmax)) << "," << num(0.012) << "," << num(eps_R(eta, Rmax) + 0.3) << ",0.01\n";
     f4 << num(eta) << "," << num(order(eta)) << "," << num(0.02) << "\n";
   }
   spit(data / "fig02_energy.csv", f2.str());
@@ -261,12 +261,13 @@ void write_synthetic(const fs::path& root, const Synthetic& opt) {
   spit(data / "fig10_beta.csv", f10.str());
   spit(data / "fig11_gamma.csv", f11.str());
 
-  // Figures 14-16: energy per break, the split of E_0 and the jets, against eta.
-  std::ostringstream f14, f15, f16;
+  // Figures 14-16 and 18: energy per break, the split of E_0, the jets and the split stacked, against eta.
+  std::ostringstream f14, f15, f16, f18;
   f14 << "R,eta,E_per_break,mean,se,E_s_calibration\n";
   f15 << "R,eta,E_R,E_R_se,K_trans,K_trans_se,K_rot,K_rot_se,K_internal,K_internal_se,U_stored,U_stored_se,E_diss,"
          "E_diss_se,ledger_error\n";
   f16 << "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments\n";
+  f18 << "R,eta,E_R,K_rigid,E_diss,left,ledger_error\n";
   for (const double R : radii) {
     for (const double eta : etas) {
       f14 << num(R) << "," << num(eta) << "," << num(2.0e4 * (1 + 0.2 * eta)) << "," << num(2.0e4 * (1 + 0.2 * eta))
@@ -275,11 +276,13 @@ void write_synthetic(const fs::path& root, const Synthetic& opt) {
       f15 << num(R) << "," << num(eta) << "," << num(er) << ",0.01," << num(0.9 - er) << ",0.01,0.03,0.002,0.01,0.001,"
           << "0.001,0.0001,0.06,0.004,1e-5\n";
       f16 << num(R) << "," << num(eta) << "," << num(0.1 * eta) << ",0.01,0.02,0.002,3\n";
+      f18 << num(R) << "," << num(eta) << "," << num(er) << "," << num(0.66 - er) << ",0.3,0.04,1e-5\n";
     }
   }
   spit(data / "fig14_Es_eta.csv", f14.str());
   spit(data / "fig15_energy_split.csv", f15.str());
   spit(data / "fig16_jets.csv", f16.str());
+  spit(data / "fig18_energy_stack.csv", f18.str());
 
   json a;
   a["study"] = "synthetic & test";
@@ -376,7 +379,8 @@ bool is_png(const fs::path& p, std::uint32_t* w = nullptr, std::uint32_t* h = nu
 const std::vector<std::string> kPlotted = {"fig02_energy",      "fig03_epsR",    "fig04_order",
                                            "fig05_epsR_by_R",   "fig06_F_eta",   "fig07_F_etac_by_R",
                                            "fig09_moments",     "fig10_beta",    "fig11_gamma",
-                                           "fig14_Es_eta",      "fig15_energy_split", "fig16_jets"};
+                                           "fig14_Es_eta",      "fig15_energy_split", "fig16_jets",
+                                           "fig18_energy_stack"};
 
 TEST(Report, SyntheticStudyWithMissingCsvAndNullFit) {
   const fs::path root = test_dir();
@@ -403,6 +407,21 @@ TEST(Report, SyntheticStudyWithMissingCsvAndNullFit) {
     EXPECT_NE(html.find("id=\"fig" + name.substr(3, 2) + "\" class=\"fig\""), std::string::npos);
     EXPECT_NE(slurp(rep / (name + ".gp")).find("\"data/" + name + ".csv\""), std::string::npos);
     EXPECT_FALSE(fs::exists(rep / (name + ".log"))) << "gnuplot log left behind: " << slurp(rep / (name + ".log"));
+  }
+  // Figure 3 draws 1 - K_rigid/E_0 beside <eps_R>, each with its own key; figure 18 stacks the four
+  // parts in a group of bars per R.
+  {
+    const std::string gp3 = slurp(rep / "fig03_epsR.gp");
+    EXPECT_NE(gp3.find("title \"1 − K_{rigid}/E_0\""), std::string::npos);
+    EXPECT_NE(gp3.find("title \"<ε_R> (beam energy at breaking)\""), std::string::npos);
+    const std::string gp18 = slurp(rep / "fig18_energy_stack.gp");
+    EXPECT_NE(gp18.find("set style histogram rowstacked"), std::string::npos);
+    std::size_t groups = 0;
+    for (auto p = gp18.find("newhistogram \"η at R = "); p != std::string::npos;
+         p = gp18.find("newhistogram \"η at R = ", p + 1))
+      ++groups;
+    EXPECT_EQ(groups, 3u);  // one per R of the synthetic study
+    EXPECT_NE(gp18.find("title \"left in the bodies\""), std::string::npos);
   }
   // Every PNG and SVG in the folder is real.
   int pngs = 0;
@@ -660,7 +679,7 @@ TEST(Report, EmptyDataFolderStillWritesAPage) {
     std::snprintf(id, sizeof id, "id=\"fig%02d\"", n);
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
-  EXPECT_EQ(count(html, " skipped\">"), 14u);
+  EXPECT_EQ(count(html, " skipped\">"), 15u);  // every figure of the table but 17 (no variants)
   // An analysis.json without run checks (an older fragsim's) says so, and warns of nothing.
   EXPECT_NE(html.find("Not given in analysis.json (an analysis of an older fragsim)"), std::string::npos);
   EXPECT_EQ(html.find("capped-warning"), std::string::npos);

@@ -44,6 +44,24 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+/// The columns of a CSV by name: header -> the values of its rows, in order.
+std::map<std::string, std::vector<double>> read_csv(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(r, c, ','); ++k) cols[names.at(k)].push_back(std::stod(c));
+    EXPECT_EQ(k, names.size()) << line;
+  }
+  return cols;
+}
+
 /// A small study: radii 3 and 4 cm, four eta, two events per grid point.
 StudyDef small_study(const std::string& name, int calibration_events, int threshold_events) {
   return parse_study("[study]\nname = \"" + name +
@@ -108,6 +126,31 @@ TEST(Analyze, FromTheStoreAlone) {
   }
   ASSERT_EQ(n, 2);
   EXPECT_NEAR(std::stod(first.substr(first.find(',') + 1)), mean_first / n, 1e-9 * (1 + mean_first));
+  // Beside it, 1 - K_rigid/E_0 over the same events (figure 3's second curve).
+  double not_rigid = 0.0;
+  for (const EventRecord& e : st.load_all()) {
+    if (e.key.R == 4.0 && e.key.eta_index == 0) not_rigid += 1.0 - (e.K_trans + e.K_rot) / e.E_0;
+  }
+  const auto f3 = read_csv(d / "fig03_epsR.csv");
+  ASSERT_EQ(f3.at("one_minus_K_rigid").size(), 4u);
+  EXPECT_NEAR(f3.at("one_minus_K_rigid")[0], not_rigid / n, 1e-9);
+  EXPECT_GT(f3.at("one_minus_K_rigid_se")[0], 0.0);
+  // Figure 18's four parts at every point of every R add up to 1 with the ledger error (the ledger's
+  // identity, E_0 = E_R + K_trans + K_rot + K_internal + U + E_diss + error): a part lost or counted
+  // twice breaks it.
+  const auto f18 = read_csv(d / "fig18_energy_stack.csv");
+  ASSERT_EQ(f18.at("R").size(), 8u);
+  for (std::size_t r = 0; r < 8; ++r) {
+    const double sum = f18.at("E_R")[r] + f18.at("K_rigid")[r] + f18.at("E_diss")[r] + f18.at("left")[r];
+    EXPECT_NEAR(sum + f18.at("ledger_error")[r], 1.0, 1e-9) << "row " << r;
+    EXPECT_GT(f18.at("K_rigid")[r], 0.0);
+    EXPECT_GE(f18.at("E_R")[r], 0.0);
+  }
+  // The rigid part is the one 1 - K_rigid/E_0 leaves out, at the largest R.
+  for (std::size_t r = 0, i = 0; r < 8; ++r) {
+    if (f18.at("R")[r] != 4.0) continue;
+    EXPECT_NEAR(f18.at("K_rigid")[r], 1.0 - f3.at("one_minus_K_rigid")[i++], 1e-9);
+  }
   fs::remove_all(dir);
 }
 
@@ -141,24 +184,6 @@ EventRecord synthetic_event(const std::string& hash, double R, int eta_index, st
   std::stable_sort(e.fragments.begin(), e.fragments.end(),
                    [](const Fragment& a, const Fragment& b) { return a.mass > b.mass; });
   return e;
-}
-
-/// The columns of a CSV by name: header -> the values of its rows, in order.
-std::map<std::string, std::vector<double>> read_csv(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream h(line);
-  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream r(line);
-    std::size_t k = 0;
-    for (std::string c; std::getline(r, c, ','); ++k) cols[names.at(k)].push_back(std::stod(c));
-    EXPECT_EQ(k, names.size()) << line;
-  }
-  return cols;
 }
 
 /// An event whose three fragments move along the direction theta_deg (from +x) as seen from

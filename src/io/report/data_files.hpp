@@ -58,7 +58,10 @@ consteval DataFile<sizeof...(C)> data_file(const char* stem, C... columns) {
 // The figures' data (figure NN reads figNN_*.csv).
 inline constexpr auto kEnergy =
     data_file("fig02_energy", "eta", "E_R_mean", "E_R_se", "E0_minus_ER_mean", "E0_minus_ER_se", "E_0_mean");
-inline constexpr auto kEpsR = data_file("fig03_epsR", "eta", "mean", "se");
+/// <eps_R> and, beside it, the share of E_0 not carried away by the fragments' rigid motion,
+/// 1 - (K_trans + K_rot)/E_0 (breaking, dissipation and what is left in the bodies).
+inline constexpr auto kEpsR =
+    data_file("fig03_epsR", "eta", "mean", "se", "one_minus_K_rigid", "one_minus_K_rigid_se");
 inline constexpr auto kOrder = data_file("fig04_order", "eta", "mean", "se");
 inline constexpr auto kEpsRByR = data_file("fig05_epsR_by_R", "R", "eta", "mean", "se");
 inline constexpr auto kFEta = data_file("fig06_F_eta", "eta", "m", "F", "count");
@@ -74,6 +77,11 @@ inline constexpr auto kEnergySplit =
               "K_internal", "K_internal_se", "U_stored", "U_stored_se", "E_diss", "E_diss_se", "ledger_error");
 inline constexpr auto kJets =
     data_file("fig16_jets", "R", "eta", "mean", "se", "jet_mass", "jet_mass_se", "jet_fragments");
+/// The split of E_0 in four parts that sum to 1 up to the ledger error (means over events):
+/// breaking, the fragments' rigid motion, dissipation, and what is left in the bodies
+/// (internal vibration and stored elastic energy).
+inline constexpr auto kEnergyStack =
+    data_file("fig18_energy_stack", "R", "eta", "E_R", "K_rigid", "E_diss", "left", "ledger_error");
 inline constexpr auto kVariantsEpsR = data_file("variants_epsR", "variant", "eta", "mean", "se");
 
 // The tables' data and the checks.

@@ -1,5 +1,6 @@
 // The figures of means against eta: energies (2), one mean at the largest R (3, 4), one
-// mean per R (5, 8, 14, 16), the split of E_0 (15) and the variants (17).
+// mean per R (5, 8, 14, 16), the split of E_0 (15, and stacked for every R, 18) and the variants (17).
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -78,15 +79,31 @@ void draw_energies(const Ctx& ctx, Figure& f) {
 
 // ---- figures 3 and 4: one mean against eta, eta_c marked
 
-void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel) {
+void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel,
+               const Beside& beside) {
   f.caption = caption + " at " + ctx.largest_R_html() + ", mean over events ± standard error." +
+              (beside.column ? std::string(" ") + beside.caption : std::string()) +
               etac_caption(ctx.etac_reading, "maximum of ⟨ε<sub>R</sub>⟩");
   plot_csv(ctx, f, {"eta", "mean"}, [&](Script& s, const Csv& c) {
-    s.items.push_back(
-        mean_item(s, c.col("eta"), c.col("mean"), c.col("se"), "", 0, "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"",
-                  std::isfinite(ctx.R_max) ? "R = " + fmt_num(ctx.R_max, 4, Style::gnuplot) + " cm" : "largest R"));
+    const std::string where =
+        std::isfinite(ctx.R_max) ? "R = " + fmt_num(ctx.R_max, 4, Style::gnuplot) + " cm" : "largest R";
+    s.items.push_back(mean_item(s, c.col("eta"), c.col("mean"), c.col("se"), "", 0,
+                                "lw 2 pt 7 ps 0.9 lc rgb \"#2166ac\"", beside.column ? beside.mean_title : where));
+    // The second curve, where the file has its column (files of older studies do not).
+    if (beside.column) {
+      const int col = c.col(beside.column);
+      bool any = false;
+      for (std::size_t r = 0; col && r < c.rows.size(); ++r) any = any || std::isfinite(c.at(r, col));
+      if (any) {
+        s.items.push_back(mean_item(s, c.col("eta"), col, c.col(std::string(beside.column) + "_se"), "", 0,
+                                    "lw 2 dt 4 pt 5 ps 0.8 lc rgb \"#1b7837\"", beside.title));
+      } else {
+        f.notes.push_back(std::string("No ") + beside.title_html + " in this study's data (a study analysed before it "
+                          "was written, or no event at this R): only ⟨ε<sub>R</sub>⟩ is drawn.");
+      }
+    }
     mark_etac(s, ctx.etac, "η_c", 1);
-    eta_axes(s, ylabel, "0.25", ylabel + " against η");
+    eta_axes(s, ylabel, "0.25", (beside.column ? beside.plot_title : ylabel) + std::string(" against η"));
     return true;
   });
 }
@@ -155,6 +172,62 @@ void draw_energy_split(const Ctx& ctx, Figure& f) {
                         << "set key outside bottom center horizontal maxcols 3\n"
                         << "set autoscale xfix\nset offsets graph 0.03, graph 0.03, graph 0.3, 0\nset yrange [0:*]\n"
                         << "set title \"Where E_0 went\"\n";
+             return true;
+           });
+}
+
+// ---- figure 18: the split of E_0 in four parts, stacked, every R
+
+void draw_energy_stack(const Ctx& ctx, Figure& f) {
+  f.caption =
+      "Where E<sub>0</sub> went at the end of the run, for every R (a group of bars per R, one bar per η, means "
+      "over events): released by breaking (E<sub>R</sub>, the beam energy at breaking), carried away by the "
+      "fragments' rigid motion (K<sub>rigid</sub>: translation and rotation), dissipated (contact damping, "
+      "friction, relaxation damping) and left in the bodies (internal vibration and elastic energy still stored). "
+      "A bar's height is 1 up to the run's ledger error. A model in which breaking is the only sink would have "
+      "only the first two.";
+  static constexpr const auto& D = data_files::kEnergyStack;
+  plot_csv(ctx, f, {D.column("R"), D.column("eta"), D.column("E_R"), D.column("K_rigid"), D.column("E_diss"), D.column("left")},
+           [&](Script& s, const Csv& c) {
+             const int R = c.col(D.column("R")), eta = c.col(D.column("eta"));
+             const int parts[] = {c.col(D.column("E_R")), c.col(D.column("K_rigid")), c.col(D.column("E_diss")),
+                                  c.col(D.column("left"))};
+             const char* names[] = {"E_R (breaking)", "K_{rigid} (fragments' motion)", "dissipated", "left in the bodies"};
+             const char* colors[] = {"#2166ac", "#1b7837", "#b2182b", "#bababa"};
+             const auto Rs = groups(c, R, [&](std::size_t r) {
+               bool ok = std::isfinite(c.at(r, eta));
+               for (int p : parts) ok = ok && std::isfinite(c.at(r, p));
+               return ok;
+             });
+             if (Rs.empty()) {
+               f.reason = "no grid point with all four parts finite.";
+               return false;
+             }
+             std::size_t bars = 0;
+             for (double Rk : Rs) {
+               for (std::size_t r = 0; r < c.rows.size(); ++r) bars += std::fabs(c.at(r, R) - Rk) <= 1e-9 * std::fabs(Rk);
+             }
+             // Label every k-th bar so that the labels do not overlap (about 36 fit).
+             const std::size_t k = std::max<std::size_t>(1, (bars + 35) / 36);
+             const std::string label = "xtic(int($0) % " + std::to_string(k) + " == 0 ? sprintf(\"%.3g\", $1) : \"\")";
+             for (std::size_t g = 0; g < Rs.size(); ++g) {
+               const std::string b = s.block({eta, parts[0], parts[1], parts[2], parts[3], R}, eq_filter(R, Rs[g]));
+               std::string item = "newhistogram " + gp_quote("η at R = " + fmt_num(Rs[g], 4, Style::gnuplot) + " cm") +
+                                  ", " + b + " using 2:" + label;
+               for (int p = 0; p < 4; ++p) {
+                 if (p > 0) item += ", '' using " + std::to_string(p + 2);
+                 item += std::string(" lc rgb \"") + colors[p] + "\" " +
+                         (g == 0 ? "title " + gp_quote(names[p]) : std::string("notitle"));
+               }
+               s.items.push_back(item);
+             }
+             s.settings << "set style data histograms\nset style histogram rowstacked title offset 0, -0.8\n"
+                        << "set style fill solid 0.85 border rgb \"#555555\"\nset boxwidth 0.85 relative\n"
+                        << "set xtics rotate by -90 font \",9\" nomirror\nunset mxtics\nset grid noxtics ytics\n"
+                        << "set bmargin 6\nunset xlabel   # each group names its R and eta\nset ylabel \"fraction of E_0\"\n"
+                        << "set yrange [0:1.02]\nset ytics 0, 0.2, 1\n"
+                        << "set key outside top center horizontal maxcols 4 font \",12\"\n"
+                        << "set title \"Where E_0 went, every R\"\n";
              return true;
            });
 }

@@ -30,7 +30,15 @@ const FigureEntry kFigures[] = {
     {2, data_files::kEnergy.stem, "Released and remaining energy", draw_energies, nullptr},
     {3, data_files::kEpsR.stem, "Released fraction",
      [](const Ctx& ctx, Figure& f) {
-       draw_mean(ctx, f, "Mean released fraction ⟨ε<sub>R</sub>⟩ = ⟨E<sub>R</sub>/E<sub>0</sub>⟩ against η", "<ε_R>");
+       draw_mean(ctx, f, "Mean released fraction ⟨ε<sub>R</sub>⟩ = ⟨E<sub>R</sub>/E<sub>0</sub>⟩ against η", "fraction of E_0",
+                 {data_files::kEpsR.column("one_minus_K_rigid"), "1 − K_{rigid}/E_0", "1 − K<sub>rigid</sub>/E<sub>0</sub>",
+                  "<ε_R> (beam energy at breaking)",
+                  "Beside it, dashed, 1 − K<sub>rigid</sub>/E<sub>0</sub>: the share of E<sub>0</sub> that the "
+                  "fragments' rigid motion (translation and rotation) does not carry away, which the model of "
+                  "breaking as the only sink equates with ε<sub>R</sub>; here relaxation and contacts also dissipate, "
+                  "so it is ⟨ε<sub>R</sub>⟩ plus their shares (figure 18 shows the parts). ⟨ε<sub>R</sub>⟩ alone defines "
+                  "η<sub>c</sub>.",
+                  "<ε_R> and 1 − K_{rigid}/E_0"});
      },
      nullptr},
     {4, data_files::kOrder.stem, "Order parameter",
@@ -93,6 +101,7 @@ const FigureEntry kFigures[] = {
      },
      nullptr},
     {17, data_files::kVariantsEpsR.stem, "Released fraction for every variant", draw_variants, has_variants},
+    {18, data_files::kEnergyStack.stem, "Where E<sub>0</sub> went, for every R", draw_energy_stack, nullptr},
 };
 
 }  // namespace

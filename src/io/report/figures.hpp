@@ -37,8 +37,22 @@ void draw_final_states(const Ctx& ctx, Figure& f);
 /// Figure 2: E_R, E_0 - E_R and E_0 against eta, with the E_s and E_b lines; log energy axis.
 void draw_energies(const Ctx& ctx, Figure& f);
 
-/// One mean against eta at the largest R, eta_c marked (figures 3 and 4).
-void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel);
+/// A second mean drawn beside the first on the same axes: its column (and column_se) in the figure's file.
+struct Beside {
+  const char* column = nullptr;      ///< nullptr: none
+  const char* title = "";            ///< its key (gnuplot)
+  const char* title_html = "";       ///< its name in a note
+  const char* mean_title = "";       ///< the key of the first curve when there are two
+  const char* caption = "";          ///< the caption's sentence on it
+  const char* plot_title = "";       ///< the plot's title (gnuplot) before " against η"
+};
+
+/// One mean against eta at the largest R, eta_c marked (figures 3 and 4), with `beside` drawn next to it.
+void draw_mean(const Ctx& ctx, Figure& f, const std::string& caption, const std::string& ylabel,
+               const Beside& beside = {});
+
+/// Figure 18: the split of E_0 in four parts, stacked, a group of bars per R.
+void draw_energy_stack(const Ctx& ctx, Figure& f);
 
 /// One mean against eta, a curve per R, `etac` (estimated by `etac_how`) marked when it is measured (figures 5,
 /// 8, 14, 16).
