@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "study/analyze_critical.hpp"
+#include "study/data_csv.hpp"
 #include "study/event_adapter.hpp"
 #include "analysis/scaling.hpp"
 #include "fragsim/version.hpp"
@@ -34,36 +35,6 @@ namespace an = analysis;
 
 namespace {
 
-/// A data file of the report (data_files.hpp) written row by row with full precision; NaN is
-/// written as "nan". A row must have a value for every column of its file (checked at compile
-/// time). It appears under its name, complete, when the Csv goes out of scope (an AtomicFile),
-/// and not at all when an exception ends the scope. A failed write (disk full) throws from the
-/// destructor.
-template <std::size_t N>
-class Csv {
- public:
-  Csv(const fs::path& dir, const data_files::DataFile<N>& f) : file_(dir / f.file()), out_(file_.stream()) {
-    out_.precision(10);
-    out_ << f.header() << '\n';
-  }
-  Csv(const Csv&) = delete;
-  Csv& operator=(const Csv&) = delete;
-  ~Csv() noexcept(false) {
-    if (std::uncaught_exceptions() == unwinding_) file_.commit();
-  }
-  template <class... T>
-  void row(const T&... v) {
-    static_assert(sizeof...(T) == N, "a row of a data file has one value per column (data_files.hpp)");
-    bool first = true;
-    ((out_ << (first ? "" : ",") << v, first = false), ...);
-    out_ << '\n';
-  }
-
- private:
-  AtomicFile file_;
-  std::ofstream& out_;
-  int unwinding_ = std::uncaught_exceptions();
-};
 
 json value_error(double v, double e) {
   return {{"value", std::isfinite(v) ? json(v) : json(nullptr)}, {"error", std::isfinite(e) ? json(e) : json(nullptr)}};
@@ -119,11 +90,14 @@ json eta_c_json(const an::CriticalPoint& c, std::span<const an::PointSummary> pt
   return measurement_json(Quantity::eta_c, "eta_c", e, {{"n", e.points}, {"at_grid_edge", e.at_grid_edge}});
 }
 
-/// Why the eta_c that the fits of a series use is not measured; nullopt when it is.
+}  // namespace
+
 std::optional<std::string> eta_c_reason(const an::SeriesAnalysis& a) {
   const an::CriticalPoint& c = a.eta_c_source == an::CriticalFrom::eps_R ? a.eta_c_eps : a.eta_c_size;
   return not_measured_reason(Quantity::eta_c, "eta_c", eta_c_estimate(c, a.points, a.eta_c_source));
 }
+
+namespace {
 
 /// The rule's view of an exponent fit: the exponent, its error, the points, the window (times
 /// window_scale, in `unit`).
@@ -305,7 +279,7 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_po
                 json& out) {
   json points = json::array(), lengths = json::array();
   std::size_t capped_total = 0;
-  Csv c(data, data_files::kGridPoints);
+  DataCsv c(data, data_files::kGridPoints);
   for (const an::SeriesAnalysis& a : res) {
     std::vector<double> crossings, steps;
     std::size_t capped_R = 0;
@@ -422,7 +396,7 @@ std::vector<VariantAnalysis> analyse_variants(ResultsStore& store, std::vector<s
 
 /// Figure 2: energies against eta, largest R.
 void write_energy_figure(const an::SeriesAnalysis& A, const ByPoint& by_point, double R_max, const fs::path& data) {
-  Csv c(data, data_files::kEnergy);
+  DataCsv c(data, data_files::kEnergy);
   for (const an::PointSummary& p : A.points) {
     std::vector<double> er, rest, e0;
     for (const EventRecord* e : events_at(by_point, R_max, p.index)) {
@@ -436,8 +410,8 @@ void write_energy_figure(const an::SeriesAnalysis& A, const ByPoint& by_point, d
 
 /// Figures 3 and 4: <eps_R> (with 1 - K_rigid/E_0 beside it) and the order parameter against eta, largest R.
 void write_order_figures(const an::SeriesAnalysis& A, const ByPoint& by_point, double R_max, const fs::path& data) {
-  Csv c3(data, data_files::kEpsR);
-  Csv c4(data, data_files::kOrder);
+  DataCsv c3(data, data_files::kEpsR);
+  DataCsv c4(data, data_files::kOrder);
   for (const an::PointSummary& p : A.points) {
     const an::Mean nr =
         over(events_at(by_point, R_max, p.index), [](const EventRecord& e) { return 1.0 - (e.K_trans + e.K_rot) / e.E_0; });
@@ -448,9 +422,9 @@ void write_order_figures(const an::SeriesAnalysis& A, const ByPoint& by_point, d
 
 /// Figures 5, 7 and 8: <eps_R>, F(m) at eta_c and <M_2/M_1>, every R.
 void write_figures_by_R(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
-  Csv c5(data, data_files::kEpsRByR);
-  Csv c8(data, data_files::kMeanSizeByR);
-  Csv c7(data, data_files::kFEtacByR);
+  DataCsv c5(data, data_files::kEpsRByR);
+  DataCsv c8(data, data_files::kMeanSizeByR);
+  DataCsv c7(data, data_files::kFEtacByR);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::PointSummary& p : a.points) {
       c5.row(a.R, p.eta, p.eps_R.value, p.eps_R.se);
@@ -466,7 +440,7 @@ void write_figures_by_R(const std::vector<an::SeriesAnalysis>& res, const fs::pa
 
 /// Figure 6: F(m) at up to six eta of the largest R, spread over the grid.
 void write_F_eta_figure(const an::Series& S, const an::AnalysisParams& params, const fs::path& data) {
-  Csv c(data, data_files::kFEta);
+  DataCsv c(data, data_files::kFEta);
   const std::size_t n = S.points.size();
   const std::size_t stride = std::max<std::size_t>(1, (n + 5) / 6);
   for (std::size_t i = 0; i < n; i += stride) {
@@ -477,7 +451,7 @@ void write_F_eta_figure(const an::Series& S, const an::AnalysisParams& params, c
 
 /// Figure 9: moment scatter, every event of the largest R.
 void write_moment_figure(const an::Series& S, const an::SeriesAnalysis& A, const fs::path& data) {
-  Csv c(data, data_files::kMoments);
+  DataCsv c(data, data_files::kMoments);
   for (int k : {3, 5}) {
     for (const an::GridPoint& g : S.points) {
       for (const an::EventStats& e : g.events) {
@@ -491,8 +465,8 @@ void write_moment_figure(const an::Series& S, const an::SeriesAnalysis& A, const
 /// Figures 10 and 11: the beta and gamma fits.
 void write_exponent_figures(const an::SeriesAnalysis& A, const an::AnalysisParams& params, const fs::path& data) {
   const double eta_c = A.eta_c;
-  Csv c10(data, data_files::kBeta);
-  Csv c11(data, data_files::kGamma);
+  DataCsv c10(data, data_files::kBeta);
+  DataCsv c11(data, data_files::kGamma);
   for (const an::PointSummary& p : A.points) {
     const double d = std::fabs(p.eta - eta_c), t = d / std::fabs(eta_c);
     if (!(d > 0.0)) continue;
@@ -507,7 +481,7 @@ void write_exponent_figures(const an::SeriesAnalysis& A, const an::AnalysisParam
 
 /// Figure 14: E_s(eta), the mean energy per break at every grid point, by R.
 void write_Es_eta_figure(const VariantAnalysis& V, const fs::path& data) {
-  Csv c(data, data_files::kEsEta);
+  DataCsv c(data, data_files::kEsEta);
   for (const an::SeriesAnalysis& a : V.res) {
     for (const an::PointSummary& p : a.points) {
       const auto& evs = events_at(V.by_point, a.R, p.index);
@@ -520,9 +494,9 @@ void write_Es_eta_figure(const VariantAnalysis& V, const fs::path& data) {
 /// Figure 15: where E_0 went at the end; figure 16: the jets; figure 18: the split in four, stacked.
 void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_point,
                                 const fs::path& data) {
-  Csv c(data, data_files::kEnergySplit);
-  Csv j(data, data_files::kJets);
-  Csv st(data, data_files::kEnergyStack);
+  DataCsv c(data, data_files::kEnergySplit);
+  DataCsv j(data, data_files::kJets);
+  DataCsv st(data, data_files::kEnergyStack);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::PointSummary& p : a.points) {
       const auto& evs = events_at(by_point, a.R, p.index);
@@ -547,8 +521,8 @@ void write_energy_split_figures(const std::vector<an::SeriesAnalysis>& res, cons
 
 /// How tau moves with its window, and the scatter slopes with their threshold.
 void write_window_scans(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
-  Csv c(data, data_files::kTauWindows);
-  Csv d(data, data_files::kScatterThresholds);
+  DataCsv c(data, data_files::kTauWindows);
+  DataCsv d(data, data_files::kScatterThresholds);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::TauWindow& w : a.tau_scan)
       c.row(a.R, w.lo_units, w.hi_cutoff, a.tau_cutoff_mass, w.fit.window_lo, w.fit.window_hi, w.fit.value, w.fit.se,
@@ -649,7 +623,7 @@ an::Mean mean_direction(const std::vector<double>& deg) {
 json largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& data) {
   json rows = json::array();
   std::size_t without_spin = 0;
-  Csv c(data, data_files::kLargestFragments);
+  DataCsv c(data, data_files::kLargestFragments);
   for (std::size_t v = 0; v < var.size(); ++v) {
     const VariantAnalysis& W = var[v];
     for (const EventRecord& e : W.grid)
@@ -1035,7 +1009,7 @@ BreakCounts break_counts(const std::vector<EventRecord>& grid, double R) {
 /// The members of a variant's row in "variants" that are measured at its largest R, and that R's <eps_R>
 /// into data/variants_epsR.csv.
 void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::size_t v, const VariantAnalysis& W,
-                              const an::AnalysisParams& params, Csv<data_files::kVariantsEpsR.width>& c, json& row) {
+                              const an::AnalysisParams& params, DataCsv<data_files::kVariantsEpsR.width>& c, json& row) {
   const an::SeriesAnalysis& a = W.res.back();
   for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
   const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
@@ -1064,7 +1038,7 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
 json variants_json(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
                    const an::AnalysisParams& p, const fs::path& data) {
   json variants = json::array();
-  Csv c(data, data_files::kVariantsEpsR);
+  DataCsv c(data, data_files::kVariantsEpsR);
   for (std::size_t v = 0; v < var.size(); ++v) {
     const VariantAnalysis& W = var[v];
     json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
@@ -1151,7 +1125,7 @@ json refinement_json(ResultsStore& store, const StudyDef& def, const std::vector
   std::map<std::tuple<int, double, int>, std::size_t> stored;  // events per (variant, R, eta_index)
   for (const EventRecord& e : all) ++stored[{e.key.variant, e.key.R, e.key.eta_index}];
   json rounds = json::array();
-  Csv c(data, data_files::kRefinement);
+  DataCsv c(data, data_files::kRefinement);
   for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
     for (double R : def.radii) {
       for (int round = 1; round <= def.refine->rounds; ++round) {

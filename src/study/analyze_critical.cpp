@@ -8,7 +8,7 @@
 #include "analysis/critical.hpp"
 #include "analysis/percolation_twin.hpp"
 #include "fragsim/measurement.hpp"
-#include "io/atomic_file.hpp"
+#include "study/data_csv.hpp"
 
 namespace fragsim {
 
@@ -72,25 +72,19 @@ json collapse_json(const an::CollapseFit& c, double t_max) {
           {"reason", c.ok() ? json(nullptr) : json(c.reason)}};
 }
 
-/// The scaled points of the best collapse, for its figure.
-void write_collapse_csv(const fs::path& file, const std::vector<an::SeriesAnalysis>& res, const an::CollapseFit& c,
+/// The scaled points of the best collapse, for its figure (figure 19).
+void write_collapse_csv(const fs::path& data, const std::vector<an::SeriesAnalysis>& res, const an::CollapseFit& c,
                         double t_max) {
-  AtomicFile f(file);
-  std::ostream& o = f.stream();
-  o.precision(10);
-  o << "R,eta,x_scaled,y_scaled,se_scaled\n";
-  if (std::isfinite(c.eta_c.value)) {
-    for (const an::SeriesAnalysis& a : res) {
-      if (!std::isfinite(a.eta_c)) continue;
-      const double Lb = std::pow(a.R, c.b.value), La = std::pow(a.R, -c.a.value);
-      for (const an::PointSummary& q : a.points) {
-        if (!(std::fabs(q.eta - a.eta_c) <= t_max * std::fabs(a.eta_c))) continue;
-        o << a.R << ',' << q.eta << ',' << (q.eta - c.eta_c.value) * Lb << ',' << q.mean_size.value * La << ','
-          << q.mean_size.se * La << '\n';
-      }
+  DataCsv f(data, data_files::kCollapse);
+  if (!std::isfinite(c.eta_c.value)) return;
+  for (const an::SeriesAnalysis& a : res) {
+    if (!std::isfinite(a.eta_c)) continue;
+    const double Lb = std::pow(a.R, c.b.value), La = std::pow(a.R, -c.a.value);
+    for (const an::PointSummary& q : a.points) {
+      if (!(std::fabs(q.eta - a.eta_c) <= t_max * std::fabs(a.eta_c))) continue;
+      f.row(a.R, q.eta, (q.eta - c.eta_c.value) * Lb, q.mean_size.value * La, q.mean_size.se * La);
     }
   }
-  f.commit();
 }
 
 }  // namespace
@@ -104,16 +98,13 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
   json out = json::object();
   out["spacing"] = cp.spacing;
   out["collapse"] = collapse_json(cs.collapse, cp.collapse_t_max);
-  write_collapse_csv(data / "collapse.csv", res, cs.collapse, cp.collapse_t_max);
+  write_collapse_csv(data, res, cs.collapse, cp.collapse_t_max);
   const std::string inf_why = cs.eta_inf.ok() ? "" : cs.eta_inf.reason;
   out["eta_c_inf"] = value_measurement(Quantity::eta_c, "eta_c(R -> inf)", cs.eta_inf.eta_inf, inf_why);
 
   json by_R = json::array();
   {
-    AtomicFile f(data / "tau_pooled.csv");
-    std::ostream& o = f.stream();
-    o.precision(10);
-    o << "R,half_width,points,events,lo_units,hi_cutoff,tau,se,n\n";
+    DataCsv o(data, data_files::kTauPooled);
     for (std::size_t r = 0; r < cs.sizes.size(); ++r) {
       const an::SizeSummary& s = cs.sizes[r];
       const std::optional<std::string> why = r < eta_c_why.size() ? eta_c_why[r] : std::nullopt;
@@ -121,8 +112,7 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
       json pooled = json::array();
       for (const an::PooledTau& t : s.tau) {
         pooled.push_back(pooled_json(t, p, up));
-        o << s.R << ',' << t.half_width << ',' << t.points << ',' << t.events << ',' << p.tau_lo_units << ','
-          << p.tau_hi_cutoff << ',' << t.fit.value << ',' << t.fit.se << ',' << t.fit.n() << '\n';
+        o.row(s.R, t.half_width, t.points, t.events, p.tau_lo_units, p.tau_hi_cutoff, t.fit.value, t.fit.se, t.fit.n());
       }
       const auto& z = s.sensitivity;
       auto three = [&](Quantity q, const char* name, const an::ExponentFit& lo, const an::ExponentFit& mid,
@@ -131,15 +121,15 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
                     {"eta_c", fit_measurement(q, name, mid, p, up)},
                     {"eta_c_plus", fit_measurement(q, name, hi, p, up)}};
       };
+      // eta_c as a measurement (null with the reason where the study's rule refuses it), and the shift of
+      // the sensitivity fits only where it is one.
       by_R.push_back({{"R", s.R},
-                      {"eta_c", num(s.eta_c.value)},
-                      {"eta_c_error", num(s.eta_c.se)},
+                      {"eta_c", value_measurement(Quantity::eta_c, "eta_c", s.eta_c, why ? *why : "")},
                       {"tau_pooled", pooled},
-                      {"eta_c_shift", num(z.shift)},
+                      {"eta_c_shift", why ? json(nullptr) : num(z.shift)},
                       {"beta", three(Quantity::exponent, "beta", z.beta_lo, z.beta_mid, z.beta_hi)},
                       {"gamma", three(Quantity::exponent, "gamma", z.gamma_lo, z.gamma_mid, z.gamma_hi)}});
     }
-    f.commit();
   }
   out["by_R"] = by_R;
 
@@ -155,8 +145,11 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
         break;
       }
     }
-    if (!std::isfinite(a.eta_c) || !(a.eta_c > 0.0) || !std::isfinite(polygons)) {
-      twin.push_back({{"R", a.R}, {"reason", "no twin: eta_c or the polygons of a disc at this R are not known"}});
+    const std::optional<std::string> why = i < eta_c_why.size() ? eta_c_why[i] : std::nullopt;
+    if (why || !std::isfinite(a.eta_c) || !(a.eta_c > 0.0) || !std::isfinite(polygons)) {
+      twin.push_back({{"R", a.R},
+                      {"reason", why ? "no twin: its grid is placed around eta_c, which is not measured: " + *why
+                                     : std::string("no twin: the polygons of a disc at this R are not known")}});
       continue;
     }
     std::vector<int> n;
@@ -174,7 +167,8 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
       rounds.push_back({{"round", r.round}, {"x_c", num(r.x_c)}, {"x_c_error", num(r.x_c_error)},
                         {"window", {num(r.window.lo), num(r.window.hi)}}, {"added", r.added}});
     }
-    json m = {{"x_c", value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_size.boot_sd}, "")},
+    const std::optional<std::string> x_c_why = eta_c_reason(ta);
+    json m = {{"x_c", value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_size.boot_sd}, x_c_why.value_or(""))},
               {"tau", fit_measurement(Quantity::tau, "tau", t.tau.fit, p)},
               {"beta", fit_measurement(Quantity::exponent, "beta", ta.beta, p)},
               {"gamma", fit_measurement(Quantity::exponent, "gamma", ta.gamma, p)},
@@ -203,16 +197,10 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
   }
   out["twin"] = twin;
   {
-    AtomicFile f(data / "twin.csv");
-    std::ostream& o = f.stream();
-    o.precision(10);
-    o << "L,x,mean_size,se,events\n";
+    DataCsv o(data, data_files::kTwin);
     for (const an::TwinResult& t : twins) {
-      for (const an::PointSummary& q : t.analysis.points) {
-        o << t.L << ',' << q.eta << ',' << q.mean_size.value << ',' << q.mean_size.se << ',' << q.n_events << '\n';
-      }
+      for (const an::PointSummary& q : t.analysis.points) o.row(t.L, q.eta, q.mean_size.value, q.mean_size.se, q.n_events);
     }
-    f.commit();
   }
   // The twin's own collapse, in L: exact 1/nu = 3/4 and gamma/nu = 43/24.
   if (twins.size() >= 2) {

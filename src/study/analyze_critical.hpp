@@ -15,7 +15,11 @@
 
 namespace fragsim {
 
-/// Writes data/collapse.csv, data/tau_pooled.csv and data/twin.csv and returns "critical":
+/// Why the eta_c that the fits of a series use is not measured (the study's rule, the same for a
+/// fragmentation series and its percolation twin); nullopt when it is. Defined in analyze.cpp.
+std::optional<std::string> eta_c_reason(const analysis::SeriesAnalysis& a);
+
+/// Writes data/fig19_collapse.csv, data/tau_pooled.csv and data/twin.csv and returns "critical":
 /// {"spacing", "collapse", "eta_c_inf", "by_R", "twin", "twin_collapse"}; every estimate as
 /// measurement_json writes it (a value, or null with the reason).
 /// `eta_c_why[r]`: why eta_c of res[r] is not measured (the study's rule), empty when it is;

@@ -32,6 +32,9 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
       {kEnergySplit.file(), kEnergySplit.header()},
       {kJets.file(), kJets.header()},
       {kEnergyStack.file(), kEnergyStack.header()},
+      {kCollapse.file(), kCollapse.header()},
+      {kTauPooled.file(), kTauPooled.header()},
+      {kTwin.file(), kTwin.header()},
       {kVariantsEpsR.file(), kVariantsEpsR.header()},
       {kGridPoints.file(), kGridPoints.header()},
       {kTauWindows.file(), kTauWindows.header()},
@@ -56,6 +59,9 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
        "E_diss_se,ledger_error"},
       {"fig16_jets.csv", "R,eta,mean,se,jet_mass,jet_mass_se,jet_fragments"},
       {"fig18_energy_stack.csv", "R,eta,E_R,K_rigid,E_diss,left,ledger_error"},
+      {"fig19_collapse.csv", "R,eta,x_scaled,y_scaled,se_scaled"},
+      {"tau_pooled.csv", "R,half_width,points,events,lo_units,hi_cutoff,tau,se,n"},
+      {"twin.csv", "L,x,mean_size,se,events"},
       {"variants_epsR.csv", "variant,eta,mean,se"},
       {"grid_points.csv", "R,eta_index,eta,events,capped,max_rel_error"},
       {"tau_windows.csv", "R,lo_polygons,hi_cutoff,m_xi,m_lo,m_hi,tau,se,n"},
@@ -79,7 +85,7 @@ TEST(DataFiles, EveryFigureOfACsvReadsADataFileOfTheTable) {
   const std::set<std::string> stems = {kEnergy.stem,      kEpsR.stem,       kOrder.stem,  kEpsRByR.stem,
                                        kFEta.stem,        kFEtacByR.stem,   kMeanSizeByR.stem, kMoments.stem,
                                        kBeta.stem,        kGamma.stem,      kEsEta.stem,  kEnergySplit.stem,
-                                       kJets.stem,        kVariantsEpsR.stem, kEnergyStack.stem};
+                                       kJets.stem,        kVariantsEpsR.stem, kEnergyStack.stem, kCollapse.stem};
   std::size_t drawn_from_csv = 0;
   for (const report_detail::FigureEntry& e : report_detail::figure_table()) {
     if (e.number == 1) continue;  // the final-state pictures: no CSV

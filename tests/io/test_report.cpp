@@ -645,6 +645,87 @@ TEST(Report, EnergyLinesAndEtaCMarksAreDrawnAtTheirValues) {
   }
 }
 
+// The critical point across sizes: the collapse figure at its exponents, the tables of the collapse,
+// of tau pooled and beta, gamma with eta_c moved, and of the twin with each bias; what is not
+// measured says so with its reason and shows no number.
+TEST(Report, CriticalSectionShowsTheCollapseAndTheTwinsBias) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {});
+  const fs::path data = root / "report" / "data";
+  json a = json::parse(slurp(data / "analysis.json"));
+  const json nm = {{"value", nullptr}, {"error", nullptr}, {"reason", "its fit has 2 points, fewer than the 3 it needs"}};
+  auto m = [](double v, double e) { return json{{"value", v}, {"error", e}}; };
+  a["critical"] = {
+      {"spacing", 0.02},
+      {"collapse",
+       {{"quality_S", 1.37}, {"points", 24}, {"eta_c", m(0.347, 0.004)}, {"gamma_over_nu", m(1.234, 0.05)},
+        {"inv_nu", m(0.61, 0.03)}, {"reason", nullptr}}},
+      {"eta_c_inf", m(0.331, 0.012)},
+      {"by_R",
+       {{{"R", 10.0},
+         {"eta_c", m(0.352, 0.01)},
+         {"eta_c_shift", 0.01},
+         {"tau_pooled", {{{"half_width", 0.02}, {"points", 3}, {"events", 30}, {"tau", m(1.876, 0.03)}}}},
+         {"beta", {{"eta_c_minus", m(0.21, 0.02)}, {"eta_c", m(0.19, 0.02)}, {"eta_c_plus", nm}}},
+         {"gamma", {{"eta_c_minus", nm}, {"eta_c", m(0.98, 0.1)}, {"eta_c_plus", m(1.07, 0.1)}}}}}},
+      {"twin",
+       {{{"R", 10.0},
+         {"L", 18},
+         {"x_c", m(0.51, 0.01)},
+         {"tau", m(1.9, 0.02)},
+         {"beta", nm},
+         {"gamma", m(0.94, 0.2)},
+         {"mu3_mu2", m(2.1, 0.05)},
+         {"mu5_mu2", m(4.4, 0.1)},
+         {"exact", {{"x_c", 0.5}, {"tau", 2.0549}, {"beta", 0.1389}, {"gamma", 2.3889}, {"mu3_mu2", 2.058}, {"mu5_mu2", 4.174}}},
+         {"bias",
+          {{"x_c", m(0.01, 0.01)},
+           {"tau", m(-0.1549, 0.02)},
+           {"beta", {{"value", nullptr}, {"reason", "beta of the twin is not measured"}}},
+           {"gamma", m(-1.4489, 0.2)},
+           {"mu3_mu2", m(0.042, 0.05)},
+           {"mu5_mu2", m(0.226, 0.1)}}}},
+        {{"R", 8.0}, {"reason", "no twin: its grid is placed around eta_c, which is not measured: edge"}}}},
+      {"twin_collapse", nullptr}};
+  spit(data / "analysis.json", a.dump(2));
+  std::ostringstream c;
+  c << "R,eta,x_scaled,y_scaled,se_scaled\n";
+  for (const double R : {6.0, 8.0, 10.0}) {
+    for (int i = -3; i <= 3; ++i) c << R << "," << 0.35 + 0.02 * i << "," << 0.3 * i << "," << 1.0 / (1 + i * i) << ",0.05\n";
+  }
+  spit(data / "fig19_collapse.csv", c.str());
+  const fs::path rep = root / "report";
+  write_report(rep, root / "pictures");
+  const std::string html = slurp(rep / "index.html");
+  EXPECT_TRUE(is_png(rep / "fig19_collapse.png"));
+  const std::string gp = slurp(rep / "fig19_collapse.gp");
+  for (const char* R : {"R = 6 cm", "R = 8 cm", "R = 10 cm"}) EXPECT_NE(gp.find(R), std::string::npos) << R;
+  const auto at = html.find("id=\"critical\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string sec = html.substr(at, html.find("</section>", at) - at);
+  EXPECT_NE(sec.find("1.234 ± 0.050"), std::string::npos) << "gamma/nu of the collapse";
+  EXPECT_NE(sec.find("0.331 ± 0.012"), std::string::npos) << "eta_c(R -> inf)";
+  EXPECT_NE(sec.find("1.876 ± 0.030"), std::string::npos) << "tau pooled";
+  EXPECT_NE(sec.find("-1.45 ± 0.20"), std::string::npos) << "the twin's gamma bias";
+  EXPECT_NE(sec.find("its fit has 2 points, fewer than the 3 it needs"), std::string::npos);
+  EXPECT_NE(sec.find("beta of the twin is not measured"), std::string::npos);
+  EXPECT_NE(sec.find("no twin: its grid is placed around eta_c"), std::string::npos);
+  // A bias consistent with zero is shown as it is, not as "not measured".
+  EXPECT_NE(sec.find("0.010 ± 0.010"), std::string::npos) << "the twin's x_c bias";
+  // The figure's caption quotes the collapse's parameters.
+  EXPECT_NE(html.find("1/ν = 0.610 ± 0.030"), std::string::npos);
+}
+
+// Without "critical" (an analysis of an older fragsim): no section, no figure 19.
+TEST(Report, NoCriticalMemberNoSectionAndNoFigure19) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {});
+  write_report(root / "report", root / "pictures");
+  const std::string html = slurp(root / "report" / "index.html");
+  EXPECT_EQ(html.find("id=\"critical\""), std::string::npos);
+  EXPECT_EQ(html.find("id=\"fig19\""), std::string::npos);
+}
+
 TEST(Report, OneRadiusNoFitsNoPictures) {
   const fs::path root = test_dir();
   write_synthetic(root, {.several_R = false, .pictures = false});

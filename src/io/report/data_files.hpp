@@ -84,6 +84,11 @@ inline constexpr auto kEnergyStack =
     data_file("fig18_energy_stack", "R", "eta", "E_R", "K_rigid", "E_diss", "left", "ledger_error");
 inline constexpr auto kVariantsEpsR = data_file("variants_epsR", "variant", "eta", "mean", "se");
 
+/// The data collapse of <M_2/M_1>(eta, R) at its best exponents (the analysis's "critical.collapse"):
+/// x = (eta - eta_c) R^(1/nu), y = <M_2/M_1> R^(-gamma/nu), and y's standard error; the points
+/// within the collapse's window of each R.
+inline constexpr auto kCollapse = data_file("fig19_collapse", "R", "eta", "x_scaled", "y_scaled", "se_scaled");
+
 // The tables' data and the checks.
 inline constexpr auto kGridPoints =
     data_file("grid_points", "R", "eta_index", "eta", "events", "capped", "max_rel_error");
@@ -95,6 +100,11 @@ inline constexpr auto kLargestFragments =
     data_file("largest_fragments", "variant", "R", "eta_index", "eta", "rank", "events", "mass_fraction",
               "mass_fraction_se", "speed", "speed_se", "spin", "spin_se", "spin_events", "spin_missing", "angle_deg",
               "angle_deg_se");
+/// tau from F(m) pooled over the points within half_width of eta_c, every R and width.
+inline constexpr auto kTauPooled =
+    data_file("tau_pooled", "R", "half_width", "points", "events", "lo_units", "hi_cutoff", "tau", "se", "n");
+/// <M_2/M_1> of the percolation twin of each R (an L x L lattice) against the bond-breaking fraction x.
+inline constexpr auto kTwin = data_file("twin", "L", "x", "mean_size", "se", "events");
 inline constexpr auto kRefinement =
     data_file("refinement", "variant", "R", "round", "eta_index", "eta", "n_events", "events_stored", "eta_c_epsR",
               "eta_c_epsR_error", "eta_c_M2M1", "eta_c_M2M1_error", "window_lo", "window_hi");

@@ -1,5 +1,6 @@
 // The log-log figures and their fits: the mass distributions F(m) (6, 7, with the tau
-// fit), the moment scatter (9) and the exponent fits against |eta - eta_c| (10, 11).
+// fit), the moment scatter (9), the exponent fits against |eta - eta_c| (10, 11) and the data
+// collapse (19).
 #include <cmath>
 #include <utility>
 
@@ -236,6 +237,61 @@ void draw_exponent_fit(const Ctx& ctx, Figure& f, const char* key, const std::st
                << log_tics("y", span(c, y, ok).first, span(c, y, ok).second) << "set xlabel \"|η − η_c|\"\nset ylabel "
                << gp_quote(ylabel) << "\nset key bottom left\n"
                << "set title " << gp_quote("The " + sym_gp + " fit") << "\n";
+    return true;
+  });
+}
+
+}  // namespace fragsim::report_detail
+
+namespace fragsim::report_detail {
+
+// ---- figure 19: the data collapse of <M_2/M_1>(eta, R)
+
+bool has_critical(const Ctx& ctx) {
+  const json* c = member(ctx.a, "critical");
+  return c && c->is_object();
+}
+
+void draw_collapse(const Ctx& ctx, Figure& f) {
+  const json* crit = member(ctx.a, "critical");
+  const json* col = crit ? member(*crit, "collapse") : nullptr;
+  const Reading g = reading(col ? *col : json::object(), "gamma_over_nu", Quantity::exponent, "gamma/nu");
+  const Reading b = reading(col ? *col : json::object(), "inv_nu", Quantity::exponent, "1/nu");
+  const Reading e = reading(col ? *col : json::object(), "eta_c", Quantity::eta_c, "eta_c");
+  f.caption =
+      "Data collapse of the mean fragment size: ⟨M<sub>2</sub>/M<sub>1</sub>⟩ R<sup>−γ/ν</sup> against "
+      "(η − η<sub>c</sub>) R<sup>1/ν</sup>, one curve per R, over the points with |η − η<sub>c</sub>(R)| ≤ 0.4 "
+      "η<sub>c</sub>(R), at the parameters that minimise the Houdayer–Hartmann quality S (about 1 when the "
+      "curves fall onto one within their errors; STUDY.md section 5).";
+  if (!measured(g) || !measured(b) || !measured(e)) {
+    const json* why = col ? member(*col, "reason") : nullptr;
+    f.reason = why && why->is_string() ? "the collapse is not measured: " + escape_markup(why->get<std::string>()) + "."
+                                       : "γ/ν is " + not_measured_html(g) + ".";
+    return;
+  }
+  f.caption += " Here γ/ν = " + fmt_pm(g.value, g.error, Style::html) + ", 1/ν = " +
+               fmt_pm(b.value, b.error, Style::html) + ", η<sub>c</sub> = " + fmt_pm(e.value, e.error, Style::html) +
+               ", S = " + fmt_num(num(*col, "quality_S"), 3, Style::html) + " over " +
+               fmt_num(num(*col, "points"), 4, Style::html) +
+               " points; the errors are where S rises by max(1, S<sub>min</sub>)/n with the other two held.";
+  static constexpr const auto& D = data_files::kCollapse;
+  plot_csv(ctx, f, {D.column("R"), D.column("x_scaled"), D.column("y_scaled")}, [&](Script& s, const Csv& c) {
+    const int R = c.col(D.column("R")), x = c.col(D.column("x_scaled")), y = c.col(D.column("y_scaled")),
+              se = c.col(D.column("se_scaled"));
+    const auto Rs = groups(c, R, [&](std::size_t r) { return std::isfinite(c.at(r, x)) && std::isfinite(c.at(r, y)); });
+    if (Rs.empty()) {
+      f.reason = "no scaled point is finite.";
+      return false;
+    }
+    for (std::size_t i = 0; i < Rs.size(); ++i) {
+      const std::string style = "lw 1.5 " + point_style(i, "0.9", seq_color(i, Rs.size()));
+      s.items.push_back(mean_item(s, x, y, se, eq_filter(R, Rs[i]), R, style,
+                                  "R = " + fmt_num(Rs[i], 4, Style::gnuplot) + " cm"));
+    }
+    s.settings << "set xlabel \"(η − η_c) R^{1/ν}\"\nset ylabel \"<M_2/M_1> R^{−γ/ν}\"\n"
+               << "set key top right\nset offsets graph 0.03, graph 0.03, graph 0.15, 0\n"
+               << "set arrow 1 from 0, graph 0 to 0, graph 1 nohead dt 2 lw 1.2 lc rgb \"" << kMarkColor << "\"\n"
+               << "set title \"The data collapse of <M_2/M_1>\"\n";
     return true;
   });
 }

@@ -102,6 +102,7 @@ const FigureEntry kFigures[] = {
      nullptr},
     {17, data_files::kVariantsEpsR.stem, "Released fraction for every variant", draw_variants, has_variants},
     {18, data_files::kEnergyStack.stem, "Where E<sub>0</sub> went, for every R", draw_energy_stack, nullptr},
+    {19, data_files::kCollapse.stem, "The data collapse", draw_collapse, has_critical},
 };
 
 }  // namespace

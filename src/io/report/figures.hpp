@@ -70,6 +70,12 @@ bool has_variants(const Ctx& ctx);
 
 // ---- fig_fits.cpp
 
+/// Whether the analysis has the member "critical" (the critical point across sizes).
+bool has_critical(const Ctx& ctx);
+
+/// Figure 19: the data collapse of <M_2/M_1>(eta, R) at its best exponents.
+void draw_collapse(const Ctx& ctx, Figure& f);
+
 /// Figure 6: F(m; eta) at the largest R, below and above eta_c; log-log.
 void draw_F_eta(const Ctx& ctx, Figure& f);
 

@@ -141,7 +141,7 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
        "study (STUDY.md section 4).</p>\n"
     << kv_table(member(a, "windows")) << "</section>\n";
   figures_section(s, figs);
-  s << table12(ctx) << table13(ctx) << finite_size_tables(ctx) << refinement_table(ctx) << variants_table(ctx) << largest_fragments_table(ctx)
+  s << table12(ctx) << table13(ctx) << finite_size_tables(ctx) << critical_tables(ctx) << refinement_table(ctx) << variants_table(ctx) << largest_fragments_table(ctx)
     << run_checks(ctx);
   s << "<footer>Written by fragsim's report generator from <code>data/analysis.json</code> and the CSV files in "
        "<code>data/</code>.</footer>\n</main>\n</body>\n</html>\n";

@@ -1,6 +1,6 @@
 #pragma once
 // The tables of the page, each an HTML section from analysis.json: the results at a
-// glance, tables 12 and 13, finite size and the fit windows, the refinement, the variants, the largest fragments (tables.cpp),
+// glance, tables 12 and 13, finite size and the fit windows, the critical point (table_critical.cpp), the refinement, the variants, the largest fragments (tables.cpp),
 // and the run checks with the warning on capped events (run_checks.cpp).
 #include <initializer_list>
 #include <string>
@@ -31,6 +31,11 @@ std::string table13(const Ctx& ctx);
 /// Finite size: eta_c, the <M_2/M_1> peak and tau by R; tau against its window; the
 /// moment-scatter slopes against their threshold (docs/STUDY.md sections 4 and 5).
 std::string finite_size_tables(const Ctx& ctx);
+
+/// The critical point across sizes (analysis.json "critical"): the collapse, eta_c(R -> inf), tau
+/// pooled and beta, gamma with eta_c moved per R, and the percolation twin with each bias
+/// (table_critical.cpp); empty when the analysis has no such member.
+std::string critical_tables(const Ctx& ctx);
 
 /// The variants of [study.vary] side by side (docs/STUDY.md section 9); empty without variants.
 std::string variants_table(const Ctx& ctx);
