@@ -86,7 +86,7 @@ struct StudyPlan {
   double cpu_seconds = 0.0;          ///< left to run, one core per thread (unit: s)
   double cpu_seconds_stored = 0.0;   ///< measured: the stored events' wall times x their threads (unit: s)
   double wall_seconds = 0.0;         ///< on `ranks` ranks, the stages one after the other (unit: s)
-  double allocation_core_hours = 0.0;  ///< ranks x threads x wall (unit: h)
+  double allocation_core_hours = 0.0;  ///< the cores held x wall: ranks x threads under MPI, workers x threads on one machine (unit: h)
   double efficiency = 0.0;           ///< cpu_seconds / (workers x threads x wall) (unit: -)
   double rank0_busy_seconds = 0.0;   ///< rank 0's time on results (unit: s)
   double memory_per_rank = 0.0;      ///< a compute rank: its largest event (unit: bytes)

@@ -64,7 +64,10 @@ StudyPlan plan_of(const StudyDef& def, ResultsStore& store, int ranks, int jobs)
     p.wall_seconds += s.wall_seconds;
     p.stages.push_back(std::move(s));
   }
-  p.allocation_core_hours = static_cast<double>(p.ranks) * p.threads * p.wall_seconds / 3600.0;
+  // The cores held for the wall time: every rank's threads under MPI (rank 0's too), the workers'
+  // on this machine.
+  const int held = p.ranks > 1 ? p.ranks * p.threads : p.workers * p.threads;
+  p.allocation_core_hours = static_cast<double>(held) * p.wall_seconds / 3600.0;
   p.efficiency = p.wall_seconds > 0.0 ? busy_slots / (static_cast<double>(p.workers) * p.wall_seconds) : 0.0;
   p.memory_rank0 = model.rank0_bytes_base + model.rank0_bytes_per_event * events + model.rank0_bytes_per_fragment * fragments;
   if (p.ranks == 1) p.memory_rank0 = std::max(p.memory_rank0, static_cast<double>(p.workers) * p.memory_per_rank);

@@ -56,6 +56,9 @@ TEST_F(Plan, CostsTheStudyBeforeItRunsAndRefinesFromItsStoreAfter) {
   const StudyPlan one = plan_study(rq, 1);  // -j 2 on this machine: the same two workers
   EXPECT_EQ(one.workers, 2);
   EXPECT_NEAR(one.wall_seconds, before.wall_seconds, 1e-9 * before.wall_seconds);
+  // The allocation: 3 ranks x 1 thread under MPI; the 2 workers on this machine.
+  EXPECT_NEAR(before.allocation_core_hours, 3.0 * before.wall_seconds / 3600.0, 1e-12);
+  EXPECT_NEAR(one.allocation_core_hours, 2.0 * one.wall_seconds / 3600.0, 1e-12);
 
   const StudyResult done = run_study_folder(rq);
   ASSERT_EQ(done.events_failed, 0u);
