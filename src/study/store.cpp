@@ -711,6 +711,22 @@ struct ResultsStore::Impl : Conn {
   std::string notice;
   std::mutex mutex;
   StmtHandle has_stmt, insert_event, insert_fragment, put_meta_stmt, get_meta_stmt;
+  bool wrote = false;  ///< an event or a meta value was stored through this connection
+
+  /// A writer leaves everything it committed in results.db itself: SQLite checkpoints the log
+  /// into the file when its last connection closes, but not while another one is open (a
+  /// reader such as fragsim.open_study polling the store), and then results.db alone, copied
+  /// without its -wal, would lack the last events. A FULL checkpoint (waiting for readers up
+  /// to the busy timeout) does it in any case; a failure leaves the log, which SQLite reads.
+  ~Impl() {
+    if (!wrote || !db) return;
+    has_stmt.reset();
+    insert_event.reset();
+    insert_fragment.reset();
+    put_meta_stmt.reset();
+    get_meta_stmt.reset();
+    sqlite3_wal_checkpoint_v2(db.get(), nullptr, SQLITE_CHECKPOINT_FULL, nullptr, nullptr);
+  }
 
   /// Migrates the file to this code's schema (a no-op if it has it) and prepares the INSERTs,
   /// which name every column of this schema.
@@ -860,6 +876,7 @@ void ResultsStore::put(const EventRecord& r) { put_many(std::span<const EventRec
 void ResultsStore::put_many(std::span<const EventRecord> records) {
   Impl& I = *impl_;
   std::lock_guard lock(I.mutex);
+  I.wrote = true;
   const std::string where = "results store " + quoted(I.path);
   for (const EventRecord& r : records) {
     if (r.key.config_hash != I.info.config_hash)
@@ -989,6 +1006,7 @@ std::vector<StoredTiming> ResultsStore::timings() {
 void ResultsStore::put_meta(const std::string& key, const std::string& value) {
   Impl& I = *impl_;
   std::lock_guard lock(I.mutex);
+  I.wrote = true;
   // A single statement is its own transaction; the busy timeout applies to it.
   Use u(I, I.put_meta_stmt, "storing a study result");
   u.bind(1, key);

@@ -35,7 +35,9 @@
 // Durability: journal_mode=WAL, synchronous=NORMAL. Every put() and every
 // put_many() is one transaction, so a process killed at any instant leaves each
 // event (each batch) either complete or absent; a committed event survives the death of the process (a
-// power cut may lose the last few commits, never the file's consistency).
+// power cut may lose the last few commits, never the file's consistency). A writer
+// checkpoints the log into results.db when it closes, also while readers hold the store
+// open, so that a finished study's results.db alone holds every event.
 //
 // Storage of values (also for readers using sqlite3 or Python directly):
 //   * doubles are bound with sqlite3_bind_double and stored as IEEE doubles, bit

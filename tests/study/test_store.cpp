@@ -112,6 +112,28 @@ class StoreTest : public ::testing::Test {
   fs::path dir_, db_;
 };
 
+// A reader with the store open when the writer closes (fragsim.open_study polling a running
+// study) kept SQLite from checkpointing its log on close: results.db alone, copied without its
+// -wal, then held no event. The writer checkpoints the log itself when it closes.
+TEST_F(StoreTest, ClosedWriterLeavesEveryEventInTheFileWhileAReaderHoldsItOpen) {
+  RawDb* reader = nullptr;
+  {
+    auto s = ResultsStore::open(db_, kHash, kText, false);
+    reader = new RawDb(db_);  // an idle connection, as a polling reader leaves it between reads
+    EXPECT_EQ(reader->scalar("SELECT count(*) FROM events"), 0);
+    for (std::size_t i = 0; i < 6; ++i) s.put(make_event(i, 3));
+    s.put_meta("E_s_calibration", "1.5e6");
+  }
+  const fs::path copy = dir_ / "copy.sqlite";
+  fs::copy_file(db_, copy);  // the file alone, as a user copying results.db would
+  delete reader;
+  ASSERT_FALSE(fs::exists(dir_ / "copy.sqlite-wal"));
+  RawDb c(copy);
+  EXPECT_EQ(c.scalar("SELECT count(*) FROM events"), 6);
+  EXPECT_EQ(c.scalar("SELECT count(*) FROM fragments"), 18);
+  EXPECT_EQ(c.scalar("SELECT count(*) FROM meta WHERE key = 'E_s_calibration'"), 1);
+}
+
 TEST_F(StoreTest, CreatePutReopenLoadAllEqualsWhatWasPut) {
   std::vector<EventRecord> put;
   put.push_back(make_event(5, 3, 20.0, 1));
