@@ -106,6 +106,14 @@ std::string twin_rows(const json& twin, Reasons& why) {
   return s;
 }
 
+/// A table across the section's width: its heading, the line under it, the rows (header included)
+/// and the reasons the rows gave. The rows are made before this is called, so that `why` holds
+/// their reasons (the operands of + are not evaluated in order).
+std::string wide_table(const char* title, const char* sub, const std::string& rows, const Reasons& why) {
+  return std::string("<div class=\"wide\"><h3>") + title + "</h3>\n<p class=\"sub\">" + sub +
+         "</p>\n<table class=\"compact\">\n" + rows + "</table>\n" + why.list() + "</div>\n";
+}
+
 }  // namespace
 
 std::string critical_tables(const Ctx& ctx) {
@@ -130,20 +138,19 @@ std::string critical_tables(const Ctx& ctx) {
   }
   if (const json* by_R = member(*c, "by_R"); by_R && by_R->is_array() && !by_R->empty()) {
     Reasons why;
-    // The rows first, then the reasons they gave (the operands of + are not evaluated in order).
     const std::string rows = by_radius_rows(*by_R, why);
-    s += "<div class=\"wide\"><h3>Near η<sub>c</sub>, by radius</h3>\n<p class=\"sub\">τ pooled over the points "
-         "within the half width of η<sub>c</sub> (in η); β and γ each at η<sub>c</sub> − its error, η<sub>c</sub> "
-         "and η<sub>c</sub> + its error (three lines).</p>\n<table class=\"compact\">\n" +
-         row({"R (cm)", "η<sub>c</sub>", "τ pooled", "β", "γ"}, true) + rows + "</table>\n" + why.list() + "</div>\n";
+    s += wide_table("Near η<sub>c</sub>, by radius",
+                    "τ pooled over the points within the half width of η<sub>c</sub> (in η); β and γ each at "
+                    "η<sub>c</sub> − its error, η<sub>c</sub> and η<sub>c</sub> + its error (three lines).",
+                    row({"R (cm)", "η<sub>c</sub>", "τ pooled", "β", "γ"}, true) + rows, why);
   }
   if (const json* twin = member(*c, "twin"); twin && twin->is_array() && !twin->empty()) {
     Reasons why;
     const std::string rows = twin_rows(*twin, why);
-    s += "<div class=\"wide\"><h3>The percolation twin: the method's bias</h3>\n<p class=\"sub\">Bias = measured "
-         "on the twin − exact; <code>data/twin.csv</code> has its ⟨M<sub>2</sub>/M<sub>1</sub>⟩ curves.</p>\n"
-         "<table class=\"compact\">\n" +
-         row({"R, lattice", "quantity", "twin", "exact", "bias"}, true) + rows + "</table>\n" + why.list() + "</div>\n";
+    s += wide_table("The percolation twin: the method's bias",
+                    "Bias = measured on the twin − exact; <code>data/twin.csv</code> has its "
+                    "⟨M<sub>2</sub>/M<sub>1</sub>⟩ curves.",
+                    row({"R, lattice", "quantity", "twin", "exact", "bias"}, true) + rows, why);
   }
   return s + "</div>\n</section>\n";
 }
