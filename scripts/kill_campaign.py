@@ -87,12 +87,17 @@ MPIRUN = 0  # ranks of `mpirun -np`; 0: the study runs on threads (-j 2)
 
 def study(binary: str, file: Path, out: Path) -> subprocess.Popen:
     cmd = [binary, "study", str(file), "-q", "--out", str(out)]
+    env = None
     if MPIRUN:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(MPIRUN)] + cmd
+        # Under AddressSanitizer, LeakSanitizer finds Open MPI's own allocations (strdup in its
+        # components) at exit and fails the rank: not fragsim's, and not what this checks.
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = (env["ASAN_OPTIONS"] + ":" if env.get("ASAN_OPTIONS") else "") + "detect_leaks=0"
     else:
         cmd += ["-j", "2"]
     # Its own session: whatever is left of a job after a kill can be ended by its group.
-    return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True, env=env)
 
 
 def ranks_of(p: subprocess.Popen, binary: str) -> list[int]:
