@@ -53,9 +53,12 @@ def draw(rng: random.Random) -> list[str]:
 
 
 def non_finite(x, where="summary") -> list[str]:
-    """Where x holds NaN, infinity or null (how JSON writes a NaN)."""
+    """Where x holds NaN, infinity or null (how JSON writes a NaN). A null beside a "reason" is a
+    quantity the run states it does not know, and why (summary.json's eta of a run that is not
+    from a study, whose E_s is not calibrated): not a blow-up."""
     if isinstance(x, dict):
-        return [w for k, v in x.items() for w in non_finite(v, f"{where}.{k}")]
+        stated = isinstance(x.get("reason"), str) and x["reason"] != ""
+        return [w for k, v in x.items() if not (stated and v is None) for w in non_finite(v, f"{where}.{k}")]
     if isinstance(x, list):
         return [w for k, v in enumerate(x) for w in non_finite(v, f"{where}[{k}]")]
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
