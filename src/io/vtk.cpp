@@ -225,8 +225,11 @@ void write_beams_vtp(const Snapshot& s, const std::filesystem::path& path) {
             {"stretch_term", &s.beam_stretch_term},
             {"bend_term", &s.beam_bend_term},
             {"load", &s.beam_load}};
-        for (const auto& [name, v] : arrays)
-          scalar_array(o, "Float64", name, nb, [&](std::string& t, std::size_t b) { put(t, (*v)[b]); });
+        // A plain variable for the lambda: Clang 14 (the fuzz build's) cannot capture a structured binding.
+        for (const auto& array : arrays) {
+          const std::vector<double>& v = *array.second;
+          scalar_array(o, "Float64", array.first, nb, [&](std::string& t, std::size_t b) { put(t, v[b]); });
+        }
       });
 }
 
