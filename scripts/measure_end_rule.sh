@@ -6,6 +6,8 @@
 #   - with the default end rule (relax = "damped") at c_dt = 0.1,
 #   - undamped to 40 wave crossings (relax = "none", no quiet end) at c_dt = 0.1,
 #   - with the default end rule at other c_dt (R = 10: 0.05, 0.2, 0.3, 0.5; R = 20: 0.3).
+# The tables of docs/MATERIAL.md were measured when t_1 was 20 x 2R/c (run.t_1_crossings = 20
+# since); the default is now 10.
 # Every run writes its folder under OUT; scripts/end_rule_tables.py makes the tables.
 # Usage: scripts/measure_end_rule.sh OUT [JOBS]
 set -euo pipefail

@@ -53,6 +53,11 @@ struct KeyDesc {
   bool canonical_only_if_set = false;
   /// A key that cannot change any result (the threads of a run): never in the canonical TOML.
   bool never_canonical = false;
+  /// A key added with a default other than the value every study had before it: the canonical
+  /// TOML leaves it out at that earlier value (as formatted), so a store written before the key
+  /// existed keeps its hash when resumed with that value, and a study at the new default has
+  /// another hash, so the two are never mixed in one store.
+  const char* canonical_absent_at = nullptr;
 };
 
 // The key name is the field name: FIELD(material, t_eps) reads cfg.material.t_eps.
@@ -145,7 +150,11 @@ const std::array kKeys{
     KeyDesc{FRAGSIM_FIELD(run, t_quiet), ge(0), kNone, "", "s", "no break during this long ends a phase",
             "0 means max(500 dt, 2R/c), R the larger radius, c = sqrt(Y_b / rho)"},
     KeyDesc{FRAGSIM_FIELD(run, t_1), ge(0), kNone, "", "s", "latest end of the collision phase (relax = damped)",
-            "0 means 20 * 2R/c"},
+            "0 means t_1_crossings * 2R/c"},
+    KeyDesc{FRAGSIM_FIELD(run, t_1_crossings), gt(0), kNone, "", "-",
+            "latest end of the collision phase when t_1 = 0, in wave crossings 2R/c",
+            "measured, see docs/MATERIAL.md; 20 resumes a study stored before this key existed",
+            {}, false, false, "20.0"},
     KeyDesc{FRAGSIM_FIELD(run, gamma), ge(0), kNone, "", "1/s",
             "damping rate of the fragments' internal motion in the relaxation phase", "0 means 2 c / R"},
     KeyDesc{FRAGSIM_FIELD(run, E_stored_rel), gt(0), kNone, "", "-",
@@ -758,6 +767,7 @@ std::string toml_of(const RunConfig& cfg, bool canonical) {
       if (std::string_view(d.section) != s) continue;
       if (canonical && d.never_canonical) continue;
       if (canonical && d.canonical_only_if_set && fmt_value(cfg, d) == fmt_default(d)) continue;
+      if (canonical && d.canonical_absent_at && fmt_value(cfg, d) == d.canonical_absent_at) continue;
       std::string line = std::string(d.key) + " = " + fmt_value(cfg, d);
       if (line.size() < 28) line.resize(28, ' ');
       lines += line + "  # " + d.doc + " (unit: " + d.unit + ", " + range_text(d) + ")";

@@ -47,7 +47,7 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
     w.set_dt(cfg_.run.c_dt * dt_est);
   }
   t_quiet_ = cfg_.run.t_quiet > 0.0 ? cfg_.run.t_quiet : std::max(500.0 * w.dt, wave_time_);
-  t_1_ = cfg_.run.t_1 > 0.0 ? cfg_.run.t_1 : 20.0 * wave_time_;
+  t_1_ = cfg_.run.t_1 > 0.0 ? cfg_.run.t_1 : cfg_.run.t_1_crossings * wave_time_;
   t_cap_ = cfg_.run.t_cap > 0.0 ? cfg_.run.t_cap : 40.0 * wave_time_;
   // gamma = 2 c / R with R the larger radius: 2 c / R = 4 / (2 R / c).
   gamma_ = cfg_.run.gamma > 0.0 ? cfg_.run.gamma : 4.0 / wave_time_;

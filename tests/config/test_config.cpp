@@ -442,7 +442,7 @@ TEST(Output, JsonHasEveryKey) {
       {"wall", {"alpha_deg"}},
       {"explosion", {"r0_rel"}},
       {"projectile", {"width", "height", "x_hit", "alpha_deg", "rigid"}},
-      {"run", {"c_dt", "dt", "relax", "t_quiet", "t_1", "gamma", "E_stored_rel", "t_cap", "ledger_tol", "sample_every",
+      {"run", {"c_dt", "dt", "relax", "t_quiet", "t_1", "t_1_crossings", "gamma", "E_stored_rel", "t_cap", "ledger_tol", "sample_every",
                "snapshots", "threads", "checkpoint_every"}},
   };
   ASSERT_EQ(j.size(), 8u);
@@ -453,7 +453,7 @@ TEST(Output, JsonHasEveryKey) {
     for (const auto& k : ks) EXPECT_TRUE(j[sec].contains(k)) << sec << "." << k;
     n += ks.size();
   }
-  EXPECT_EQ(n, 45u);
+  EXPECT_EQ(n, 46u);
   EXPECT_EQ(j["material"]["t_eps"].get<double>(), 0.05);
   EXPECT_TRUE(j["material"]["euler_bernoulli"].is_boolean());
   EXPECT_TRUE(j["run"]["snapshots"].is_number_integer());
@@ -493,7 +493,7 @@ TEST(Output, MarkdownReferenceListsEveryKey) {
   EXPECT_CONTAINS(md, "\\|b\\| < R_A + R_B");  // pipes escaped inside the table
   std::size_t rows = 0;
   for (std::size_t p = md.find("\n| `"); p != std::string::npos; p = md.find("\n| `", p + 1)) ++rows;
-  EXPECT_EQ(rows, 45u);
+  EXPECT_EQ(rows, 46u);
 }
 
 TEST(Output, ManPageReferenceHasAnEntryForEveryKeyOfTheTable) {
@@ -502,7 +502,7 @@ TEST(Output, ManPageReferenceHasAnEntryForEveryKeyOfTheTable) {
   const std::string man = config_reference_man("9.9.9-test");
   EXPECT_EQ(man.rfind(".TH FRAGSIM-CONFIG 5 \"\" \"fragsim 9.9.9-test\" \"File Formats\"\n", 0), 0u);
   const std::vector<ConfigKeyInfo> keys = config_keys();
-  ASSERT_EQ(keys.size(), 45u);
+  ASSERT_EQ(keys.size(), 46u);
   std::size_t entries = 0;
   for (std::size_t p = man.find("\n.TP\n"); p != std::string::npos; p = man.find("\n.TP\n", p + 1)) ++entries;
   EXPECT_EQ(entries, keys.size());

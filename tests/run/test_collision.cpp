@@ -185,6 +185,17 @@ TEST(Collision, EachEndRuleEndsTheRunItNames) {
   EXPECT_NEAR(r.end.E_R, r.E_R, 1e-12 * r.E_R);
   EXPECT_LE(r.phase1.E_R, r.end.E_R);
 
+  // t_1 = 0: the collision phase's latest end is run.t_1_crossings wave crossings, the same run.
+  RunConfig in_crossings = cfg;
+  in_crossings.run.t_1 = 0.0;
+  in_crossings.run.t_1_crossings = 1.5;
+  Collision by_crossings(in_crossings);
+  EXPECT_NEAR(by_crossings.t_1(), cfg.run.t_1, 1e-12 * cfg.run.t_1);
+  const RunResult rc = by_crossings.run();
+  EXPECT_EQ(rc.phase1.rule, "t_1");
+  EXPECT_EQ(rc.steps, r.steps);
+  EXPECT_EQ(rc.E_R, r.E_R);
+
   RunConfig none = cfg;
   none.run.relax = "none";
   none.run.t_quiet = 1.0;

@@ -101,6 +101,9 @@ RunConfig golden_collision() {
   c.collision.b = 1.0;
   c.collision.seed = 5;
   c.collision.v0 = 0.04 * std::sqrt(c.material.Y_b / c.material.rho);
+  // The collision phase of the rule the golden file was written with (t_1 = 20 x 2R/c until
+  // the default became 10 crossings, docs/MATERIAL.md): this run ends its phase at t_1.
+  c.run.t_1_crossings = 20.0;
   return c;
 }
 
@@ -145,7 +148,13 @@ TEST(Golden, SmallCollisionSummaryIsUnchanged) {
   // (issue 22), checked here and then left out of the comparison of everything else:
   // - "eta", added: a plain run has no study's E_s, so its eta is null with the formula;
   // - a fragment's "body" is 0 (disc A) or 1 (disc B), as in the store, VTK and Python; the
-  //   golden file has "A" and "B".
+  //   golden file has "A" and "B";
+  // - "inputs.run.t_1_crossings", added with the default of 10: this run sets the 20 the
+  //   golden file's run had.
+  if (!want.at("inputs").at("run").contains("t_1_crossings")) {
+    EXPECT_EQ(s.at("inputs").at("run").at("t_1_crossings").get<double>(), 20.0);
+    s["inputs"]["run"].erase("t_1_crossings");
+  }
   if (!want.contains("eta")) {
     const json& eta = s.at("eta");
     EXPECT_TRUE(eta.at("value").is_null());
@@ -163,7 +172,10 @@ TEST(Golden, SmallCollisionSummaryIsUnchanged) {
 
 TEST(Golden, SmallStudyStoreIsUnchanged) {
   const char* text = "[study]\nname = \"tiny\"\nradii = [3.0, 4.0]\neta = [0.2, 0.5, 1.0]\nn_events = 2\n"
-                     "calibration_events = 2\nthreshold_events = 1\npicture_eta = []\n";
+                     "calibration_events = 2\nthreshold_events = 1\npicture_eta = []\n"
+                     // the collision phase of the rule the golden file was written with; the
+                     // key at that value leaves the study's hash as it was
+                     "[run]\nt_1_crossings = 20\n";
   const fs::path dir = fs::temp_directory_path() / ("fragsim_golden_study_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);

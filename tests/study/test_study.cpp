@@ -517,6 +517,30 @@ TEST_F(Study, ADifferentStudyIsRefusedOnAnExistingStore) {
   }
 }
 
+TEST_F(Study, AStoreOfTheEarlierCollisionPhaseIsRefusedAtTheNewDefaultAndResumedAtItsOwnValue) {
+  // run.t_1_crossings came with a default (10) other than the value every study had before
+  // (20): the canonical TOML leaves the key out at 20, so a store written before the key
+  // existed keeps its hash at 20 and is refused at 10, with the differing line named.
+  const StudyDef now = parse_study(kTiny, "tiny");
+  ASSERT_EQ(now.base.run.t_1_crossings, 10.0);
+  StudyDef before = now;
+  before.base.run.t_1_crossings = 20.0;
+  const std::string before_text = study_to_toml(before);
+  EXPECT_EQ(before_text.find("\nt_1_crossings ="), std::string::npos) << before_text;
+  EXPECT_NE(study_to_toml(now).find("\nt_1_crossings = 10.0"), std::string::npos);
+  EXPECT_NE(study_hash(now), study_hash(before));
+  { ResultsStore st = ResultsStore::open(dir_ / "t1.db", study_hash(before), before_text, true); }
+  try {
+    ResultsStore::open(dir_ / "t1.db", study_hash(now), study_to_toml(now), false);
+    ADD_FAILURE() << "a store of t_1 = 20 crossings was resumed at 10";
+  } catch (const StoreError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("t_1_crossings = 10.0"));
+  }
+  const StudyDef again = parse_study(std::string(kTiny) + "\n[run]\nt_1_crossings = 20\n", "tiny at 20");
+  EXPECT_EQ(study_hash(again), study_hash(before));
+  ResultsStore::open(dir_ / "t1.db", study_hash(again), study_to_toml(again), false);
+}
+
 }  // namespace
 }  // namespace fragsim
 
