@@ -69,7 +69,7 @@ start() {
         cp "studies/$job/results.db" "$work/results.db"
       fi
       # shellcheck disable=SC2046
-      setsid nohup nice -n 19 "$bin" study $(study_args "$job") -j "$(nproc)" --out "$work" \
+      setsid nohup "${lowered[@]}" "$bin" study $(study_args "$job") -j "$(nproc)" --out "$work" \
         >> "$scratch/$job.log" 2>&1 < /dev/null &
       ;;
     t1)
@@ -79,13 +79,18 @@ start() {
           [ -f "$work/$f" ] || cp "studies/t1/runs/$f" "$work/$f"
         done
       fi
-      FRAGSIM_BIN=$bin setsid nohup nice -n 19 bash scripts/measure_t1.sh "$work" "$(nproc)" \
+      FRAGSIM_BIN=$bin setsid nohup "${lowered[@]}" bash scripts/measure_t1.sh "$work" "$(nproc)" \
         >> "$scratch/$job.log" 2>&1 < /dev/null &
       ;;
     *) echo "long_jobs: unknown job '$job' (critical, damping, t1)" >&2; exit 2 ;;
   esac
   echo "long_jobs: $job started with fragsim $(code_of "$job") in $work (log $scratch/$job.log)"
 }
+
+# setsid puts the job in a scheduler autogroup of its own (kernel.sched_autogroup_enabled), in
+# which `nice` ranks it only against itself: against an interactive build or test it would still
+# get a full share. So the job first lowers its own autogroup, then runs niced.
+lowered=(bash -c 'echo 19 > /proc/self/autogroup 2> /dev/null; exec nice -n 19 "$@"' _)
 
 save() {
   local job=$1 work="$scratch/$1"
