@@ -93,7 +93,10 @@ fragsim_layer(setup BELOW dynamics geometry fracture config base)
 fragsim_layer(run BELOW setup dynamics geometry fracture analysis config base)
 fragsim_layer(io BELOW config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_css.inc ${FRAGSIM_VIEWER_INC} LIBS PkgConfig::CAIRO)
 target_include_directories(fragsim_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
-fragsim_layer(study BELOW run analysis io config fracture base LIBS SQLite::SQLite3)
+# The outputs of a run (its summary, files and pictures) and its resource estimate: above
+# setup, which they ask for what depends on the set-up (its title, the bodies' extent).
+fragsim_layer(output BELOW setup dynamics geometry fracture io config base)
+fragsim_layer(study BELOW run analysis output io config fracture base LIBS SQLite::SQLite3)
 if(MPI_CXX_FOUND)
   target_link_libraries(fragsim_study PUBLIC MPI::MPI_CXX)
   target_compile_definitions(fragsim_study PUBLIC FRAGSIM_HAVE_MPI=1)

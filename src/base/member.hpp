@@ -1,6 +1,6 @@
 #pragma once
 // A field of a record named once, as a path of member pointers: the tables of fields (the
-// event's in src/study/event_fields.hpp, summary.json's in src/io/run_output.cpp) hold one
+// event's in src/study/event_fields.hpp, summary.json's in src/output/run_output.cpp) hold one
 // Member per row, and every reader and writer of the table goes through it.
 #include <type_traits>
 #include <utility>

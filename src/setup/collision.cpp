@@ -2,7 +2,9 @@
 // b above A's, placed so that the smallest gap along the motion is gap_rel * a (MODEL.md 6).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "base/random.hpp"
@@ -88,8 +90,20 @@ class CollisionSetup final : public Setup {
     }
     const double xB = x_far - shift;
     p.placements = {{&gA, {-0.5 * xB, -0.5 * b}, {col.v0, 0.0}}, {&gB, {0.5 * xB, 0.5 * b}, {-col.v0, 0.0}}};
-    p.size = 2.0 * std::max(RA, RB);
+    p.size = extent(cfg).size;
     return p;
+  }
+
+  [[nodiscard]] SetupExtent extent(const RunConfig& cfg) const override {
+    const double RA = cfg.collision.R_A, RB = cfg.collision.radius_B(), a = cfg.lattice.a;
+    return {std::numbers::pi * (RA * RA + RB * RB), disc_lattice_cells(RA, a) + disc_lattice_cells(RB, a),
+            2.0 * std::max(RA, RB)};
+  }
+
+  [[nodiscard]] std::string title(const RunConfig& cfg) const override {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "R = %g cm, v0 = %g cm/s", cfg.collision.R_A, cfg.collision.v0);
+    return buf;
   }
 
   void set_speed(World& w, const RunConfig& /*cfg*/, double v0) const override {

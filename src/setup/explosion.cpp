@@ -4,6 +4,7 @@
 // mean velocity is then taken out, so the disc's momentum is zero; E_0 is the kinetic
 // energy that remains. docs/EXPERIMENTS.md says why this field and not a pressure.
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "base/random.hpp"
@@ -32,9 +33,18 @@ class ExplosionSetup final : public Setup {
       throw ConfigError(m.str());
     }
     p.placements = {{&p.bodies[0], {0.0, 0.0}, {0.0, 0.0}}};
-    p.size = 2.0 * col.R_A;
+    p.size = extent(cfg).size;
     p.engaged_at_start = true;
     return p;
+  }
+
+  [[nodiscard]] SetupExtent extent(const RunConfig& cfg) const override { return one_disc_extent(cfg); }
+
+  [[nodiscard]] std::string title(const RunConfig& cfg) const override {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "explosion, r_0 = %g R: R = %g cm, v0 = %g cm/s", cfg.explosion.r0_rel,
+                  cfg.collision.R_A, cfg.collision.v0);
+    return buf;
   }
 
   void set_speed(World& w, const RunConfig& cfg, double v0) const override {

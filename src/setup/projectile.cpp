@@ -5,6 +5,7 @@
 // along the motion equal to gap_rel * a. A rigid projectile's beams never break.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -49,8 +50,24 @@ class ProjectileSetup final : public Setup {
     const Vec2 centre = start + (D - col.gap_rel * a) * d;
     p.placements = {{&p.bodies[0], block_off, {0.0, 0.0}}, {&p.bodies[1], centre, col.v0 * d}};
     p.placements[1].breakable = !pr.rigid;
-    p.size = std::max({W, H, 2.0 * RB});
+    p.size = extent(cfg).size;
     return p;
+  }
+
+  [[nodiscard]] SetupExtent extent(const RunConfig& cfg) const override {
+    const double a = cfg.lattice.a, RA = cfg.collision.R_A, RB = cfg.collision.radius_B();
+    const double W = cfg.projectile.block_width(RA), H = cfg.projectile.block_height(RA);
+    return {W * H + std::numbers::pi * RB * RB,
+            (std::ceil(W / a) + 6.0) * (std::ceil(H / a) + 6.0) + disc_lattice_cells(RB, a), std::max({W, H, 2.0 * RB})};
+  }
+
+  [[nodiscard]] std::string title(const RunConfig& cfg) const override {
+    const CollisionDef& c = cfg.collision;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s projectile R_B = %g cm on a %g x %g cm block: v0 = %g cm/s",
+                  cfg.projectile.rigid ? "rigid" : "breakable", c.radius_B(), cfg.projectile.block_width(c.R_A),
+                  cfg.projectile.block_height(c.R_A), c.v0);
+    return buf;
   }
 
   void set_speed(World& w, const RunConfig& cfg, double v0) const override {

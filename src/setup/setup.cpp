@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace fragsim {
@@ -15,6 +16,13 @@ std::unique_ptr<Setup> make_setup(const std::string& kind) {
   if (kind == "projectile") return projectile_setup();
   // validate() admits only the names above.
   throw std::logic_error("make_setup: unknown set-up " + kind);
+}
+
+double disc_lattice_cells(double R, double a) { return std::pow(std::ceil(2.0 * R / a) + 6.0, 2.0); }
+
+SetupExtent one_disc_extent(const RunConfig& cfg) {
+  const double R = cfg.collision.R_A;
+  return {std::numbers::pi * R * R, disc_lattice_cells(R, cfg.lattice.a), 2.0 * R};
 }
 
 namespace {

@@ -1,8 +1,9 @@
 #pragma once
 // Set-ups (docs/EXPERIMENTS.md): each experiment builds its bodies, places them, gives them
 // their velocities and tells the run the few things it needs (the length of a wave crossing,
-// whether the bodies are engaged from the start). The run, the engine and the outputs do not
-// know which set-up they run: they see bodies, walls and velocities.
+// whether the bodies are engaged from the start), and, from the configuration alone, how big
+// its bodies will be and the line that names it. The run, the engine and the outputs do not
+// know which set-up they run: they see bodies, walls and velocities, and ask the set-up the rest.
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,14 @@ struct SetupPlan {
   bool engaged_at_start = false;          ///< true: the end rule's "first contact" is t = 0
 };
 
+/// What a set-up's bodies will be, from the configuration alone, before anything is built
+/// (the resource estimate of a run that may be refused).
+struct SetupExtent {
+  double area = 0.0;           ///< of every body together (unit: cm^2)
+  double lattice_cells = 0.0;  ///< sites of the lattices the bodies are cut from (unit: -)
+  double size = 0.0;           ///< L of the wave-crossing time L / c, the plan's size (unit: cm)
+};
+
 class Setup {
  public:
   virtual ~Setup() = default;
@@ -34,6 +43,10 @@ class Setup {
   /// M_eff = 2 E_0 / v0^2 (unit: g): the study's eta = v0 / sqrt(2 E_b / M_eff) is then
   /// sqrt(E_0 / E_b) for every set-up. Called after set_speed.
   [[nodiscard]] virtual double effective_mass(const World& w, double v0) const = 0;
+  /// The bodies' area, lattice sites and size L (= plan(cfg).size), without building them.
+  [[nodiscard]] virtual SetupExtent extent(const RunConfig& cfg) const = 0;
+  /// One line that names the run in its pictures: the set-up, its sizes and its speed.
+  [[nodiscard]] virtual std::string title(const RunConfig& cfg) const = 0;
 };
 
 /// The set-up named by setup.kind ("collision", "wall", "explosion", "projectile").
@@ -52,6 +65,12 @@ std::unique_ptr<Setup> projectile_setup();
 /// when they miss. Vertices against edges both ways, as a ray cast.
 double gap_along(const BodyGeometry& moving, Vec2 moving_offset, const BodyGeometry& target, Vec2 target_offset,
                  Vec2 dir);
+
+/// Sites of the square lattice a disc of radius R is cut from, lattice constant a (unit: -).
+double disc_lattice_cells(double R, double a);
+
+/// The extent of one disc of radius collision.R_A (the wall and explosion set-ups).
+SetupExtent one_disc_extent(const RunConfig& cfg);
 
 /// 2 K / v0^2 of the world's current motion (unit: g): M_eff of a set-up whose E_0 is not a
 /// simple mass times v0^2 / 2.

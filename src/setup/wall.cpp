@@ -3,6 +3,7 @@
 // motion equal to gap_rel * a.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -33,8 +34,17 @@ class WallSetup final : public Setup {
       for (const Vec2 v : c.verts) x_max = std::max(x_max, v.x);
     const double gap = col.gap_rel * cfg.lattice.a;
     p.walls.push_back(HalfPlaneWall{{x_max + gap * d.x, 0.0}, {-1.0, 0.0}});
-    p.size = 2.0 * col.R_A;
+    p.size = extent(cfg).size;
     return p;
+  }
+
+  [[nodiscard]] SetupExtent extent(const RunConfig& cfg) const override { return one_disc_extent(cfg); }
+
+  [[nodiscard]] std::string title(const RunConfig& cfg) const override {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "wall at %g deg: R = %g cm, v0 = %g cm/s", cfg.wall.alpha_deg, cfg.collision.R_A,
+                  cfg.collision.v0);
+    return buf;
   }
 
   void set_speed(World& w, const RunConfig& cfg, double v0) const override {

@@ -10,6 +10,7 @@
 #include "fragsim/config.hpp"
 #include "fragsim/run.hpp"
 #include "run/world_access.hpp"
+#include "setup/setup.hpp"
 
 namespace fragsim {
 namespace {
@@ -139,6 +140,31 @@ TEST(Setup, TheCollisionIsTheDefaultAndRelativeKeysGiveTheSameDiscs) {
   for (std::size_t k = 0; k < wa.poly.size(); ++k) {
     EXPECT_NEAR(wa.poly.x[k], wb.poly.x[k], 1e-12);
     EXPECT_NEAR(wa.poly.y[k], wb.poly.y[k], 1e-12);
+  }
+}
+
+TEST_P(SetupRun, ItsExtentIsThatOfTheBodiesItBuilds) {
+  // The resource estimate and the outputs ask the set-up for its extent and title before
+  // anything is built: the size is the plan's, the area that of the polygons it cuts (the
+  // lattice's cells along the rim are clipped, so within a few per cent at R = 4 a).
+  const Case& k = GetParam();
+  const RunConfig cfg = config_of(k);
+  const auto setup = make_setup(cfg.setup.kind);
+  const SetupExtent x = setup->extent(cfg);
+  const SetupPlan p = setup->plan(cfg);
+  EXPECT_EQ(x.size, p.size) << k.name;
+  double area = 0.0, cells = 0.0;
+  for (const BodyGeometry& g : p.bodies) {
+    for (const Cell& c : g.cells) area += c.area;
+    cells += static_cast<double>(g.cells.size());
+  }
+  EXPECT_NEAR(x.area, area, 0.06 * area) << k.name;
+  EXPECT_GT(x.lattice_cells, cells) << k.name;
+  const std::string title = setup->title(cfg);
+  EXPECT_NE(title.find("v0 = " + std::to_string(static_cast<int>(cfg.collision.v0)) + " cm/s"), std::string::npos)
+      << k.name << ": " << title;
+  if (cfg.setup.kind != "collision") {
+    EXPECT_NE(title.find(cfg.setup.kind), std::string::npos) << title;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "fragsim/config.hpp"
+#include "setup/setup.hpp"
 
 namespace fragsim {
 
@@ -70,25 +71,14 @@ std::string hours(double s) {
 }  // namespace
 
 ResourceEstimate estimate_resources(const RunConfig& cfg) {
-  const double a = cfg.lattice.a, RA = cfg.collision.R_A, RB = cfg.collision.radius_B();
+  const double a = cfg.lattice.a;
   const MaterialDef& m = cfg.material;
   const RunDef& run = cfg.run;
   ResourceEstimate e;
-  auto cells = [a](double R) { return std::pow(std::ceil(2.0 * R / a) + 6.0, 2.0); };
-  // The bodies of the set-up (src/setup/): two discs; one disc (wall, explosion); a block and
-  // a disc (projectile). L is the length of the wave-crossing time L / c.
-  const std::string& kind = cfg.setup.kind;
-  double area = std::numbers::pi * (RA * RA + RB * RB), lattice_cells = cells(RA) + cells(RB), L = 2.0 * std::max(RA, RB);
-  if (kind == "wall" || kind == "explosion") {
-    area = std::numbers::pi * RA * RA;
-    lattice_cells = cells(RA);
-    L = 2.0 * RA;
-  } else if (kind == "projectile") {
-    const double W = cfg.projectile.block_width(RA), H = cfg.projectile.block_height(RA);
-    area = W * H + std::numbers::pi * RB * RB;
-    lattice_cells = (std::ceil(W / a) + 6.0) * (std::ceil(H / a) + 6.0) + cells(RB);
-    L = std::max({W, H, 2.0 * RB});
-  }
+  // The bodies' area and size L (of the wave-crossing time L / c) from the set-up, before
+  // anything is built.
+  const SetupExtent x = make_setup(cfg.setup.kind)->extent(cfg);
+  const double area = x.area, lattice_cells = x.lattice_cells, L = x.size;
   e.polygons = area / (a * a);
   const double wave_time = L / std::sqrt(m.Y_b / m.rho);
   e.wave_time = wave_time;

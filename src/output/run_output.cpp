@@ -12,6 +12,7 @@
 #include "base/member.hpp"
 #include "io/atomic_file.hpp"
 #include "fragsim/config.hpp"
+#include "setup/setup.hpp"
 
 namespace fragsim {
 
@@ -211,23 +212,7 @@ void write_breaks_csv(const std::filesystem::path& path, const RunResult& r) {
   file.commit();
 }
 
-std::string run_title(const RunConfig& cfg) {
-  const CollisionDef& c = cfg.collision;
-  const std::string& kind = cfg.setup.kind;
-  char buf[200];
-  if (kind == "wall") {
-    std::snprintf(buf, sizeof buf, "wall at %g deg: R = %g cm, v0 = %g cm/s", cfg.wall.alpha_deg, c.R_A, c.v0);
-  } else if (kind == "explosion") {
-    std::snprintf(buf, sizeof buf, "explosion, r_0 = %g R: R = %g cm, v0 = %g cm/s", cfg.explosion.r0_rel, c.R_A, c.v0);
-  } else if (kind == "projectile") {
-    std::snprintf(buf, sizeof buf, "%s projectile R_B = %g cm on a %g x %g cm block: v0 = %g cm/s",
-                  cfg.projectile.rigid ? "rigid" : "breakable", c.radius_B(), cfg.projectile.block_width(c.R_A),
-                  cfg.projectile.block_height(c.R_A), c.v0);
-  } else {
-    std::snprintf(buf, sizeof buf, "R = %g cm, v0 = %g cm/s", c.R_A, c.v0);
-  }
-  return buf;
-}
+std::string run_title(const RunConfig& cfg) { return make_setup(cfg.setup.kind)->title(cfg); }
 
 void write_final_pictures(const std::filesystem::path& dir, const RunConfig& cfg, const Snapshot& final_state) {
   PictureOptions opt;
