@@ -13,8 +13,6 @@
 
 namespace fragsim {
 
-class World;
-class Setup;
 struct Snapshot;
 
 /// A run that went wrong after it started (NaN, runaway energy). what() says what to change.
@@ -128,10 +126,10 @@ class Collision {
   RunResult run(const RunHooks& hooks = {}, const std::string* resume = nullptr);
 
  private:
-  friend World& world_of(Collision& c);  // the engine's state, for the tests (src/run/world_access.hpp)
+  struct Engine;                  // the set-up and the engine's state (defined in src/run/collision.cpp)
+  friend struct CollisionAccess;  // the engine's state, for the tests (src/run/world_access.hpp)
   RunConfig cfg_;
-  std::unique_ptr<Setup> setup_;  // the experiment (private to the library)
-  std::unique_ptr<World> world_;  // the engine (private to the library)
+  std::unique_ptr<Engine> engine_;
   bool engaged_at_start_ = false;
   double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0, t_1_ = 0.0, gamma_ = 0.0;
 };

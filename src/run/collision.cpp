@@ -8,6 +8,7 @@
 #include "base/blob.hpp"
 #include "base/random.hpp"
 #include "run/snapshot.hpp"
+#include "run/world_access.hpp"
 #include "dynamics/world.hpp"
 #include "fragsim/run.hpp"
 #include "fragsim/config.hpp"
@@ -16,18 +17,24 @@
 
 namespace fragsim {
 
-Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
+/// What a Collision runs, kept out of the public header: the set-up and the engine.
+struct Collision::Engine {
+  std::unique_ptr<Setup> setup;
+  std::unique_ptr<World> world;
+};
+
+Collision::Collision(const RunConfig& cfg) : cfg_(cfg), engine_(std::make_unique<Engine>()) {
   validate(cfg_);
   const MaterialDef& mat = cfg_.material;
-  setup_ = make_setup(cfg_.setup.kind);
-  const SetupPlan plan = setup_->plan(cfg_);
-  world_ = std::make_unique<World>(plan.placements, mat);
-  World& w = *world_;
+  engine_->setup = make_setup(cfg_.setup.kind);
+  const SetupPlan plan = engine_->setup->plan(cfg_);
+  engine_->world = std::make_unique<World>(plan.placements, mat);
+  World& w = *engine_->world;
   // run.threads = 0: OMP_NUM_THREADS or every core, one thread per kPolygonsPerThread
   // polygons at most (a study sets 1 per event unless it says otherwise).
   w.threads = resolve_threads(cfg_.run.threads, w.poly.size());
   for (const HalfPlaneWall& wall : plan.walls) w.add_wall(wall);
-  setup_->set_speed(w, cfg_, cfg_.collision.v0);
+  engine_->setup->set_speed(w, cfg_, cfg_.collision.v0);
   engaged_at_start_ = plan.engaged_at_start;
 
   const double c = std::sqrt(mat.Y_b / mat.rho);
@@ -56,29 +63,29 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg) {
 
 Collision::~Collision() = default;
 
-World& world_of(Collision& c) { return *c.world_; }
+World& CollisionAccess::world(Collision& c) { return *c.engine_->world; }
 
-std::uint32_t Collision::polygons() const { return static_cast<std::uint32_t>(world_->poly.size()); }
+std::uint32_t Collision::polygons() const { return static_cast<std::uint32_t>(engine_->world->poly.size()); }
 std::uint32_t Collision::polygons_of(int body) const {
-  const auto& n = world_->polys_per_body;
+  const auto& n = engine_->world->polys_per_body;
   return body >= 0 && static_cast<std::size_t>(body) < n.size() ? n[static_cast<std::size_t>(body)] : 0;
 }
-double Collision::dt() const { return world_->dt; }
-double Collision::dt_estimate() const { return world_->dt_estimate(); }
+double Collision::dt() const { return engine_->world->dt; }
+double Collision::dt_estimate() const { return engine_->world->dt_estimate(); }
 
-std::uint32_t Collision::N_c() const { return world_->n_beams_breakable; }
+std::uint32_t Collision::N_c() const { return engine_->world->n_beams_breakable; }
 double Collision::total_mass() const {
   double m = 0.0;
-  for (const double mb : world_->mass_per_body) m += mb;
+  for (const double mb : engine_->world->mass_per_body) m += mb;
   return m;
 }
-double Collision::effective_mass() const { return setup_->effective_mass(*world_, cfg_.collision.v0); }
+double Collision::effective_mass() const { return engine_->setup->effective_mass(*engine_->world, cfg_.collision.v0); }
 
 void Collision::set_speed(double v0) {
   if (!(v0 > 0.0) || !std::isfinite(v0)) throw ConfigError("collision.v0 = " + std::to_string(v0) + " must be > 0");
   cfg_.collision.v0 = v0;
-  setup_->set_speed(*world_, cfg_, v0);
-  E_0_ = world_->kinetic_energy();
+  engine_->setup->set_speed(*engine_->world, cfg_, v0);
+  E_0_ = engine_->world->kinetic_energy();
 }
 
 namespace {
@@ -169,7 +176,7 @@ Progress progress_of(const World& w, int phase, double t_cap, double earliest_en
 RunResult Collision::run(const RunHooks& hooks, const std::string* resume) {
   using Clock = std::chrono::steady_clock;
   auto wall0 = Clock::now();
-  World& w = *world_;
+  World& w = *engine_->world;
   const RunDef& rd = cfg_.run;
   const bool damped = rd.relax != "none";
   RunResult r = result_before_run(w, *this, damped);

@@ -5,6 +5,10 @@
 #include "fragsim/run.hpp"
 
 namespace fragsim {
-/// The world a collision runs (defined in run/collision.cpp).
-World& world_of(Collision& c);
+/// The friend of Collision that reaches its engine (defined in run/collision.cpp).
+struct CollisionAccess {
+  static World& world(Collision& c);
+};
+/// The world a collision runs.
+inline World& world_of(Collision& c) { return CollisionAccess::world(c); }
 }  // namespace fragsim
