@@ -153,7 +153,7 @@ MUTANTS: list[Mutant] = [
            "w.time - r.first_contact >= t_quiet_",
            "quiet counted from the first contact, not from the last break", "Collision.*:Relaxation.*"),
     Mutant("wave-time-min", "src/setup/collision.cpp",
-           "p.size = 2.0 * std::max(RA, RB);", "p.size = 2.0 * std::min(RA, RB);",
+           "            2.0 * std::max(RA, RB)};", "            2.0 * std::min(RA, RB)};",
            "wave crossing time of the smaller disc", "Collision.*:Relaxation.*"),
     # --- set-ups (docs/EXPERIMENTS.md) ---
     Mutant("wall-impulse-half", "src/dynamics/world.cpp",

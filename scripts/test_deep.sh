@@ -9,7 +9,12 @@ cd "$(dirname "$0")/.."
 source scripts/stages.sh
 [ -x build/release/fragsim ] || { echo "test_deep.sh: run scripts/test.sh first (it builds build/release)"; exit 2; }
 mutants() {
-  python3 scripts/mutate.py --list >/dev/null
+  local list
+  # A stale mutant (its anchor no longer in the source) fails the stage, and is named.
+  if ! list=$(python3 scripts/mutate.py --list); then
+    echo "$list" | grep -v " ok "
+    return 1
+  fi
   python3 scripts/mutate.py --smoke --build-dir build/release
 }
 asan() {
