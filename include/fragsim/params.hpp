@@ -94,7 +94,7 @@ struct RunDef {
   double t_quiet = 0.0;    ///< no break during this long ends a phase (unit: s, >= 0; 0 means max(500 dt, 2R/c))
   double t_1 = 0.0;        ///< latest end of the collision phase (unit: s, >= 0; 0 means t_1_crossings * 2R/c)
   /// The collision phase's latest end when t_1 = 0, in wave crossings 2R/c (unit: -, > 0).
-  /// Measured in docs/MATERIAL.md ("The collision phase's length"); 20 before that measurement.
+  /// Measured in docs/MATERIAL.md ("A shorter collision phase and a gentler relaxation"); 20 before.
   double t_1_crossings = 10.0;
   double gamma = 0.0;      ///< relaxation damping rate (unit: 1/s, >= 0; 0 means 2 c / R)
   double E_stored_rel = 1e-3; ///< stored elastic energy over E_0 below which a damped run may end (unit: -, > 0)
