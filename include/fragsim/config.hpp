@@ -48,6 +48,10 @@ struct ConfigKeyInfo {
   std::string default_value;   ///< as the reference prints it
   std::string range;           ///< the allowed range, as text
   std::string meaning;         ///< what it is, with its special values
+  /// A key added with a default other than the value every study had before it existed: that
+  /// earlier value (as the reference prints it), which resumes a store written before the key;
+  /// empty for every other key.
+  std::string earlier_value;
 };
 /// Every key, in the order of the reference.
 std::vector<ConfigKeyInfo> config_keys();

@@ -791,7 +791,8 @@ std::vector<ConfigKeyInfo> config_keys() {
   for (const auto& d : kKeys) {
     std::string meaning = d.doc;
     if (*d.note) meaning += std::string("; ") + d.note;
-    keys.push_back({d.section, d.key, type_name(kind_of(d)), d.unit, fmt_default(d), range_text(d), meaning});
+    keys.push_back({d.section, d.key, type_name(kind_of(d)), d.unit, fmt_default(d), range_text(d), meaning,
+                    d.canonical_absent_at ? d.canonical_absent_at : ""});
   }
   return keys;
 }

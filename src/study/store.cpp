@@ -25,6 +25,7 @@
 #include <utility>
 #include <variant>
 
+#include "fragsim/config.hpp"
 #include "fragsim/version.hpp"
 #include "study/event_fields.hpp"
 
@@ -612,6 +613,29 @@ StoreInfo read_study_record(const Conn& c, const std::string& where) {
   return {u.text(0), u.text(1), u.text(2), u.text(3)};
 }
 
+/// For a differing line "+key = ..." of a key added with a new default (ConfigKeyInfo::
+/// earlier_value) that the stored text lacks: the stored study has the key at its earlier
+/// value (a store older than the key, or one that set it so), which resumes it. Empty when no
+/// such line differs.
+std::string earlier_key_hint(const std::vector<std::string>& diff) {
+  auto key_of = [](const std::string& line) { return line.substr(1, line.find_first_of(" =") - 1); };
+  std::string hint;
+  for (const ConfigKeyInfo& k : config_keys()) {
+    if (k.earlier_value.empty()) continue;
+    bool added = false, removed = false;
+    for (const std::string& l : diff) {
+      if (l.size() < 2 || key_of(l) != k.key) continue;
+      added = added || l[0] == '+';
+      removed = removed || l[0] == '-';
+    }
+    if (added && !removed)
+      hint += "The stored study has " + k.section + "." + k.key + " = " + k.earlier_value +
+              " (the value of every study before the key existed, which its text leaves out): to resume it, add " +
+              k.key + " = " + k.earlier_value + " under [" + k.section + "] in the study file.\n";
+  }
+  return hint;
+}
+
 /// The refusal of a store that holds another study (`stored`, with `n_events` events) than
 /// the given configuration, with the configuration lines that differ.
 std::string another_study_message(const std::string& where, const StoreInfo& stored, std::int64_t n_events,
@@ -625,7 +649,7 @@ std::string another_study_message(const std::string& where, const StoreInfo& sto
     msg += "The two configuration texts are identical line by line, so the hashes differ "
            "for another reason (e.g. another code version or preset).\n";
   else
-    msg += "Configuration lines that differ (- stored, + given):\n" + format_diff(diff);
+    msg += "Configuration lines that differ (- stored, + given):\n" + format_diff(diff) + earlier_key_hint(diff);
   if (new_study)
     msg += "--new-study never reuses an existing results store: use another store path (or "
            "delete that file yourself if its results are not needed).";

@@ -31,6 +31,7 @@
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fragsim {
 namespace {
@@ -535,6 +536,18 @@ TEST_F(Study, AStoreOfTheEarlierCollisionPhaseIsRefusedAtTheNewDefaultAndResumed
     ADD_FAILURE() << "a store of t_1 = 20 crossings was resumed at 10";
   } catch (const StoreError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("t_1_crossings = 10.0"));
+    EXPECT_THAT(std::string(e.what()), HasSubstr("to resume it, add t_1_crossings = 20.0 under [run] in the study file"));
+  }
+  // No such hint where the key is on both sides (another value of it, not an older store).
+  StudyDef at15 = now;
+  at15.base.run.t_1_crossings = 15.0;
+  { ResultsStore st = ResultsStore::open(dir_ / "t15.db", study_hash(at15), study_to_toml(at15), true); }
+  try {
+    ResultsStore::open(dir_ / "t15.db", study_hash(now), study_to_toml(now), false);
+    ADD_FAILURE() << "a store of t_1 = 15 crossings was resumed at 10";
+  } catch (const StoreError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("-t_1_crossings = 15.0"));
+    EXPECT_THAT(std::string(e.what()), Not(HasSubstr("to resume it, add")));
   }
   const StudyDef again = parse_study(std::string(kTiny) + "\n[run]\nt_1_crossings = 20\n", "tiny at 20");
   EXPECT_EQ(study_hash(again), study_hash(before));
