@@ -99,6 +99,27 @@ std::string num(double x) {
   return t;
 }
 
+/// The name is the study's default folder, studies/<name>: one folder name, printable.
+void check_name(const std::string& name, const std::string& origin) {
+  bool printable = true;
+  for (const unsigned char c : name) printable = printable && c >= 0x20 && c != 0x7f;
+  if (!name.empty() && name[0] != '.' && printable && name.find_first_of("/\\") == std::string::npos) return;
+  throw ConfigError(where(origin, "name") + " = \"" + name +
+                    "\" is not allowed: the name is the study's default folder studies/<name>, so it must be one "
+                    "folder name, not empty, without '/', '\\' or control characters and not starting with '.'. "
+                    "Give a plain name, e.g. name = \"my_study\".");
+}
+
+/// `text` as a TOML basic string: quoted, with its quotes and backslashes escaped.
+std::string quoted(const std::string& text) {
+  std::string q = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
 std::string list_text(const std::vector<double>& v) {
   std::string s = "[";
   for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + num(v[k]);
@@ -226,6 +247,7 @@ StudyDef parse_study(const std::string& text, const std::string& origin) {
   if (!st) throw ConfigError(origin + ": a study file needs a [study] section with at least radii and eta (or v0).");
   check_known_keys(*st, kStudyKeys, "study", origin);
   if (auto n = (*st)["name"].value<std::string>()) s.name = *n;
+  check_name(s.name, origin);
   s.radii = read_list(*st, "radii", origin, "cm");
   s.eta = read_list(*st, "eta", origin, "-");
   s.v0 = read_list(*st, "v0", origin, "cm/s");
@@ -402,7 +424,7 @@ picture_eta = []
 std::string study_to_toml(const StudyDef& s) {
   std::ostringstream o;
   o << "[study]\n";
-  o << "name = \"" << s.name << "\"\n";
+  o << "name = " << quoted(s.name) << "\n";
   o << "radii = " << list_text(s.radii) << "\n";
   if (s.in_v0()) {
     o << "v0 = " << list_text(s.v0) << "\n";

@@ -157,6 +157,22 @@ n_events = [1, 2]
   EXPECT_NE(study_hash(fewer), study_hash(s));
 }
 
+TEST(StudyDef, ANameIsOneFolderNameAndRoundTripsWithItsQuotes) {
+  // The name is the default folder studies/<name>: a path, a hidden or empty name and control
+  // characters are refused with the key; a quote or '#' in it round-trips with the same hash.
+  for (const char* bad : {R"(name = "../up")", R"(name = "a/b")", R"(name = 'a\b')", R"(name = "")",
+                          R"(name = ".hidden")", R"(name = "tab\there")"}) {
+    const std::string m = refusal(std::string("[study]\n") + bad + "\nradii = [3.0]\neta = [0.5]\n");
+    EXPECT_THAT(m, HasSubstr("study.name")) << bad;
+    EXPECT_THAT(m, HasSubstr("one folder name")) << bad;
+  }
+  const StudyDef s = parse_study("[study]\nname = \"a \\\"quoted\\\" #name\"\nradii = [3.0]\neta = [0.5]\n", "q.toml");
+  EXPECT_EQ(s.name, "a \"quoted\" #name");
+  const StudyDef back = parse_study(study_to_toml(s), "round trip");
+  EXPECT_EQ(back.name, s.name);
+  EXPECT_EQ(study_hash(back), study_hash(s));
+}
+
 TEST(StudyDef, BadVaryAndEventListsNameTheKey) {
   auto msg = [](const std::string& extra) {
     try {
