@@ -95,7 +95,7 @@ fragsim_layer(io BELOW config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_
 target_include_directories(fragsim_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
 # The outputs of a run (its summary, files and pictures) and its resource estimate: above
 # setup, which they ask for what depends on the set-up (its title, the bodies' extent).
-fragsim_layer(output BELOW setup dynamics geometry fracture io config base)
+fragsim_layer(output BELOW run setup dynamics geometry fracture analysis io config base)
 fragsim_layer(study BELOW run analysis output io config fracture base LIBS SQLite::SQLite3)
 if(MPI_CXX_FOUND)
   target_link_libraries(fragsim_study PUBLIC MPI::MPI_CXX)
@@ -106,6 +106,7 @@ set_source_files_properties(src/geometry/voronoi.cpp PROPERTIES COMPILE_OPTIONS 
 # Everything, for the command line, the tests, the benchmarks and the fuzz targets.
 add_library(fragsim_lib INTERFACE)
 target_link_libraries(fragsim_lib INTERFACE fragsim_study)
+target_include_directories(fragsim_lib INTERFACE ${CMAKE_SOURCE_DIR}/include)
 
 # The command line sees the public headers alone (include/, through fragsim_lib), as a
 # program that embeds the engine would: an #include of src/ fails to build.
@@ -122,15 +123,18 @@ if(FRAGSIM_BUILD_TESTS)
   target_compile_definitions(fragsim_tests PRIVATE
     FRAGSIM_BINARY="$<TARGET_FILE:fragsim>" FRAGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(fragsim_tests fragsim)
-  # The layering holds: a file of the analysis layer that includes the engine does not
-  # compile, and the same compile of a file that stays in its layer does (the control).
-  foreach(probe points_up points_down)
+  # The layering holds: a file of the analysis layer that includes the engine, or the
+  # public header of a layer above, does not compile, and the same compile of a file that
+  # stays in its layer does (the control).
+  foreach(probe points_up public_up points_down)
     add_test(NAME Layers.AnalysisCannotIncludeTheEngine.${probe}
       COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_BINARY_DIR}/layers/analysis
-              -I${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/tests/layers/${probe}.cc)
+              -I${CMAKE_BINARY_DIR}/layers/analysis/public ${CMAKE_SOURCE_DIR}/tests/layers/${probe}.cc)
   endforeach()
   set_tests_properties(Layers.AnalysisCannotIncludeTheEngine.points_up PROPERTIES
     PASS_REGULAR_EXPRESSION "dynamics/world.hpp: No such file or directory")
+  set_tests_properties(Layers.AnalysisCannotIncludeTheEngine.public_up PROPERTIES
+    PASS_REGULAR_EXPRESSION "fragsim/run/run.hpp: No such file or directory")
   # examples/embed.cpp sees the public headers alone (include/), as a program that
   # embeds the engine would; the test runs it on a small collision.
   add_executable(fragsim_embed_example examples/embed.cpp)

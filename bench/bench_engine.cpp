@@ -7,7 +7,7 @@
 
 #include "run/world_access.hpp"
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/run/run.hpp"
 
 namespace fragsim {
 namespace {

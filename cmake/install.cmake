@@ -230,7 +230,7 @@ if(FRAGSIM_BUILD_TESTS AND NOT FRAGSIM_SANITIZE)
   find_program(DPKG_SHLIBDEPS_EXECUTABLE dpkg-shlibdeps)
   find_program(DPKG_DEB_EXECUTABLE dpkg-deb)
   if(DPKG_SHLIBDEPS_EXECUTABLE AND DPKG_DEB_EXECUTABLE)
-    set(expected usr/bin/fragsim usr/include/fragsim/run.hpp usr/lib/libfragsim.so.${PROJECT_VERSION}
+    set(expected usr/bin/fragsim usr/include/fragsim/run/run.hpp usr/lib/libfragsim.so.${PROJECT_VERSION}
                  usr/lib/cmake/fragsim/fragsimConfig.cmake usr/lib/cmake/fragsim/fragsimTargets.cmake)
     list(APPEND expected usr/share/man/man5/fragsim-config.5 usr/share/doc/fragsim/README.md
                          usr/share/doc/fragsim/docs/STUDY.md)

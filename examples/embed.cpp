@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/config.hpp"
-#include "fragsim/outputs.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/output/outputs.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/base/version.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

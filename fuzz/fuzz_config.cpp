@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string in(reinterpret_cast<const char*>(data), size);

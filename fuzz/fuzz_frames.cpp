@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "fragsim/viewer.hpp"
+#include "fragsim/io/viewer.hpp"
 #include "io/frames.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

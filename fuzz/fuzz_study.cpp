@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "study/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -11,6 +11,7 @@
 # Jobs: critical (the critical preset, issue 21), damping (docs/results/damping/study.toml),
 # t1 (scripts/measure_t1.sh, issue 20). Scratch: $FRAGSIM_LONG (default /work/long).
 set -euo pipefail
+shopt -s inherit_errexit # a failed build inside $(binary ...) stops the script, not only its subshell
 cd "$(dirname "$0")/.."
 root=$PWD
 scratch=${FRAGSIM_LONG:-/work/long}
@@ -25,9 +26,13 @@ binary() {
   if [ ! -x "$bin" ]; then
     local src="$scratch/src-$commit"
     [ -d "$src" ] || git -C "$root" worktree add --detach "$src" "$commit" >/dev/null
-    cmake -S "$src" -B "$src/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFRAGSIM_BUILD_TESTS=OFF \
-      -DFRAGSIM_BUILD_BENCH=OFF >/dev/null
-    cmake --build "$src/build" --target fragsim -j "$(nproc)" >/dev/null
+    local log="$scratch/build-$commit.log"
+    mkdir -p "$scratch"
+    if ! { cmake -S "$src" -B "$src/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFRAGSIM_BUILD_TESTS=OFF \
+      -DFRAGSIM_BUILD_BENCH=OFF && cmake --build "$src/build" --target fragsim -j "$(nproc)"; } > "$log" 2>&1; then
+      echo "long_jobs: building fragsim at $commit failed (log $log; run scripts/setup.sh if a package is missing)" >&2
+      exit 2
+    fi
     mkdir -p "$scratch/bin"
     cp "$src/build/fragsim" "$bin"
   fi

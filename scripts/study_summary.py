@@ -8,7 +8,7 @@ import sys
 
 def pm(v, digits=3, value="value", error="error"):
     """An estimate of analysis.json: "v ± e", "not measured (why)" when the analysis says so
-    (value null with a reason: include/fragsim/measurement.hpp), "n/a" when it is absent."""
+    (value null with a reason: include/fragsim/base/measurement.hpp), "n/a" when it is absent."""
     if isinstance(v, list):  # [value, error], as scaling rows were written before the reasons
         v = {"value": v[0] if v else None, "error": v[1] if len(v) > 1 else None}
     if isinstance(v, dict) and v.get("reason"):

@@ -24,21 +24,21 @@
 #include <vector>
 
 // The public API alone (include/fragsim/): the build gives this file no other include root.
-#include "fragsim/checkpoint.hpp"
-#include "fragsim/config.hpp"
-#include "fragsim/measurement.hpp"
-#include "fragsim/outputs.hpp"
-#include "fragsim/percolation.hpp"
-#include "fragsim/picture.hpp"
-#include "fragsim/report.hpp"
-#include "fragsim/resources.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/particles.hpp"
-#include "fragsim/snapshot.hpp"
-#include "fragsim/study.hpp"
-#include "fragsim/version.hpp"
-#include "fragsim/viewer.hpp"
-#include "fragsim/vtk.hpp"
+#include "fragsim/io/checkpoint.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/base/measurement.hpp"
+#include "fragsim/output/outputs.hpp"
+#include "fragsim/analysis/percolation.hpp"
+#include "fragsim/io/picture.hpp"
+#include "fragsim/io/report.hpp"
+#include "fragsim/output/resources.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/io/particles.hpp"
+#include "fragsim/base/snapshot.hpp"
+#include "fragsim/study/study.hpp"
+#include "fragsim/base/version.hpp"
+#include "fragsim/io/viewer.hpp"
+#include "fragsim/io/vtk.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragsim;
@@ -317,7 +317,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 
 
 /// One estimate of an analysis.json as the summary prints it: "0.4474 +- 0.011", or "not measured (why)"
-/// by the rule that the report and analysis.json follow (fragsim/measurement.hpp).
+/// by the rule that the report and analysis.json follow (fragsim/base/measurement.hpp).
 std::string measured_text(const nlohmann::json& a, const char* key, Quantity q, const char* name) {
   const auto it = a.find(key);
   const Reading r = read_measurement(it == a.end() ? nullptr : &*it, q, name);

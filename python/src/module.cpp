@@ -25,16 +25,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/config.hpp"
-#include "fragsim/outputs.hpp"
-#include "fragsim/params.hpp"
-#include "fragsim/picture.hpp"
-#include "fragsim/records.hpp"
-#include "fragsim/resources.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/snapshot.hpp"
-#include "fragsim/study.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/output/outputs.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/io/picture.hpp"
+#include "fragsim/base/records.hpp"
+#include "fragsim/output/resources.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/base/snapshot.hpp"
+#include "fragsim/study/study.hpp"
+#include "fragsim/base/version.hpp"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "fragsim/records.hpp"
+#include "fragsim/base/records.hpp"
 
 namespace fragsim {
 

@@ -9,7 +9,7 @@
 #include "analysis/scaling.hpp"
 #include "analysis/stats.hpp"
 #include "base/random.hpp"
-#include "fragsim/percolation.hpp"
+#include "fragsim/analysis/percolation.hpp"
 
 namespace fragsim::analysis {
 

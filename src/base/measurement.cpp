@@ -1,5 +1,5 @@
-// The rule of what counts as a measurement (include/fragsim/measurement.hpp).
-#include "fragsim/measurement.hpp"
+// The rule of what counts as a measurement (include/fragsim/base/measurement.hpp).
+#include "fragsim/base/measurement.hpp"
 
 #include <cmath>
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The configuration file: one table of key descriptors drives parsing, overrides,
 // validation, JSON and TOML output, the markdown reference and the man page, so that every key,
 // range, unit and meaning is written exactly once.
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 
 #include <algorithm>
 #include <array>

@@ -14,9 +14,9 @@
 #include "dynamics/broadphase.hpp"
 #include "dynamics/state.hpp"
 #include "fracture/breaking.hpp"
-#include "fragsim/params.hpp"
-#include "fragsim/records.hpp"
-#include "fragsim/vec2.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/base/records.hpp"
+#include "fragsim/base/vec2.hpp"
 #include "geometry/geometry.hpp"
 
 namespace fragsim {

@@ -1,5 +1,5 @@
 #pragma once
-// The breaking rule of MODEL.md section 3 (a break's record is fragsim/records.hpp).
+// The breaking rule of MODEL.md section 3 (a break's record is fragsim/base/records.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "fragsim/params.hpp"
-#include "fragsim/vec2.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/base/vec2.hpp"
 
 namespace fragsim {
 

@@ -1,4 +1,4 @@
-#include "fragsim/checkpoint.hpp"
+#include "fragsim/io/checkpoint.hpp"
 
 #include <fstream>
 #include <iterator>

@@ -1,7 +1,7 @@
 #pragma once
 // The frames file (frames.bin) of a run: a compact, little-endian record of every
 // snapshot of a run for the viewer and the movie. The public API (FramesRecorder,
-// read_frames, frame_snapshot) is in include/fragsim/viewer.hpp; this is its codec.
+// read_frames, frame_snapshot) is in include/fragsim/io/viewer.hpp; this is its codec.
 //
 // Layout, version 2 (version 1, written before the walls, is read too: it has no walls,
 // a 40-byte header and no wall section). Every integer and float is little-endian; every
@@ -51,7 +51,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fragsim/viewer.hpp"
+#include "fragsim/io/viewer.hpp"
 
 namespace fragsim {
 

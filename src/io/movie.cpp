@@ -22,9 +22,9 @@
 #include <system_error>
 #include <vector>
 
-#include "fragsim/config.hpp"
-#include "fragsim/picture.hpp"
-#include "fragsim/viewer.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/io/picture.hpp"
+#include "fragsim/io/viewer.hpp"
 #include "io/frames.hpp"
 
 extern char** environ;

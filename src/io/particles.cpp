@@ -1,7 +1,7 @@
-// Extended XYZ and LAMMPS dump local frames of a snapshot (include/fragsim/particles.hpp).
+// Extended XYZ and LAMMPS dump local frames of a snapshot (include/fragsim/io/particles.hpp).
 // Numbers are the shortest text that reads back to the same double (std::to_chars); every
 // file is written whole or not at all (write_file_atomically).
-#include "fragsim/particles.hpp"
+#include "fragsim/io/particles.hpp"
 
 #include <algorithm>
 #include <array>

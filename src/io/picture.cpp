@@ -10,7 +10,7 @@
 // Rigid walls (Snapshot::walls) are a dark slate-grey band with light hatching on their
 // side of the line, under the polygons, clipped to the page below the title; the world box
 // then holds a little of each wall (view_with_walls, src/io/frames.hpp).
-#include "fragsim/picture.hpp"
+#include "fragsim/io/picture.hpp"
 
 #include <algorithm>
 #include <array>

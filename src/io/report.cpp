@@ -10,7 +10,7 @@
 // Each script reads its CSV itself (see io/report/gnuplot.hpp). The C++ side reads the
 // CSV too, only to know which curves exist and whether anything is plottable; it never
 // alters the numbers.
-#include "fragsim/report.hpp"
+#include "fragsim/io/report.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

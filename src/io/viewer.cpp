@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "fragsim/viewer.hpp"
+#include "fragsim/io/viewer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/markup.hpp"
 #include "io/frames.hpp"

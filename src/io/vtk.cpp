@@ -5,7 +5,7 @@
 // .vtp also holds the rigid walls as the field array "walls" (x, y, nx, ny per wall: a point
 // of the line and the unit normal into free space), absent without walls; write_walls_vtp
 // draws them as lines, and write_beams_vtp the intact beams.
-#include "fragsim/vtk.hpp"
+#include "fragsim/io/vtk.hpp"
 
 #include <array>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "fragsim/resources.hpp"
+#include "fragsim/output/resources.hpp"
 
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "setup/setup.hpp"
 
 namespace fragsim {

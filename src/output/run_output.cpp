@@ -1,4 +1,4 @@
-#include "fragsim/outputs.hpp"
+#include "fragsim/output/outputs.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -6,12 +6,12 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "fragsim/picture.hpp"
-#include "fragsim/snapshot.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/io/picture.hpp"
+#include "fragsim/base/snapshot.hpp"
+#include "fragsim/base/version.hpp"
 #include "base/member.hpp"
 #include "io/atomic_file.hpp"
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "setup/setup.hpp"
 
 namespace fragsim {

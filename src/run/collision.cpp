@@ -10,8 +10,8 @@
 #include "run/snapshot.hpp"
 #include "run/world_access.hpp"
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/config.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/config/config.hpp"
 #include "setup/setup.hpp"
 #include "dynamics/threads.hpp"
 

@@ -1,10 +1,10 @@
-// The record of a finished run (fragsim/event.hpp).
+// The record of a finished run (fragsim/run/event.hpp).
 #include <cmath>
 #include <utility>
 
 #include "fracture/breaking.hpp"
-#include "fragsim/event.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/run/event.hpp"
+#include "fragsim/base/version.hpp"
 
 namespace fragsim {
 

@@ -2,7 +2,7 @@
 // What the run layer reads off the live world for the layers above it: the fragments of
 // its state and a copy of the state for output. Nothing above the run layer sees a World.
 #include "analysis/fragments.hpp"
-#include "fragsim/snapshot.hpp"
+#include "fragsim/base/snapshot.hpp"
 
 namespace fragsim {
 class World;

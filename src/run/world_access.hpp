@@ -1,8 +1,8 @@
 #pragma once
 // The engine state behind a Collision, for the tests and benchmarks that check the
-// physics on it. The public API (fragsim/run.hpp) never hands out a World.
+// physics on it. The public API (fragsim/run/run.hpp) never hands out a World.
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/run/run.hpp"
 
 namespace fragsim {
 /// The friend of Collision that reaches its engine (defined in run/collision.cpp).

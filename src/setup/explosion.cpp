@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "base/random.hpp"
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "setup/setup.hpp"
 
 namespace fragsim {

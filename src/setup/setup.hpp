@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dynamics/world.hpp"
-#include "fragsim/params.hpp"
+#include "fragsim/base/params.hpp"
 #include "geometry/geometry.hpp"
 
 namespace fragsim {

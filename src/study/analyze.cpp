@@ -17,11 +17,11 @@
 #include "study/data_csv.hpp"
 #include "study/event_adapter.hpp"
 #include "analysis/scaling.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/base/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/report/data_files.hpp"
-#include "fragsim/config.hpp"
-#include "fragsim/measurement.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/base/measurement.hpp"
 #include "study/event_fields.hpp"
 #include "study/refine.hpp"
 #include "study/runner.hpp"
@@ -48,7 +48,7 @@ json or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // ------------------------------------------------------------------ measured or not
 //
-// Every estimate of analysis.json goes through the one rule of fragsim/measurement.hpp: a
+// Every estimate of analysis.json goes through the one rule of fragsim/base/measurement.hpp: a
 // measurement is written {"value", "error", ...}, anything else {"value": null, "error": null,
 // "reason", ...} with the members that say why (window, n).
 

@@ -7,7 +7,7 @@
 
 #include "analysis/critical.hpp"
 #include "analysis/percolation_twin.hpp"
-#include "fragsim/measurement.hpp"
+#include "fragsim/base/measurement.hpp"
 #include "study/data_csv.hpp"
 
 namespace fragsim {

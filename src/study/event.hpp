@@ -1,8 +1,8 @@
 #pragma once
-// The study's helpers over event records (fragsim/event.hpp).
+// The study's helpers over event records (fragsim/run/event.hpp).
 #include <limits>
 
-#include "fragsim/event.hpp"
+#include "fragsim/run/event.hpp"
 
 namespace fragsim {
 

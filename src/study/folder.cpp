@@ -1,4 +1,4 @@
-// A study in its folder (fragsim/study.hpp): the writer's lock, the resource check, the
+// A study in its folder (fragsim/study/study.hpp): the writer's lock, the resource check, the
 // store opened or resumed, the events, the analysis and the report.
 #include <fcntl.h>
 #include <sys/file.h>
@@ -12,10 +12,10 @@
 #include <ctime>
 #include <string>
 
-#include "fragsim/config.hpp"
-#include "fragsim/report.hpp"
-#include "fragsim/study.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/io/report.hpp"
+#include "fragsim/study/study.hpp"
+#include "fragsim/base/version.hpp"
 #include "study/analyze.hpp"
 #include "study/parallel.hpp"
 #include "study/plan.hpp"

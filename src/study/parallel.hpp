@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/study.hpp"
+#include "fragsim/study/study.hpp"
 
 namespace fragsim {
 
@@ -30,7 +30,7 @@ void run_tasks_here(const std::vector<std::string>& tasks, int jobs, const TaskF
                     const IdleFn& idle = {});
 
 // --- MPI (all no-ops in a build without MPI; mpi_built, mpi_init, mpi_size and mpi_finish
-// are declared in fragsim/study.hpp) ---
+// are declared in fragsim/study/study.hpp) ---
 /// On ranks > 0: serves tasks from rank 0 until it says stop.
 void mpi_serve(const TaskFn& work);
 

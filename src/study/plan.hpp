@@ -1,6 +1,6 @@
 #pragma once
-// The plan of a study (fragsim study --plan N; StudyPlan in fragsim/study.hpp).
-#include "fragsim/study.hpp"
+// The plan of a study (fragsim study --plan N; StudyPlan in fragsim/study/study.hpp).
+#include "fragsim/study/study.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
 

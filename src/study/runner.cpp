@@ -19,11 +19,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/outputs.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/version.hpp"
-#include "fragsim/picture.hpp"
-#include "fragsim/snapshot.hpp"
+#include "fragsim/output/outputs.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/base/version.hpp"
+#include "fragsim/io/picture.hpp"
+#include "fragsim/base/snapshot.hpp"
 #include "study/cost.hpp"
 #include "study/event_fields.hpp"
 #include "study/parallel.hpp"

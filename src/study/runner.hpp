@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/run.hpp"
-#include "fragsim/study.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/study/study.hpp"
 #include "study/event.hpp"
 #include "study/refine.hpp"
 #include "study/store.hpp"

@@ -25,8 +25,8 @@
 #include <utility>
 #include <variant>
 
-#include "fragsim/config.hpp"
-#include "fragsim/version.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/base/version.hpp"
 #include "study/event_fields.hpp"
 
 namespace fragsim {

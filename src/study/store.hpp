@@ -62,7 +62,7 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/study.hpp"
+#include "fragsim/study/study.hpp"
 #include "study/event.hpp"
 
 namespace fragsim {

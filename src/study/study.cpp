@@ -10,7 +10,7 @@
 #include <limits>
 #include <sstream>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 
 namespace fragsim {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/params.hpp"
-#include "fragsim/study.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/study/study.hpp"
 
 namespace fragsim {
 
@@ -89,7 +89,7 @@ StudyDef load_study(const std::filesystem::path& path);
 /// "unequal" (STUDY.md section 8).
 /// Unknown: ConfigError.
 StudyDef study_preset(const std::string& name);
-// study_preset_names() is declared in fragsim/study.hpp.
+// study_preset_names() is declared in fragsim/study/study.hpp.
 /// The study as TOML text (every key, after defaults); parse_study reads it back.
 std::string study_to_toml(const StudyDef& s);
 /// Hash of the canonical TOML text without its comments and blank lines (64-bit FNV-1a,

@@ -10,7 +10,7 @@
 
 #include "analysis/percolation.hpp"
 #include "analysis/scaling.hpp"
-#include "fragsim/percolation.hpp"
+#include "fragsim/analysis/percolation.hpp"
 
 namespace fragsim::analysis {
 namespace {

@@ -1,4 +1,4 @@
-// The rule of what counts as a measurement (include/fragsim/measurement.hpp), one clause at a
+// The rule of what counts as a measurement (include/fragsim/base/measurement.hpp), one clause at a
 // time, on the cases that issue 22 found in a quick study's report: eta_c(R -> inf) = -0.09 +- 0.36,
 // gamma = -0.10 +- 0.44, sigma = 10 +- 45, inverted tau windows and tau = 3.87. Each clause was
 // seen to fail when taken out of not_measured_reason.
@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/measurement.hpp"
+#include "fragsim/base/measurement.hpp"
 
 namespace fragsim {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 
 namespace fragsim {
 namespace {

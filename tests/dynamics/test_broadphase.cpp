@@ -12,7 +12,7 @@
 #include "dynamics/broadphase.hpp"
 #include "dynamics/overlap.hpp"
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/run/run.hpp"
 
 namespace fragsim {
 namespace {

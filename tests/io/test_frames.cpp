@@ -13,8 +13,8 @@
 #include <iterator>
 #include <string>
 
-#include "fragsim/picture.hpp"
-#include "fragsim/viewer.hpp"
+#include "fragsim/io/picture.hpp"
+#include "fragsim/io/viewer.hpp"
 #include "io/frames.hpp"
 
 namespace fs = std::filesystem;

@@ -21,7 +21,7 @@
 // reaches it only as a link dependency of fragsim_lib).
 #include <cairo/cairo.h>
 
-#include "fragsim/picture.hpp"
+#include "fragsim/io/picture.hpp"
 #include "io/frames.hpp"
 
 namespace fragsim {

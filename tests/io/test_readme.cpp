@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "run_cli.hpp"
 
 namespace fragsim {

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/report.hpp"
+#include "fragsim/io/report.hpp"
 
 namespace fragsim {
 namespace {

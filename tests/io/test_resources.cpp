@@ -1,5 +1,5 @@
 // Runs that would not fit the machine are refused before anything is allocated, with a
-// message that names the key, the estimate and the limit (fragsim/resources.hpp).
+// message that names the key, the estimate and the limit (fragsim/output/resources.hpp).
 #include <unistd.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <string>
 
-#include "fragsim/run.hpp"
-#include "fragsim/config.hpp"
-#include "fragsim/resources.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/output/resources.hpp"
 #include "run_cli.hpp"
 
 namespace fs = std::filesystem;

@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/outputs.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/output/outputs.hpp"
+#include "fragsim/run/run.hpp"
 #include "run_cli.hpp"
 
 namespace fragsim {

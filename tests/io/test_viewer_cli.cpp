@@ -20,7 +20,7 @@
 // Through its folder, as in test_picture.cpp (cairo reaches the tests as a link dependency).
 #include <cairo/cairo.h>
 
-#include "fragsim/viewer.hpp"
+#include "fragsim/io/viewer.hpp"
 #include "io/frames.hpp"
 #include "run_cli.hpp"
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/particles.hpp"
-#include "fragsim/vtk.hpp"
+#include "fragsim/io/particles.hpp"
+#include "fragsim/io/vtk.hpp"
 
 namespace fragsim {
 namespace {

@@ -166,7 +166,7 @@ def test_run_study_resumes_from_python(tiny_study):
 
 
 def test_analysis_says_what_is_not_measured(tiny_study):
-    """An estimate that is not a measurement (include/fragsim/measurement.hpp) reaches Python as
+    """An estimate that is not a measurement (include/fragsim/base/measurement.hpp) reaches Python as
     {"value": None, "error": None, "reason": "..."}: the tiny study's three eta leave beta and gamma
     too few grid points on either side of eta_c. The script that quotes analysis.json in write-ups
     copes with the nulls and prints the reasons."""

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/snapshot.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/base/snapshot.hpp"
 #include "run/world_access.hpp"
 
 namespace fragsim {

@@ -10,8 +10,8 @@
 #include "run/world_access.hpp"
 #include "analysis/fragments.hpp"
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/outputs.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/output/outputs.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/run/run.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {

@@ -1,4 +1,4 @@
-// The event record of a run (fragsim/event.hpp): what the study stores is derived from the
+// The event record of a run (fragsim/run/event.hpp): what the study stores is derived from the
 // run's result, and the parts that are sums over the fragments add up to the run's totals.
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <limits>
 #include <string>
 
-#include "fragsim/event.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/run/event.hpp"
+#include "fragsim/run/run.hpp"
 #include "fracture/breaking.hpp"
 #include "study/store.hpp"
 

@@ -9,8 +9,8 @@
 
 #include "run/world_access.hpp"
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/config.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/config/config.hpp"
 #include "scenes.hpp"
 
 namespace fragsim {

@@ -32,8 +32,8 @@
 #include <nlohmann/json.hpp>
 
 #include "dynamics/beam.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/outputs.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/output/outputs.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"

@@ -12,7 +12,7 @@
 
 #include "dynamics/threads.hpp"
 #include "dynamics/world.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/run/run.hpp"
 #include "run/world_access.hpp"
 
 namespace fragsim {

@@ -7,8 +7,8 @@
 #include <ostream>
 #include <string>
 
-#include "fragsim/config.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/run/run.hpp"
 #include "run/world_access.hpp"
 #include "setup/setup.hpp"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
 

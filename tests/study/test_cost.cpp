@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/resources.hpp"
+#include "fragsim/output/resources.hpp"
 #include "study/cost.hpp"
 #include "study/study.hpp"
 

@@ -1,6 +1,6 @@
 // What is not a measurement is shown as "not measured" with the reason wherever it appears:
 // analysis.json, the report page and the summary that `fragsim analyze` prints (the rule of
-// fragsim/measurement.hpp; issue 22). A small store made by hand: <eps_R> rises to the last eta
+// fragsim/base/measurement.hpp; issue 22). A small store made by hand: <eps_R> rises to the last eta
 // of the grid, so its maximum, the eta_c the fits use, is not bracketed, and beta, gamma, tau,
 // every tau window and every scaling relation rest on it; <M_2/M_1> peaks inside the grid, so
 // its eta_c is a measurement, and must be shown as one. Seen to fail with the edge clause taken
@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/report.hpp"
+#include "fragsim/io/report.hpp"
 #include "run_cli.hpp"
 #include "study/analyze.hpp"
 #include "study/event_fixtures.hpp"

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "fragsim/config.hpp"
-#include "fragsim/study.hpp"
+#include "fragsim/config/config.hpp"
+#include "fragsim/study/study.hpp"
 #include "study/study_fixtures.hpp"
 
 namespace fragsim {

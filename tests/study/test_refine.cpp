@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/study_fixtures.hpp"
 #include "study/refine.hpp"

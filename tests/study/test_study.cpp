@@ -20,8 +20,8 @@
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
-#include "fragsim/run.hpp"
-#include "fragsim/config.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/config/config.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/study_fixtures.hpp"
 #include "study/parallel.hpp"

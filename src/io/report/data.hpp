@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/measurement.hpp"
+#include "fragsim/base/measurement.hpp"
 #include "io/report/format.hpp"
 
 namespace fragsim::report_detail {
@@ -55,7 +55,7 @@ std::string ve_html(const json& j, const char* key);
 using fragsim::Quantity;
 using fragsim::Reading;
 
-/// The member `key` of `j` read by the rule of fragsim/measurement.hpp: a measurement, or not
+/// The member `key` of `j` read by the rule of fragsim/base/measurement.hpp: a measurement, or not
 /// measured with the reason that analysis.json gives (or that the rule finds).
 Reading reading(const json& j, const char* key, Quantity q, const char* name, const char* value_key = "value",
                 const char* error_key = "error");

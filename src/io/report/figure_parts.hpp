@@ -57,7 +57,7 @@ std::string power_law(const std::string& fn, double lo, double hi, const std::st
 /// The key of a fit line: `prefix` and the fitted value ± error, with its number of points n when finite.
 std::string fit_key(const std::string& prefix, const ValErr& v, double n);
 
-/// The figure's note when the fit of `what` is not a measurement (fragsim/measurement.hpp): why, and that no
+/// The figure's note when the fit of `what` is not a measurement (fragsim/base/measurement.hpp): why, and that no
 /// line is drawn.
 std::string fit_note_missing(const char* what, const Reading& r);
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/config.hpp"
+#include "fragsim/config/config.hpp"
 
 namespace fragsim::report_detail {
 
@@ -65,7 +65,7 @@ constexpr char kDimensionless[] =
     "moments are dimensionless; errors are bootstrap (η<sub>c</sub>, β, γ, moment slopes) or fit standard errors "
     "(τ, extrapolations).</p>\n";
 
-// The readings of the estimates the tables show (fragsim/measurement.hpp).
+// The readings of the estimates the tables show (fragsim/base/measurement.hpp).
 Reading eta_c_of(const json& j, const char* key) { return reading(j, key, Quantity::eta_c, "eta_c"); }
 Reading tau_of(const json& j, const char* key = "tau") { return reading(j, key, Quantity::tau, "tau"); }
 Reading moment_of(const json& j, const char* key, const char* name) {

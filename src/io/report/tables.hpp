@@ -16,7 +16,7 @@ std::string row(std::initializer_list<std::string> cells, bool header = false);
 std::string kv_table(const json* obj);
 
 /// The keys of one section of the configuration (analysis.json "material" or "lattice") with their
-/// values, units and meanings from the configuration's key table (fragsim/config.hpp).
+/// values, units and meanings from the configuration's key table (fragsim/config/config.hpp).
 std::string config_table(const json* obj, const char* section);
 
 /// The results at a glance: what a reader looks for first (docs/STUDY.md section 6).

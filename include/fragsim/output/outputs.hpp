@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/params.hpp"
-#include "fragsim/run.hpp"
-#include "fragsim/snapshot.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/run/run.hpp"
+#include "fragsim/base/snapshot.hpp"
 
 namespace fragsim {
 

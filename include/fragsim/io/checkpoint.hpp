@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/vtk.hpp"
+#include "fragsim/io/vtk.hpp"
 
 namespace fragsim {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/params.hpp"
-#include "fragsim/records.hpp"
-#include "fragsim/run.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/base/records.hpp"
+#include "fragsim/run/run.hpp"
 
 namespace fragsim {
 

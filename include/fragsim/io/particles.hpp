@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "fragsim/snapshot.hpp"
+#include "fragsim/base/snapshot.hpp"
 
 namespace fragsim {
 

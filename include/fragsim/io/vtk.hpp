@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "fragsim/snapshot.hpp"
+#include "fragsim/base/snapshot.hpp"
 
 namespace fragsim {
 

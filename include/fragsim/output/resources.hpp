@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "fragsim/params.hpp"
+#include "fragsim/base/params.hpp"
 
 namespace fragsim {
 

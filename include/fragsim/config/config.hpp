@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/params.hpp"
+#include "fragsim/base/params.hpp"
 
 namespace fragsim {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/params.hpp"
-#include "fragsim/records.hpp"
+#include "fragsim/base/params.hpp"
+#include "fragsim/base/records.hpp"
 
 namespace fragsim {
 

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/resources.hpp"
+#include "fragsim/output/resources.hpp"
 
 namespace fragsim {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fragsim/records.hpp"
-#include "fragsim/snapshot.hpp"
+#include "fragsim/base/records.hpp"
+#include "fragsim/base/snapshot.hpp"
 
 namespace fragsim {
 
