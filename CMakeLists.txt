@@ -68,11 +68,11 @@ if(NOT FRAGSIM_GIT)
 endif()
 configure_file(src/base/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
-# The report's CSS, embedded at build time: src/io/report/report.css becomes the char
+# The report's CSS, embedded at build time: src/report/report.css becomes the char
 # array of generated/report_css.inc (re-generated when the CSS changes), included by
-# src/io/report/page.cpp.
+# src/report/page.cpp.
 include(cmake/embed_text.cmake)
-embed_text(src/io/report/report.css ${CMAKE_BINARY_DIR}/generated/report_css.inc kReportCss)
+embed_text(src/report/report.css ${CMAKE_BINARY_DIR}/generated/report_css.inc kReportCss)
 # The run viewer's template (src/io/viewer/), embedded the same way into src/io/viewer.cpp.
 set(FRAGSIM_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/viewer_html.inc ${CMAKE_BINARY_DIR}/generated/viewer_js.inc
     ${CMAKE_BINARY_DIR}/generated/viewer_css.inc)
@@ -91,12 +91,16 @@ fragsim_layer(dynamics BELOW geometry fracture base LIBS ${FRAGSIM_OPENMP})
 fragsim_layer(analysis BELOW base)
 fragsim_layer(setup BELOW dynamics geometry fracture config base)
 fragsim_layer(run BELOW setup dynamics geometry fracture analysis config base)
-fragsim_layer(io BELOW config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_css.inc ${FRAGSIM_VIEWER_INC} LIBS PkgConfig::CAIRO)
+fragsim_layer(io BELOW config base SOURCES ${FRAGSIM_VIEWER_INC} LIBS PkgConfig::CAIRO)
 target_include_directories(fragsim_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+# The study's report (index.html, gnuplot figures) from analysis.json and the data files:
+# above analysis, whose results it shows, and io, whose markup and pictures it uses.
+fragsim_layer(report BELOW analysis io config base SOURCES ${CMAKE_BINARY_DIR}/generated/report_css.inc)
+target_include_directories(fragsim_report PRIVATE ${CMAKE_BINARY_DIR}/generated)
 # The outputs of a run (its summary, files and pictures) and its resource estimate: above
 # setup, which they ask for what depends on the set-up (its title, the bodies' extent).
 fragsim_layer(output BELOW run setup dynamics geometry fracture analysis io config base)
-fragsim_layer(study BELOW run analysis output io config fracture base LIBS SQLite::SQLite3)
+fragsim_layer(study BELOW run analysis report output io config fracture base LIBS SQLite::SQLite3)
 if(MPI_CXX_FOUND)
   target_link_libraries(fragsim_study PUBLIC MPI::MPI_CXX)
   target_compile_definitions(fragsim_study PUBLIC FRAGSIM_HAVE_MPI=1)

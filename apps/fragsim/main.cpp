@@ -30,7 +30,7 @@
 #include "fragsim/output/outputs.hpp"
 #include "fragsim/analysis/percolation.hpp"
 #include "fragsim/io/picture.hpp"
-#include "fragsim/io/report.hpp"
+#include "fragsim/report/report.hpp"
 #include "fragsim/output/resources.hpp"
 #include "fragsim/run/run.hpp"
 #include "fragsim/io/particles.hpp"

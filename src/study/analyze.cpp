@@ -19,7 +19,7 @@
 #include "analysis/scaling.hpp"
 #include "fragsim/base/version.hpp"
 #include "io/atomic_file.hpp"
-#include "io/report/data_files.hpp"
+#include "report/data_files.hpp"
 #include "fragsim/config/config.hpp"
 #include "fragsim/base/measurement.hpp"
 #include "study/event_fields.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The writer of the report's data files (io/report/data_files.hpp) for `fragsim analyze`
+// The writer of the report's data files (report/data_files.hpp) for `fragsim analyze`
 // (study/analyze.cpp, study/analyze_critical.cpp).
 #include <cstddef>
 #include <exception>
@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "io/atomic_file.hpp"
-#include "io/report/data_files.hpp"
+#include "report/data_files.hpp"
 
 namespace fragsim {
 

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "fragsim/config/config.hpp"
-#include "fragsim/io/report.hpp"
+#include "fragsim/report/report.hpp"
 #include "fragsim/study/study.hpp"
 #include "fragsim/base/version.hpp"
 #include "study/analyze.hpp"

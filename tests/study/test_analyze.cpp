@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string>
 
-#include "fragsim/io/report.hpp"
+#include "fragsim/report/report.hpp"
 #include "study/analyze.hpp"
 #include "study/event_fixtures.hpp"
 #include "study/runner.hpp"

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/io/report.hpp"
+#include "fragsim/report/report.hpp"
 #include "run_cli.hpp"
 #include "study/analyze.hpp"
 #include "study/event_fixtures.hpp"

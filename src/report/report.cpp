@@ -2,23 +2,23 @@
 // user can re-plot), the pictures of figure 1 copied in, tables 12 and 13 and the
 // page, from the analysis step's data/ folder.
 //
-// The parts, in src/io/report/: format (numbers and quoting), data (analysis.json and
+// The parts, in src/report/: format (numbers and quoting), data (analysis.json and
 // the CSV files), gnuplot (the script builder, colours, running gnuplot), figures (the
 // table of figures and their drawing functions), tables and page (index.html, with the
 // CSS of report.css embedded at build time).
 //
-// Each script reads its CSV itself (see io/report/gnuplot.hpp). The C++ side reads the
+// Each script reads its CSV itself (see report/gnuplot.hpp). The C++ side reads the
 // CSV too, only to know which curves exist and whether anything is plottable; it never
 // alters the numbers.
-#include "fragsim/io/report.hpp"
+#include "fragsim/report/report.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
-#include "io/report/data.hpp"
-#include "io/report/figures.hpp"
-#include "io/report/page.hpp"
+#include "report/data.hpp"
+#include "report/figures.hpp"
+#include "report/page.hpp"
 
 namespace fragsim {
 

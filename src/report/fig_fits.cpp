@@ -4,9 +4,9 @@
 #include <cmath>
 #include <utility>
 
-#include "io/report/data_files.hpp"
-#include "io/report/figure_parts.hpp"
-#include "io/report/figures.hpp"
+#include "report/data_files.hpp"
+#include "report/figure_parts.hpp"
+#include "report/figures.hpp"
 
 namespace fragsim::report_detail {
 

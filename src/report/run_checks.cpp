@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "io/report/tables.hpp"
+#include "report/tables.hpp"
 
 namespace fragsim::report_detail {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "io/report/data.hpp"
-#include "io/report/figure.hpp"
+#include "report/data.hpp"
+#include "report/figure.hpp"
 
 namespace fragsim::report_detail {
 

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fragsim/io/report.hpp"
+#include "fragsim/report/report.hpp"
 
 namespace fragsim {
 namespace {

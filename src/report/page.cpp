@@ -1,16 +1,16 @@
-#include "io/report/page.hpp"
+#include "report/page.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string_view>
 
-#include "io/report/gnuplot.hpp"
-#include "io/report/tables.hpp"
+#include "report/gnuplot.hpp"
+#include "report/tables.hpp"
 
 namespace fragsim::report_detail {
 namespace {
 
-// kReportCss: the bytes of src/io/report/report.css, NUL-terminated, written into the
+// kReportCss: the bytes of src/report/report.css, NUL-terminated, written into the
 // build tree by cmake/embed_text.cmake (regenerated when report.css changes).
 #include "report_css.inc"
 

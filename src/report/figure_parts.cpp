@@ -1,4 +1,4 @@
-#include "io/report/figure_parts.hpp"
+#include "report/figure_parts.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "io/report/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "io/report/data.hpp"
-#include "io/report/figure.hpp"
-#include "io/report/gnuplot.hpp"
+#include "report/data.hpp"
+#include "report/figure.hpp"
+#include "report/gnuplot.hpp"
 
 namespace fragsim::report_detail {
 

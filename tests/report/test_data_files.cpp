@@ -1,4 +1,4 @@
-// The report's data files (src/io/report/data_files.hpp) are a file format: their names and
+// The report's data files (src/report/data_files.hpp) are a file format: their names and
 // header lines are pinned here, spelled out, so that a change of the table shows as a failing
 // test, and every figure drawn from a CSV takes its file from the table.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "io/report/data_files.hpp"
-#include "io/report/figures.hpp"
+#include "report/data_files.hpp"
+#include "report/figures.hpp"
 
 namespace fragsim {
 namespace {

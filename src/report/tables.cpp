@@ -1,4 +1,4 @@
-#include "io/report/tables.hpp"
+#include "report/tables.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -2,7 +2,7 @@
 // The report's data files (report/data/<stem>.csv), each named once with its columns in the
 // order they are written: the analysis writes them through these (src/study/analyze.cpp: a
 // row of another width does not compile) and the report's figures take their stems from them
-// (src/io/report/figures.cpp) and ask them for the columns they read (a column a file does
+// (src/report/figures.cpp) and ask them for the columns they read (a column a file does
 // not have does not compile). The names and columns are those of every study folder written
 // so far: they are a file format (docs/STUDY.md), read by the report, Python and users.
 #include <array>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "io/report/tables.hpp"
+#include "report/tables.hpp"
 
 namespace fragsim::report_detail {
 

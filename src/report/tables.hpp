@@ -5,7 +5,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "io/report/data.hpp"
+#include "report/data.hpp"
 
 namespace fragsim::report_detail {
 

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragsim/base/measurement.hpp"
-#include "io/report/format.hpp"
+#include "report/format.hpp"
 
 namespace fragsim::report_detail {
 

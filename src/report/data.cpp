@@ -1,4 +1,4 @@
-#include "io/report/data.hpp"
+#include "report/data.hpp"
 
 #include <cstdlib>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "io/report/format.hpp"
+#include "report/format.hpp"
 
 #include <algorithm>
 #include <cmath>

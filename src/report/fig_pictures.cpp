@@ -7,7 +7,7 @@
 #include <string>
 #include <system_error>
 
-#include "io/report/figures.hpp"
+#include "report/figures.hpp"
 
 namespace fragsim::report_detail {
 namespace {

@@ -1,9 +1,9 @@
 // The table of the report's figures: what write_report draws, in page order.
-#include "io/report/figures.hpp"
+#include "report/figures.hpp"
 
 #include <utility>
 
-#include "io/report/data_files.hpp"
+#include "report/data_files.hpp"
 
 namespace fragsim::report_detail {
 namespace {
