@@ -331,16 +331,15 @@ std::string measured_text(const nlohmann::json& a, const char* key, Quantity q, 
   return b;
 }
 
-/// Prints the study's main results from an analysis.json.
-void print_analysis(const nlohmann::json& a) {
-  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+/// Prints the study's main results from its analysis.
+void print_analysis(const StudyAnalysis& A) {
+  const nlohmann::json& a = A.rest;  // the estimates not typed yet
   std::printf("E_s: %.4e erg (calibration at eta = %g; it fixes the eta axis); pooled energy per break %.4e erg "
               "(%+.1f %%)\n",
-              num(a["E_s_calibration"]), num(a["calibration_eta"]), num(a["E_s_pooled"]),
-              100.0 * num(a["E_s_pooled_relative_change"]));
-  for (const auto& t : a["threshold"]) {
-    std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%d events)\n", num(t["R"]), num(t["E_d"]), num(t["eta_0"]),
-                t["n"].get<int>());
+              A.E_s_calibration, A.calibration_eta, A.E_s_pooled, 100.0 * A.E_s_pooled_relative_change);
+  for (const ThresholdRow& t : A.threshold) {
+    std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%lld events)\n", t.R, t.E_d, t.eta_0,
+                static_cast<long long>(t.n.value_or(0)));
   }
   std::printf("eta_c from <eps_R>: %s\n", measured_text(a, "eta_c_epsR", Quantity::eta_c, "eta_c").c_str());
   std::printf("eta_c from <M2/M1>: %s\n", measured_text(a, "eta_c_M2M1", Quantity::eta_c, "eta_c").c_str());
@@ -351,7 +350,7 @@ void print_analysis(const nlohmann::json& a) {
 
 int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {
   if (out_dir.empty()) out_dir = (fs::path(db).parent_path() / "report").string();
-  const nlohmann::json a = analyze_study_store(db, out_dir, bins_per_decade);
+  const StudyAnalysis a = analyze_study_store(db, out_dir, bins_per_decade);
   if (!quiet) print_analysis(a);
   if (draw) {
     write_report(out_dir, fs::path(db).parent_path() / "pictures");

@@ -261,7 +261,7 @@ py::dict study_result_dict(const StudyResult& s) {
   d["events_skipped"] = s.events_skipped;
   d["events_failed"] = s.events_failed;
   d["first_failure"] = s.first_failure;
-  d["analysis"] = to_py(s.analysis);
+  d["analysis"] = to_py(analysis_json(s.analysis));
   return d;
 }
 
@@ -444,7 +444,7 @@ void bind_study(py::module_& m) {
           nlohmann::json j;
           {
             py::gil_scoped_release nogil;
-            j = analyze_study_store(db, report_dir, bins);
+            j = analysis_json(analyze_study_store(db, report_dir, bins));
           }
           return to_py(j);
         },

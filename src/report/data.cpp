@@ -21,6 +21,13 @@ const json* member(const json& j, const char* key) {
 double num_or_nan(const json* j) { return (j != nullptr && j->is_number()) ? j->get<double>() : kNaN; }
 double num(const json& j, const char* key) { return num_or_nan(member(j, key)); }
 
+std::optional<ValErr> val_err(double v) {
+  if (std::isnan(v)) return std::nullopt;
+  ValErr r;
+  r.value = v;
+  return r;
+}
+
 std::optional<ValErr> val_err(const json* j) {
   if (j == nullptr) return std::nullopt;
   ValErr r;
@@ -92,6 +99,11 @@ std::optional<std::pair<double, double>> range_of(const json* j) {
   const double hi = num_or_nan(&(*j)[1]);
   if (!std::isfinite(lo) || !std::isfinite(hi)) return std::nullopt;
   return std::pair{lo, hi};
+}
+
+std::optional<std::pair<double, double>> range_of(const std::vector<double>& v) {
+  if (v.size() < 2 || !std::isfinite(v[0]) || !std::isfinite(v[1])) return std::nullopt;
+  return std::pair{v[0], v[1]};
 }
 
 std::string json_html(const json& j) {
@@ -193,17 +205,23 @@ Ctx read_context(const fs::path& report_dir, const fs::path& pictures_dir) {
   {
     std::ifstream in(json_path);
     if (!in) throw std::runtime_error("report: cannot read " + json_path.string() + " (run the analysis first)");
+    json j;
     try {
-      ctx.a = json::parse(in);
+      j = json::parse(in);
     } catch (const json::exception& e) {
       throw std::runtime_error("report: " + json_path.string() + " is not valid JSON: " + e.what());
     }
-  }
-  if (!ctx.a.is_object()) throw std::runtime_error("report: " + json_path.string() + " is not a JSON object");
-  if (const json* radii = member(ctx.a, "radii"); radii && radii->is_array()) {
-    for (const auto& r : *radii) {
-      if (r.is_number() && !(r.get<double>() <= ctx.R_max)) ctx.R_max = r.get<double>();
+    if (!j.is_object()) throw std::runtime_error("report: " + json_path.string() + " is not a JSON object");
+    try {
+      ctx.A = study_analysis_from_json(j);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("report: " + json_path.string() + ": " + e.what());
     }
+    ctx.a = std::move(ctx.A.rest);
+    ctx.A.rest = json::object();
+  }
+  for (double r : ctx.A.radii) {
+    if (std::isfinite(r) && !(r <= ctx.R_max)) ctx.R_max = r;
   }
   ctx.etac_reading = reading(ctx.a, "eta_c_epsR", Quantity::eta_c, "eta_c");
   ctx.etac_m2_reading = reading(ctx.a, "eta_c_M2M1", Quantity::eta_c, "eta_c");

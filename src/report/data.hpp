@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fragsim/analysis/study_analysis.hpp"
 #include "fragsim/base/measurement.hpp"
 #include "report/format.hpp"
 
@@ -41,6 +42,10 @@ struct ValErr {
 
 /// {"value","error"}, [value, error] or a bare number; nullopt when absent or null.
 std::optional<ValErr> val_err(const json* j);
+/// A typed number of the analysis as a value without error; empty when it is NaN (absent).
+std::optional<ValErr> val_err(double v);
+/// A typed count of the analysis as a number; NaN when it is absent.
+inline double num(const Count& n) { return n ? static_cast<double>(*n) : std::numeric_limits<double>::quiet_NaN(); }
 
 /// A moment fit's slope: {"slope", "error", ...}.
 std::optional<ValErr> slope_of(const json* fit);
@@ -81,6 +86,8 @@ class Reasons {
 
 /// [lo, hi] from a two-number array.
 std::optional<std::pair<double, double>> range_of(const json* j);
+/// The same of a typed [lo, hi] of the analysis.
+std::optional<std::pair<double, double>> range_of(const std::vector<double>& v);
 
 /// Any JSON value as page text: numbers to six digits, strings as they are.
 std::string json_html(const json& j);
@@ -145,7 +152,8 @@ std::pair<double, double> span(const Csv& c, int col, Ok ok) {
 struct Ctx {
   fs::path dir;           ///< the report folder
   fs::path pictures_dir;  ///< the final-state pictures of figure 1
-  json a;                 ///< data/analysis.json
+  StudyAnalysis A;        ///< data/analysis.json, its typed members (rest moved into `a`)
+  json a;                 ///< the members of data/analysis.json not typed yet (StudyAnalysis::rest)
   double R_max = kNaN;
   Reading etac_reading;           ///< eta_c from the maximum of <eps_R>, measured or not
   Reading etac_m2_reading;        ///< eta_c from the maximum of <M2/M1>, measured or not

@@ -86,7 +86,7 @@ const FigureEntry kFigures[] = {
        draw_mean_by_R(ctx, f,
                       "Mean energy per broken beam E<sub>R</sub>/N<sub>broken</sub> (the E<sub>s</sub> of each grid "
                       "point) against η; the study's E<sub>s</sub>, from its calibration, is " +
-                          fmt_num(num(ctx.a, "E_s_calibration"), 4, Style::html) +
+                          fmt_num(ctx.A.E_s_calibration, 4, Style::html) +
                           " erg and fixes the η axis whatever this curve does",
                       "E_R / N_{broken} (erg)", ctx.etac_reading, kEpsRMax);
      },

@@ -106,27 +106,24 @@ void cpu_time(std::ostringstream& s, double cpu) {
   s << "</dd>\n";
 }
 
-void provenance_section(std::ostringstream& s, const json& a, const std::string& name) {
+void provenance_section(std::ostringstream& s, const StudyAnalysis& a, const std::string& name) {
   s << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"kv\">\n";
-  const json* version = member(a, "code_version");
   s << "<dt>study</dt><dd>" << escape_markup(name) << "</dd>\n"
-    << "<dt>code version</dt><dd><code>" << (version ? json_html(*version) : "—") << "</code></dd>\n";
-  const json* events = member(a, "events");
-  s << "<dt>events</dt><dd>" << (events ? json_html(*events) : "—") << "</dd>\n";
-  cpu_time(s, num(a, "cpu_seconds"));
-  if (const json* radii = member(a, "radii")) s << "<dt>radii R (cm)</dt><dd>" << json_html(*radii) << "</dd>\n";
+    << "<dt>code version</dt><dd><code>" << (a.code_version.empty() ? "—" : escape_markup(a.code_version))
+    << "</code></dd>\n";
+  s << "<dt>events</dt><dd>" << (a.events ? std::to_string(*a.events) : "—") << "</dd>\n";
+  cpu_time(s, a.cpu_seconds);
+  if (!a.radii.empty()) s << "<dt>radii R (cm)</dt><dd>" << json_html(json(a.radii)) << "</dd>\n";
   s << "</dl>\n<details open>\n<summary>Configuration</summary>\n<pre>";
-  if (const json* cfg = member(a, "configuration"))
-    s << escape_markup(cfg->is_string() ? cfg->get<std::string>() : cfg->dump(2));
+  s << escape_markup(a.configuration);
   s << "</pre>\n</details>\n</section>\n";
 }
 
 }  // namespace
 
 std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
-  const json& a = ctx.a;
-  const json* study = member(a, "study");
-  const std::string name = study ? (study->is_string() ? study->get<std::string>() : study->dump()) : "unnamed study";
+  const StudyAnalysis& a = ctx.A;
+  const std::string name = a.study.empty() ? "unnamed study" : a.study;
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -139,7 +136,7 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
   provenance_section(s, a, name);
   s << "<section id=\"windows\">\n<h2>Fit windows</h2>\n<p class=\"sub\">Documented defaults, the same for every "
        "study (STUDY.md section 4).</p>\n"
-    << kv_table(member(a, "windows")) << "</section>\n";
+    << kv_table(member(ctx.a, "windows")) << "</section>\n";
   figures_section(s, figs);
   s << table12(ctx) << table13(ctx) << finite_size_tables(ctx) << critical_tables(ctx) << refinement_table(ctx) << variants_table(ctx) << largest_fragments_table(ctx)
     << run_checks(ctx);

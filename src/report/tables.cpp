@@ -48,8 +48,8 @@ std::string config_table(const json* obj, const char* section) {
 namespace {
 
 /// ", R = 20 cm" when the analysis names the radius of the calibration (older analyses do not).
-std::string calibration_radius_text(const json& a) {
-  const double R = num(a, "calibration_R");
+std::string calibration_radius_text(const StudyAnalysis& a) {
+  const double R = a.calibration_R;
   return std::isfinite(R) ? ", R = " + fmt_num(R, 4, Style::html) + " cm" : "";
 }
 
@@ -79,15 +79,13 @@ Reading moment_of(const json& j, const char* key, const char* name) {
 namespace {
 
 /// The rows of E_s, eta_0, eta_c per R and its extrapolations.
-std::string transition_rows(const json& a, Reasons& why) {
-  std::string s = row({"E<sub>s</sub> (calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
-                           calibration_radius_text(a) + ", erg)",
-                       fmt_num(num(a, "E_s_calibration"), 4, Style::html)});
-  if (const json* thr = member(a, "threshold"); thr && thr->is_array()) {
-    for (const auto& t : *thr)
-      s += row({"η<sub>0</sub> at R = " + fmt_num(num(t, "R"), 4, Style::html) + " cm",
-                fmt_pm(num(t, "eta_0"), num(t, "eta_0_error"), Style::html)});
-  }
+std::string transition_rows(const StudyAnalysis& A, const json& a, Reasons& why) {
+  std::string s = row({"E<sub>s</sub> (calibration at η = " + fmt_num(A.calibration_eta, 3, Style::html) +
+                           calibration_radius_text(A) + ", erg)",
+                       fmt_num(A.E_s_calibration, 4, Style::html)});
+  for (const ThresholdRow& t : A.threshold)
+    s += row({"η<sub>0</sub> at R = " + fmt_num(t.R, 4, Style::html) + " cm",
+              fmt_pm(t.eta_0, t.eta_0_error, Style::html)});
   if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) {
     for (const auto& r : *per) {
       const std::string at = "η<sub>c</sub> at R = " + fmt_num(num(r, "R"), 4, Style::html) + " cm, from the maximum of ";
@@ -138,7 +136,7 @@ std::string at_a_glance(const Ctx& ctx) {
   Reasons why;
   std::string s = "<section id=\"glance\" class=\"table\">\n<h2>Results at a glance</h2>\n<div class=\"tables\">\n";
   s += "<div><h3>Material and transition</h3>\n<table>\n";
-  s += transition_rows(a, why);
+  s += transition_rows(ctx.A, a, why);
   s += "</table>\n" + why.list() + "</div>\n";
   Reasons why_exp;
   s += "<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
@@ -146,7 +144,7 @@ std::string at_a_glance(const Ctx& ctx) {
   s += "</table>\n" + why_exp.list() +
        "<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
        "<a href=\"#run-checks\">Run checks</a> (" +
-       fmt_num(num(a, "capped_events"), 6, Style::html) + " capped grid events).</p>\n</div>\n</div>\n" +
+       fmt_num(num(ctx.A.capped_events), 6, Style::html) + " capped grid events).</p>\n</div>\n</div>\n" +
        kDimensionless + "</section>\n";
   return s;
 }
@@ -155,16 +153,16 @@ std::string at_a_glance(const Ctx& ctx) {
 
 namespace {
 
-std::string energy_per_break_table(const json& a) {
+std::string energy_per_break_table(const StudyAnalysis& A, const json& a) {
   std::string s = "<div><h3>Energy per broken beam E<sub>s</sub></h3>\n<table>\n";
-  const auto cal = val_err(member(a, "E_s_calibration"));
-  const auto pooled = val_err(member(a, "E_s_pooled"));
-  s += row({"E<sub>s</sub> from the calibration at η = " + fmt_num(num(a, "calibration_eta"), 3, Style::html) +
-                calibration_radius_text(a) + " (erg): fixes the η axis",
+  const auto cal = val_err(A.E_s_calibration);
+  const auto pooled = val_err(A.E_s_pooled);
+  s += row({"E<sub>s</sub> from the calibration at η = " + fmt_num(A.calibration_eta, 3, Style::html) +
+                calibration_radius_text(A) + " (erg): fixes the η axis",
             fmt_ve(cal, Style::html)});
   s += row({"mean energy per break of all grid events, pooled (erg): a diagnostic, see Figure 14",
             fmt_ve(pooled, Style::html)});
-  const double rel = num(a, "E_s_pooled_relative_change");
+  const double rel = A.E_s_pooled_relative_change;
   s += row({"relative difference (pooled − calibration) / calibration (%)",
             std::isfinite(rel) ? fmt_num(100.0 * rel, 3, Style::html) + " %" : "—"});
   double Eb = scalar_for_largest_R(member(a, "E_b"), "E_b");
@@ -177,21 +175,20 @@ std::string energy_per_break_table(const json& a) {
   return s;
 }
 
-std::string threshold_table(const json& a) {
+std::string threshold_table(const StudyAnalysis& a) {
   std::string s = "<div><h3>Damage threshold</h3>\n";
-  const json* thr = member(a, "threshold");
-  if (thr != nullptr && thr->is_array() && !thr->empty()) {
+  if (!a.threshold.empty()) {
     s += "<table>\n" +
          row({"R (cm)", "E<sub>d</sub> (erg)",
               "η<sub>0</sub> = (E<sub>d</sub>/E<sub>b</sub>)<sup>1/2</sup> (dimensionless)", "events"},
              true);
-    for (const auto& t : *thr) {
-      const double Ed = num(t, "E_d"), Ede = num(t, "E_d_error"), eta0 = num(t, "eta_0");
-      double eta0e = num(t, "eta_0_error");
+    for (const ThresholdRow& t : a.threshold) {
+      const double Ed = t.E_d, Ede = t.E_d_error, eta0 = t.eta_0;
+      double eta0e = t.eta_0_error;
       // eta_0 = sqrt(E_d / E_b): its relative error is half that of E_d.
       if (!std::isfinite(eta0e) && std::isfinite(Ede) && finite_pos(Ed)) eta0e = 0.5 * eta0 * Ede / Ed;
-      s += row({fmt_num(num(t, "R"), 4, Style::html), fmt_pm(Ed, Ede, Style::html), fmt_pm(eta0, eta0e, Style::html),
-                fmt_num(num(t, "n"), 6, Style::html)});
+      s += row({fmt_num(t.R, 4, Style::html), fmt_pm(Ed, Ede, Style::html), fmt_pm(eta0, eta0e, Style::html),
+                fmt_num(num(t.n), 6, Style::html)});
     }
     s += "</table>\n";
   } else {
@@ -210,14 +207,14 @@ std::string table12(const Ctx& ctx) {
       "<div class=\"tables\">\n";
   s += "<div><h3>Material</h3>\n" + config_table(member(a, "material"), "material") + "</div>\n";
   s += "<div><h3>Lattice</h3>\n" + config_table(member(a, "lattice"), "lattice") + "</div>\n";
-  s += energy_per_break_table(a);
-  s += threshold_table(a);
+  s += energy_per_break_table(ctx.A, a);
+  s += threshold_table(ctx.A);
   s += "<div><h3>Impact velocities</h3>\n<table>\n";
-  const auto v0 = range_of(member(a, "v0_range"));
+  const auto v0 = range_of(ctx.A.v0_range);
   s += row({"v<sub>0</sub> range (cm/s)",
             v0 ? fmt_num(v0->first, 4, Style::html) + " … " + fmt_num(v0->second, 4, Style::html) : "—"});
-  if (const json* radii = member(a, "radii")) s += row({"radii R (cm)", json_html(*radii)});
-  if (const json* ev = member(a, "events")) s += row({"events (count)", json_html(*ev)});
+  if (!ctx.A.radii.empty()) s += row({"radii R (cm)", json_html(json(ctx.A.radii))});
+  if (ctx.A.events) s += row({"events (count)", std::to_string(*ctx.A.events)});
   s += "</table>\n</div>\n</div>\n</section>\n";
   return s;
 }

@@ -49,7 +49,7 @@ std::string refinement_table(const Ctx& ctx);
 std::string largest_fragments_table(const Ctx& ctx);
 
 /// The warning at the top of the page when any event reached the time cap; empty otherwise.
-std::string capped_warning(const json& a);
+std::string capped_warning(const StudyAnalysis& a);
 
 /// Per grid point: the events, the capped ones and the largest ledger error; the run length per R.
 std::string run_checks(const Ctx& ctx);

@@ -276,9 +276,8 @@ double energy_per_break(const Events& evs) {
 /// "grid_points", "capped_events" and "run_length". Capped events stay in every
 /// average; these counts are how the report flags them.
 void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_point, const fs::path& data,
-                json& out) {
-  json points = json::array(), lengths = json::array();
-  std::size_t capped_total = 0;
+                StudyAnalysis& out) {
+  std::int64_t capped_total = 0;
   DataCsv c(data, data_files::kGridPoints);
   for (const an::SeriesAnalysis& a : res) {
     std::vector<double> crossings, steps;
@@ -295,23 +294,21 @@ void run_checks(const std::vector<an::SeriesAnalysis>& res, const ByPoint& by_po
       }
       capped_R += capped;
       c.row(a.R, p.index, p.eta, evs.size(), capped, worst);
-      points.push_back({{"R", a.R},
-                        {"eta_index", p.index},
-                        {"eta", or_null(p.eta)},
-                        {"events", evs.size()},
-                        {"capped", capped},
-                        {"max_rel_error", or_null(worst)}});
+      out.grid_points.push_back({.R = a.R,
+                                 .eta_index = p.index,
+                                 .eta = p.eta,
+                                 .events = static_cast<std::int64_t>(evs.size()),
+                                 .capped = static_cast<std::int64_t>(capped),
+                                 .max_rel_error = worst});
     }
-    capped_total += capped_R;
-    lengths.push_back({{"R", a.R},
-                       {"events", steps.size()},
-                       {"capped", capped_R},
-                       {"median_wave_crossings", or_null(median_of(crossings))},
-                       {"median_steps", or_null(median_of(steps))}});
+    capped_total += static_cast<std::int64_t>(capped_R);
+    out.run_length.push_back({.R = a.R,
+                              .events = static_cast<std::int64_t>(steps.size()),
+                              .capped = static_cast<std::int64_t>(capped_R),
+                              .median_wave_crossings = median_of(crossings),
+                              .median_steps = median_of(steps)});
   }
-  out["grid_points"] = points;
-  out["capped_events"] = capped_total;
-  out["run_length"] = lengths;
+  out.capped_events = capped_total;
 }
 
 
@@ -672,20 +669,20 @@ json largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& 
 // ------------------------------------------------------------------ analysis.json
 
 /// The damage threshold of the base configuration per R (meta written by the study), for the radii that have one.
-json thresholds_json(ResultsStore& store, const StudyDef& def, double E_s) {
-  json thresholds = json::array();
+std::vector<ThresholdRow> thresholds(ResultsStore& store, const StudyDef& def, double E_s) {
+  std::vector<ThresholdRow> rows;
   for (double R : def.radii) {
     const ThresholdAt t = threshold_at(store, def, 0, R, E_s);
     if (t.E_d.n == 0) continue;
-    thresholds.push_back({{"R", R},
-                          {"E_d", t.E_d.value},
-                          {"E_d_error", or_null(t.E_d.se)},
-                          {"N_c", t.N_c},
-                          {"eta_0", or_null(t.eta_0)},
-                          {"eta_0_error", or_null(t.eta_0_error)},
-                          {"n", t.E_d.n}});
+    rows.push_back({.R = R,
+                    .E_d = t.E_d.value,
+                    .E_d_error = t.E_d.se,
+                    .N_c = t.N_c,
+                    .eta_0 = t.eta_0,
+                    .eta_0_error = t.eta_0_error,
+                    .n = static_cast<std::int64_t>(t.E_d.n)});
   }
-  return thresholds;
+  return rows;
 }
 
 /// The pair of exponents a row of the scaling table starts from.
@@ -1064,7 +1061,7 @@ double energy_to_break_all(const VariantAnalysis& V) {
 }
 
 /// The smallest and the largest v0 of the grid events.
-json v0_range_json(const std::vector<EventRecord>& grid) {
+std::vector<double> v0_range(const std::vector<EventRecord>& grid) {
   double v_lo = INFINITY, v_hi = 0.0;
   for (const EventRecord& e : grid) {
     v_lo = std::min(v_lo, e.v0);
@@ -1077,29 +1074,29 @@ json v0_range_json(const std::vector<EventRecord>& grid) {
 /// "code_version", "configuration", "events", "grid_events", "cpu_seconds", "radii", "material", "lattice",
 /// "E_s*", "calibration_*", "E_b" and "v0_range".
 void add_study(const StudyDef& def, const std::string& config_text, std::size_t n_events, double cpu,
-               const VariantAnalysis& V, json& out) {
+               const VariantAnalysis& V, StudyAnalysis& out) {
   const double E_s_cal = V.E_s_cal;
   // The mean energy per break of all grid events pooled: a diagnostic of how E_s moves
   // with eta, never the axis.
   const double E_s_pooled = energy_per_break(V.grid);
   const json cfg = config_to_json(def.base);
-  out["study"] = def.name;
-  out["code_version"] = std::string(code_version());
-  out["configuration"] = config_text;
-  out["events"] = n_events;
-  out["grid_events"] = V.grid.size();
-  out["cpu_seconds"] = cpu;
-  out["radii"] = def.radii;
-  out["material"] = cfg.at("material");
-  out["lattice"] = cfg.at("lattice");
-  out["E_s_calibration"] = E_s_cal;
-  out["calibration_eta"] = def.calibration_eta;
-  out["calibration_R"] = def.calibration_radius();
-  out["E_s"] = E_s_cal;  // the calibrated E_s is the study's E_s
-  out["E_s_pooled"] = or_null(E_s_pooled);
-  out["E_s_pooled_relative_change"] = or_null((E_s_pooled - E_s_cal) / E_s_cal);
-  out["E_b"] = energy_to_break_all(V);
-  out["v0_range"] = v0_range_json(V.grid);
+  out.study = def.name;
+  out.code_version = std::string(code_version());
+  out.configuration = config_text;
+  out.events = static_cast<std::int64_t>(n_events);
+  out.grid_events = static_cast<std::int64_t>(V.grid.size());
+  out.cpu_seconds = cpu;
+  out.radii = def.radii;
+  out.rest["material"] = cfg.at("material");
+  out.rest["lattice"] = cfg.at("lattice");
+  out.E_s_calibration = E_s_cal;
+  out.calibration_eta = def.calibration_eta;
+  out.calibration_R = def.calibration_radius();
+  out.rest["E_s"] = E_s_cal;  // the calibrated E_s is the study's E_s
+  out.E_s_pooled = E_s_pooled;
+  out.E_s_pooled_relative_change = (E_s_pooled - E_s_cal) / E_s_cal;
+  out.rest["E_b"] = energy_to_break_all(V);
+  out.v0_range = v0_range(V.grid);
 }
 
 /// The analysis parameters, into the analysis.json member "windows": each name says its unit.
@@ -1160,7 +1157,7 @@ json refinement_json(ResultsStore& store, const StudyDef& def, const std::vector
 
 }  // namespace
 
-json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
+StudyAnalysis analyze_study(ResultsStore& store, const fs::path& report_dir, const an::AnalysisParams& params) {
   const fs::path data = report_dir / "data";
   fs::create_directories(data);
   const StudyDef def = parse_study(store.info().config_text, store.path().string());
@@ -1172,23 +1169,24 @@ json analyze_study(ResultsStore& store, const fs::path& report_dir, const an::An
   const std::vector<VariantAnalysis> var = analyse_variants(store, std::move(stored.grids), params);
   const VariantAnalysis& V = var.front();  // the base configuration: every figure
   write_figures(V, params, data);
-  json out = json::object();
-  out["threshold"] = thresholds_json(store, def, V.E_s_cal);
+  StudyAnalysis A;
+  json& out = A.rest;
+  A.threshold = thresholds(store, def, V.E_s_cal);
   add_critical_point(V, params, out);
   add_finite_size(V, params, out);
   std::vector<std::optional<std::string>> eta_c_why;
   for (const an::SeriesAnalysis& a : V.res) eta_c_why.push_back(eta_c_reason(a));
   out["critical"] = critical_json(def, V.series, V.res, eta_c_why, params, data);
   out["variants"] = variants_json(store, def, var, params, data);
-  add_study(def, store.info().config_text, all.size(), stored.cpu, V, out);
+  add_study(def, store.info().config_text, all.size(), stored.cpu, V, A);
   out["windows"] = windows_json(params);
-  run_checks(V.res, V.by_point, data, out);
+  run_checks(V.res, V.by_point, data, A);
   out.update(largest_fragments(var, data));
-  out["capped_calibration_events"] = stored.capped_calibration;
+  A.capped_calibration_events = static_cast<std::int64_t>(stored.capped_calibration);
   out["refinement"] = refinement_json(store, def, all, data);
   write_events_csv(all, def, data);
-  write_file_atomically(data / "analysis.json", out.dump(2) + '\n');
-  return out;
+  write_file_atomically(data / "analysis.json", analysis_json(A).dump(2) + '\n');
+  return A;
 }
 
 }  // namespace fragsim

@@ -7,13 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/stats.hpp"
+#include "fragsim/analysis/study_analysis.hpp"
 #include "study/store.hpp"
 
 namespace fragsim {
 
-/// Analyses the store into `report_dir/data/` (figNN_*.csv, analysis.json) and returns
-/// the analysis.json content.
-nlohmann::json analyze_study(ResultsStore& store, const std::filesystem::path& report_dir,
+/// Analyses the store into `report_dir/data/` (figNN_*.csv, analysis.json: analysis_json of
+/// the result) and returns the analysis.
+StudyAnalysis analyze_study(ResultsStore& store, const std::filesystem::path& report_dir,
                              const analysis::AnalysisParams& params = {});
 
 }  // namespace fragsim

@@ -228,7 +228,7 @@ void serve_study(const StudyRequest& rq) {
   mpi_serve([&def](const std::string& task) { return execute_study_task(def, task); });
 }
 
-nlohmann::json analyze_study_store(const fs::path& db, const fs::path& report_dir, double bins_per_decade) {
+StudyAnalysis analyze_study_store(const fs::path& db, const fs::path& report_dir, double bins_per_decade) {
   ResultsStore store = ResultsStore::open_existing(db);
   analysis::AnalysisParams params;
   params.bins_per_decade = bins_per_decade;

@@ -79,7 +79,7 @@ TEST(Analyze, FromTheStoreAlone) {
     run_study(s, st, {});
   }
   ResultsStore st = ResultsStore::open_existing(dir / "results.db");
-  const nlohmann::json a = analyze_study(st, dir / "report");
+  const nlohmann::json a = analysis_json(analyze_study(st, dir / "report"));
   double ER = 0, NB = 0;
   for (const EventRecord& e : st.load_all()) {
     if (e.key.eta_index < 0) continue;
@@ -236,7 +236,7 @@ TEST(Analyze, LargestFragmentsTheirSpinAndDirection) {
   for (Fragment& f : old.fragments) f.cx = f.cy = f.kinetic = f.spin = f.K_rot = nan;
   st.put(old);
 
-  const nlohmann::json a = analyze_study(st, dir / "report");
+  const nlohmann::json a = analysis_json(analyze_study(st, dir / "report"));
   auto c = read_csv(dir / "report" / "data" / "largest_fragments.csv");
   ASSERT_EQ(c["R"].size(), 16u);  // 2 R x 4 eta x the largest and the second largest
   for (const char* col : {"variant", "R", "eta_index", "eta", "rank", "events", "mass_fraction", "mass_fraction_se",
@@ -320,7 +320,7 @@ TEST(Analyze, CappedEventsAreCountedPerGridPointAndWarnedInTheReport) {
       }
     }
   }
-  const nlohmann::json a = analyze_study(st, dir / "report");
+  const nlohmann::json a = analysis_json(analyze_study(st, dir / "report"));
 
   // Every grid point is listed; only (R = 4, eta_index 2) has a capped event.
   ASSERT_EQ(a.at("grid_points").size(), 8u);
@@ -457,7 +457,7 @@ picture_eta = []
   }
   EXPECT_EQ(per[0], 4u);
   EXPECT_EQ(per[1], 4u);
-  const nlohmann::json a = analyze_study(st, dir / "report");
+  const nlohmann::json a = analysis_json(analyze_study(st, dir / "report"));
   ASSERT_EQ(a.at("variants").size(), 2u);
   EXPECT_EQ(a.at("variants")[1].at("name"), "material.t_theta_deg = 16.0");
   EXPECT_DOUBLE_EQ(a.at("variants")[1].at("E_s").get<double>(), std::stod(*st.get_meta(calibration_meta_key(1))));

@@ -110,7 +110,7 @@ TEST_F(NotMeasured, AnEtaCAtTheEdgeOfTheGridAndAllThatRestsOnItSayWhyEverywhere)
   const fs::path db = dir_ / "results.db";
   write_edge_store(db);
   ResultsStore st = ResultsStore::open_existing(db);
-  const json a = analyze_study(st, dir_ / "report");
+  const json a = analysis_json(analyze_study(st, dir_ / "report"));
 
   // analysis.json: the maximum of <eps_R> is at the last eta, so eta_c from it is not measured.
   ASSERT_TRUE(not_measured(a.at("eta_c_epsR"))) << a.at("eta_c_epsR");

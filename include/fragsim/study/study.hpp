@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fragsim/analysis/study_analysis.hpp"
 #include "fragsim/output/resources.hpp"
 
 namespace fragsim {
@@ -52,7 +53,7 @@ struct StudyResult {
   double E_s_calibration = 0.0;      ///< the energy per broken beam that fixes the eta axis (unit: erg)
   std::size_t events_run = 0, events_skipped = 0, events_failed = 0;  ///< skipped: already stored
   std::string first_failure;         ///< the message of the first failed event, if any
-  nlohmann::json analysis;           ///< the content of data/analysis.json
+  StudyAnalysis analysis;            ///< the analysis: data/analysis.json is analysis_json(analysis)
 };
 
 /// Runs (or resumes) the study of `request` in its folder, then analyses the store and,
@@ -105,8 +106,8 @@ std::string plan_text(const StudyPlan& plan);
 std::vector<std::string> study_preset_names();
 
 /// Analyses the store at `db` into `report_dir`/data (analysis.json and the CSV of every
-/// figure) and returns analysis.json. `bins_per_decade`: bins per decade of mass of F(m) (unit: -).
-nlohmann::json analyze_study_store(const std::filesystem::path& db, const std::filesystem::path& report_dir,
+/// figure) and returns the analysis (analysis.json is analysis_json of it). `bins_per_decade`: bins per decade of mass of F(m) (unit: -).
+StudyAnalysis analyze_study_store(const std::filesystem::path& db, const std::filesystem::path& report_dir,
                                    double bins_per_decade = 5.0);
 
 /// MPI (docs/ARCHITECTURE.md, "Studies"): a study started under mpirun runs its events on

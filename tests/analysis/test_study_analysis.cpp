@@ -1,0 +1,105 @@
+// StudyAnalysis (fragsim/analysis/study_analysis.hpp): analysis.json read into the type and
+// written back from it by the same tables. The file of the sizes study checked in under
+// docs/results/sizes/ is the real case.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "fragsim/analysis/study_analysis.hpp"
+
+namespace fragsim {
+namespace {
+
+using json = nlohmann::json;
+
+json sizes_analysis() {
+  std::ifstream in(std::string(FRAGSIM_SOURCE_DIR) + "/docs/results/sizes/data/analysis.json");
+  EXPECT_TRUE(in.good());
+  return json::parse(in);
+}
+
+TEST(StudyAnalysis, TheSizesStudysFileIsReadIntoItsTypedMembers) {
+  const StudyAnalysis a = study_analysis_from_json(sizes_analysis());
+  EXPECT_EQ(a.study, "sizes");
+  EXPECT_EQ(a.events, 331);
+  EXPECT_EQ(a.grid_events, 328);
+  EXPECT_EQ(a.capped_events, 14);
+  EXPECT_EQ(a.capped_calibration_events, 0);
+  EXPECT_EQ(a.calibration_R, 20.0);
+  EXPECT_EQ(a.calibration_eta, 1.0);
+  EXPECT_NEAR(a.cpu_seconds, 28401.4139, 1e-3);
+  EXPECT_NEAR(a.E_s_calibration, 1438384.4414, 1e-3);
+  EXPECT_NEAR(a.E_s_pooled_relative_change, -0.0092748, 1e-7);
+  ASSERT_EQ(a.radii.size(), 4u);
+  EXPECT_EQ(a.radii.front(), 10.0);
+  ASSERT_EQ(a.v0_range.size(), 2u);
+  EXPECT_NEAR(a.v0_range[0], 282.83336, 1e-4);
+  ASSERT_EQ(a.threshold.size(), 4u);
+  EXPECT_EQ(a.threshold[0].R, 10.0);
+  EXPECT_EQ(a.threshold[0].N_c, 1758.0);
+  EXPECT_EQ(a.threshold[0].n, 3);
+  EXPECT_NEAR(a.threshold[0].eta_0, 0.157576, 1e-6);
+  EXPECT_NEAR(a.threshold[0].eta_0_error, 0.0163142, 1e-7);
+  EXPECT_NEAR(a.threshold[0].E_d_error, 13001092.589, 1e-2);
+  ASSERT_EQ(a.grid_points.size(), 60u);
+  EXPECT_EQ(a.grid_points[0].eta_index, 0);
+  EXPECT_EQ(a.grid_points[0].events, 3);
+  EXPECT_NEAR(a.grid_points[0].max_rel_error, 3.4947e-7, 1e-10);
+  ASSERT_EQ(a.run_length.size(), 4u);
+  EXPECT_EQ(a.run_length[0].capped, 5);
+  EXPECT_EQ(a.run_length[0].median_steps, 4609.0);
+  EXPECT_NEAR(a.run_length[0].median_wave_crossings, 10.16496, 1e-5);
+  // What is typed is no longer in rest, so no consumer can read it by its key; the rest is.
+  for (const char* key : {"study", "events", "grid_events", "capped_events", "capped_calibration_events",
+                          "calibration_R", "calibration_eta", "cpu_seconds", "E_s_calibration", "E_s_pooled",
+                          "E_s_pooled_relative_change", "radii", "v0_range", "threshold", "grid_points",
+                          "run_length", "code_version", "configuration"})
+    EXPECT_FALSE(a.rest.contains(key)) << key;
+  for (const char* key : {"eta_c_epsR", "eta_c_M2M1", "beta", "gamma", "tau", "variants", "material", "E_s", "E_b"})
+    EXPECT_TRUE(a.rest.contains(key)) << key;
+}
+
+TEST(StudyAnalysis, WrittenBackItIsTheFileItWasReadFrom) {
+  const json j = sizes_analysis();
+  const json back = analysis_json(study_analysis_from_json(j));
+  EXPECT_EQ(back, j);
+  EXPECT_EQ(back.dump(2), j.dump(2));
+}
+
+TEST(StudyAnalysis, AnAbsentMemberIsUnknownNotZero) {
+  const StudyAnalysis a = study_analysis_from_json(json{{"study", "old"}, {"E_s_pooled", nullptr}});
+  EXPECT_FALSE(a.capped_events.has_value());
+  EXPECT_FALSE(a.events.has_value());
+  EXPECT_TRUE(std::isnan(a.calibration_R));
+  EXPECT_TRUE(std::isnan(a.E_s_pooled));
+  EXPECT_TRUE(a.threshold.empty());
+  // written back, the unknowns are null (not 0), and the absent rows are empty lists
+  const json back = analysis_json(a);
+  EXPECT_TRUE(back.at("capped_events").is_null());
+  EXPECT_TRUE(back.at("calibration_R").is_null());
+  EXPECT_EQ(back.at("threshold"), json::array());
+}
+
+TEST(StudyAnalysis, AMemberOfTheWrongTypeIsRefusedByItsKey) {
+  auto message = [](const json& j) {
+    try {
+      (void)study_analysis_from_json(j);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({{"calibration_R", "twenty"}}).find("\"calibration_R\""), std::string::npos);
+  EXPECT_NE(message({{"capped_events", 2.5}}).find("\"capped_events\""), std::string::npos);
+  EXPECT_NE(message({{"threshold", {{{"n", "three"}}}}}).find("\"n\""), std::string::npos);
+  EXPECT_NE(message({{"grid_points", 3}}).find("\"grid_points\""), std::string::npos);
+  EXPECT_NE(message(json::array()).find("not a JSON object"), std::string::npos);
+  // a count written as a whole float by another writer is that count
+  EXPECT_EQ(study_analysis_from_json({{"capped_events", 3.0}}).capped_events, 3);
+}
+
+}  // namespace
+}  // namespace fragsim
