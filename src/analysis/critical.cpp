@@ -17,7 +17,7 @@ CriticalSummary critical_summary(const std::vector<Series>& series, const std::v
     const SeriesAnalysis& a = analyses[i];
     SizeSummary s;
     s.R = a.R;
-    const CriticalPoint& cp = a.eta_c_source == CriticalFrom::eps_R ? a.eta_c_eps : a.eta_c_size;
+    const CriticalPoint& cp = a.eta_c_source == CriticalFrom::eps_R ? a.eta_c_eps : a.eta_c_M2M1;
     s.eta_c = {a.eta_c, cp.boot_sd};
     for (double w : c.tau_pool_widths) s.tau.push_back(tau_pooled(series[i], a.eta_c, w * c.spacing, p));
     s.sensitivity = eta_c_sensitivity(a.points, a.eta_c, cp.boot_sd, p);
@@ -29,8 +29,8 @@ CriticalSummary critical_summary(const std::vector<Series>& series, const std::v
       for (const PointSummary& q : a.points) {
         if (!(std::fabs(q.eta - a.eta_c) <= c.collapse_t_max * std::fabs(a.eta_c))) continue;
         cc.eta.push_back(q.eta);
-        cc.y.push_back(q.mean_size.value);
-        cc.se.push_back(q.mean_size.se);
+        cc.y.push_back(q.M2M1.value);
+        cc.se.push_back(q.M2M1.se);
       }
       curves.push_back(std::move(cc));
       lo = std::min(lo, a.eta_c);

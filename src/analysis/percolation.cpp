@@ -93,7 +93,7 @@ PercolationCheck percolation_check(int L, int realisations, std::uint64_t seed) 
   c.realisations = realisations;
   c.n_p = st.p.size();
   c.rows = {
-      {"p_c", 1.0 - a.eta_c, a.eta_c_size.boot_sd, X::p_c, true},
+      {"p_c", 1.0 - a.eta_c, a.eta_c_M2M1.boot_sd, X::p_c, true},
       {"tau", a.tau.value, a.tau.se, X::tau, true},
       {"beta", a.beta.value, err(a.beta), X::beta, true},
       {"gamma", a.gamma.value, err(a.gamma), X::gamma, true},

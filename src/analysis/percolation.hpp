@@ -11,7 +11,7 @@
 // Clusters are the pieces, their numbers of sites the masses (mass quantum 1), and all
 // belong to one body (id 0), so the moments exclude only the largest cluster. A site
 // without any bond is a cluster of size 1. There is no energy: E_0 = E_R = NaN, so
-// eta_c comes from the maximum of < M_2 / M_1 > (CriticalFrom::mean_size).
+// eta_c comes from the maximum of < M_2 / M_1 > (CriticalFrom::M2M1).
 // Exact two-dimensional values: tau = 187/91, beta = 5/36, gamma = 43/18,
 // sigma = 36/91, p_c = 1/2.
 #include <cstdint>

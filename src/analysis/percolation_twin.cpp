@@ -30,7 +30,7 @@ TwinSpec twin_spec(int L, const std::vector<double>& eta, const std::vector<int>
 namespace {
 
 AnalysisParams twin_params(AnalysisParams p) {
-  p.critical_from = CriticalFrom::mean_size;  // percolation has no energy
+  p.critical_from = CriticalFrom::M2M1;  // percolation has no energy
   return p;
 }
 
@@ -60,8 +60,8 @@ TwinResult percolation_twin(const TwinSpec& spec, const AnalysisParams& params) 
     TwinRound r;
     r.round = round;
     const SeriesAnalysis a = analyse(s, p);
-    r.x_c = a.eta_c_size.value;
-    r.x_c_error = a.eta_c_size.boot_sd;
+    r.x_c = a.eta_c_M2M1.value;
+    r.x_c_error = a.eta_c_M2M1.boot_sd;
     const TransitionEstimate est[1] = {{r.x_c, r.x_c_error}};
     r.window = refine_window(est, spec.half_width, spec.spacing, grid_lo, grid_hi, xs, spec.max_points);
     for (int k : r.window.added) {
@@ -88,8 +88,8 @@ std::vector<CollapseCurve> twin_curves(const std::vector<TwinResult>& twins, dou
     for (const PointSummary& q : t.analysis.points) {
       if (std::isfinite(t_max) && !(std::fabs(q.eta - xc) <= t_max * std::fabs(xc))) continue;
       c.eta.push_back(q.eta);
-      c.y.push_back(q.mean_size.value);
-      c.se.push_back(q.mean_size.se);
+      c.y.push_back(q.M2M1.value);
+      c.se.push_back(q.M2M1.se);
     }
     out.push_back(std::move(c));
   }

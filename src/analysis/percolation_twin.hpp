@@ -53,7 +53,7 @@ struct TwinResult {
   int L = 0;
   std::vector<TwinRound> rounds;
   Series series;                        ///< every realisation (mass quantum 1)
-  SeriesAnalysis analysis;              ///< with CriticalFrom::mean_size
+  SeriesAnalysis analysis;              ///< with CriticalFrom::M2M1
   PooledTau tau;                        ///< pooled within one spacing of x_c
 };
 

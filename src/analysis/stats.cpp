@@ -75,7 +75,7 @@ EventStats event_stats(const Event& e) {
   s.order = e.M_tot > 0.0 ? s.M_max / e.M_tot : kNaN;
   const Moments m = single_event_moments(e.fragments, Exclusion::largest_of_each_body);
   s.M = m.M;
-  if (e.fragments.size() > m.excluded && m.M[1] > 0.0) s.mean_size = m.M[2] / m.M[1];
+  if (e.fragments.size() > m.excluded && m.M[1] > 0.0) s.M2M1 = m.M[2] / m.M[1];
   s.n_pieces = e.fragments.size();
   for (const Piece& p : e.fragments) {
     if (!(s.m_min <= p.mass)) s.m_min = p.mass;  // also replaces the initial NaN
@@ -119,7 +119,7 @@ PointSummary summarise(const GridPoint& g) {
   };
   s.eps_R = column([](const EventStats& e) { return e.eps_R; });
   s.order = column([](const EventStats& e) { return e.order; });
-  s.mean_size = column([](const EventStats& e) { return e.mean_size ? *e.mean_size : kNaN; });
+  s.M2M1 = column([](const EventStats& e) { return e.M2M1 ? *e.M2M1 : kNaN; });
   for (std::size_t k = 0; k < s.M.size(); ++k) s.M[k] = column([k](const EventStats& e) { return e.M[k]; });
   return s;
 }
@@ -445,7 +445,7 @@ ParabolaMax critical_point(std::span<const PointSummary> s, CriticalFrom from, i
   std::vector<double> x, y;
   for (const PointSummary& p : s) {
     x.push_back(p.eta);
-    y.push_back(from == CriticalFrom::eps_R ? p.eps_R.value : p.mean_size.value);
+    y.push_back(from == CriticalFrom::eps_R ? p.eps_R.value : p.M2M1.value);
   }
   return parabola_max(x, y, half_window);
 }
@@ -490,9 +490,9 @@ ExponentFit fit_gamma(std::span<const PointSummary> s, double eta_c, const Analy
   for (const PointSummary& q : s) {
     const double d = q.eta - eta_c;
     const double t = d / std::fabs(eta_c);
-    if (!(d > 0.0) || t < p.gamma_t_min || t > p.gamma_t_max || !(q.mean_size.value > 0.0)) continue;
+    if (!(d > 0.0) || t < p.gamma_t_min || t > p.gamma_t_max || !(q.M2M1.value > 0.0)) continue;
     f.x.push_back(std::log(d));
-    f.y.push_back(std::log(q.mean_size.value));
+    f.y.push_back(std::log(q.M2M1.value));
   }
   return finish_fit(std::move(f), -1.0, p);
 }
@@ -516,10 +516,10 @@ ExponentFit fit_moment_scatter(std::span<const GridPoint> points, int k, double 
   if (k < 0 || k > 5) return f;
   for (const GridPoint& g : points) {
     for (const EventStats& e : g.events) {
-      if (!e.mean_size || !(*e.mean_size >= threshold) || !(e.M[k] > 0.0) || !(e.M[1] > 0.0)) continue;
-      f.x.push_back(std::log(*e.mean_size));
+      if (!e.M2M1 || !(*e.M2M1 >= threshold) || !(e.M[k] > 0.0) || !(e.M[1] > 0.0)) continue;
+      f.x.push_back(std::log(*e.M2M1));
       f.y.push_back(std::log(e.M[k] / e.M[1]));
-      if (!(f.window_hi >= *e.mean_size)) f.window_hi = *e.mean_size;
+      if (!(f.window_hi >= *e.M2M1)) f.window_hi = *e.M2M1;
     }
   }
   return finish_fit(std::move(f), 1.0, p);
@@ -538,7 +538,7 @@ std::vector<PointSummary> summarise_all(std::span<const GridPoint> points) {
 /// when the <eps_R> parabola failed; `source` says which one was used.
 double choose_critical(const AnalysisParams& p, const ParabolaMax& eps, const ParabolaMax& size, CriticalFrom& source) {
   source = p.critical_from;
-  if (source == CriticalFrom::eps_R && !eps.ok()) source = CriticalFrom::mean_size;
+  if (source == CriticalFrom::eps_R && !eps.ok()) source = CriticalFrom::M2M1;
   return source == CriticalFrom::eps_R ? eps.x_max : size.x_max;
 }
 
@@ -565,13 +565,13 @@ void fit_tau_near_critical(const Series& s, const AnalysisParams& p, SeriesAnaly
 void fit_moment_scatters(const Series& s, const AnalysisParams& p, SeriesAnalysis& a) {
   for (const GridPoint& g : s.points) {
     for (const EventStats& e : g.events) {
-      if (e.mean_size && !(a.max_mean_size >= *e.mean_size)) a.max_mean_size = *e.mean_size;
+      if (e.M2M1 && !(a.max_M2M1 >= *e.M2M1)) a.max_M2M1 = *e.M2M1;
     }
   }
-  const double threshold = p.scatter_fraction * a.max_mean_size;
+  const double threshold = p.scatter_fraction * a.max_M2M1;
   a.scatter_threshold = threshold;
   for (double fr : p.scatter_scan) {
-    const double th = fr * a.max_mean_size;
+    const double th = fr * a.max_M2M1;
     a.scatter_scan.push_back({fr, th, fit_moment_scatter(s.points, 3, th, p), fit_moment_scatter(s.points, 5, th, p)});
   }
   auto scatter = [&](int k) {
@@ -595,7 +595,7 @@ void bootstrap_errors(const Series& s, const AnalysisParams& p, SeriesAnalysis& 
   auto stat = [&](std::span<const GridPoint> pts) {
     const std::vector<PointSummary> sm = summarise_all(pts);
     const ParabolaMax e = critical_point(sm, CriticalFrom::eps_R, p.parabola_half_window);
-    const ParabolaMax z = critical_point(sm, CriticalFrom::mean_size, p.parabola_half_window);
+    const ParabolaMax z = critical_point(sm, CriticalFrom::M2M1, p.parabola_half_window);
     CriticalFrom src;
     const double ec = choose_critical(p, e, z, src);
     return std::vector<double>{e.x_max,
@@ -611,7 +611,7 @@ void bootstrap_errors(const Series& s, const AnalysisParams& p, SeriesAnalysis& 
     sd = b.sd[c];
   };
   set(a.eta_c_eps.boot_mean, a.eta_c_eps.boot_sd, 0);
-  set(a.eta_c_size.boot_mean, a.eta_c_size.boot_sd, 1);
+  set(a.eta_c_M2M1.boot_mean, a.eta_c_M2M1.boot_sd, 1);
   set(a.beta.boot_mean, a.beta.boot_sd, 2);
   set(a.gamma.boot_mean, a.gamma.boot_sd, 3);
   set(a.scatter3.fit.boot_mean, a.scatter3.fit.boot_sd, 4);
@@ -627,9 +627,9 @@ SeriesAnalysis analyse(const Series& s, const AnalysisParams& p) {
   // eta_c from both maxima, and the one the fits use.
   a.eta_c_eps.fit = critical_point(a.points, CriticalFrom::eps_R, p.parabola_half_window);
   a.eta_c_eps.value = a.eta_c_eps.fit.x_max;
-  a.eta_c_size.fit = critical_point(a.points, CriticalFrom::mean_size, p.parabola_half_window);
-  a.eta_c_size.value = a.eta_c_size.fit.x_max;
-  a.eta_c = choose_critical(p, a.eta_c_eps.fit, a.eta_c_size.fit, a.eta_c_source);
+  a.eta_c_M2M1.fit = critical_point(a.points, CriticalFrom::M2M1, p.parabola_half_window);
+  a.eta_c_M2M1.value = a.eta_c_M2M1.fit.x_max;
+  a.eta_c = choose_critical(p, a.eta_c_eps.fit, a.eta_c_M2M1.fit, a.eta_c_source);
   a.beta = fit_beta(a.points, a.eta_c, p);
   a.gamma = fit_gamma(a.points, a.eta_c, p);
   fit_tau_near_critical(s, p, a);

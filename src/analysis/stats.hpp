@@ -76,7 +76,7 @@ struct EventStats {
   double M_tot = 0.0;
   double order = kNaN;                 ///< M_max / M_tot (NaN when M_tot is not positive)
   std::array<double, 6> M{};           ///< moments without the largest piece of each body
-  std::optional<double> mean_size;     ///< M_2 / M_1; empty when no piece is left after the exclusion
+  std::optional<double> M2M1;     ///< M_2 / M_1; empty when no piece is left after the exclusion
   std::size_t n_pieces = 0;
   double m_min = kNaN;                 ///< smallest piece mass (NaN for an event without pieces)
   double unit_mass = kNaN;             ///< Event::unit_mass
@@ -109,7 +109,7 @@ struct PointSummary {
   std::size_t n_events = 0;
   Mean eps_R;                      ///< < E_R / E_0 >
   Mean order;                      ///< < M_max / M_tot >
-  Mean mean_size;                  ///< < M_2 / M_1 > over the events where it is defined (n says how many)
+  Mean M2M1;                  ///< < M_2 / M_1 > over the events where it is defined (n says how many)
   std::array<Mean, 6> M;           ///< < M_k >
 };
 PointSummary summarise(const GridPoint& g);
@@ -231,8 +231,8 @@ BootstrapResult bootstrap(std::span<const GridPoint> points,
 
 /// Which maximum defines the eta_c used by the beta and gamma fits.
 enum class CriticalFrom {
-  eps_R,      ///< maximum of < eps_R >(eta) (STUDY.md default); falls back to mean_size when no event has an energy
-  mean_size,  ///< maximum of < M_2 / M_1 >(eta) (percolation has no energies)
+  eps_R,      ///< maximum of < eps_R >(eta) (STUDY.md default); falls back to M2M1 when no event has an energy
+  M2M1,  ///< maximum of < M_2 / M_1 >(eta) (percolation has no energies)
 };
 
 /// Every window and setting of the analysis, one set for every study.
@@ -325,15 +325,15 @@ struct SeriesAnalysis {
   double R = 0.0;
   std::vector<PointSummary> points;
   CriticalPoint eta_c_eps;         ///< maximum of < eps_R >
-  CriticalPoint eta_c_size;        ///< maximum of < M_2 / M_1 >
+  CriticalPoint eta_c_M2M1;        ///< maximum of < M_2 / M_1 >
   CriticalFrom eta_c_source = CriticalFrom::eps_R;  ///< the one used by the fits
   double eta_c = kNaN;
   ExponentFit beta, gamma, tau;
   std::size_t tau_point = 0;       ///< index of the grid point nearest eta_c, where F is taken
   LogHistogram F_c;                ///< F(m) at that point
   MomentScatter scatter3, scatter5;
-  double max_mean_size = kNaN;     ///< largest M_2 / M_1 of any event of the series
-  double scatter_threshold = kNaN; ///< scatter_fraction * max_mean_size
+  double max_M2M1 = kNaN;     ///< largest M_2 / M_1 of any event of the series
+  double scatter_threshold = kNaN; ///< scatter_fraction * max_M2M1
   double tau_cutoff_mass = kNaN;   ///< m_xi = < M_3 / M_2 > at the grid point of F_c
   std::vector<TauWindow> tau_scan;         ///< tau for every pair of tau_lo_scan x tau_hi_scan
   std::vector<ScatterThreshold> scatter_scan;  ///< the slopes for every scatter_scan fraction

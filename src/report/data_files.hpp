@@ -66,8 +66,8 @@ inline constexpr auto kOrder = data_file("fig04_order", "eta", "mean", "se");
 inline constexpr auto kEpsRByR = data_file("fig05_epsR_by_R", "R", "eta", "mean", "se");
 inline constexpr auto kFEta = data_file("fig06_F_eta", "eta", "m", "F", "count");
 inline constexpr auto kFEtacByR = data_file("fig07_F_etac_by_R", "R", "m", "F", "count");
-/// The mean fragment size <M_2/M_1> (mean_size in the code) against eta, every R.
-inline constexpr auto kMeanSizeByR = data_file("fig08_M2M1_by_R", "R", "eta", "mean", "se");
+/// The mean fragment size <M_2/M_1> (M2M1 in the code and the files) against eta, every R.
+inline constexpr auto kM2M1ByR = data_file("fig08_M2M1_by_R", "R", "eta", "mean", "se");
 inline constexpr auto kMoments = data_file("fig09_moments", "k", "x", "y", "used");
 inline constexpr auto kBeta = data_file("fig10_beta", "d", "y", "used");
 inline constexpr auto kGamma = data_file("fig11_gamma", "d", "y", "used");
@@ -103,7 +103,8 @@ inline constexpr auto kLargestFragments =
 /// tau from F(m) pooled over the points within half_width of eta_c, every R and width.
 inline constexpr auto kTauPooled =
     data_file("tau_pooled", "R", "half_width", "points", "events", "lo_units", "hi_cutoff", "tau", "se", "n");
-/// <M_2/M_1> of the percolation twin of each R (an L x L lattice) against the bond-breaking fraction x.
+/// <M_2/M_1> of the percolation twin of each R (an L x L lattice) against the bond-breaking fraction x
+/// (its column "mean_size" is the file format of earlier versions, kept as it is).
 inline constexpr auto kTwin = data_file("twin", "L", "x", "mean_size", "se", "events");
 inline constexpr auto kRefinement =
     data_file("refinement", "variant", "R", "round", "eta_index", "eta", "n_events", "events_stored", "eta_c_epsR",

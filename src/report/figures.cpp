@@ -20,7 +20,7 @@ std::string exponent_caption(const Ctx& ctx, const char* what) {
 // that lost one does not build); the other drawers name their file's columns through it.
 using namespace data_files;
 static_assert(provides(kEpsR, {"eta", "mean", "se"}) && provides(kOrder, {"eta", "mean", "se"}), "draw_mean");
-static_assert(provides(kEpsRByR, {"R", "eta", "mean", "se"}) && provides(kMeanSizeByR, {"R", "eta", "mean", "se"}) &&
+static_assert(provides(kEpsRByR, {"R", "eta", "mean", "se"}) && provides(kM2M1ByR, {"R", "eta", "mean", "se"}) &&
                   provides(kEsEta, {"R", "eta", "mean", "se"}) && provides(kJets, {"R", "eta", "mean", "se"}),
               "draw_mean_by_R");
 static_assert(provides(kBeta, {"d", "y", "used"}) && provides(kGamma, {"d", "y", "used"}), "draw_exponent_fit");
@@ -56,7 +56,7 @@ const FigureEntry kFigures[] = {
      nullptr},
     {6, data_files::kFEta.stem, "Fragment mass distribution at several η", draw_F_eta, nullptr},
     {7, data_files::kFEtacByR.stem, "F(m; η<sub>c</sub>) for every R", draw_F_etac_by_R, nullptr},
-    {8, data_files::kMeanSizeByR.stem, "Mean fragment size for every R",
+    {8, data_files::kM2M1ByR.stem, "Mean fragment size for every R",
      [](const Ctx& ctx, Figure& f) {
        draw_mean_by_R(ctx, f,
                       "Mean fragment size ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (largest fragment of each body excluded) "

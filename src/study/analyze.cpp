@@ -73,7 +73,7 @@ Estimate eta_c_estimate(const an::CriticalPoint& c, std::span<const an::PointSum
   std::size_t first = pts.size(), last = 0;
   long n = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const double y = from == an::CriticalFrom::eps_R ? pts[i].eps_R.value : pts[i].mean_size.value;
+    const double y = from == an::CriticalFrom::eps_R ? pts[i].eps_R.value : pts[i].M2M1.value;
     if (!std::isfinite(y) || !std::isfinite(pts[i].eta)) continue;
     first = std::min(first, i);
     last = i;
@@ -93,7 +93,7 @@ json eta_c_json(const an::CriticalPoint& c, std::span<const an::PointSummary> pt
 }  // namespace
 
 std::optional<std::string> eta_c_reason(const an::SeriesAnalysis& a) {
-  const an::CriticalPoint& c = a.eta_c_source == an::CriticalFrom::eps_R ? a.eta_c_eps : a.eta_c_size;
+  const an::CriticalPoint& c = a.eta_c_source == an::CriticalFrom::eps_R ? a.eta_c_eps : a.eta_c_M2M1;
   return not_measured_reason(Quantity::eta_c, "eta_c", eta_c_estimate(c, a.points, a.eta_c_source));
 }
 
@@ -420,12 +420,12 @@ void write_order_figures(const an::SeriesAnalysis& A, const ByPoint& by_point, d
 /// Figures 5, 7 and 8: <eps_R>, F(m) at eta_c and <M_2/M_1>, every R.
 void write_figures_by_R(const std::vector<an::SeriesAnalysis>& res, const fs::path& data) {
   DataCsv c5(data, data_files::kEpsRByR);
-  DataCsv c8(data, data_files::kMeanSizeByR);
+  DataCsv c8(data, data_files::kM2M1ByR);
   DataCsv c7(data, data_files::kFEtacByR);
   for (const an::SeriesAnalysis& a : res) {
     for (const an::PointSummary& p : a.points) {
       c5.row(a.R, p.eta, p.eps_R.value, p.eps_R.se);
-      c8.row(a.R, p.eta, p.mean_size.value, p.mean_size.se);
+      c8.row(a.R, p.eta, p.M2M1.value, p.M2M1.se);
     }
     // Empty bins are written with F = 0, so that a curve breaks there on log axes
     // instead of bridging the gap between the small- and the large-fragment peak.
@@ -452,8 +452,8 @@ void write_moment_figure(const an::Series& S, const an::SeriesAnalysis& A, const
   for (int k : {3, 5}) {
     for (const an::GridPoint& g : S.points) {
       for (const an::EventStats& e : g.events) {
-        if (!e.mean_size || !(e.M[1] > 0.0)) continue;
-        c.row(k, *e.mean_size, e.M[static_cast<std::size_t>(k)] / e.M[1], int(*e.mean_size >= A.scatter_threshold));
+        if (!e.M2M1 || !(e.M[1] > 0.0)) continue;
+        c.row(k, *e.M2M1, e.M[static_cast<std::size_t>(k)] / e.M[1], int(*e.M2M1 >= A.scatter_threshold));
       }
     }
   }
@@ -470,8 +470,8 @@ void write_exponent_figures(const an::SeriesAnalysis& A, const an::AnalysisParam
     if (p.eta < eta_c && p.order.value > 0) {
       c10.row(d, p.order.value, int(t >= params.beta_t_min && t <= params.beta_t_max));
     }
-    if (p.eta > eta_c && p.mean_size.value > 0) {
-      c11.row(d, p.mean_size.value, int(t >= params.gamma_t_min && t <= params.gamma_t_max));
+    if (p.eta > eta_c && p.M2M1.value > 0) {
+      c11.row(d, p.M2M1.value, int(t >= params.gamma_t_min && t <= params.gamma_t_max));
     }
   }
 }
@@ -811,7 +811,7 @@ void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, j
   const std::string relative = rests_on("taken relative to", eta_c_name(A.eta_c_source), why);
   const std::string nearest = rests_on("taken at the grid point nearest", eta_c_name(A.eta_c_source), why);
   out["eta_c_epsR"] = eta_c_json(A.eta_c_eps, A.points, an::CriticalFrom::eps_R);
-  out["eta_c_M2M1"] = eta_c_json(A.eta_c_size, A.points, an::CriticalFrom::mean_size);
+  out["eta_c_M2M1"] = eta_c_json(A.eta_c_M2M1, A.points, an::CriticalFrom::M2M1);
   out["eta_c_used"] = A.eta_c_source == an::CriticalFrom::eps_R ? "eta_c_epsR" : "eta_c_M2M1";
   out["beta"] = fit_json(Quantity::exponent, "beta", A.beta, 1.0, std::fabs(eta_c), p, relative);
   out["gamma"] = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), p, relative);
@@ -834,7 +834,7 @@ double peak_width(const an::SeriesAnalysis& a) {
   std::vector<double> x, y;
   for (const an::PointSummary& p : a.points) {
     x.push_back(p.eta);
-    y.push_back(p.mean_size.value);
+    y.push_back(p.M2M1.value);
   }
   return half_width(x, y);
 }
@@ -845,7 +845,7 @@ json radius_json(const an::SeriesAnalysis& a, double unit_mass, double height, d
   const an::PointSummary& pc = a.points[a.tau_point];
   return {{"R", a.R},
           {"eta_c_epsR", eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R)},
-          {"eta_c_M2M1", eta_c_json(a.eta_c_size, a.points, an::CriticalFrom::mean_size)},
+          {"eta_c_M2M1", eta_c_json(a.eta_c_M2M1, a.points, an::CriticalFrom::M2M1)},
           {"epsR_max", or_null(a.eta_c_eps.fit.y_max)},
           {"M2M1_peak_height", or_null(height)},
           {"M2M1_peak_width", or_null(width)},
@@ -892,7 +892,7 @@ struct FiniteSizePoints {
 
   void add(const an::SeriesAnalysis& a, double height, double width) {
     eps.add(a, a.eta_c_eps, an::CriticalFrom::eps_R);
-    size.add(a, a.eta_c_size, an::CriticalFrom::mean_size);
+    size.add(a, a.eta_c_M2M1, an::CriticalFrom::M2M1);
     if (height > 0 && width > 0) {
       logR.push_back(std::log(a.R));
       log_height.push_back(std::log(height));
@@ -966,7 +966,7 @@ void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, json
   FiniteSizePoints f;
   for (std::size_t r = 0; r < V.res.size(); ++r) {
     const an::SeriesAnalysis& a = V.res[r];
-    const double height = a.eta_c_size.fit.y_max, width = peak_width(a);
+    const double height = a.eta_c_M2M1.fit.y_max, width = peak_width(a);
     per_R.push_back(radius_json(a, V.series[r].unit_mass, height, width, p));
     f.add(a, height, width);
   }
@@ -1019,7 +1019,7 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
   row["R"] = a.R;
   row["eta_0"] = value_error(t.eta_0, t.eta_0_error);
   row["eta_c_epsR"] = eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R);
-  row["eta_c_M2M1"] = eta_c_json(a.eta_c_size, a.points, an::CriticalFrom::mean_size);
+  row["eta_c_M2M1"] = eta_c_json(a.eta_c_M2M1, a.points, an::CriticalFrom::M2M1);
   row["epsR_max"] = or_null(a.eta_c_eps.fit.y_max);
   row["order_at_eta_c"] = mean_at(pc.eta, pc.order);
   row["order_at_1.5"] = mean_at(p15.eta, p15.order);

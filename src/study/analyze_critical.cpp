@@ -82,7 +82,7 @@ void write_collapse_csv(const fs::path& data, const std::vector<an::SeriesAnalys
     const double Lb = std::pow(a.R, c.b.value), La = std::pow(a.R, -c.a.value);
     for (const an::PointSummary& q : a.points) {
       if (!(std::fabs(q.eta - a.eta_c) <= t_max * std::fabs(a.eta_c))) continue;
-      f.row(a.R, q.eta, (q.eta - c.eta_c.value) * Lb, q.mean_size.value * La, q.mean_size.se * La);
+      f.row(a.R, q.eta, (q.eta - c.eta_c.value) * Lb, q.M2M1.value * La, q.M2M1.se * La);
     }
   }
 }
@@ -168,7 +168,7 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
                         {"window", {num(r.window.lo), num(r.window.hi)}}, {"added", r.added}});
     }
     const std::optional<std::string> x_c_why = eta_c_reason(ta);
-    json m = {{"x_c", value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_size.boot_sd}, x_c_why.value_or(""))},
+    json m = {{"x_c", value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_M2M1.boot_sd}, x_c_why.value_or(""))},
               {"tau", fit_measurement(Quantity::tau, "tau", t.tau.fit, p)},
               {"beta", fit_measurement(Quantity::exponent, "beta", ta.beta, p)},
               {"gamma", fit_measurement(Quantity::exponent, "gamma", ta.gamma, p)},
@@ -199,7 +199,7 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
   {
     DataCsv o(data, data_files::kTwin);
     for (const an::TwinResult& t : twins) {
-      for (const an::PointSummary& q : t.analysis.points) o.row(t.L, q.eta, q.mean_size.value, q.mean_size.se, q.n_events);
+      for (const an::PointSummary& q : t.analysis.points) o.row(t.L, q.eta, q.M2M1.value, q.M2M1.se, q.n_events);
     }
   }
   // The twin's own collapse, in L: exact 1/nu = 3/4 and gamma/nu = 43/24.

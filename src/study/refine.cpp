@@ -110,8 +110,8 @@ RefineRound plan_refinement(const StudyDef& def, int variant, double R, int roun
     const analysis::SeriesAnalysis a = analysis::analyse(series.front());
     out.eta_c_epsR = a.eta_c_eps.value;
     out.eta_c_epsR_error = a.eta_c_eps.boot_sd;
-    out.eta_c_M2M1 = a.eta_c_size.value;
-    out.eta_c_M2M1_error = a.eta_c_size.boot_sd;
+    out.eta_c_M2M1 = a.eta_c_M2M1.value;
+    out.eta_c_M2M1_error = a.eta_c_M2M1.boot_sd;
   }
   const std::string estimates = "max <eps_R> at eta " + estimate_text(out.eta_c_epsR, out.eta_c_epsR_error) +
                                 ", max <M_2/M_1> at eta " + estimate_text(out.eta_c_M2M1, out.eta_c_M2M1_error);

@@ -13,8 +13,8 @@ namespace {
 PointSummary point(double eta, double y, double se) {
   PointSummary q;
   q.eta = eta;
-  q.mean_size.value = y;
-  q.mean_size.se = se;
+  q.M2M1.value = y;
+  q.M2M1.se = se;
   return q;
 }
 
@@ -31,8 +31,8 @@ TEST(CriticalSummary, ExponentsOfSyntheticScalingData) {
     SeriesAnalysis a;
     a.R = R;
     a.eta_c = 0.4;
-    a.eta_c_source = CriticalFrom::mean_size;
-    a.eta_c_size.boot_sd = 0.01;
+    a.eta_c_source = CriticalFrom::M2M1;
+    a.eta_c_M2M1.boot_sd = 0.01;
     for (int i = 0; i <= 128; ++i) {
       const double eta = 0.08 + 0.005 * i;
       const double x = (eta - 0.4) * std::pow(R, 0.75);

@@ -185,7 +185,7 @@ TEST(FiniteSize, BetaAndGammaWithEtaCMoved) {
     PointSummary q;
     q.eta = 0.3 + 0.01 * i + 0.005;
     q.order.value = q.eta < 0.5 ? std::pow(0.5 - q.eta, 0.4) : 0.05;
-    q.mean_size.value = q.eta > 0.5 ? std::pow(q.eta - 0.5, -1.3) : 1.0;
+    q.M2M1.value = q.eta > 0.5 ? std::pow(q.eta - 0.5, -1.3) : 1.0;
     pts.push_back(q);
   }
   const AnalysisParams p;

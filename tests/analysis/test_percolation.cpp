@@ -138,7 +138,7 @@ class PercolationAcceptance : public ::testing::Test {
       const SeriesAnalysis& a = window_[i];
       std::printf("L = %d: p_c = %.4f (bootstrap sd %.4f), tau = %.4f +- %.4f (n %zu), beta = %.4f +- %.4f (n %zu),"
                   " gamma = %.4f +- %.4f (bootstrap sd %.4f, n %zu)\n",
-                  st.L, 1.0 - a.eta_c, a.eta_c_size.boot_sd, a.tau.value, a.tau.se, a.tau.n(), a.beta.value, a.beta.se,
+                  st.L, 1.0 - a.eta_c, a.eta_c_M2M1.boot_sd, a.tau.value, a.tau.se, a.tau.n(), a.beta.value, a.beta.se,
                   a.beta.n(), a.gamma.value, a.gamma.se, a.gamma.boot_sd, a.gamma.n());
     }
     std::vector<Mean> order, chi, cutoff;
@@ -178,14 +178,14 @@ TEST_F(PercolationAcceptance, ThresholdFromTheMeanClusterSizePeak) {
   const SeriesAnalysis& a = L256();
   // No energies: eta_c comes from the maximum of <M_2 / M_1>.
   EXPECT_FALSE(a.eta_c_eps.fit.ok());
-  EXPECT_EQ(a.eta_c_source, CriticalFrom::mean_size);
-  EXPECT_TRUE(a.eta_c_size.fit.vertex_inside);
+  EXPECT_EQ(a.eta_c_source, CriticalFrom::M2M1);
+  EXPECT_TRUE(a.eta_c_M2M1.fit.vertex_inside);
   // The peak of a finite lattice is shifted from p_c by a fraction of its rounding width
   // L^(-3/4) = 0.016.
   EXPECT_NEAR(1.0 - a.eta_c, PercolationExact::p_c, 0.5 * std::pow(256.0, -0.75));
-  EXPECT_GT(a.eta_c_size.boot_sd, 0.0);
-  EXPECT_LT(a.eta_c_size.boot_sd, 0.005);
-  EXPECT_NEAR(a.eta_c_size.boot_mean, a.eta_c, 3.0 * a.eta_c_size.boot_sd);
+  EXPECT_GT(a.eta_c_M2M1.boot_sd, 0.0);
+  EXPECT_LT(a.eta_c_M2M1.boot_sd, 0.005);
+  EXPECT_NEAR(a.eta_c_M2M1.boot_mean, a.eta_c, 3.0 * a.eta_c_M2M1.boot_sd);
 }
 
 TEST_F(PercolationAcceptance, FiniteSizeScalingAtPcGivesTheExactRatios) {

@@ -89,7 +89,7 @@ TEST(PercolationTwin, RefinesAroundItsOwnEstimateAndRepeatsBitForBit) {
   EXPECT_TRUE(same(b.analysis.gamma.value, a.analysis.gamma.value));
   EXPECT_TRUE(same(b.analysis.beta.value, a.analysis.beta.value));
   EXPECT_TRUE(same(b.tau.fit.value, a.tau.fit.value));
-  EXPECT_TRUE(same(b.analysis.eta_c_size.boot_sd, a.analysis.eta_c_size.boot_sd));
+  EXPECT_TRUE(same(b.analysis.eta_c_M2M1.boot_sd, a.analysis.eta_c_M2M1.boot_sd));
   ASSERT_EQ(twin_curves({a, b}).size(), 2u);
   EXPECT_EQ(twin_curves({a}).front().eta.size(), a.analysis.points.size());
 }

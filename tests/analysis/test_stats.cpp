@@ -36,8 +36,8 @@ TEST(AnalysisEvent, MomentsExcludeTheLargestOfEachBodyAndOnlyThose) {
   EXPECT_DOUBLE_EQ(s.M[5], 32.0 + 1.0 + 243.0 + 243.0);
   EXPECT_DOUBLE_EQ(s.M_max, 9.0);   // 5 + 4
   EXPECT_DOUBLE_EQ(s.order, 0.5);   // 9 / 18
-  ASSERT_TRUE(s.mean_size.has_value());
-  EXPECT_DOUBLE_EQ(*s.mean_size, 23.0 / 9.0);
+  ASSERT_TRUE(s.M2M1.has_value());
+  EXPECT_DOUBLE_EQ(*s.M2M1, 23.0 / 9.0);
   EXPECT_EQ(s.n_pieces, 6u);
   EXPECT_DOUBLE_EQ(s.m_min, 1.0);
 
@@ -58,15 +58,15 @@ TEST(AnalysisEvent, EqualLargestPiecesExcludeOnlyOne) {
 
 TEST(AnalysisEvent, MeanSizeUndefinedWhenOnlyTheTwoLargestExist) {
   const EventStats s = event_stats(make_event({{0, 6.0}, {1, 4.0}}, 10.0));
-  EXPECT_FALSE(s.mean_size.has_value());
+  EXPECT_FALSE(s.M2M1.has_value());
   EXPECT_DOUBLE_EQ(s.M[0], 0.0);
   EXPECT_DOUBLE_EQ(s.order, 1.0);
   // One body (percolation): only its largest piece is left out.
   const EventStats p = event_stats(make_event({{0, 6.0}, {0, 4.0}}, 10.0));
-  ASSERT_TRUE(p.mean_size.has_value());
-  EXPECT_DOUBLE_EQ(*p.mean_size, 4.0);
+  ASSERT_TRUE(p.M2M1.has_value());
+  EXPECT_DOUBLE_EQ(*p.M2M1, 4.0);
   EXPECT_DOUBLE_EQ(p.order, 0.6);
-  EXPECT_FALSE(event_stats(make_event({{0, 10.0}}, 10.0)).mean_size.has_value());
+  EXPECT_FALSE(event_stats(make_event({{0, 10.0}}, 10.0)).M2M1.has_value());
 }
 
 TEST(AnalysisEvent, ReleasedFraction) {
@@ -125,9 +125,9 @@ TEST(AnalysisSeries, GroupsByRadiusAndPointSortsByEtaAndPools) {
   const PointSummary sm = summarise(s[1].points[1]);
   EXPECT_EQ(sm.n_events, 2u);
   EXPECT_DOUBLE_EQ(sm.order.value, 0.75);                    // (8 + 7) / 2 / 10
-  EXPECT_DOUBLE_EQ(sm.mean_size.value, 0.5 * (1.0 + 5.0 / 3.0));  // 2 / 2 and (4 + 1) / (2 + 1)
-  EXPECT_EQ(sm.mean_size.n, 2u);
-  EXPECT_EQ(summarise(s[1].points[0]).mean_size.n, 0u);      // only the two largest there
+  EXPECT_DOUBLE_EQ(sm.M2M1.value, 0.5 * (1.0 + 5.0 / 3.0));  // 2 / 2 and (4 + 1) / (2 + 1)
+  EXPECT_EQ(sm.M2M1.n, 2u);
+  EXPECT_EQ(summarise(s[1].points[0]).M2M1.n, 0u);      // only the two largest there
 }
 
 TEST(AnalysisAdapter, RecordsToEvents) {
@@ -453,7 +453,7 @@ TEST(AnalysisMomentScatter, ThresholdIsAFractionOfTheLargestMeanSize) {
   const std::vector<Series> s = build_series(ev);
   const AnalysisParams p;
   const SeriesAnalysis a = analyse(s[0], p);
-  EXPECT_DOUBLE_EQ(a.max_mean_size, 100.0);
+  EXPECT_DOUBLE_EQ(a.max_M2M1, 100.0);
   EXPECT_DOUBLE_EQ(a.scatter_threshold, p.scatter_fraction * 100.0);
   EXPECT_EQ(a.scatter3.fit.n(), 10u);
   EXPECT_NEAR(a.scatter3.fit.value, 2.0, 1e-12);
@@ -522,7 +522,7 @@ TEST(AnalysisPipeline, RecoversKnownTransitionAndExponents) {
   EXPECT_NEAR(a.gamma.value, gamma, 1e-9);
   // The M_2 / M_1 maximum is the grid point nearest eta_c above it (t = 0.03); a
   // parabola through a cusp: reported, near eta_c.
-  EXPECT_NEAR(a.eta_c_size.value, eta_c, 0.05);
+  EXPECT_NEAR(a.eta_c_M2M1.value, eta_c, 0.05);
   // F is taken at the grid point nearest eta_c (eta = eta_c itself).
   EXPECT_DOUBLE_EQ(a.points[a.tau_point].eta, eta_c);
   EXPECT_EQ(a.F_c.total, 20u);

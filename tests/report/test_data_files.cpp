@@ -24,7 +24,7 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
       {kEpsRByR.file(), kEpsRByR.header()},
       {kFEta.file(), kFEta.header()},
       {kFEtacByR.file(), kFEtacByR.header()},
-      {kMeanSizeByR.file(), kMeanSizeByR.header()},
+      {kM2M1ByR.file(), kM2M1ByR.header()},
       {kMoments.file(), kMoments.header()},
       {kBeta.file(), kBeta.header()},
       {kGamma.file(), kGamma.header()},
@@ -83,7 +83,7 @@ TEST(DataFiles, NamesAndHeadersAreThoseOfEveryStudyFolder) {
 
 TEST(DataFiles, EveryFigureOfACsvReadsADataFileOfTheTable) {
   const std::set<std::string> stems = {kEnergy.stem,      kEpsR.stem,       kOrder.stem,  kEpsRByR.stem,
-                                       kFEta.stem,        kFEtacByR.stem,   kMeanSizeByR.stem, kMoments.stem,
+                                       kFEta.stem,        kFEtacByR.stem,   kM2M1ByR.stem, kMoments.stem,
                                        kBeta.stem,        kGamma.stem,      kEsEta.stem,  kEnergySplit.stem,
                                        kJets.stem,        kVariantsEpsR.stem, kEnergyStack.stem, kCollapse.stem};
   std::size_t drawn_from_csv = 0;
