@@ -1,5 +1,5 @@
 // Engine benchmarks: the stages of one step and whole runs, in polygon-steps per second.
-// Scenes come from the same definitions as the tests (Collision of MODEL.md section 6).
+// Scenes come from the same definitions as the tests (the collision of MODEL.md section 6).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -14,14 +14,14 @@ namespace {
 
 /// Two intact discs of radius R pressed together: unbreakable beams, run from the
 /// collision set-up until they have been in contact for 300 steps.
-std::unique_ptr<Collision> discs_in_contact(double R) {
+std::unique_ptr<Simulation> discs_in_contact(double R) {
   RunConfig c;
   c.collision.R_A = R;
   c.collision.v0 = 1000.0;
   c.material.t_eps = 1e9;
   c.material.t_theta_deg = 1e9;
   c.run.c_dt = 0.1;  // the same simulated time (300 steps) as before the default became 0.3
-  auto col = std::make_unique<Collision>(c);
+  auto col = std::make_unique<Simulation>(c);
   World& w = world_of(*col);
   w.compute_forces();
   int in_contact = 0;
@@ -34,7 +34,7 @@ std::unique_ptr<Collision> discs_in_contact(double R) {
 
 /// An intact disc of radius R pressed on the wall (setup.kind = "wall"), run until it has
 /// touched the wall for 300 steps.
-std::unique_ptr<Collision> disc_on_wall(double R) {
+std::unique_ptr<Simulation> disc_on_wall(double R) {
   RunConfig c;
   c.setup.kind = "wall";
   c.collision.R_A = R;
@@ -42,7 +42,7 @@ std::unique_ptr<Collision> disc_on_wall(double R) {
   c.material.t_eps = 1e9;
   c.material.t_theta_deg = 1e9;
   c.run.c_dt = 0.1;
-  auto col = std::make_unique<Collision>(c);
+  auto col = std::make_unique<Simulation>(c);
   World& w = world_of(*col);
   w.compute_forces();
   int in_contact = 0;
@@ -146,7 +146,7 @@ void BM_CollisionToRelaxation(benchmark::State& state) {
     c.collision.R_A = static_cast<double>(state.range(0));
     c.collision.v0 = static_cast<double>(state.range(1));
     c.run.c_dt = static_cast<double>(state.range(2)) / 100.0;
-    Collision col(c);
+    Simulation col(c);
     const RunResult r = col.run();
     steps += r.steps;
     polygons = r.polygons_A + r.polygons_B;

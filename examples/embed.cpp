@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     fragsim::RunConfig cfg = fragsim::load_config(argv[1]);
     fragsim::apply_overrides(cfg, std::vector<std::string>(argv + 3, argv + argc));
 
-    fragsim::Collision collision(cfg);  // checks the set-up; throws ConfigError
+    fragsim::Simulation collision(cfg);  // checks the set-up; throws ConfigError
     std::printf("fragsim %s: %u polygons, %u beams, E_0 = %.4e erg\n",
                 std::string(fragsim::code_version()).c_str(), collision.polygons(), collision.N_c(), collision.E_0());
 

@@ -196,7 +196,7 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
     write_run_config(dir, config_text);
   }
 
-  Collision col(cfg);
+  Simulation col(cfg);
   if (!quiet) {
     std::fprintf(stderr,
                  "fragsim %s: %s, %u polygons (A %u, B %u), %u beams that can break, dt = %.3e s (estimate %.3e s), "

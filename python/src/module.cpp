@@ -144,7 +144,7 @@ std::shared_ptr<RunOutput> run_collision(const RunConfig& cfg, const py::object&
     limits.max_cpu_hours = max_cpu_hours;
     limits.out = out_dir;          // empty: no files, no disk check
     check_resources(cfg, limits);  // as fragsim run: before anything is allocated
-    Collision col(cfg);
+    Simulation col(cfg);
     RunHooks hooks;
     // Always hooked, so that Ctrl-C stops a run within about half a second.
     hooks.on_progress = [&](const Progress& p) {
@@ -380,10 +380,10 @@ void bind_run(py::module_& m) {
   m.def("describe",
         [](const RunConfig& cfg) {
           py::dict d;
-          std::unique_ptr<Collision> col;
+          std::unique_ptr<Simulation> col;
           {
             py::gil_scoped_release nogil;
-            col = std::make_unique<Collision>(cfg);
+            col = std::make_unique<Simulation>(cfg);
           }
           d["polygons_A"] = col->polygons_of(0);
           d["polygons_B"] = col->polygons_of(1);

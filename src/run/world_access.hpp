@@ -5,10 +5,10 @@
 #include "fragsim/run/run.hpp"
 
 namespace fragsim {
-/// The friend of Collision that reaches its engine (defined in run/collision.cpp).
-struct CollisionAccess {
-  static World& world(Collision& c);
+/// The friend of Simulation that reaches its engine (defined in run/simulation.cpp).
+struct SimulationAccess {
+  static World& world(Simulation& c);
 };
 /// The world a collision runs.
-inline World& world_of(Collision& c) { return CollisionAccess::world(c); }
+inline World& world_of(Simulation& c) { return SimulationAccess::world(c); }
 }  // namespace fragsim

@@ -44,7 +44,7 @@ RunConfig event_config(const StudyDef& def, int variant, double R, std::uint64_t
   return c;
 }
 
-double speed_for(const Collision& col, double eta, double E_s) {
+double speed_for(const Simulation& col, double eta, double E_s) {
   return fragsim::speed_for(eta, col.N_c(), col.effective_mass(), E_s);
 }
 
@@ -83,7 +83,7 @@ double grid_value(const StudyDef& def, int index) {
 }
 
 EventRecord run_event(const StudyDef& def, const EventKey& key, double eta, double v0, double E_s) {
-  Collision col(event_config(def, key.variant, key.R, key.seed));
+  Simulation col(event_config(def, key.variant, key.R, key.seed));
   col.set_speed(v0 > 0.0 ? v0 : speed_for(col, eta, E_s));
   const RunResult r = col.run();
   return record_of(key, v0 > 0.0 ? 0.0 : eta, r, col.config());
@@ -100,7 +100,7 @@ struct Threshold {
 
 Threshold damage_threshold(const StudyDef& def, int variant, double R, std::uint64_t seed, double E_s) {
   auto breaks_at = [&](double v0, double* E_0) {
-    Collision col(event_config(def, variant, R, seed));
+    Simulation col(event_config(def, variant, R, seed));
     col.set_speed(v0);
     *E_0 = col.E_0();
     RunHooks h;
@@ -108,7 +108,7 @@ Threshold damage_threshold(const StudyDef& def, int variant, double R, std::uint
     const RunResult r = col.run(h);
     return r.broken_A + r.broken_B > 0;
   };
-  Collision probe(event_config(def, variant, R, seed));
+  Simulation probe(event_config(def, variant, R, seed));
   // Start from eta = 0.1 of the calibrated material and bracket by factors of two.
   double v = speed_for(probe, 0.1, E_s), lo = 0.0, hi = 0.0, E = 0.0, E_hi = 0.0;
   for (int k = 0; k < 40 && (lo == 0.0 || hi == 0.0); ++k) {
@@ -369,7 +369,7 @@ std::string execute_study_task(const StudyDef& def, const std::string& task) {
     const double R = t.at("R"), eta = t.at("eta"), E_s = t.at("E_s");
     const std::filesystem::path png = t.at("png").get<std::string>();
     const RunConfig cfg = event_config(def, 0, R, def.seed);
-    Collision col(cfg);
+    Simulation col(cfg);
     const double v0 = speed_for(col, eta, E_s);
     col.set_speed(v0);
     RunHooks h;

@@ -53,7 +53,7 @@ TEST(NearPairList, ContactsEqualBruteForceThroughoutACollision) {
   RunConfig c;
   c.collision.R_A = 4.0;
   c.collision.v0 = 2000.0;
-  Collision col(c);
+  Simulation col(c);
   World& w = world_of(col);
   w.compute_forces();
   const Polygons& P = w.poly;

@@ -26,7 +26,7 @@ TEST(Resources, EstimateMatchesTheBuiltCollision) {
     c.collision.R_A = R;
     c.collision.R_B = 0.6 * R;
     const ResourceEstimate e = estimate_resources(c);
-    const Collision col(c);
+    const Simulation col(c);
     const double polygons = static_cast<double>(col.polygons());
     // A Voronoi cell of the lattice has mean area a^2 exactly, so the disc holds pi R^2 / a^2
     // cells up to the centroid rule's fluctuation along the rim, O(R / a) cells.

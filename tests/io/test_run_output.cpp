@@ -45,7 +45,7 @@ fs::path fresh(const std::string& name) {
 
 TEST(RunOutput, BodyIsZeroForDiscAAndOneForDiscBInTheSummaryAndTheBreaks) {
   const RunConfig cfg = small_collision();
-  const RunResult r = Collision(cfg).run();
+  const RunResult r = Simulation(cfg).run();
   ASSERT_GT(r.breaks.size(), 0u);
   ASSERT_GT(r.fragments.size(), 2u);
   const json s = run_summary(cfg, r, false);
@@ -79,7 +79,7 @@ TEST(RunOutput, BodyIsZeroForDiscAAndOneForDiscBInTheSummaryAndTheBreaks) {
 
 TEST(RunOutput, TheSummaryRecordsEtaWithTheStudysEsOrItsFormula) {
   const RunConfig cfg = small_collision();
-  const RunResult r = Collision(cfg).run();
+  const RunResult r = Simulation(cfg).run();
   // A plain run: no E_s, so no value; the formula and the quantities it needs.
   const json plain = run_summary(cfg, r, false).at("eta");
   EXPECT_TRUE(plain.at("value").is_null());

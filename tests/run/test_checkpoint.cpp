@@ -1,5 +1,5 @@
-// A run's checkpoints (RunHooks::on_checkpoint, Collision::run(hooks, &image)): a run resumed
-// from any of its checkpoints, on a new Collision of the same configuration, ends in the same
+// A run's checkpoints (RunHooks::on_checkpoint, Simulation::run(hooks, &image)): a run resumed
+// from any of its checkpoints, on a new Simulation of the same configuration, ends in the same
 // state bit for bit as the run that was never stopped, with the same ledger samples, breaks,
 // phase ends, fragments and snapshot times. Resumed from checkpoints all along the run: before
 // the first contact, in the collision phase between breaks, and in the relaxation phase.
@@ -96,7 +96,7 @@ TEST(Checkpoint, ResumingFromAnyCheckpointEndsAsTheRunThatNeverStopped) {
     std::vector<double> snapshot_times;
     RunHooks hooks;
     hooks.checkpoint_every = 40;
-    Collision ref(cfg);
+    Simulation ref(cfg);
     hooks.on_checkpoint = [&](const std::string& img) {
       images.push_back(img);
       image_steps.push_back(world_of(ref).steps);
@@ -110,7 +110,7 @@ TEST(Checkpoint, ResumingFromAnyCheckpointEndsAsTheRunThatNeverStopped) {
     // Eight checkpoints spread over the run, the first and the last among them.
     for (int m = 0; m < 8; ++m) {
       const std::size_t q = (images.size() - 1) * static_cast<std::size_t>(m) / 7;
-      Collision again(cfg);
+      Simulation again(cfg);
       std::vector<double> times;
       RunHooks h2;
       h2.on_snapshot = [&](const Snapshot& s) { times.push_back(s.time); };
@@ -136,17 +136,17 @@ TEST(Checkpoint, AnImageOfAnotherRunOrADamagedOneIsRefused) {
   hooks.on_checkpoint = [&](const std::string& img) {
     if (image.empty()) image = img;
   };
-  Collision a(cfg);
+  Simulation a(cfg);
   a.run(hooks);
   ASSERT_FALSE(image.empty());
   RunConfig bigger = cfg;
   bigger.collision.R_A = 5.0;  // other polygons
-  Collision b(bigger);
+  Simulation b(bigger);
   EXPECT_THROW(b.run({}, &image), std::runtime_error);
-  Collision c(cfg);
+  Simulation c(cfg);
   const std::string cut = image.substr(0, image.size() / 2);
   EXPECT_THROW(c.run({}, &cut), std::runtime_error);
-  Collision d(cfg);
+  Simulation d(cfg);
   const std::string other = "not a checkpoint";
   EXPECT_THROW(d.run({}, &other), std::runtime_error);
 }

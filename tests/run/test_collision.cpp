@@ -40,7 +40,7 @@ TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
   cfg.run.relax = "none";
   cfg.run.t_quiet = 45.0 * 2.0 * 5.0 / wave_speed();
   cfg.run.t_cap = 60.0 * 2.0 * 5.0 / wave_speed();
-  Collision col(cfg);
+  Simulation col(cfg);
   const RunResult r = col.run();
   EXPECT_TRUE(r.relaxed);
   EXPECT_EQ(r.end.rule, "quiet");
@@ -59,7 +59,7 @@ TEST(Collision, BelowDamageThresholdDiscsReboundIntact) {
 TEST(Collision, DampedGentleCollisionEndsWhileTheDiscsStillTouch) {
   // The default end of a run: the same gentle impact ends by the relaxation rule long before
   // the cap, and no contact between the pieces keeps it going (MODEL.md section 7).
-  Collision col(small_collision(5.0, 0.0018 * wave_speed()));
+  Simulation col(small_collision(5.0, 0.0018 * wave_speed()));
   const RunResult r = col.run();
   EXPECT_EQ(r.relax, "damped");
   EXPECT_EQ(r.phase1.rule, "quiet");
@@ -83,7 +83,7 @@ RunResult elastic_collision(double R_A, double R_B, double b, double v0_over_c, 
   cfg.run.t_quiet = 1.0;  // longer than the cap: only the cap ends the run
   cfg.run.t_cap = crossings * 2.0 * std::max(R_A, R_B) / wave_speed();
   cfg.run.sample_every = 1;
-  Collision col(cfg);
+  Simulation col(cfg);
   return col.run();
 }
 
@@ -121,7 +121,7 @@ TEST(Collision, FragmentingLedgerClosesAndConvergesInDt) {
   // end and at its worst, by default, and the worst error falls when dt is halved.
   RunConfig cfg = small_collision(10.0, 1423.0);
   cfg.run.sample_every = 1;
-  Collision col(cfg);
+  Simulation col(cfg);
   const RunResult r = col.run();
   EXPECT_GT(r.broken_A + r.broken_B, 50u);
   EXPECT_LT(std::fabs(r.final_energy.error()), 2e-3 * r.E_0);
@@ -135,7 +135,7 @@ TEST(Collision, FragmentingLedgerClosesAndConvergesInDt) {
     c.run.t_quiet = 1.0;
     c.run.t_cap = 8.0 * r.wave_time;
     c.run.c_dt = 0.1 / (1 << h);
-    Collision run(c);
+    Simulation run(c);
     const RunResult q = run.run();
     EXPECT_GT(q.broken_A + q.broken_B, 50u);
     e[h] = q.max_rel_error;
@@ -152,7 +152,7 @@ TEST(Collision, MomentaOfOffCentreUnequalBreakingCollisions) {
     RunConfig cfg = small_collision(5.0, 0.03 * wave_speed(), 3);
     cfg.collision.R_B = 3.5;
     cfg.collision.b = b;
-    Collision col(cfg);
+    Simulation col(cfg);
     const scenes::Momenta m0 = scenes::momenta(world_of(col));
     const RunResult r = col.run();
     const scenes::Momenta m1 = scenes::momenta(world_of(col));
@@ -173,7 +173,7 @@ TEST(Collision, EachEndRuleEndsTheRunItNames) {
   const double wave = 2.0 * 5.0 / wave_speed();
   cfg.run.t_quiet = 0.5 * wave;
   cfg.run.t_1 = 1.5 * wave;  // during the impact: breaks are still coming
-  Collision col(cfg);
+  Simulation col(cfg);
   const RunResult r = col.run();
   EXPECT_EQ(r.phase1.rule, "t_1");
   EXPECT_NEAR(r.phase1.time, cfg.run.t_1, 2.0 * r.dt);
@@ -189,7 +189,7 @@ TEST(Collision, EachEndRuleEndsTheRunItNames) {
   RunConfig in_crossings = cfg;
   in_crossings.run.t_1 = 0.0;
   in_crossings.run.t_1_crossings = 1.5;
-  Collision by_crossings(in_crossings);
+  Simulation by_crossings(in_crossings);
   EXPECT_NEAR(by_crossings.t_1(), cfg.run.t_1, 1e-12 * cfg.run.t_1);
   const RunResult rc = by_crossings.run();
   EXPECT_EQ(rc.phase1.rule, "t_1");
@@ -200,7 +200,7 @@ TEST(Collision, EachEndRuleEndsTheRunItNames) {
   none.run.relax = "none";
   none.run.t_quiet = 1.0;
   none.run.t_cap = 3.0 * wave;
-  Collision capped(none);
+  Simulation capped(none);
   const RunResult c = capped.run();
   EXPECT_EQ(c.end.rule, "time cap");
   EXPECT_FALSE(c.relaxed);
@@ -211,7 +211,7 @@ TEST(Collision, EachEndRuleEndsTheRunItNames) {
 }
 
 TEST(Collision, WellAboveThresholdBeamsBreakAndLedgerCloses) {
-  Collision col(small_collision(5.0, 0.03 * wave_speed()));
+  Simulation col(small_collision(5.0, 0.03 * wave_speed()));
   const RunResult r = col.run();
   EXPECT_GT(r.broken_A + r.broken_B, 10u);
   EXPECT_GT(r.E_R, 0.0);
@@ -242,7 +242,7 @@ TEST(Collision, FragmentsAreTheComponentsOfTheIntactBeams) {
   // state: every fragment of the result is one such component (one body only, as beams never
   // join the discs), with its mass, polygon count, centre of mass, velocity and kinetic
   // energy, and they come heaviest first.
-  Collision col(small_collision(5.0, 0.05 * wave_speed(), 4));
+  Simulation col(small_collision(5.0, 0.05 * wave_speed(), 4));
   const RunResult r = col.run();
   const World& w = world_of(col);
   const Polygons& P = w.poly;
@@ -310,7 +310,7 @@ TEST(Collision, EveryPolygonStartsWithoutSpinAtItsDiscsVelocity) {
   RunConfig cfg = small_collision(4.0, 700.0, 5);
   cfg.collision.R_B = 3.0;
   cfg.collision.b = 1.5;
-  Collision col(cfg);
+  Simulation col(cfg);
   for (const double v0 : {700.0, 1300.0}) {
     if (v0 != 700.0) col.set_speed(v0);
     const Polygons& P = world_of(col).poly;
@@ -343,7 +343,7 @@ TEST(Collision, LargestLedgerErrorAtGentleMildAndViolentSpeeds) {
     cfg.collision.R_B = k.R_B;
     cfg.collision.b = k.b;
     cfg.run.sample_every = 1;
-    Collision col(cfg);
+    Simulation col(cfg);
     const RunResult r = col.run();
     EXPECT_GT(r.broken_A + r.broken_B, 0u) << k.name;
     double worst = 0.0;
@@ -364,7 +364,7 @@ TEST(Collision, LargestLedgerErrorAtGentleMildAndViolentSpeeds) {
     cfg.run.t_quiet = 1.0;
     cfg.run.t_cap = 3.0 * 2.0 * 5.0 / wave_speed();
     cfg.run.c_dt = 0.3 / (1 << h);
-    Collision col(cfg);
+    Simulation col(cfg);
     e[h] = col.run().max_rel_error;
   }
   std::printf("[ledger violent] largest error at c_dt 0.3, 0.15: %.3e %.3e\n", e[0], e[1]);
@@ -407,7 +407,7 @@ TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
     RunConfig cfg = small_collision(5.0, v0, 7);
     cfg.collision.R_B = 3.5;
     cfg.collision.b = k.b;
-    Collision col(cfg);
+    Simulation col(cfg);
     World& w = world_of(col);
     const double omega[2] = {k.omega_A * v0 / 5.0, k.omega_B * v0 / 5.0};
     spin_bodies(w, omega);
@@ -449,11 +449,11 @@ TEST(Collision, MomentaAndEnergyOfSpinningGlancingFastBreakingCollisions) {
 
 TEST(Collision, SameSeedSameSummaryBitForBit) {
   const RunConfig cfg = small_collision(4.0, 0.022 * wave_speed(), 9);
-  Collision a(cfg), b(cfg);
+  Simulation a(cfg), b(cfg);
   const std::string sa = run_summary(cfg, a.run(), false).dump();
   const std::string sb = run_summary(cfg, b.run(), false).dump();
   EXPECT_EQ(sa, sb);
-  Collision c(small_collision(4.0, 0.022 * wave_speed(), 10));
+  Simulation c(small_collision(4.0, 0.022 * wave_speed(), 10));
   EXPECT_NE(run_summary(cfg, c.run(), false).dump(), sa);
 }
 
@@ -468,7 +468,7 @@ TEST(Collision, DiscsStartAtTheRequestedGapWithTheImpactParameter) {
   c.collision.b = 3.0;
   c.collision.R_B = 4.0;
   c.collision.gap_rel = 0.2;
-  Collision col(c);
+  Simulation col(c);
   const World& w = world_of(col);
   const Polygons& P = w.poly;
   // Smallest horizontal distance from a vertex of A to an edge of B along +x (and back).
@@ -513,7 +513,7 @@ TEST(Collision, GlancingImpactStartsApartAndTouches) {
   // b close to R_A + R_B: the discs meet near their tops; they must start without overlap.
   RunConfig c = small_collision(4.0, 0.02 * wave_speed());
   c.collision.b = 6.5;
-  Collision col(c);
+  Simulation col(c);
   world_of(col).compute_forces();
   EXPECT_FALSE(world_of(col).bodies_touch);
   RunHooks h;

@@ -84,7 +84,7 @@ TEST(Dissipation, FrictionInCollisionsKeepsTheLedgerAtTheDefaultStep) {
     c.collision.R_A = 4.0;
     c.collision.v0 = v0;
     c.material.mu = 0.3;
-    Collision col(c);
+    Simulation col(c);
     const RunResult r = col.run();
     EXPECT_LT(r.max_rel_error, 2e-3);
     EXPECT_GT(r.final_energy.E_diss_contact, 0.0);  // friction took something
@@ -151,7 +151,7 @@ TEST(Dissipation, ContactAndRelaxationDampingHaveSeparateLedgerEntries) {
     c.material.mu = mu;
     c.run.relax = relax;
     if (std::string(relax) == "none") c.run.t_cap = 6.0 * 2.0 * 4.0 / std::sqrt(c.material.Y_b / c.material.rho);
-    Collision col(c);
+    Simulation col(c);
     return col.run();
   };
   const RunResult both = run(0.3, "damped");

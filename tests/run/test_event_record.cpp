@@ -40,7 +40,7 @@ TEST_P(EventRecordOfARun, CopiesTheRunAndItsSumsAddUp) {
   cfg.collision.R_B = k.R_B;
   cfg.collision.v0 = k.v0;
   cfg.collision.b = k.b;
-  Collision col(cfg);
+  Simulation col(cfg);
   const RunResult r = col.run();
   const EventRecord e = event_record(cfg, r);
 
@@ -110,7 +110,7 @@ TEST(EventRecord, TheStoreKeepsEveryFragmentField) {
   RunConfig cfg;
   cfg.collision.R_A = 3.0;
   cfg.collision.v0 = 3000.0;
-  Collision col(cfg);
+  Simulation col(cfg);
   EventRecord e = event_record(cfg, col.run());
   ASSERT_GT(e.fragments.size(), 1u);
   e.key = {"hash", 0, 3.0, 0, 1};

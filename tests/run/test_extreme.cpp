@@ -20,7 +20,7 @@ double wave_speed() { return std::sqrt(MaterialDef{}.Y_b / MaterialDef{}.rho); }
 
 /// Runs cfg and checks the laws every run must keep; returns the result.
 RunResult run_and_check(const RunConfig& cfg, const std::string& what) {
-  Collision col(cfg);
+  Simulation col(cfg);
   const scenes::Momenta m0 = scenes::momenta(world_of(col));
   const RunResult r = col.run();
   const scenes::Momenta m1 = scenes::momenta(world_of(col));
@@ -50,7 +50,7 @@ TEST(Extreme, DiscsOfAFewPolygons) {
   RunConfig c;
   c.collision.R_A = 1.2;  // a handful of cells of a = 1 cm
   c.collision.v0 = 0.02 * wave_speed();
-  Collision probe(c);
+  Simulation probe(c);
   EXPECT_LE(world_of(probe).poly.size(), 20u);
   run_and_check(c, "R = 1.2 cm");
 }
@@ -68,7 +68,7 @@ TEST(Extreme, GrazingImpact) {
   }
   c.collision.b = 1.2 * 8.0;  // certainly apart: refused, naming the key and the bound
   try {
-    Collision col(c);
+    Simulation col(c);
     ADD_FAILURE() << "discs that never meet were accepted";
   } catch (const ConfigError& e) {
     EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("|b| < R_A + R_B"));
@@ -88,7 +88,7 @@ TEST(Extreme, ImpactAtEtaTen) {
   // eta = 10: E_0 = 100 times the binding energy N_c E_s, with E_s = 1.4e6 erg.
   RunConfig c;
   c.collision.R_A = 3.0;
-  Collision probe(c);
+  Simulation probe(c);
   const double E_b = probe.N_c() * 1.4e6;
   c.collision.v0 = std::sqrt(2.0 * 100.0 * E_b / probe.total_mass());
   const RunResult r = run_and_check(c, "eta = 10");

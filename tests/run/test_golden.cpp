@@ -131,7 +131,7 @@ void expect_same_json(const json& got, const json& want, const std::string& wher
 
 TEST(Golden, SmallCollisionSummaryIsUnchanged) {
   const RunConfig cfg = golden_collision();
-  Collision col(cfg);
+  Simulation col(cfg);
   json s = run_summary(cfg, col.run(), false);
   s.erase("code_version");
   // The golden run must exercise what it pins: breaking, and more than two fragments.

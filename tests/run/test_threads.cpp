@@ -75,7 +75,7 @@ TEST(Threads, EveryThreadCountGivesTheSameStateBitForBit) {
     for (const int threads : {1, 2, 3}) {
       RunConfig cfg = k.cfg;
       cfg.run.threads = threads;
-      Collision col(cfg);
+      Simulation col(cfg);
       EXPECT_EQ(world_of(col).threads, threads) << k.name;
       const RunResult r = col.run();
       const std::vector<unsigned char> got = state_bytes(world_of(col));
@@ -98,11 +98,11 @@ TEST(Threads, ZeroLeavesTheCountToTheRuleAndAPositiveCountIsKept) {
   cfg.collision.R_A = 3.0;
   cfg.collision.v0 = 0.01 * wave_speed();
   cfg.run.threads = 0;
-  Collision col(cfg);
+  Simulation col(cfg);
   EXPECT_EQ(world_of(col).threads, automatic_threads(world_of(col).poly.size()));
   EXPECT_EQ(world_of(col).threads, 1) << world_of(col).poly.size() << " polygons need no second thread";
   cfg.run.threads = 3;
-  Collision three(cfg);
+  Simulation three(cfg);
   EXPECT_EQ(world_of(three).threads, 3);
 }
 

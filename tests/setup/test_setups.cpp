@@ -1,4 +1,4 @@
-// The set-ups (src/setup/, docs/EXPERIMENTS.md) run through the whole Collision: each one
+// The set-ups (src/setup/, docs/EXPERIMENTS.md) run through the whole Simulation: each one
 // conserves momentum (the wall's: with the impulse it took), closes its ledger, and its
 // fragments add up to its bodies, on gentle, violent and oblique cases.
 #include <gtest/gtest.h>
@@ -63,7 +63,7 @@ class SetupRun : public ::testing::TestWithParam<Case> {};
 TEST_P(SetupRun, ConservesMomentumClosesItsLedgerAndItsFragmentsAddUp) {
   const Case& k = GetParam();
   const RunConfig cfg = config_of(k);
-  Collision col(cfg);
+  Simulation col(cfg);
   World& w = world_of(col);
   const Momentum p0 = momentum(w);
   const double v0 = cfg.collision.v0;
@@ -131,7 +131,7 @@ TEST(Setup, TheCollisionIsTheDefaultAndRelativeKeysGiveTheSameDiscs) {
   b.collision.R_B_rel = 0.5;
   b.collision.b_rel = 1.5 / 6.0;
   EXPECT_EQ(a.setup.kind, "collision");
-  Collision ca(a), cb(b);
+  Simulation ca(a), cb(b);
   EXPECT_EQ(ca.polygons_of(1), cb.polygons_of(1));
   EXPECT_EQ(ca.E_0(), cb.E_0());
   const World& wa = world_of(ca);
@@ -173,7 +173,7 @@ TEST(Setup, TheSpeedSetsEnergyAsTheSquareForEverySetup) {
     RunConfig c;
     c.collision.R_A = 4.0;
     c.setup.kind = kind;
-    Collision col(c);
+    Simulation col(c);
     col.set_speed(1000.0);
     const double E1 = col.E_0(), M1 = col.effective_mass();
     col.set_speed(3000.0);
@@ -192,7 +192,7 @@ TEST(Setup, TheExplosionsLedgerErrorIsSecondOrderInDt) {
     c.setup.kind = "explosion";
     c.explosion.r0_rel = 0.5;
     c.run.c_dt = h == 0 ? 0.3 : 0.15;
-    Collision col(c);
+    Simulation col(c);
     e[h] = col.run().max_rel_error;
   }
   EXPECT_GT(e[1], 0.0);
@@ -205,7 +205,7 @@ TEST(Setup, TheExplosionMovesOnlyTheChargeOutward) {
   c.collision.v0 = 1000.0;
   c.setup.kind = "explosion";
   c.explosion.r0_rel = 0.4;
-  Collision col(c);
+  Simulation col(c);
   const World& w = world_of(col);
   int moving = 0, outward = 0;
   for (std::size_t k = 0; k < w.poly.size(); ++k) {
@@ -230,7 +230,7 @@ TEST(Setup, TheProjectileStartsAboveTheBlockAtTheGapAndMovesAlongItsAngle) {
   c.collision.v0 = 2000.0;
   c.setup.kind = "projectile";
   c.projectile.alpha_deg = 30.0;
-  Collision col(c);
+  Simulation col(c);
   const World& w = world_of(col);
   double top = -1e9, low = 1e9;
   for (std::size_t k = 0; k < w.poly.size(); ++k) {
@@ -252,7 +252,7 @@ void expect_config_error(const std::vector<std::string>& set, const std::string&
   c.collision.R_A = 4.0;
   try {
     apply_overrides(c, set);
-    Collision col(c);
+    Simulation col(c);
     ADD_FAILURE() << "no error for " << set.back();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(names), std::string::npos) << e.what();

@@ -331,7 +331,7 @@ RunConfig event_config(const StudyDef& s, double R, std::uint64_t seed) {
 /// Whether a beam breaks in the collision of the threshold search for (R, seed) at speed
 /// v0, run until the first break as the runner does. E_0 of the collision on return.
 bool threshold_run_breaks(const StudyDef& s, double R, std::uint64_t seed, double v0, double* E_0 = nullptr) {
-  Collision col(event_config(s, R, seed));
+  Simulation col(event_config(s, R, seed));
   col.set_speed(v0);
   if (E_0) *E_0 = col.E_0();
   RunHooks h;
@@ -360,7 +360,7 @@ TEST_F(Study, DamageThresholdIsBracketedToItsTolerance) {
     const nlohmann::json j = nlohmann::json::parse(*meta);
     const double v0 = j.at("v0"), E_d = j.at("E_0");
     EXPECT_EQ(j.at("tol").get<double>(), tol);
-    const Collision probe(event_config(s, 3.0, seed));
+    const Simulation probe(event_config(s, 3.0, seed));
     EXPECT_EQ(j.at("N_c").get<std::uint32_t>(), probe.N_c());
     EXPECT_EQ(j.at("M").get<double>(), probe.total_mass());
     double E = 0.0;

@@ -1,6 +1,6 @@
 #pragma once
 // A run's checkpoint file (fragsim run, run.checkpoint_every; docs/OUTPUTS.md): the run's state
-// (Collision's image), what the command has written so far (the snapshots' files and the
+// (Simulation's image), what the command has written so far (the snapshots' files and the
 // frames recorder), and what it belongs to (the code version and the configuration's text).
 #include <cstdint>
 #include <filesystem>

@@ -82,21 +82,22 @@ struct RunHooks {
   std::function<void(const Snapshot&)> on_final;          ///< called once with the final state
   bool stop_at_first_break = false;  ///< end the run in the step of the first break (threshold search)
   /// Every checkpoint_every steps (> 0; run.checkpoint_every), after the end rule has let the
-  /// run go on: the run's whole state as an opaque image. Collision::run(hooks, &image) on a
-  /// Collision of the same configuration and code version continues from there, bit for bit.
+  /// run go on: the run's whole state as an opaque image. Simulation::run(hooks, &image) on a
+  /// Simulation of the same configuration and code version continues from there, bit for bit.
   std::uint64_t checkpoint_every = 0;
   std::function<void(const std::string&)> on_checkpoint;
 };
 
-/// A run set up and checked, not yet run: the bodies of cfg.setup.kind, placed and moving.
-/// Construction does every check of the set-up path (e.g. a dt above the stability
-/// estimate, bodies that miss each other) and throws ConfigError.
-class Collision {
+/// A run set up and checked, not yet run: the bodies of cfg.setup.kind (two discs, a disc
+/// on a wall, an explosion, a projectile), placed and moving. Construction does every check
+/// of the set-up path (e.g. a dt above the stability estimate, bodies that miss each other)
+/// and throws ConfigError.
+class Simulation {
  public:
-  explicit Collision(const RunConfig& cfg);
-  ~Collision();
-  Collision(const Collision&) = delete;
-  Collision& operator=(const Collision&) = delete;
+  explicit Simulation(const RunConfig& cfg);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   [[nodiscard]] const RunConfig& config() const { return cfg_; }
   [[nodiscard]] std::uint32_t polygons() const;                   ///< every body
@@ -126,12 +127,15 @@ class Collision {
   RunResult run(const RunHooks& hooks = {}, const std::string* resume = nullptr);
 
  private:
-  struct Engine;                  // the set-up and the engine's state (defined in src/run/collision.cpp)
-  friend struct CollisionAccess;  // the engine's state, for the tests (src/run/world_access.hpp)
+  struct Engine;                  // the set-up and the engine's state (defined in src/run/simulation.cpp)
+  friend struct SimulationAccess;  // the engine's state, for the tests (src/run/world_access.hpp)
   RunConfig cfg_;
   std::unique_ptr<Engine> engine_;
   bool engaged_at_start_ = false;
   double E_0_ = 0.0, wave_time_ = 0.0, t_quiet_ = 0.0, t_cap_ = 0.0, t_1_ = 0.0, gamma_ = 0.0;
 };
+
+/// The name of Simulation before it ran every set-up; kept so that programs written against it build.
+using Collision [[deprecated("fragsim::Collision is fragsim::Simulation, the run of every set-up")]] = Simulation;
 
 }  // namespace fragsim

@@ -17,13 +17,13 @@
 
 namespace fragsim {
 
-/// What a Collision runs, kept out of the public header: the set-up and the engine.
-struct Collision::Engine {
+/// What a Simulation runs, kept out of the public header: the set-up and the engine.
+struct Simulation::Engine {
   std::unique_ptr<Setup> setup;
   std::unique_ptr<World> world;
 };
 
-Collision::Collision(const RunConfig& cfg) : cfg_(cfg), engine_(std::make_unique<Engine>()) {
+Simulation::Simulation(const RunConfig& cfg) : cfg_(cfg), engine_(std::make_unique<Engine>()) {
   validate(cfg_);
   const MaterialDef& mat = cfg_.material;
   engine_->setup = make_setup(cfg_.setup.kind);
@@ -61,27 +61,27 @@ Collision::Collision(const RunConfig& cfg) : cfg_(cfg), engine_(std::make_unique
   E_0_ = w.kinetic_energy();
 }
 
-Collision::~Collision() = default;
+Simulation::~Simulation() = default;
 
-World& CollisionAccess::world(Collision& c) { return *c.engine_->world; }
+World& SimulationAccess::world(Simulation& c) { return *c.engine_->world; }
 
-std::uint32_t Collision::polygons() const { return static_cast<std::uint32_t>(engine_->world->poly.size()); }
-std::uint32_t Collision::polygons_of(int body) const {
+std::uint32_t Simulation::polygons() const { return static_cast<std::uint32_t>(engine_->world->poly.size()); }
+std::uint32_t Simulation::polygons_of(int body) const {
   const auto& n = engine_->world->polys_per_body;
   return body >= 0 && static_cast<std::size_t>(body) < n.size() ? n[static_cast<std::size_t>(body)] : 0;
 }
-double Collision::dt() const { return engine_->world->dt; }
-double Collision::dt_estimate() const { return engine_->world->dt_estimate(); }
+double Simulation::dt() const { return engine_->world->dt; }
+double Simulation::dt_estimate() const { return engine_->world->dt_estimate(); }
 
-std::uint32_t Collision::N_c() const { return engine_->world->n_beams_breakable; }
-double Collision::total_mass() const {
+std::uint32_t Simulation::N_c() const { return engine_->world->n_beams_breakable; }
+double Simulation::total_mass() const {
   double m = 0.0;
   for (const double mb : engine_->world->mass_per_body) m += mb;
   return m;
 }
-double Collision::effective_mass() const { return engine_->setup->effective_mass(*engine_->world, cfg_.collision.v0); }
+double Simulation::effective_mass() const { return engine_->setup->effective_mass(*engine_->world, cfg_.collision.v0); }
 
-void Collision::set_speed(double v0) {
+void Simulation::set_speed(double v0) {
   if (!(v0 > 0.0) || !std::isfinite(v0)) throw ConfigError("collision.v0 = " + std::to_string(v0) + " must be > 0");
   cfg_.collision.v0 = v0;
   engine_->setup->set_speed(*engine_->world, cfg_, v0);
@@ -94,7 +94,7 @@ namespace {
 const std::string kCheckpointMagic = "fragsim run checkpoint 1";
 
 /// The derived quantities of a run's result, known before it starts.
-RunResult result_before_run(const World& w, const Collision& c, bool damped) {
+RunResult result_before_run(const World& w, const Simulation& c, bool damped) {
   RunResult r;
   r.setup = c.config().setup.kind;
   const bool two = w.polys_per_body.size() > 1;
@@ -173,7 +173,7 @@ Progress progress_of(const World& w, int phase, double t_cap, double earliest_en
 // The run loop is kept in one piece (about 100 lines): the end-of-run rule of MODEL.md
 // section 7 (first contact, quiet, t_1, relaxed, the cap) reads as one sequence over
 // the same few counters, and splitting it would pass them all around.
-RunResult Collision::run(const RunHooks& hooks, const std::string* resume) {
+RunResult Simulation::run(const RunHooks& hooks, const std::string* resume) {
   using Clock = std::chrono::steady_clock;
   auto wall0 = Clock::now();
   World& w = *engine_->world;
