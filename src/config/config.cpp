@@ -572,12 +572,19 @@ void check_one_of(const std::string& where, const char* rel, double rel_v, const
                     "collision." + abs + " (or set it to 0) to use collision." + rel + ", or the other way round.");
 }
 
-/// The keys of a set-up's own section ([wall], [explosion], [projectile]) act only in that
-/// set-up; one changed from its default under another set-up would be silently ignored.
+/// The keys of a set-up's own section act only in that set-up; one changed from its default
+/// under another set-up would be silently ignored. A set-up's own section is the section
+/// named after one of setup.kind's choices, other than the first (the default set-up, two
+/// discs, whose section [collision] every set-up reads): [wall], [explosion], [projectile].
+bool is_own_section_of_a_setup(std::string_view sec) {
+  const std::vector<std::string_view>& kinds = find_key("setup", "kind")->choices;
+  return std::find(kinds.begin() + 1, kinds.end(), sec) != kinds.end();
+}
+
 void check_setup_sections(const RunConfig& cfg, const std::string& where) {
   for (const auto& d : kKeys) {
     const std::string_view sec = d.section;
-    if (sec != "wall" && sec != "explosion" && sec != "projectile") continue;
+    if (!is_own_section_of_a_setup(sec)) continue;
     if (sec == cfg.setup.kind || fmt_value(cfg, d) == fmt_default(d)) continue;
     throw ConfigError(where + ": " + full_name(d) + " = " + fmt_value(cfg, d) + " is set, but setup.kind = \"" +
                       cfg.setup.kind + "\", which does not read [" + std::string(sec) +

@@ -390,6 +390,38 @@ TEST(Overrides, CrossChecksRunAfterAllOverrides) {
   EXPECT_CONTAINS(m, "collision.R_A=10");
 }
 
+// Each key of a set-up's own section ([wall], [explosion], [projectile]) is read by that
+// set-up alone: changed under another set-up it is refused, naming the section; under its
+// own it is taken. The keys of [collision] are read by every set-up.
+TEST(Overrides, ASetupsOwnSectionActsOnlyInThatSetup) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> own{
+      {"wall", {"wall.alpha_deg=30"}},
+      {"explosion", {"explosion.r0_rel=0.5"}},
+      {"projectile",
+       {"projectile.width=30", "projectile.height=10", "projectile.x_hit=1", "projectile.alpha_deg=10",
+        "projectile.rigid=false"}},
+  };
+  for (const auto& [kind, sets] : own) {
+    for (const std::string& set : sets) {
+      for (const char* other : {"collision", "wall", "explosion", "projectile"}) {
+        RunConfig c;
+        const std::vector<std::string> ov{std::string("setup.kind=") + other, set};
+        if (kind == other) {
+          EXPECT_NO_THROW(apply_overrides(c, ov)) << set << " under " << other;
+        } else {
+          const std::string m = config_error([&] { apply_overrides(c, ov); });
+          EXPECT_CONTAINS(m, "which does not read [" + kind + "]");
+        }
+      }
+    }
+  }
+  for (const char* kind : {"wall", "explosion", "projectile"}) {
+    RunConfig c;
+    EXPECT_NO_THROW(apply_overrides(c, {std::string("setup.kind=") + kind, "collision.R_A=12", "collision.v0=300"}))
+        << kind;
+  }
+}
+
 TEST(Overrides, AreRangeAndTypeChecked) {
   RunConfig c;
   std::string m = config_error([&] { apply_overrides(c, {"material.t_eps=-1"}); });
