@@ -20,7 +20,7 @@ template <class Record>
 struct Field {
   const char* key;
   std::variant<Member<Record, double>, Member<Record, Count>, Member<Record, std::string>,
-               Member<Record, std::vector<double>>>
+               Member<Record, std::vector<double>>, Member<Record, EstimateJson>>
       where;
 };
 
@@ -37,6 +37,21 @@ constexpr Field<ThresholdRow> kThresholdFields[] = {
     field<ThresholdRow, &ThresholdRow::eta_0>("eta_0"),
     field<ThresholdRow, &ThresholdRow::eta_0_error>("eta_0_error"),
     field<ThresholdRow, &ThresholdRow::n>("n"),
+};
+
+constexpr Field<RadiusRow> kRadiusFields[] = {
+    field<RadiusRow, &RadiusRow::R>("R"),
+    field<RadiusRow, &RadiusRow::eta_c_epsR>("eta_c_epsR"),
+    field<RadiusRow, &RadiusRow::eta_c_M2M1>("eta_c_M2M1"),
+    field<RadiusRow, &RadiusRow::epsR_max>("epsR_max"),
+    field<RadiusRow, &RadiusRow::M2M1_peak_height>("M2M1_peak_height"),
+    field<RadiusRow, &RadiusRow::M2M1_peak_width>("M2M1_peak_width"),
+    field<RadiusRow, &RadiusRow::tau>("tau"),
+    field<RadiusRow, &RadiusRow::tau_eta>("tau_eta"),
+    field<RadiusRow, &RadiusRow::order_at_eta_c>("order_at_eta_c"),
+    field<RadiusRow, &RadiusRow::unit_mass>("unit_mass"),
+    field<RadiusRow, &RadiusRow::tau_cutoff_mass>("tau_cutoff_mass"),
+    field<RadiusRow, &RadiusRow::scatter_threshold>("scatter_threshold"),
 };
 
 constexpr Field<GridPointRow> kGridPointFields[] = {
@@ -78,6 +93,7 @@ constexpr Field<StudyAnalysis> kStudyFields[] = {
 json value_json(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 json value_json(const Count& n) { return n ? json(*n) : json(nullptr); }
 json value_json(const std::string& s) { return s; }
+json value_json(const EstimateJson& e) { return e; }
 json value_json(const std::vector<double>& v) {
   json a = json::array();
   for (double x : v) a.push_back(value_json(x));
@@ -126,6 +142,11 @@ void read_value(const char* key, const json& v, std::string& s) {
   if (!v.is_string()) wrong_type(key, "a text", v);
   s = v.get<std::string>();
 }
+void read_value(const char* key, const json& v, EstimateJson& e) {
+  if (!(v.is_null() || v.is_object() || v.is_array() || v.is_number()))
+    wrong_type(key, "an estimate (an object, a [value, error] pair or a number)", v);
+  e = v;
+}
 void read_value(const char* key, const json& v, std::vector<double>& out) {
   if (v.is_null()) return;
   if (!v.is_array()) wrong_type(key, "a list of numbers", v);
@@ -167,6 +188,7 @@ json analysis_json(const StudyAnalysis& a) {
   json j = a.rest;
   j.update(record_json(a, kStudyFields));
   j["threshold"] = rows_json(a.threshold, kThresholdFields);
+  j["eta_c_by_R"] = rows_json(a.eta_c_by_R, kRadiusFields);
   j["grid_points"] = rows_json(a.grid_points, kGridPointFields);
   j["run_length"] = rows_json(a.run_length, kRunLengthFields);
   return j;
@@ -178,6 +200,7 @@ StudyAnalysis study_analysis_from_json(const json& in) {
   a.rest = in;
   read_record(a.rest, a, kStudyFields);
   read_rows(a.rest, "threshold", a.threshold, kThresholdFields);
+  read_rows(a.rest, "eta_c_by_R", a.eta_c_by_R, kRadiusFields);
   read_rows(a.rest, "grid_points", a.grid_points, kGridPointFields);
   read_rows(a.rest, "run_length", a.run_length, kRunLengthFields);
   return a;

@@ -59,6 +59,7 @@ std::string fmt_ve(const std::optional<ValErr>& v, Style st) {
 }
 
 std::string ve_html(const json& j, const char* key) { return fmt_ve(val_err(member(j, key)), Style::html); }
+std::string ve_html(const EstimateJson& e) { return fmt_ve(val_err(present(e)), Style::html); }
 
 // ---------------------------------------------------------------- measured or not
 
@@ -66,6 +67,10 @@ Reading reading(const json& j, const char* key, Quantity q, const char* name, co
                 const char* error_key) {
   const json* m = j.is_object() ? member(j, key) : nullptr;
   return fragsim::read_measurement(m, q, name, "no estimate could be made", value_key, error_key);
+}
+
+Reading reading(const EstimateJson& e, Quantity q, const char* name) {
+  return fragsim::read_measurement(present(e), q, name, "no estimate could be made");
 }
 
 std::optional<ValErr> measured(const Reading& r) {

@@ -54,6 +54,10 @@ std::string fmt_ve(const std::optional<ValErr>& v, Style st);
 
 /// "v ± e" of a {"value", "error"} member.
 std::string ve_html(const json& j, const char* key);
+/// The same of a typed estimate of the analysis.
+std::string ve_html(const EstimateJson& e);
+/// A typed estimate of the analysis, null when absent, as a member pointer (nullptr when null).
+inline const json* present(const EstimateJson& e) { return e.is_null() ? nullptr : &e; }
 
 // ---------------------------------------------------------------- measured or not
 
@@ -64,6 +68,8 @@ using fragsim::Reading;
 /// measured with the reason that analysis.json gives (or that the rule finds).
 Reading reading(const json& j, const char* key, Quantity q, const char* name, const char* value_key = "value",
                 const char* error_key = "error");
+/// A typed estimate of the analysis read by the same rule.
+Reading reading(const EstimateJson& e, Quantity q, const char* name);
 
 /// The value and error of a measurement; nullopt when it is not one.
 std::optional<ValErr> measured(const Reading& r);

@@ -86,12 +86,10 @@ std::string transition_rows(const StudyAnalysis& A, const json& a, Reasons& why)
   for (const ThresholdRow& t : A.threshold)
     s += row({"η<sub>0</sub> at R = " + fmt_num(t.R, 4, Style::html) + " cm",
               fmt_pm(t.eta_0, t.eta_0_error, Style::html)});
-  if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) {
-    for (const auto& r : *per) {
-      const std::string at = "η<sub>c</sub> at R = " + fmt_num(num(r, "R"), 4, Style::html) + " cm, from the maximum of ";
-      s += row({at + "⟨ε<sub>R</sub>⟩", why.cell(eta_c_of(r, "eta_c_epsR"))});
-      s += row({at + "⟨M<sub>2</sub>/M<sub>1</sub>⟩", why.cell(eta_c_of(r, "eta_c_M2M1"))});
-    }
+  for (const RadiusRow& r : A.eta_c_by_R) {
+    const std::string at = "η<sub>c</sub> at R = " + fmt_num(r.R, 4, Style::html) + " cm, from the maximum of ";
+    s += row({at + "⟨ε<sub>R</sub>⟩", why.cell(reading(r.eta_c_epsR, Quantity::eta_c, "eta_c"))});
+    s += row({at + "⟨M<sub>2</sub>/M<sub>1</sub>⟩", why.cell(reading(r.eta_c_M2M1, Quantity::eta_c, "eta_c"))});
   }
   if (const json* ex = member(a, "eta_c_extrapolation"); ex && ex->is_object()) {
     for (const auto& [est, forms] : ex->items()) {
@@ -348,7 +346,7 @@ std::string table13(const Ctx& ctx) {
 namespace {
 
 /// eta_c, the <M_2/M_1> peak and tau by R, with the power laws of the peak in R.
-std::string by_radius_tables(const json& per, const json& a) {
+std::string by_radius_tables(const std::vector<RadiusRow>& per, const json& a) {
   Reasons why;
   std::string s =
       "<div class=\"wide\"><h3>By radius</h3>\n<table class=\"compact\">\n" +
@@ -356,14 +354,14 @@ std::string by_radius_tables(const json& per, const json& a) {
            "max ⟨ε<sub>R</sub>⟩", "peak ⟨M<sub>2</sub>/M<sub>1</sub>⟩ (g)", "peak width (FWHM in η)",
            "⟨M<sub>max</sub>/M<sub>tot</sub>⟩ at η<sub>c</sub>", "τ", "τ window (g)"},
           true);
-  for (const auto& r : per) {
-    const Reading tau = tau_of(r);
-    const json* fit = member(r, "tau");
+  for (const RadiusRow& r : per) {
+    const Reading tau = reading(r.tau, Quantity::tau, "tau");
+    const json* fit = present(r.tau);
     const auto win = tau.measured && fit ? range_of(member(*fit, "window")) : std::nullopt;
-    s += row({fmt_num(num(r, "R"), 4, Style::html), why.cell(eta_c_of(r, "eta_c_epsR")),
-              why.cell(eta_c_of(r, "eta_c_M2M1")), fmt_num(num(r, "epsR_max"), 3, Style::html),
-              fmt_num(num(r, "M2M1_peak_height"), 3, Style::html), fmt_num(num(r, "M2M1_peak_width"), 3, Style::html),
-              ve_html(r, "order_at_eta_c"), why.cell(tau), range_html(win)});
+    s += row({fmt_num(r.R, 4, Style::html), why.cell(reading(r.eta_c_epsR, Quantity::eta_c, "eta_c")),
+              why.cell(reading(r.eta_c_M2M1, Quantity::eta_c, "eta_c")), fmt_num(r.epsR_max, 3, Style::html),
+              fmt_num(r.M2M1_peak_height, 3, Style::html), fmt_num(r.M2M1_peak_width, 3, Style::html),
+              ve_html(r.order_at_eta_c), why.cell(tau), range_html(win)});
   }
   s += "</table>\n";
   if (const json* ps = member(a, "M2M1_peak_scaling"); ps && ps->is_object()) {
@@ -421,7 +419,7 @@ std::string finite_size_tables(const Ctx& ctx) {
   std::string s =
       "<section id=\"finite-size\" class=\"table\">\n<h2>Finite size and the fit windows</h2>\n"
       "<div class=\"tables\">\n";
-  if (const json* per = member(a, "eta_c_by_R"); per && per->is_array()) s += by_radius_tables(*per, a);
+  if (!ctx.A.eta_c_by_R.empty()) s += by_radius_tables(ctx.A.eta_c_by_R, a);
   if (const json* tw = member(a, "tau_windows"); tw && tw->is_array() && !tw->empty()) s += tau_window_table(ctx, *tw);
   if (const json* mt = member(a, "moment_thresholds"); mt && mt->is_array() && !mt->empty())
     s += moment_threshold_table(ctx, *mt);

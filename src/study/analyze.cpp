@@ -840,21 +840,21 @@ double peak_width(const an::SeriesAnalysis& a) {
 }
 
 /// One R of the finite-size analysis: eta_c by both estimators, the <M_2/M_1> peak, tau and its grid point.
-json radius_json(const an::SeriesAnalysis& a, double unit_mass, double height, double width,
-                 const an::AnalysisParams& p) {
+RadiusRow radius_row(const an::SeriesAnalysis& a, double unit_mass, double height, double width,
+                     const an::AnalysisParams& p) {
   const an::PointSummary& pc = a.points[a.tau_point];
-  return {{"R", a.R},
-          {"eta_c_epsR", eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R)},
-          {"eta_c_M2M1", eta_c_json(a.eta_c_M2M1, a.points, an::CriticalFrom::M2M1)},
-          {"epsR_max", or_null(a.eta_c_eps.fit.y_max)},
-          {"M2M1_peak_height", or_null(height)},
-          {"M2M1_peak_width", or_null(width)},
-          {"tau", tau_json(a.tau, eta_c_reason(a), a.eta_c_source, p)},
-          {"tau_eta", or_null(pc.eta)},
-          {"order_at_eta_c", value_error(pc.order.value, pc.order.se)},
-          {"unit_mass", or_null(unit_mass)},
-          {"tau_cutoff_mass", or_null(a.tau_cutoff_mass)},
-          {"scatter_threshold", or_null(a.scatter_threshold)}};
+  return {.R = a.R,
+          .eta_c_epsR = eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R),
+          .eta_c_M2M1 = eta_c_json(a.eta_c_M2M1, a.points, an::CriticalFrom::M2M1),
+          .epsR_max = a.eta_c_eps.fit.y_max,
+          .M2M1_peak_height = height,
+          .M2M1_peak_width = width,
+          .tau = tau_json(a.tau, eta_c_reason(a), a.eta_c_source, p),
+          .tau_eta = pc.eta,
+          .order_at_eta_c = value_error(pc.order.value, pc.order.se),
+          .unit_mass = unit_mass,
+          .tau_cutoff_mass = a.tau_cutoff_mass,
+          .scatter_threshold = a.scatter_threshold};
 }
 
 /// eta_c(R) of one estimator across the radii, for its extrapolation: the radii whose eta_c is measured with a
@@ -961,13 +961,13 @@ json peak_law_json(const std::vector<double>& logR, const std::vector<double>& l
 /// Finite size (STUDY.md section 5): eta_c(R) by both estimators, its extrapolation, and
 /// the height and width of the <M_2/M_1> peak against R, into the analysis.json members
 /// "eta_c_by_R", "eta_c_extrapolation" and "M2M1_peak_scaling".
-void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, json& out) {
-  json per_R = json::array();
+void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, StudyAnalysis& A) {
+  json& out = A.rest;
   FiniteSizePoints f;
   for (std::size_t r = 0; r < V.res.size(); ++r) {
     const an::SeriesAnalysis& a = V.res[r];
     const double height = a.eta_c_M2M1.fit.y_max, width = peak_width(a);
-    per_R.push_back(radius_json(a, V.series[r].unit_mass, height, width, p));
+    A.eta_c_by_R.push_back(radius_row(a, V.series[r].unit_mass, height, width, p));
     f.add(a, height, width);
   }
   json peak_scaling = nullptr;
@@ -975,7 +975,6 @@ void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, json
     peak_scaling = {{"log_height_vs_log_R", peak_law_json(f.logR, f.log_height, p)},
                     {"log_width_vs_log_R", peak_law_json(f.logR, f.log_width, p)}};
   }
-  out["eta_c_by_R"] = per_R;
   out["eta_c_extrapolation"] = extrapolation_json(f, V.res.size(), p);
   out["M2M1_peak_scaling"] = peak_scaling;
 }
@@ -1173,7 +1172,7 @@ StudyAnalysis analyze_study(ResultsStore& store, const fs::path& report_dir, con
   json& out = A.rest;
   A.threshold = thresholds(store, def, V.E_s_cal);
   add_critical_point(V, params, out);
-  add_finite_size(V, params, out);
+  add_finite_size(V, params, A);
   std::vector<std::optional<std::string>> eta_c_why;
   for (const an::SeriesAnalysis& a : V.res) eta_c_why.push_back(eta_c_reason(a));
   out["critical"] = critical_json(def, V.series, V.res, eta_c_why, params, data);

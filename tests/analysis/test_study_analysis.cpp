@@ -48,6 +48,20 @@ TEST(StudyAnalysis, TheSizesStudysFileIsReadIntoItsTypedMembers) {
   EXPECT_EQ(a.grid_points[0].eta_index, 0);
   EXPECT_EQ(a.grid_points[0].events, 3);
   EXPECT_NEAR(a.grid_points[0].max_rel_error, 3.4947e-7, 1e-10);
+  ASSERT_EQ(a.eta_c_by_R.size(), 4u);
+  const RadiusRow& r10 = a.eta_c_by_R[0];
+  EXPECT_EQ(r10.R, 10.0);
+  EXPECT_NEAR(r10.M2M1_peak_height, 56.5797, 1e-4);
+  EXPECT_NEAR(r10.M2M1_peak_width, 0.948351, 1e-6);
+  EXPECT_NEAR(r10.epsR_max, 0.294380, 1e-6);
+  EXPECT_EQ(r10.tau_eta, 0.6);
+  EXPECT_NEAR(r10.unit_mass, 0.998449, 1e-6);
+  EXPECT_NEAR(r10.tau_cutoff_mass, 91.1121, 1e-4);
+  EXPECT_NEAR(r10.scatter_threshold, 10.7572, 1e-4);
+  EXPECT_NEAR(r10.eta_c_epsR.at("value").get<double>(), 0.604199, 1e-6);
+  EXPECT_NEAR(r10.eta_c_M2M1.at("error").get<double>(), 0.149881, 1e-6);
+  EXPECT_NEAR(r10.order_at_eta_c.at("value").get<double>(), 0.755256, 1e-6);
+  EXPECT_TRUE(r10.tau.is_null()) << "tau at R = 10 is written as null in this file";
   ASSERT_EQ(a.run_length.size(), 4u);
   EXPECT_EQ(a.run_length[0].capped, 5);
   EXPECT_EQ(a.run_length[0].median_steps, 4609.0);
@@ -56,7 +70,7 @@ TEST(StudyAnalysis, TheSizesStudysFileIsReadIntoItsTypedMembers) {
   for (const char* key : {"study", "events", "grid_events", "capped_events", "capped_calibration_events",
                           "calibration_R", "calibration_eta", "cpu_seconds", "E_s_calibration", "E_s_pooled",
                           "E_s_pooled_relative_change", "radii", "v0_range", "threshold", "grid_points",
-                          "run_length", "code_version", "configuration"})
+                          "run_length", "eta_c_by_R", "code_version", "configuration"})
     EXPECT_FALSE(a.rest.contains(key)) << key;
   for (const char* key : {"eta_c_epsR", "eta_c_M2M1", "beta", "gamma", "tau", "variants", "material", "E_s", "E_b"})
     EXPECT_TRUE(a.rest.contains(key)) << key;
@@ -96,6 +110,7 @@ TEST(StudyAnalysis, AMemberOfTheWrongTypeIsRefusedByItsKey) {
   EXPECT_NE(message({{"capped_events", 2.5}}).find("\"capped_events\""), std::string::npos);
   EXPECT_NE(message({{"threshold", {{{"n", "three"}}}}}).find("\"n\""), std::string::npos);
   EXPECT_NE(message({{"grid_points", 3}}).find("\"grid_points\""), std::string::npos);
+  EXPECT_NE(message({{"eta_c_by_R", {{{"tau", "steep"}}}}}).find("\"tau\""), std::string::npos);
   EXPECT_NE(message(json::array()).find("not a JSON object"), std::string::npos);
   // a count written as a whole float by another writer is that count
   EXPECT_EQ(study_analysis_from_json({{"capped_events", 3.0}}).capped_events, 3);

@@ -5,10 +5,13 @@
 // so that a typed quantity is one member and one row of its table, and every consumer of a
 // member is found by the compiler.
 //
-// Typed so far: what was analysed, the energy scale, the damage threshold per R and the run
-// checks (grid points, run lengths, capped events). The fits, the critical point, the finite-
-// size fits, the variants and the refinement are still JSON, in `rest`, written as before;
-// they move into the type member by member.
+// Typed so far: what was analysed, the energy scale, the damage threshold per R, the
+// transition per R and the run checks (grid points, run lengths, capped events). An estimate
+// (a measurement or a "not measured" with its reason: fragsim/base/measurement.hpp) is kept
+// in the form analysis.json gives it, an EstimateJson, and read with read_measurement. The
+// fits at the largest R, the critical point, the finite-size fits, the variants and the
+// refinement are still JSON, in `rest`, written as before; they move into the type member by
+// member.
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -32,6 +35,27 @@ struct ThresholdRow {
   double eta_0 = kNaN;        ///< (E_d / E_b)^(1/2) (unit: -)
   double eta_0_error = kNaN;  ///< (unit: -)
   Count n;                    ///< threshold searches
+};
+
+/// An estimate as analysis.json writes it ({"value", "error"} or {"value": null, "reason"},
+/// with the members of its fit); null when absent.
+using EstimateJson = nlohmann::json;
+
+/// The transition at one R (analysis.json "eta_c_by_R").
+struct RadiusRow {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double R = kNaN;                 ///< (unit: cm)
+  EstimateJson eta_c_epsR;         ///< eta_c from the maximum of <eps_R> (unit: -)
+  EstimateJson eta_c_M2M1;         ///< eta_c from the maximum of <M_2/M_1> (unit: -)
+  double epsR_max = kNaN;          ///< the largest <eps_R> (unit: -)
+  double M2M1_peak_height = kNaN;  ///< the largest <M_2/M_1> (unit: g)
+  double M2M1_peak_width = kNaN;   ///< its full width at half maximum in eta (unit: -)
+  EstimateJson tau;                ///< the exponent of F(m) at the grid point nearest eta_c (unit: -)
+  double tau_eta = kNaN;           ///< that grid point (unit: -)
+  EstimateJson order_at_eta_c;     ///< <M_max/M_tot> there (unit: -)
+  double unit_mass = kNaN;         ///< the mean polygon mass (unit: g)
+  double tau_cutoff_mass = kNaN;   ///< m_xi = <M_3/M_2> there (unit: g)
+  double scatter_threshold = kNaN; ///< the M_2/M_1 above which events enter the moment scatter (unit: g)
 };
 
 /// The run checks of one grid point (analysis.json "grid_points", data/grid_points.csv).
@@ -74,6 +98,7 @@ struct StudyAnalysis {
   double E_s_pooled_relative_change = kNaN;  ///< (pooled - calibration) / calibration (unit: -)
   std::vector<double> v0_range;              ///< [lowest, highest] v0 of the grid events (unit: cm/s)
   std::vector<ThresholdRow> threshold;       ///< the damage threshold, per R searched
+  std::vector<RadiusRow> eta_c_by_R;         ///< the transition, per R
   // The run checks: capped events stay in every average, these counts flag them.
   std::vector<GridPointRow> grid_points;
   std::vector<RunLengthRow> run_length;
