@@ -318,9 +318,8 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 
 /// One estimate of an analysis.json as the summary prints it: "0.4474 +- 0.011", or "not measured (why)"
 /// by the rule that the report and analysis.json follow (fragsim/base/measurement.hpp).
-std::string measured_text(const nlohmann::json& a, const char* key, Quantity q, const char* name) {
-  const auto it = a.find(key);
-  const Reading r = read_measurement(it == a.end() ? nullptr : &*it, q, name);
+std::string measured_text(const EstimateJson& e, Quantity q, const char* name) {
+  const Reading r = read_measurement(e.is_null() ? nullptr : &e, q, name);
   if (!r.measured) return "not measured (" + r.reason + ")";
   char b[96];
   if (std::isfinite(r.error)) {
@@ -333,7 +332,6 @@ std::string measured_text(const nlohmann::json& a, const char* key, Quantity q, 
 
 /// Prints the study's main results from its analysis.
 void print_analysis(const StudyAnalysis& A) {
-  const nlohmann::json& a = A.rest;  // the estimates not typed yet
   std::printf("E_s: %.4e erg (calibration at eta = %g; it fixes the eta axis); pooled energy per break %.4e erg "
               "(%+.1f %%)\n",
               A.E_s_calibration, A.calibration_eta, A.E_s_pooled, 100.0 * A.E_s_pooled_relative_change);
@@ -341,11 +339,11 @@ void print_analysis(const StudyAnalysis& A) {
     std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%lld events)\n", t.R, t.E_d, t.eta_0,
                 static_cast<long long>(t.n.value_or(0)));
   }
-  std::printf("eta_c from <eps_R>: %s\n", measured_text(a, "eta_c_epsR", Quantity::eta_c, "eta_c").c_str());
-  std::printf("eta_c from <M2/M1>: %s\n", measured_text(a, "eta_c_M2M1", Quantity::eta_c, "eta_c").c_str());
-  std::printf("beta = %s\n", measured_text(a, "beta", Quantity::exponent, "beta").c_str());
-  std::printf("gamma = %s\n", measured_text(a, "gamma", Quantity::exponent, "gamma").c_str());
-  std::printf("tau = %s\n", measured_text(a, "tau", Quantity::tau, "tau").c_str());
+  std::printf("eta_c from <eps_R>: %s\n", measured_text(A.eta_c_epsR, Quantity::eta_c, "eta_c").c_str());
+  std::printf("eta_c from <M2/M1>: %s\n", measured_text(A.eta_c_M2M1, Quantity::eta_c, "eta_c").c_str());
+  std::printf("beta = %s\n", measured_text(A.beta, Quantity::exponent, "beta").c_str());
+  std::printf("gamma = %s\n", measured_text(A.gamma, Quantity::exponent, "gamma").c_str());
+  std::printf("tau = %s\n", measured_text(A.tau, Quantity::tau, "tau").c_str());
 }
 
 int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {

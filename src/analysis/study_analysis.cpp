@@ -86,13 +86,22 @@ constexpr Field<StudyAnalysis> kStudyFields[] = {
     field<StudyAnalysis, &StudyAnalysis::E_s_pooled_relative_change>("E_s_pooled_relative_change"),
     field<StudyAnalysis, &StudyAnalysis::v0_range>("v0_range"),
     field<StudyAnalysis, &StudyAnalysis::capped_events>("capped_events"),
+    field<StudyAnalysis, &StudyAnalysis::eta_c_epsR>("eta_c_epsR"),
+    field<StudyAnalysis, &StudyAnalysis::eta_c_M2M1>("eta_c_M2M1"),
+    field<StudyAnalysis, &StudyAnalysis::eta_c_used>("eta_c_used"),
+    field<StudyAnalysis, &StudyAnalysis::beta>("beta"),
+    field<StudyAnalysis, &StudyAnalysis::gamma>("gamma"),
+    field<StudyAnalysis, &StudyAnalysis::tau>("tau"),
+    field<StudyAnalysis, &StudyAnalysis::tau_eta>("tau_eta"),
+    field<StudyAnalysis, &StudyAnalysis::tau_cutoff_mass>("tau_cutoff_mass"),
+    field<StudyAnalysis, &StudyAnalysis::unit_mass>("unit_mass"),
     field<StudyAnalysis, &StudyAnalysis::capped_calibration_events>("capped_calibration_events"),
 };
 
-// The writer: NaN and an empty count are null.
+// The writer: NaN, an empty count and an empty text are null.
 json value_json(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 json value_json(const Count& n) { return n ? json(*n) : json(nullptr); }
-json value_json(const std::string& s) { return s; }
+json value_json(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 json value_json(const EstimateJson& e) { return e; }
 json value_json(const std::vector<double>& v) {
   json a = json::array();

@@ -228,8 +228,8 @@ Ctx read_context(const fs::path& report_dir, const fs::path& pictures_dir) {
   for (double r : ctx.A.radii) {
     if (std::isfinite(r) && !(r <= ctx.R_max)) ctx.R_max = r;
   }
-  ctx.etac_reading = reading(ctx.a, "eta_c_epsR", Quantity::eta_c, "eta_c");
-  ctx.etac_m2_reading = reading(ctx.a, "eta_c_M2M1", Quantity::eta_c, "eta_c");
+  ctx.etac_reading = reading(ctx.A.eta_c_epsR, Quantity::eta_c, "eta_c");
+  ctx.etac_m2_reading = reading(ctx.A.eta_c_M2M1, Quantity::eta_c, "eta_c");
   ctx.etac = measured(ctx.etac_reading);
   ctx.etac_m2 = measured(ctx.etac_m2_reading);
   return ctx;

@@ -51,8 +51,8 @@ std::pair<std::string, std::string> eta_side(const Ctx& ctx, const std::vector<d
 
 /// The tau fit line of figure 7 over its window, or a note and a label that there is none.
 void tau_fit_line(const Ctx& ctx, Figure& f, Script& s) {
-  const json* tau = member(ctx.a, "tau");
-  const Reading tr = reading(ctx.a, "tau", Quantity::tau, "tau");
+  const json* tau = present(ctx.A.tau);
+  const Reading tr = reading(ctx.A.tau, Quantity::tau, "tau");
   const auto tv = measured(tr);
   const auto win = tau ? range_of(member(*tau, "window")) : std::nullopt;
   const double b0 = tau ? num(*tau, "intercept") : kNaN;
@@ -185,10 +185,11 @@ void draw_moments(const Ctx& ctx, Figure& f) {
 namespace {
 
 /// The fit line of analysis.json member `key` over its window, or a note and a label that there is none.
-void exponent_fit_line(const Ctx& ctx, Figure& f, Script& s, const char* key, const std::string& sym_html,
+void exponent_fit_line(const Ctx& ctx, Figure& f, Script& s, ExponentOf which, const std::string& sym_html,
                        const std::string& sym_gp, double sign) {
-  const json* fit = member(ctx.a, key);
-  const Reading r = reading(ctx.a, key, Quantity::exponent, key);
+  const EstimateJson& e = ctx.A.*which.member;
+  const json* fit = present(e);
+  const Reading r = reading(e, Quantity::exponent, which.name);
   const auto v = measured(r);
   const auto win = fit ? range_of(member(*fit, "window")) : std::nullopt;
   const double b0 = fit ? num(*fit, "intercept") : kNaN;
@@ -209,7 +210,7 @@ void exponent_fit_line(const Ctx& ctx, Figure& f, Script& s, const char* key, co
 
 }  // namespace
 
-void draw_exponent_fit(const Ctx& ctx, Figure& f, const char* key, const std::string& sym_html,
+void draw_exponent_fit(const Ctx& ctx, Figure& f, ExponentOf which, const std::string& sym_html,
                        const std::string& sym_gp, double sign, const std::string& ylabel, const std::string& caption) {
   f.caption = caption;
   plot_csv(ctx, f, {"d", "y", "used"}, [&](Script& s, const Csv& c) {
@@ -232,7 +233,7 @@ void draw_exponent_fit(const Ctx& ctx, Figure& f, const char* key, const std::st
       const std::string b = s.block({d, y, used}, "!(" + eq_filter(used, 1.0) + ")");
       s.items.push_back(b + " using 1:2 with points pt 6 ps 1.1 lc rgb \"#777777\" title \"outside the window\"");
     }
-    exponent_fit_line(ctx, f, s, key, sym_html, sym_gp, sign);
+    exponent_fit_line(ctx, f, s, which, sym_html, sym_gp, sign);
     s.settings << kLogLogAxes << log_tics("x", span(c, d, ok).first, span(c, d, ok).second)
                << log_tics("y", span(c, y, ok).first, span(c, y, ok).second) << "set xlabel \"|η − η_c|\"\nset ylabel "
                << gp_quote(ylabel) << "\nset key bottom left\n"

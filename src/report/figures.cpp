@@ -67,7 +67,7 @@ const FigureEntry kFigures[] = {
     {9, data_files::kMoments.stem, "Moment scatter", draw_moments, nullptr},
     {10, data_files::kBeta.stem, "The β fit",
      [](const Ctx& ctx, Figure& f) {
-       draw_exponent_fit(ctx, f, "beta", "β", "β", 1.0, "<M_{max}/M_{tot}>",
+       draw_exponent_fit(ctx, f, {&StudyAnalysis::beta, "beta"}, "β", "β", 1.0, "<M_{max}/M_{tot}>",
                          exponent_caption(ctx,
                                           "The β fit: ⟨M<sub>max</sub>/M<sub>tot</sub>⟩ against |η − "
                                           "η<sub>c</sub>| for η &lt; η<sub>c</sub> at "));
@@ -75,7 +75,7 @@ const FigureEntry kFigures[] = {
      nullptr},
     {11, data_files::kGamma.stem, "The γ fit",
      [](const Ctx& ctx, Figure& f) {
-       draw_exponent_fit(ctx, f, "gamma", "γ", "γ", -1.0, "<M_2/M_1>",
+       draw_exponent_fit(ctx, f, {&StudyAnalysis::gamma, "gamma"}, "γ", "γ", -1.0, "<M_2/M_1>",
                          exponent_caption(ctx,
                                           "The γ fit: ⟨M<sub>2</sub>/M<sub>1</sub>⟩ against |η − η<sub>c</sub>| "
                                           "for η &gt; η<sub>c</sub> at "));

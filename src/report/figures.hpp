@@ -86,8 +86,13 @@ void draw_F_etac_by_R(const Ctx& ctx, Figure& f);
 void draw_moments(const Ctx& ctx, Figure& f);
 
 /// An exponent fit against |eta - eta_c| (figures 10 and 11): the fit of analysis.json
-/// member `key`, drawn as exp(b) x^(sign * value); log-log.
-void draw_exponent_fit(const Ctx& ctx, Figure& f, const char* key, const std::string& sym_html,
+/// member `which`, drawn as exp(b) x^(sign * value); log-log.
+/// An exponent fit of the analysis: its member and its name in messages.
+struct ExponentOf {
+  EstimateJson StudyAnalysis::*member;
+  const char* name;
+};
+void draw_exponent_fit(const Ctx& ctx, Figure& f, ExponentOf which, const std::string& sym_html,
                        const std::string& sym_gp, double sign, const std::string& ylabel, const std::string& caption);
 
 }  // namespace fragsim::report_detail

@@ -105,13 +105,19 @@ std::string transition_rows(const StudyAnalysis& A, const json& a, Reasons& why)
 }
 
 /// The rows of beta, gamma, tau and the moment ratios mu_3/mu_2, mu_5/mu_2 with their gap-scaling predictions.
-std::string exponent_rows(const json& a, Reasons& why) {
+std::string exponent_rows(const StudyAnalysis& A, const json& a, Reasons& why) {
   std::string s;
-  const std::pair<const char*, Quantity> exps[] = {
-      {"beta", Quantity::exponent}, {"gamma", Quantity::exponent}, {"tau", Quantity::tau}};
-  for (const auto& [k, q] : exps) {
-    const Reading r = reading(a, k, q, k);
-    const json* fit = member(a, k);
+  struct Exp {
+    EstimateJson StudyAnalysis::*member;
+    const char* k;
+    Quantity q;
+  };
+  const Exp exps[] = {{&StudyAnalysis::beta, "beta", Quantity::exponent},
+                      {&StudyAnalysis::gamma, "gamma", Quantity::exponent},
+                      {&StudyAnalysis::tau, "tau", Quantity::tau}};
+  for (const auto& [m, k, q] : exps) {
+    const Reading r = reading(A.*m, q, k);
+    const json* fit = present(A.*m);
     s += row({k, why.cell(r) + (r.measured && fit ? " (n = " + fmt_num(num(*fit, "n"), 4, Style::html) + ")" : "")});
   }
   if (const json* m = member(a, "moments"); m && m->is_object()) {
@@ -138,7 +144,7 @@ std::string at_a_glance(const Ctx& ctx) {
   s += "</table>\n" + why.list() + "</div>\n";
   Reasons why_exp;
   s += "<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
-  s += exponent_rows(a, why_exp);
+  s += exponent_rows(ctx.A, a, why_exp);
   s += "</table>\n" + why_exp.list() +
        "<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
        "<a href=\"#run-checks\">Run checks</a> (" +
@@ -255,21 +261,22 @@ std::string measured_table(const Ctx& ctx) {
                        "points"},
                       true);
   struct Exp {
+    EstimateJson StudyAnalysis::*member;
     const char* key;
     Quantity q;
     const char* label;
     const char* unit;
   };
   static const Exp exps[] = {
-      {"tau", Quantity::tau, "τ: −slope of log F(m; η<sub>c</sub>) against log m (largest R)", " g"},
-      {"beta", Quantity::exponent,
+      {&StudyAnalysis::tau, "tau", Quantity::tau, "τ: −slope of log F(m; η<sub>c</sub>) against log m (largest R)", " g"},
+      {&StudyAnalysis::beta, "beta", Quantity::exponent,
        "β: slope of log ⟨M<sub>max</sub>/M<sub>tot</sub>⟩ against log |η − η<sub>c</sub>|, η &lt; η<sub>c</sub>", ""},
-      {"gamma", Quantity::exponent,
+      {&StudyAnalysis::gamma, "gamma", Quantity::exponent,
        "γ: −slope of log ⟨M<sub>2</sub>/M<sub>1</sub>⟩ against log |η − η<sub>c</sub>|, η &gt; η<sub>c</sub>", ""},
   };
   for (const auto& e : exps) {
-    const json* fit = member(a, e.key);
-    s += row({e.label, why.cell(reading(a, e.key, e.q, e.key)), window_text(fit, e.unit),
+    const json* fit = present(ctx.A.*e.member);
+    s += row({e.label, why.cell(reading(ctx.A.*e.member, e.q, e.key)), window_text(fit, e.unit),
               fit ? fmt_num(num(*fit, "n"), 6, Style::html) : "—"});
   }
   s += row({"η<sub>c</sub> from the maximum of ⟨ε<sub>R</sub>⟩", why.cell(ctx.etac_reading), "", ""});
@@ -384,7 +391,7 @@ std::string tau_window_table(const Ctx& ctx, const json& tw) {
       "<div><h3>τ against its window (" + ctx.largest_R_html() +
       ")</h3>\n<p class=\"sub\">Lower edge in mean "
       "polygon masses, upper edge in units of the cut-off mass m<sub>ξ</sub> = ⟨M<sub>3</sub>/M<sub>2</sub>⟩ = " +
-      fmt_num(num(ctx.a, "tau_cutoff_mass"), 3, Style::html) +
+      fmt_num(ctx.A.tau_cutoff_mass, 3, Style::html) +
       " g at the grid point of F(m; η<sub>c</sub>). The τ of the page is the one of the default window "
       "(4 polygons to 0.1 m<sub>ξ</sub>); the others show how it moves.</p>\n<table>\n" +
       row({"lower (polygons)", "upper (× m<sub>ξ</sub>)", "window (g)", "τ", "bins"}, true);

@@ -804,22 +804,23 @@ json moment_thresholds_json(const an::SeriesAnalysis& A, const an::AnalysisParam
 /// members "eta_c_epsR", "eta_c_M2M1", "eta_c_used", "beta", "gamma", "tau", "tau_eta", "tau_windows",
 /// "tau_cutoff_mass", "unit_mass", "moments", "moment_thresholds" and "scaling". beta and gamma are taken
 /// relative to eta_c, and tau at the grid point nearest it: none of them is measured when that eta_c is not.
-void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, json& out) {
+void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, StudyAnalysis& S) {
+  json& out = S.rest;
   const an::SeriesAnalysis& A = V.res.back();
   const double eta_c = A.eta_c;
   const std::optional<std::string> why = eta_c_reason(A);
   const std::string relative = rests_on("taken relative to", eta_c_name(A.eta_c_source), why);
   const std::string nearest = rests_on("taken at the grid point nearest", eta_c_name(A.eta_c_source), why);
-  out["eta_c_epsR"] = eta_c_json(A.eta_c_eps, A.points, an::CriticalFrom::eps_R);
-  out["eta_c_M2M1"] = eta_c_json(A.eta_c_M2M1, A.points, an::CriticalFrom::M2M1);
-  out["eta_c_used"] = A.eta_c_source == an::CriticalFrom::eps_R ? "eta_c_epsR" : "eta_c_M2M1";
-  out["beta"] = fit_json(Quantity::exponent, "beta", A.beta, 1.0, std::fabs(eta_c), p, relative);
-  out["gamma"] = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), p, relative);
-  out["tau"] = tau_json(A.tau, why, A.eta_c_source, p);
-  out["tau_eta"] = A.points.empty() ? json(nullptr) : json(A.points[A.tau_point].eta);
+  S.eta_c_epsR = eta_c_json(A.eta_c_eps, A.points, an::CriticalFrom::eps_R);
+  S.eta_c_M2M1 = eta_c_json(A.eta_c_M2M1, A.points, an::CriticalFrom::M2M1);
+  S.eta_c_used = A.eta_c_source == an::CriticalFrom::eps_R ? "eta_c_epsR" : "eta_c_M2M1";
+  S.beta = fit_json(Quantity::exponent, "beta", A.beta, 1.0, std::fabs(eta_c), p, relative);
+  S.gamma = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), p, relative);
+  S.tau = tau_json(A.tau, why, A.eta_c_source, p);
+  S.tau_eta = A.points.empty() ? NAN : A.points[A.tau_point].eta;
   out["tau_windows"] = tau_windows_json(A, nearest, p);
-  out["tau_cutoff_mass"] = or_null(A.tau_cutoff_mass);
-  out["unit_mass"] = or_null(V.series.back().unit_mass);
+  S.tau_cutoff_mass = A.tau_cutoff_mass;
+  S.unit_mass = V.series.back().unit_mass;
   const std::map<std::string, Estimate> inputs = {
       {"tau", fit_estimate(A.tau, 1.0, p, nearest, "g")},
       {"beta", fit_estimate(A.beta, std::fabs(eta_c), p, relative)},
@@ -1171,7 +1172,7 @@ StudyAnalysis analyze_study(ResultsStore& store, const fs::path& report_dir, con
   StudyAnalysis A;
   json& out = A.rest;
   A.threshold = thresholds(store, def, V.E_s_cal);
-  add_critical_point(V, params, out);
+  add_critical_point(V, params, A);
   add_finite_size(V, params, A);
   std::vector<std::optional<std::string>> eta_c_why;
   for (const an::SeriesAnalysis& a : V.res) eta_c_why.push_back(eta_c_reason(a));

@@ -62,6 +62,15 @@ TEST(StudyAnalysis, TheSizesStudysFileIsReadIntoItsTypedMembers) {
   EXPECT_NEAR(r10.eta_c_M2M1.at("error").get<double>(), 0.149881, 1e-6);
   EXPECT_NEAR(r10.order_at_eta_c.at("value").get<double>(), 0.755256, 1e-6);
   EXPECT_TRUE(r10.tau.is_null()) << "tau at R = 10 is written as null in this file";
+  EXPECT_TRUE(a.eta_c_used.empty()) << "this file is older than eta_c_used";
+  EXPECT_NEAR(a.eta_c_epsR.at("value").get<double>(), 0.447436, 1e-6);
+  EXPECT_NEAR(a.eta_c_M2M1.at("error").get<double>(), 0.0499713, 1e-7);
+  EXPECT_TRUE(a.beta.is_null()) << "beta is written as null in this file";
+  EXPECT_NEAR(a.gamma.at("value").get<double>(), 0.0850372, 1e-7);
+  EXPECT_EQ(a.tau.at("n").get<int>(), 5);
+  EXPECT_EQ(a.tau_eta, 0.4);
+  EXPECT_NEAR(a.tau_cutoff_mass, 637.048, 1e-3);
+  EXPECT_NEAR(a.unit_mass, 1.000324, 1e-6);
   ASSERT_EQ(a.run_length.size(), 4u);
   EXPECT_EQ(a.run_length[0].capped, 5);
   EXPECT_EQ(a.run_length[0].median_steps, 4609.0);
@@ -70,17 +79,31 @@ TEST(StudyAnalysis, TheSizesStudysFileIsReadIntoItsTypedMembers) {
   for (const char* key : {"study", "events", "grid_events", "capped_events", "capped_calibration_events",
                           "calibration_R", "calibration_eta", "cpu_seconds", "E_s_calibration", "E_s_pooled",
                           "E_s_pooled_relative_change", "radii", "v0_range", "threshold", "grid_points",
-                          "run_length", "eta_c_by_R", "code_version", "configuration"})
+                          "run_length", "eta_c_by_R", "code_version", "configuration", "eta_c_epsR", "eta_c_M2M1",
+                          "eta_c_used", "beta", "gamma", "tau", "tau_eta", "tau_cutoff_mass", "unit_mass"})
     EXPECT_FALSE(a.rest.contains(key)) << key;
-  for (const char* key : {"eta_c_epsR", "eta_c_M2M1", "beta", "gamma", "tau", "variants", "material", "E_s", "E_b"})
+  for (const char* key : {"tau_windows", "moments", "scaling", "variants", "material", "E_s", "E_b"})
     EXPECT_TRUE(a.rest.contains(key)) << key;
 }
 
+/// The members in which two analysis.json differ.
+std::string differing_members(const json& a, const json& b) {
+  std::string out;
+  for (const auto& [k, v] : a.items())
+    if (!b.contains(k) || b.at(k) != v) out += k + " ";
+  for (const auto& [k, v] : b.items())
+    if (!a.contains(k)) out += k + " ";
+  return out;
+}
+
 TEST(StudyAnalysis, WrittenBackItIsTheFileItWasReadFrom) {
-  const json j = sizes_analysis();
+  json j = sizes_analysis();
   const json back = analysis_json(study_analysis_from_json(j));
-  EXPECT_EQ(back, j);
-  EXPECT_EQ(back.dump(2), j.dump(2));
+  // The file is older than the member eta_c_used: written back, it is there and unknown.
+  ASSERT_FALSE(j.contains("eta_c_used"));
+  j["eta_c_used"] = nullptr;
+  EXPECT_EQ(differing_members(back, j), "");
+  EXPECT_TRUE(back.dump(2) == j.dump(2));
 }
 
 TEST(StudyAnalysis, AnAbsentMemberIsUnknownNotZero) {

@@ -6,12 +6,13 @@
 // member is found by the compiler.
 //
 // Typed so far: what was analysed, the energy scale, the damage threshold per R, the
-// transition per R and the run checks (grid points, run lengths, capped events). An estimate
+// transition per R, eta_c and the exponents at the largest R, and the run checks (grid
+// points, run lengths, capped events). An estimate
 // (a measurement or a "not measured" with its reason: fragsim/base/measurement.hpp) is kept
 // in the form analysis.json gives it, an EstimateJson, and read with read_measurement. The
-// fits at the largest R, the critical point, the finite-size fits, the variants and the
-// refinement are still JSON, in `rest`, written as before; they move into the type member by
-// member.
+// moments, the scaling relations, tau's windows, "critical", the finite-size fits, the
+// variants and the refinement are still JSON, in `rest`, written as before; they move into
+// the type member by member.
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -99,6 +100,17 @@ struct StudyAnalysis {
   std::vector<double> v0_range;              ///< [lowest, highest] v0 of the grid events (unit: cm/s)
   std::vector<ThresholdRow> threshold;       ///< the damage threshold, per R searched
   std::vector<RadiusRow> eta_c_by_R;         ///< the transition, per R
+  // The critical point and the exponents at the largest R (beta and gamma relative to eta_c,
+  // tau at the grid point nearest it: none is measured when that eta_c is not).
+  EstimateJson eta_c_epsR;         ///< eta_c from the maximum of <eps_R> (unit: -)
+  EstimateJson eta_c_M2M1;         ///< eta_c from the maximum of <M_2/M_1> (unit: -)
+  std::string eta_c_used;          ///< the key of the one the exponents rest on ("eta_c_epsR" or "eta_c_M2M1")
+  EstimateJson beta;               ///< <M_max/M_tot> ~ (eta_c - eta)^beta below eta_c, with its fit (unit: -)
+  EstimateJson gamma;              ///< <M_2/M_1> ~ |eta - eta_c|^-gamma above eta_c, with its fit (unit: -)
+  EstimateJson tau;                ///< F(m) ~ m^-tau at the grid point tau_eta, with its fit (unit: -)
+  double tau_eta = kNaN;           ///< the grid point nearest eta_c (unit: -)
+  double tau_cutoff_mass = kNaN;   ///< m_xi = <M_3/M_2> there (unit: g)
+  double unit_mass = kNaN;         ///< the mean polygon mass at the largest R (unit: g)
   // The run checks: capped events stay in every average, these counts flag them.
   std::vector<GridPointRow> grid_points;
   std::vector<RunLengthRow> run_length;
