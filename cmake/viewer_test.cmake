@@ -17,9 +17,9 @@ if(FRAGSIM_PYTHON3 AND FRAGSIM_CHROMIUM)
             --source ${CMAKE_SOURCE_DIR} --work ${CMAKE_BINARY_DIR}/viewer_test)
   set_tests_properties(Viewer.HeadlessChromium PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
   # The study report fits a 1280 and a 1920 px window: no sideways scrolling, no table cut off
-  # (tests/io/check_report_width.py, on a small study with variants and a refinement).
+  # (tests/report/check_report_width.py, on a small study with variants and a refinement).
   add_test(NAME Report.FitsTheWindowInHeadlessChromium
-    COMMAND ${FRAGSIM_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/io/check_report_width.py
+    COMMAND ${FRAGSIM_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/report/check_report_width.py
             --fragsim $<TARGET_FILE:fragsim> --chromium ${FRAGSIM_CHROMIUM} --work ${CMAKE_BINARY_DIR}/report_width_test)
   set_tests_properties(Report.FitsTheWindowInHeadlessChromium PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 else()
