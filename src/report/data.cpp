@@ -47,13 +47,6 @@ std::optional<ValErr> val_err(const json* j) {
   return r;
 }
 
-std::optional<ValErr> slope_of(const json* fit) {
-  if (fit == nullptr) return std::nullopt;
-  auto v = val_err(member(*fit, "slope"));
-  if (v && std::isnan(v->error)) v->error = num(*fit, "error");
-  return v;
-}
-
 std::string fmt_ve(const std::optional<ValErr>& v, Style st) {
   return v ? fmt_pm(v->value, v->error, st) : missing_text(st);
 }
@@ -69,8 +62,8 @@ Reading reading(const json& j, const char* key, Quantity q, const char* name, co
   return fragsim::read_measurement(m, q, name, "no estimate could be made", value_key, error_key);
 }
 
-Reading reading(const EstimateJson& e, Quantity q, const char* name) {
-  return fragsim::read_measurement(present(e), q, name, "no estimate could be made");
+Reading reading(const EstimateJson& e, Quantity q, const char* name, const char* value_key, const char* error_key) {
+  return fragsim::read_measurement(present(e), q, name, "no estimate could be made", value_key, error_key);
 }
 
 std::optional<ValErr> measured(const Reading& r) {
@@ -123,29 +116,6 @@ std::string json_html(const json& j) {
     return s + "]";
   }
   return escape_markup(j.dump());
-}
-
-double scalar_for_largest_R(const json* j, const char* key) {
-  if (j == nullptr) return kNaN;
-  if (j->is_number()) return j->get<double>();
-  if (j->is_object() && member(*j, "value") != nullptr) return num(*j, "value");
-  double best_R = -std::numeric_limits<double>::infinity();
-  double best = kNaN;
-  if (j->is_array()) {
-    for (const auto& e : *j) {
-      const double R = num(e, "R");
-      double v = num(e, "value");
-      if (std::isnan(v)) v = num(e, key);
-      if (std::isfinite(R) && R > best_R && std::isfinite(v)) best_R = R, best = v;
-    }
-  } else if (j->is_object()) {
-    for (const auto& [k, e] : j->items()) {
-      char* end = nullptr;
-      const double R = std::strtod(k.c_str(), &end);
-      if (end != k.c_str() && e.is_number() && R > best_R) best_R = R, best = e.get<double>();
-    }
-  }
-  return best;
 }
 
 // ---------------------------------------------------------------- CSV

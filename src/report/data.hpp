@@ -47,9 +47,6 @@ std::optional<ValErr> val_err(double v);
 /// A typed count of the analysis as a number; NaN when it is absent.
 inline double num(const Count& n) { return n ? static_cast<double>(*n) : std::numeric_limits<double>::quiet_NaN(); }
 
-/// A moment fit's slope: {"slope", "error", ...}.
-std::optional<ValErr> slope_of(const json* fit);
-
 std::string fmt_ve(const std::optional<ValErr>& v, Style st);
 
 /// "v ± e" of a {"value", "error"} member.
@@ -68,8 +65,9 @@ using fragsim::Reading;
 /// measured with the reason that analysis.json gives (or that the rule finds).
 Reading reading(const json& j, const char* key, Quantity q, const char* name, const char* value_key = "value",
                 const char* error_key = "error");
-/// A typed estimate of the analysis read by the same rule.
-Reading reading(const EstimateJson& e, Quantity q, const char* name);
+/// A typed estimate of the analysis read by the same rule (a moment's slope: value_key "slope").
+Reading reading(const EstimateJson& e, Quantity q, const char* name, const char* value_key = "value",
+                const char* error_key = "error");
 
 /// The value and error of a measurement; nullopt when it is not one.
 std::optional<ValErr> measured(const Reading& r);
@@ -97,10 +95,6 @@ std::optional<std::pair<double, double>> range_of(const std::vector<double>& v);
 
 /// Any JSON value as page text: numbers to six digits, strings as they are.
 std::string json_html(const json& j);
-
-/// A scalar given either as a number or per R ([{"R":..,"value"|key:..}] or {"<R>": ..}):
-/// the value of the largest R.
-double scalar_for_largest_R(const json* j, const char* key);
 
 // ---------------------------------------------------------------- CSV
 
@@ -159,7 +153,7 @@ struct Ctx {
   fs::path dir;           ///< the report folder
   fs::path pictures_dir;  ///< the final-state pictures of figure 1
   StudyAnalysis A;        ///< data/analysis.json, its typed members (rest moved into `a`)
-  json a;                 ///< the members of data/analysis.json not typed yet (StudyAnalysis::rest)
+  json a;                 ///< another producer's members of data/analysis.json (StudyAnalysis::rest)
   double R_max = kNaN;
   Reading etac_reading;           ///< eta_c from the maximum of <eps_R>, measured or not
   Reading etac_m2_reading;        ///< eta_c from the maximum of <M2/M1>, measured or not

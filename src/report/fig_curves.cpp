@@ -16,11 +16,9 @@ namespace {
 
 /// The horizontal lines of E_s and E_b, or a note for each one that is not given.
 void energy_lines(const Ctx& ctx, Figure& f, Script& s) {
-  const double Es = scalar_for_largest_R(member(ctx.a, "E_s"), "E_s");
-  double Eb = scalar_for_largest_R(member(ctx.a, "E_b"), "E_b");
-  if (!std::isfinite(Eb)) {
-    if (const json* m = member(ctx.a, "material")) Eb = scalar_for_largest_R(member(*m, "E_b"), "E_b");
-  }
+  const double Es = ctx.A.E_s;
+  double Eb = ctx.A.E_b;
+  if (!std::isfinite(Eb)) Eb = num_or_nan(member(ctx.A.material, "E_b"));  // where an older analysis put it
   if (finite_pos(Es)) {
     s.items.push_back(g17(Es) + " with lines dt 2 lw 2 lc rgb \"" + std::string(kMarkColor) + "\" title " +
                       gp_quote("E_s = " + fmt_num(Es, 3, Style::gnuplot) + " erg"));
@@ -235,8 +233,7 @@ void draw_energy_stack(const Ctx& ctx, Figure& f) {
 // ---- figure 17: <eps_R> of every variant
 
 bool has_variants(const Ctx& ctx) {
-  const json* v = member(ctx.a, "variants");
-  return v && v->is_array() && v->size() > 1;
+  return ctx.A.variants.size() > 1;
 }
 
 void draw_variants(const Ctx& ctx, Figure& f) {
@@ -247,7 +244,7 @@ void draw_variants(const Ctx& ctx, Figure& f) {
     f.reason = "the study has no variants.";
     return;
   }
-  const json& names = *member(ctx.a, "variants");
+  const std::vector<VariantRow>& names = ctx.A.variants;
   static constexpr const auto& D = data_files::kVariantsEpsR;
   plot_csv(ctx, f, {D.column("variant"), D.column("eta"), D.column("mean")}, [&](Script& s, const Csv& c) {
     const int v = c.col(D.column("variant")), eta = c.col(D.column("eta")), mean = c.col(D.column("mean")),
@@ -255,7 +252,7 @@ void draw_variants(const Ctx& ctx, Figure& f) {
     const auto vs = groups(c, v, [&](std::size_t r) { return std::isfinite(c.at(r, mean)); });
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const auto k = static_cast<std::size_t>(vs[i]);
-      const std::string name = k < names.size() ? names[k].value("name", std::string("?")) : std::string("?");
+      const std::string name = k < names.size() && !names[k].name.empty() ? names[k].name : std::string("?");
       const std::string style = std::string(k == 0 ? "lw 3 dt 1" : "lw 1.5") + " " +
                                 point_style(i, "0.7", k == 0 ? std::string("#000000") : seq_color(i, vs.size()));
       // Key names hold underscores: no enhanced-text subscripts in them.

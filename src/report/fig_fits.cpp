@@ -124,10 +124,11 @@ namespace {
 
 /// The fitted line of the moment k = kv (the i-th k, drawn in `color`) from its threshold to the
 /// largest M2/M1 of its points, or a note that there is no fit.
-void moment_fit_line(Figure& f, Script& s, const Csv& c, const json* moments, std::size_t i, double kv,
+void moment_fit_line(Figure& f, Script& s, const Csv& c, const std::optional<Moments>& moments, std::size_t i, double kv,
                      const std::string& color) {
   const std::string kname = fmt_num(kv, 3, Style::html);
-  const json* fit = moments ? member(*moments, kname.c_str()) : nullptr;
+  const EstimateJson* of_k = !moments ? nullptr : kv == 3.0 ? &moments->mu3 : kv == 5.0 ? &moments->mu5 : nullptr;
+  const json* fit = of_k ? present(*of_k) : nullptr;
   const Reading slope_reading = fragsim::read_measurement(fit, Quantity::moment_ratio, "mu_" + kname + "/mu_2",
                                                           "no estimate could be made", "slope", "error");
   const auto slope = measured(slope_reading);
@@ -165,7 +166,7 @@ void draw_moments(const Ctx& ctx, Figure& f) {
       f.reason = "no positive (x, y) pairs to draw on log axes.";
       return false;
     }
-    const json* moments = member(ctx.a, "moments");
+    const std::optional<Moments>& moments = ctx.A.moments;
     static const char* colors[] = {"#2166ac", "#1b7837", "#762a83", "#8c510a"};
     for (std::size_t i = 0; i < ks.size(); ++i) {
       const std::string color = colors[i % 4];
@@ -249,31 +250,28 @@ namespace fragsim::report_detail {
 // ---- figure 19: the data collapse of <M_2/M_1>(eta, R)
 
 bool has_critical(const Ctx& ctx) {
-  const json* c = member(ctx.a, "critical");
-  return c && c->is_object();
+  return ctx.A.critical.has_value();
 }
 
 void draw_collapse(const Ctx& ctx, Figure& f) {
-  const json* crit = member(ctx.a, "critical");
-  const json* col = crit ? member(*crit, "collapse") : nullptr;
-  const Reading g = reading(col ? *col : json::object(), "gamma_over_nu", Quantity::exponent, "gamma/nu");
-  const Reading b = reading(col ? *col : json::object(), "inv_nu", Quantity::exponent, "1/nu");
-  const Reading e = reading(col ? *col : json::object(), "eta_c", Quantity::eta_c, "eta_c");
+  const Collapse none;
+  const Collapse& col = ctx.A.critical ? ctx.A.critical->collapse : none;
+  const Reading g = reading(col.gamma_over_nu, Quantity::exponent, "gamma/nu");
+  const Reading b = reading(col.inv_nu, Quantity::exponent, "1/nu");
+  const Reading e = reading(col.eta_c, Quantity::eta_c, "eta_c");
   f.caption =
       "Data collapse of the mean fragment size: ⟨M<sub>2</sub>/M<sub>1</sub>⟩ R<sup>−γ/ν</sup> against "
       "(η − η<sub>c</sub>) R<sup>1/ν</sup>, one curve per R, over the points with |η − η<sub>c</sub>(R)| ≤ 0.4 "
       "η<sub>c</sub>(R), at the parameters that minimise the Houdayer–Hartmann quality S (about 1 when the "
       "curves fall onto one within their errors; STUDY.md section 5).";
   if (!measured(g) || !measured(b) || !measured(e)) {
-    const json* why = col ? member(*col, "reason") : nullptr;
-    f.reason = why && why->is_string() ? "the collapse is not measured: " + escape_markup(why->get<std::string>()) + "."
-                                       : "γ/ν is " + not_measured_html(g) + ".";
+    f.reason = !col.reason.empty() ? "the collapse is not measured: " + escape_markup(col.reason) + "."
+                                   : "γ/ν is " + not_measured_html(g) + ".";
     return;
   }
   f.caption += " Here γ/ν = " + fmt_pm(g.value, g.error, Style::html) + ", 1/ν = " +
                fmt_pm(b.value, b.error, Style::html) + ", η<sub>c</sub> = " + fmt_pm(e.value, e.error, Style::html) +
-               ", S = " + fmt_num(num(*col, "quality_S"), 3, Style::html) + " over " +
-               fmt_num(num(*col, "points"), 4, Style::html) +
+               ", S = " + fmt_num(col.quality_S, 3, Style::html) + " over " + fmt_num(num(col.points), 4, Style::html) +
                " points; the errors are where S rises by max(1, S<sub>min</sub>)/n with the other two held.";
   static constexpr const auto& D = data_files::kCollapse;
   plot_csv(ctx, f, {D.column("R"), D.column("x_scaled"), D.column("y_scaled")}, [&](Script& s, const Csv& c) {

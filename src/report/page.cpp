@@ -136,7 +136,7 @@ std::string page(const Ctx& ctx, const std::vector<Figure>& figs) {
   provenance_section(s, a, name);
   s << "<section id=\"windows\">\n<h2>Fit windows</h2>\n<p class=\"sub\">Documented defaults, the same for every "
        "study (STUDY.md section 4).</p>\n"
-    << kv_table(member(ctx.a, "windows")) << "</section>\n";
+    << kv_table(&ctx.A.windows) << "</section>\n";
   figures_section(s, figs);
   s << table12(ctx) << table13(ctx) << finite_size_tables(ctx) << critical_tables(ctx) << refinement_table(ctx) << variants_table(ctx) << largest_fragments_table(ctx)
     << run_checks(ctx);

@@ -10,97 +10,93 @@ namespace fragsim::report_detail {
 
 namespace {
 
-Reading exponent_of(const json& j, const char* key, const char* name) {
-  return reading(j, key, Quantity::exponent, name);
-}
+Reading exponent_of(const EstimateJson& e, const char* name) { return reading(e, Quantity::exponent, name); }
 
 /// gamma/nu, 1/nu and eta_c of a collapse, and its quality.
-std::string collapse_rows(const json* frag, const json* twin, Reasons& why) {
-  const json none = json::object();
-  const json& f = frag ? *frag : none;
+std::string collapse_rows(const Collapse& f, const std::optional<Collapse>& twin, Reasons& why) {
   // No twin collapse (fewer than two radii have a twin): its cells are empty, not "not measured".
-  const bool has_twin = twin && twin->is_object();
-  const json& t = has_twin ? *twin : none;
-  const json* exact = member(t, "exact");
-  auto exact_cell = [&](const char* k) { return exact ? fmt_num(num(*exact, k), 4, Style::html) : "—"; };
-  auto twin_cell = [&](const Reading& r) { return has_twin ? why.cell(r) : std::string("—"); };
+  const Collapse none;
+  const Collapse& t = twin ? *twin : none;
+  const CollapseExact* exact = t.exact ? &*t.exact : nullptr;
+  auto exact_cell = [&](double CollapseExact::*k) { return exact ? fmt_num(exact->*k, 4, Style::html) : "—"; };
+  auto twin_cell = [&](const Reading& r) { return twin ? why.cell(r) : std::string("—"); };
   std::string s;
-  s += row({"γ/ν", why.cell(exponent_of(f, "gamma_over_nu", "gamma/nu")),
-            twin_cell(exponent_of(t, "gamma_over_nu", "gamma/nu")), exact_cell("gamma_over_nu")});
-  s += row({"1/ν", why.cell(exponent_of(f, "inv_nu", "1/nu")), twin_cell(exponent_of(t, "inv_nu", "1/nu")),
-            exact_cell("inv_nu")});
-  s += row({"η<sub>c</sub> (twin: x<sub>c</sub>)", why.cell(reading(f, "eta_c", Quantity::eta_c, "eta_c")),
-            twin_cell(reading(t, "eta_c", Quantity::eta_c, "x_c")), exact_cell("x_c")});
-  auto quality = [](const json& c) {
-    const double S = num(c, "quality_S");
-    return std::isfinite(S) ? fmt_num(S, 3, Style::html) + " (" + fmt_num(num(c, "points"), 4, Style::html) + " points)"
-                            : std::string("—");
+  s += row({"γ/ν", why.cell(exponent_of(f.gamma_over_nu, "gamma/nu")), twin_cell(exponent_of(t.gamma_over_nu, "gamma/nu")),
+            exact_cell(&CollapseExact::gamma_over_nu)});
+  s += row({"1/ν", why.cell(exponent_of(f.inv_nu, "1/nu")), twin_cell(exponent_of(t.inv_nu, "1/nu")),
+            exact_cell(&CollapseExact::inv_nu)});
+  s += row({"η<sub>c</sub> (twin: x<sub>c</sub>)", why.cell(reading(f.eta_c, Quantity::eta_c, "eta_c")),
+            twin_cell(reading(t.eta_c, Quantity::eta_c, "x_c")), exact_cell(&CollapseExact::x_c)});
+  auto quality = [](const Collapse& c) {
+    return std::isfinite(c.quality_S)
+               ? fmt_num(c.quality_S, 3, Style::html) + " (" + fmt_num(num(c.points), 4, Style::html) + " points)"
+               : std::string("—");
   };
   s += row({"quality S (points)", quality(f), quality(t), "—"});
   return s;
 }
 
 /// Per R: eta_c, tau pooled at each width, beta and gamma at eta_c - its error, eta_c, eta_c + its error.
-std::string by_radius_rows(const json& by_R, Reasons& why) {
+std::string by_radius_rows(const std::vector<CriticalRadiusRow>& by_R, Reasons& why) {
   std::string s;
-  for (const auto& r : by_R) {
+  for (const CriticalRadiusRow& r : by_R) {
     std::string tau;
-    if (const json* tp = member(r, "tau_pooled"); tp && tp->is_array()) {
-      for (const auto& t : *tp) {
-        if (!tau.empty()) tau += "<br>";
-        tau += "±" + fmt_num(num(t, "half_width"), 3, Style::html) + ": " +
-               why.cell(reading(t, "tau", Quantity::tau, "tau")) + " (" + fmt_num(num(t, "events"), 4, Style::html) +
-               " events)";
-      }
+    for (const PooledTauRow& t : r.tau_pooled) {
+      if (!tau.empty()) tau += "<br>";
+      tau += "±" + fmt_num(t.half_width, 3, Style::html) + ": " + why.cell(reading(t.tau, Quantity::tau, "tau")) + " (" +
+             fmt_num(num(t.events), 4, Style::html) + " events)";
     }
-    auto three = [&](const char* k, const char* name) {
-      const json* e = member(r, k);
-      if (!e) return std::string("—");
-      return why.cell(exponent_of(*e, "eta_c_minus", name)) + "<br>" + why.cell(exponent_of(*e, "eta_c", name)) +
-             "<br>" + why.cell(exponent_of(*e, "eta_c_plus", name));
+    auto three = [&](const AtShiftedEtaC& e, const char* name) {
+      return why.cell(exponent_of(e.eta_c_minus, name)) + "<br>" + why.cell(exponent_of(e.eta_c, name)) + "<br>" +
+             why.cell(exponent_of(e.eta_c_plus, name));
     };
-    s += row({fmt_num(num(r, "R"), 4, Style::html), why.cell(reading(r, "eta_c", Quantity::eta_c, "eta_c")), tau,
-              three("beta", "beta"), three("gamma", "gamma")});
+    s += row({fmt_num(r.R, 4, Style::html), why.cell(reading(r.eta_c, Quantity::eta_c, "eta_c")), tau,
+              three(r.beta, "beta"), three(r.gamma, "gamma")});
   }
   return s;
 }
 
 /// A bias, measured - exact, where the quantity was measured: its value and error as they are (a bias
 /// consistent with zero is a result, not a failed measurement); else "not measured" with the reason.
-std::string bias_cell(const json* b, const char* name, Reasons& why) {
-  if (!b) return "—";
-  const double v = num(*b, "value"), e = num(*b, "error");
+std::string bias_cell(const EstimateJson& b, const char* name, Reasons& why) {
+  if (!present(b)) return "—";
+  const double v = num(b, "value"), e = num(b, "error");
   if (std::isfinite(v)) return std::isfinite(e) ? fmt_pm(v, e, Style::html) : fmt_num(v, 3, Style::html);
-  return why.cell(fragsim::read_measurement(b, Quantity::any_sign, name));
+  return why.cell(fragsim::read_measurement(&b, Quantity::any_sign, name));
 }
 
 /// The twin of each R: every quantity measured on it, the exact value and the bias.
-std::string twin_rows(const json& twin, Reasons& why) {
-  static const char* const keys[][3] = {{"x_c", "x<sub>c</sub>", "eta_c"},
-                                        {"tau", "τ", "tau"},
-                                        {"beta", "β", "exponent"},
-                                        {"gamma", "γ", "exponent"},
-                                        {"mu3_mu2", "μ<sub>3</sub>/μ<sub>2</sub>", "moment"},
-                                        {"mu5_mu2", "μ<sub>5</sub>/μ<sub>2</sub>", "moment"}};
+std::string twin_rows(const std::vector<TwinRow>& twin, Reasons& why) {
+  struct Of {
+    const char* key;
+    const char* html;
+    Quantity q;
+    EstimateJson TwinMeasured::*measured;
+    double TwinExact::*exact;
+    EstimateJson TwinEstimates::*bias;
+  };
+  static constexpr Of kOf[] = {
+      {"x_c", "x<sub>c</sub>", Quantity::eta_c, &TwinMeasured::x_c, &TwinExact::x_c, &TwinEstimates::x_c},
+      {"tau", "τ", Quantity::tau, &TwinMeasured::tau, &TwinExact::tau, &TwinEstimates::tau},
+      {"beta", "β", Quantity::exponent, &TwinMeasured::beta, &TwinExact::beta, &TwinEstimates::beta},
+      {"gamma", "γ", Quantity::exponent, &TwinMeasured::gamma, &TwinExact::gamma, &TwinEstimates::gamma},
+      {"mu3_mu2", "μ<sub>3</sub>/μ<sub>2</sub>", Quantity::moment_ratio, &TwinMeasured::mu3_mu2, &TwinExact::mu3_mu2,
+       &TwinEstimates::mu3_mu2},
+      {"mu5_mu2", "μ<sub>5</sub>/μ<sub>2</sub>", Quantity::moment_ratio, &TwinMeasured::mu5_mu2, &TwinExact::mu5_mu2,
+       &TwinEstimates::mu5_mu2}};
   std::string s;
-  for (const auto& t : twin) {
-    const std::string where = fmt_num(num(t, "R"), 4, Style::html) + " cm";
-    if (const json* r = member(t, "reason"); r && r->is_string()) {
-      s += "<tr><th>" + where + "</th><td colspan=\"5\">" + escape_markup(r->get<std::string>()) + "</td></tr>\n";
+  for (const TwinRow& t : twin) {
+    const std::string where = fmt_num(t.R, 4, Style::html) + " cm";
+    if (t.reason) {
+      s += "<tr><th>" + where + "</th><td colspan=\"5\">" + escape_markup(*t.reason) + "</td></tr>\n";
       continue;
     }
-    const std::string lattice = fmt_num(num(t, "L"), 4, Style::html) + " × " + fmt_num(num(t, "L"), 4, Style::html);
-    const json* exact = member(t, "exact");
-    const json* bias = member(t, "bias");
-    for (const auto& k : keys) {
-      const std::string kind = k[2];
-      const Quantity q = kind == "eta_c" ? Quantity::eta_c
-                         : kind == "tau" ? Quantity::tau
-                         : kind == "moment" ? Quantity::moment_ratio
-                                            : Quantity::exponent;
-      const Reading m = reading(t, k[0], q, k[0]);
-      s += row({where + ", " + lattice, k[1], why.cell(m), exact ? fmt_num(num(*exact, k[0]), 4, Style::html) : "—",
-                bias_cell(bias ? member(*bias, k[0]) : nullptr, k[0], why)});
+    const TwinMeasured none;
+    const TwinMeasured& m = t.measured ? *t.measured : none;
+    const std::string L = fmt_num(num(m.L), 4, Style::html);
+    for (const Of& k : kOf) {
+      s += row({where + ", " + L + " × " + L, k.html, why.cell(reading(m.*k.measured, k.q, k.key)),
+                fmt_num(m.exact.*k.exact, 4, Style::html), bias_cell(m.bias.*k.bias, k.key, why)});
     }
   }
   return s;
@@ -117,8 +113,8 @@ std::string wide_table(const char* title, const char* sub, const std::string& ro
 }  // namespace
 
 std::string critical_tables(const Ctx& ctx) {
-  const json* c = member(ctx.a, "critical");
-  if (!c || !c->is_object()) return {};
+  if (!ctx.A.critical) return {};
+  const Critical& c = *ctx.A.critical;
   std::string s =
       "<section id=\"critical\" class=\"table\">\n<h2>The critical point across sizes</h2>\n<p class=\"sub\">"
       "STUDY.md section 5: the data collapse of ⟨M<sub>2</sub>/M<sub>1</sub>⟩(η, R) (figure 19), η<sub>c</sub> "
@@ -126,27 +122,26 @@ std::string critical_tables(const Ctx& ctx) {
       "with η<sub>c</sub> moved by its error, and the same analysis on bond percolation of as many sites as a "
       "disc has polygons (the twin), whose exact exponents give the method's bias. An exponent of the discs is "
       "compared with anything only together with that bias. Refinement spacing " +
-      fmt_num(num(*c, "spacing"), 3, Style::html) + ".</p>\n<div class=\"tables\">\n";
+      fmt_num(c.spacing, 3, Style::html) + ".</p>\n<div class=\"tables\">\n";
   {
     Reasons why;
     s += "<div><h3>Collapse</h3>\n<table>\n" +
          row({"quantity", "fragmentation", "percolation twin", "exact (2D percolation)"}, true) +
-         collapse_rows(member(*c, "collapse"), member(*c, "twin_collapse"), why);
-    s += row({"η<sub>c</sub>(R → ∞)", why.cell(reading(*c, "eta_c_inf", Quantity::eta_c, "eta_c(R -> inf)")), "—",
-              "—"});
+         collapse_rows(c.collapse, c.twin_collapse, why);
+    s += row({"η<sub>c</sub>(R → ∞)", why.cell(reading(c.eta_c_inf, Quantity::eta_c, "eta_c(R -> inf)")), "—", "—"});
     s += "</table>\n" + why.list() + "</div>\n";
   }
-  if (const json* by_R = member(*c, "by_R"); by_R && by_R->is_array() && !by_R->empty()) {
+  if (!c.by_R.empty()) {
     Reasons why;
-    const std::string rows = by_radius_rows(*by_R, why);
+    const std::string rows = by_radius_rows(c.by_R, why);
     s += wide_table("Near η<sub>c</sub>, by radius",
                     "τ pooled over the points within the half width of η<sub>c</sub> (in η); β and γ each at "
                     "η<sub>c</sub> − its error, η<sub>c</sub> and η<sub>c</sub> + its error (three lines).",
                     row({"R (cm)", "η<sub>c</sub>", "τ pooled", "β", "γ"}, true) + rows, why);
   }
-  if (const json* twin = member(*c, "twin"); twin && twin->is_array() && !twin->empty()) {
+  if (!c.twin.empty()) {
     Reasons why;
-    const std::string rows = twin_rows(*twin, why);
+    const std::string rows = twin_rows(c.twin, why);
     s += wide_table("The percolation twin: the method's bias",
                     "Bias = measured on the twin − exact; <code>data/twin.csv</code> has its "
                     "⟨M<sub>2</sub>/M<sub>1</sub>⟩ curves.",

@@ -66,11 +66,14 @@ constexpr char kDimensionless[] =
     "(τ, extrapolations).</p>\n";
 
 // The readings of the estimates the tables show (fragsim/base/measurement.hpp).
-Reading eta_c_of(const json& j, const char* key) { return reading(j, key, Quantity::eta_c, "eta_c"); }
-Reading tau_of(const json& j, const char* key = "tau") { return reading(j, key, Quantity::tau, "tau"); }
-Reading moment_of(const json& j, const char* key, const char* name) {
-  return reading(j, key, Quantity::moment_ratio, name, "slope", "error");
-}
+Reading moment_of(const EstimateJson& m, const char* name) { return reading(m, Quantity::moment_ratio, name, "slope"); }
+
+/// The moment-scatter slopes by k.
+struct MomentOf {
+  const char* k;
+  EstimateJson Moments::*fit;
+};
+constexpr MomentOf kMomentsByK[] = {{"3", &Moments::mu3}, {"5", &Moments::mu5}};
 
 }  // namespace
 
@@ -79,7 +82,7 @@ Reading moment_of(const json& j, const char* key, const char* name) {
 namespace {
 
 /// The rows of E_s, eta_0, eta_c per R and its extrapolations.
-std::string transition_rows(const StudyAnalysis& A, const json& a, Reasons& why) {
+std::string transition_rows(const StudyAnalysis& A, Reasons& why) {
   std::string s = row({"E<sub>s</sub> (calibration at η = " + fmt_num(A.calibration_eta, 3, Style::html) +
                            calibration_radius_text(A) + ", erg)",
                        fmt_num(A.E_s_calibration, 4, Style::html)});
@@ -91,21 +94,20 @@ std::string transition_rows(const StudyAnalysis& A, const json& a, Reasons& why)
     s += row({at + "⟨ε<sub>R</sub>⟩", why.cell(reading(r.eta_c_epsR, Quantity::eta_c, "eta_c"))});
     s += row({at + "⟨M<sub>2</sub>/M<sub>1</sub>⟩", why.cell(reading(r.eta_c_M2M1, Quantity::eta_c, "eta_c"))});
   }
-  if (const json* ex = member(a, "eta_c_extrapolation"); ex && ex->is_object()) {
-    for (const auto& [est, forms] : ex->items()) {
-      for (const auto& [form, fit] : forms.items()) {
-        const Reading r = fragsim::read_measurement(&fit, Quantity::eta_c, "eta_c(R -> inf)",
-                                                    "no estimate could be made", "intercept", "intercept_error");
-        s += row({"η<sub>c</sub>(R → ∞), " + escape_markup(est) + ", fitted a + b " + escape_markup(form),
-                  why.cell(r)});
-      }
+  const std::pair<const char*, const Absent<Extrapolation>*> estimators[] = {
+      {"M2M1", &A.eta_c_extrapolation.M2M1}, {"epsR", &A.eta_c_extrapolation.epsR}};
+  for (const auto& [est, ex] : estimators) {
+    if (!*ex) continue;
+    for (const auto& [form, fit] : {std::pair{"1/R", &(*ex)->inv_R}, std::pair{"R^-3/4", &(*ex)->inv_R34}}) {
+      const Reading r = reading(*fit, Quantity::eta_c, "eta_c(R -> inf)", "intercept", "intercept_error");
+      s += row({"η<sub>c</sub>(R → ∞), " + escape_markup(est) + ", fitted a + b " + escape_markup(form), why.cell(r)});
     }
   }
   return s;
 }
 
 /// The rows of beta, gamma, tau and the moment ratios mu_3/mu_2, mu_5/mu_2 with their gap-scaling predictions.
-std::string exponent_rows(const StudyAnalysis& A, const json& a, Reasons& why) {
+std::string exponent_rows(const StudyAnalysis& A, Reasons& why) {
   std::string s;
   struct Exp {
     EstimateJson StudyAnalysis::*member;
@@ -120,14 +122,14 @@ std::string exponent_rows(const StudyAnalysis& A, const json& a, Reasons& why) {
     const json* fit = present(A.*m);
     s += row({k, why.cell(r) + (r.measured && fit ? " (n = " + fmt_num(num(*fit, "n"), 4, Style::html) + ")" : "")});
   }
-  if (const json* m = member(a, "moments"); m && m->is_object()) {
-    for (const char* k : {"3", "5"}) {
+  if (A.moments) {
+    for (const auto& [k, m] : kMomentsByK) {
       const std::string name = std::string("mu_") + k + "/mu_2";
-      const json* f = member(*m, k);
-      const Reading pred = f ? reading(*f, "prediction", Quantity::moment_ratio, name.c_str()) : Reading{};
+      const EstimateJson& f = (*A.moments).*m;
+      const Reading pred = present(f) ? reading(f, "prediction", Quantity::moment_ratio, name.c_str()) : Reading{};
       s += row({std::string("μ<sub>") + k + "</sub>/μ<sub>2</sub> (gap scaling from τ: " +
-                    (f ? why.cell(pred) : std::string("—")) + ")",
-                why.cell(moment_of(*m, k, name.c_str()))});
+                    (present(f) ? why.cell(pred) : std::string("—")) + ")",
+                why.cell(moment_of(f, name.c_str()))});
     }
   }
   return s;
@@ -136,15 +138,14 @@ std::string exponent_rows(const StudyAnalysis& A, const json& a, Reasons& why) {
 }  // namespace
 
 std::string at_a_glance(const Ctx& ctx) {
-  const json& a = ctx.a;
   Reasons why;
   std::string s = "<section id=\"glance\" class=\"table\">\n<h2>Results at a glance</h2>\n<div class=\"tables\">\n";
   s += "<div><h3>Material and transition</h3>\n<table>\n";
-  s += transition_rows(ctx.A, a, why);
+  s += transition_rows(ctx.A, why);
   s += "</table>\n" + why.list() + "</div>\n";
   Reasons why_exp;
   s += "<div><h3>Exponents (" + ctx.largest_R_html() + ")</h3>\n<table>\n";
-  s += exponent_rows(ctx.A, a, why_exp);
+  s += exponent_rows(ctx.A, why_exp);
   s += "</table>\n" + why_exp.list() +
        "<p class=\"sub\">Scaling relations: <a href=\"#table13\">Table 13</a>. Flagged events: "
        "<a href=\"#run-checks\">Run checks</a> (" +
@@ -157,7 +158,7 @@ std::string at_a_glance(const Ctx& ctx) {
 
 namespace {
 
-std::string energy_per_break_table(const StudyAnalysis& A, const json& a) {
+std::string energy_per_break_table(const StudyAnalysis& A) {
   std::string s = "<div><h3>Energy per broken beam E<sub>s</sub></h3>\n<table>\n";
   const auto cal = val_err(A.E_s_calibration);
   const auto pooled = val_err(A.E_s_pooled);
@@ -169,7 +170,7 @@ std::string energy_per_break_table(const StudyAnalysis& A, const json& a) {
   const double rel = A.E_s_pooled_relative_change;
   s += row({"relative difference (pooled − calibration) / calibration (%)",
             std::isfinite(rel) ? fmt_num(100.0 * rel, 3, Style::html) + " %" : "—"});
-  double Eb = scalar_for_largest_R(member(a, "E_b"), "E_b");
+  const double Eb = A.E_b;
   if (std::isfinite(Eb))
     s += row({"E<sub>b</sub> = ⟨N<sub>c</sub>⟩ E<sub>s</sub>, the binding energy of the pair: E<sub>s</sub> times "
               "the mean number N<sub>c</sub> of beams of both bodies (at the largest R), the energy that breaks "
@@ -205,13 +206,12 @@ std::string threshold_table(const StudyAnalysis& a) {
 }  // namespace
 
 std::string table12(const Ctx& ctx) {
-  const json& a = ctx.a;
   std::string s =
       "<section id=\"table12\" class=\"table\">\n<h2>Table 12. Material, lattice and measured energies</h2>\n"
       "<div class=\"tables\">\n";
-  s += "<div><h3>Material</h3>\n" + config_table(member(a, "material"), "material") + "</div>\n";
-  s += "<div><h3>Lattice</h3>\n" + config_table(member(a, "lattice"), "lattice") + "</div>\n";
-  s += energy_per_break_table(ctx.A, a);
+  s += "<div><h3>Material</h3>\n" + config_table(&ctx.A.material, "material") + "</div>\n";
+  s += "<div><h3>Lattice</h3>\n" + config_table(&ctx.A.lattice, "lattice") + "</div>\n";
+  s += energy_per_break_table(ctx.A);
   s += threshold_table(ctx.A);
   s += "<div><h3>Impact velocities</h3>\n<table>\n";
   const auto v0 = range_of(ctx.A.v0_range);
@@ -233,15 +233,15 @@ std::string window_text(const json* fit, const char* unit) {
 }
 
 /// The rows of the moment-scatter slopes, each with the gap-scaling prediction from tau.
-std::string moment_rows(const json& a, Reasons& why) {
+std::string moment_rows(const std::optional<Moments>& moments, Reasons& why) {
   std::string s;
-  const json* moments = member(a, "moments");
-  if (!moments || !moments->is_object()) return s;
-  for (const auto& [k, fit] : moments->items()) {
-    const std::string name = "mu_" + k + "/mu_2";
-    std::string label =
-        "μ<sub>" + escape_markup(k) + "</sub>/μ<sub>2</sub>: slope of the k = " + escape_markup(k) + " moment scatter";
-    std::string value = why.cell(moment_of(*moments, k.c_str(), name.c_str()));
+  if (!moments) return s;
+  for (const auto& [k, m] : kMomentsByK) {
+    const EstimateJson& fit = (*moments).*m;
+    if (!present(fit)) continue;
+    const std::string name = std::string("mu_") + k + "/mu_2";
+    std::string label = std::string("μ<sub>") + k + "</sub>/μ<sub>2</sub>: slope of the k = " + k + " moment scatter";
+    std::string value = why.cell(moment_of(fit, name.c_str()));
     // The gap-scaling prediction (1 + k - tau) / (3 - tau), computed by the analysis from the fitted tau.
     value += "<br><span class=\"sub\">from τ: (1 + k − τ)/(3 − τ) = " +
              why.cell(reading(fit, "prediction", Quantity::moment_ratio, name.c_str())) + "</span>";
@@ -253,7 +253,6 @@ std::string moment_rows(const json& a, Reasons& why) {
 }
 
 std::string measured_table(const Ctx& ctx) {
-  const json& a = ctx.a;
   Reasons why;
   std::string s = "<div><h3>Measured</h3>\n<table>\n" +
                   row({"quantity", "value ± error", "fit window (τ: fragment mass m, g; β, γ: |η − η<sub>c</sub>|, "
@@ -281,50 +280,44 @@ std::string measured_table(const Ctx& ctx) {
   }
   s += row({"η<sub>c</sub> from the maximum of ⟨ε<sub>R</sub>⟩", why.cell(ctx.etac_reading), "", ""});
   s += row({"η<sub>c</sub> from the maximum of ⟨M<sub>2</sub>/M<sub>1</sub>⟩", why.cell(ctx.etac_m2_reading), "", ""});
-  s += moment_rows(a, why);
+  s += moment_rows(ctx.A.moments, why);
   s += "</table>\n" + why.list() + "</div>\n";
   return s;
 }
 
-std::string scaling_table(const json& a) {
+std::string scaling_table(const std::vector<ScalingRow>& sc, const json& a) {
   std::string s =
       "<div><h3>Scaling relations</h3>\n<p class=\"sub\">Each row derives the other exponents from the pair it "
       "names (STUDY.md section 4), with propagated errors; all are dimensionless. A row whose pair is not "
       "measured derives nothing.</p>\n";
-  const json* sc = member(a, "scaling");
-  const json* exact = member(a, "exact_percolation");
-  const bool rows = sc && sc->is_array() && !sc->empty();
+  const json* exact = member(a, "exact_percolation");  // another producer's: fragsim percolation
+  const bool rows = !sc.empty();
   if (!rows && !exact) return s + "<p class=\"note\">No scaling relations in analysis.json.</p>\n</div>\n";
   bool with_dev = false;
-  if (rows) {
-    for (const auto& r : *sc) with_dev = with_dev || member(r, "deviation") != nullptr;
-  }
+  for (const ScalingRow& r : sc) with_dev = with_dev || std::isfinite(r.deviation);
   Reasons why;
   s += "<table>\n<tr><th>from</th><th>σ</th><th>τ</th><th>β</th><th>γ</th><th>α</th>" +
        std::string(with_dev ? "<th>deviation (σ units)</th>" : "") + "</tr>\n";
-  auto cells = [&](const json& r, bool judged) {
-    std::string t;
-    const std::pair<const char*, Quantity> ks[] = {{"sigma", Quantity::exponent},
-                                                   {"tau", Quantity::tau},
-                                                   {"beta", Quantity::exponent},
-                                                   {"gamma", Quantity::exponent},
-                                                   {"alpha", Quantity::any_sign}};
-    for (const auto& [k, q] : ks)
-      t += "<td class=\"num\">" + (judged ? why.cell(reading(r, k, q, k)) : fmt_ve(val_err(member(r, k)), Style::html)) +
-           "</td>";
-    return t;
+  struct Column {
+    const char* k;
+    Quantity q;
+    EstimateJson ScalingRow::*of;
   };
-  if (rows) {
-    for (const auto& r : *sc) {
-      const json* from = member(r, "from");
-      s += "<tr><th>" + (from ? json_html(*from) : std::string("—")) + "</th>" + cells(r, true);
-      if (with_dev) s += "<td class=\"num\">" + fmt_num(num(r, "deviation"), 3, Style::html) + "</td>";
-      s += "</tr>\n";
-    }
+  static constexpr Column kColumns[] = {{"sigma", Quantity::exponent, &ScalingRow::sigma},
+                                        {"tau", Quantity::tau, &ScalingRow::tau},
+                                        {"beta", Quantity::exponent, &ScalingRow::beta},
+                                        {"gamma", Quantity::exponent, &ScalingRow::gamma},
+                                        {"alpha", Quantity::any_sign, &ScalingRow::alpha}};
+  for (const ScalingRow& r : sc) {
+    s += "<tr><th>" + (r.from.empty() ? std::string("—") : escape_markup(r.from)) + "</th>";
+    for (const Column& c : kColumns) s += "<td class=\"num\">" + why.cell(reading(r.*c.of, c.q, c.k)) + "</td>";
+    if (with_dev) s += "<td class=\"num\">" + fmt_num(r.deviation, 3, Style::html) + "</td>";
+    s += "</tr>\n";
   }
   if (exact) {
-    s += "<tr class=\"exact\"><th>exact, 2D percolation</th>" + cells(*exact, false) + (with_dev ? "<td></td>" : "") +
-         "</tr>\n";
+    s += "<tr class=\"exact\"><th>exact, 2D percolation</th>";
+    for (const Column& c : kColumns) s += "<td class=\"num\">" + fmt_ve(val_err(member(*exact, c.k)), Style::html) + "</td>";
+    s += std::string(with_dev ? "<td></td>" : "") + "</tr>\n";
   }
   return s + "</table>\n" + why.list() + "</div>\n";
 }
@@ -336,7 +329,7 @@ std::string table13(const Ctx& ctx) {
       "<section id=\"table13\" class=\"table\">\n<h2>Table 13. Exponents and scaling relations</h2>\n"
       "<div class=\"tables single\">\n";
   s += measured_table(ctx);
-  s += scaling_table(ctx.a);
+  s += scaling_table(ctx.A.scaling, ctx.a);
   s += "</div>\n";
   if (const json* perc = member(ctx.a, "percolation")) {
     s += "<details><summary>Reference: bond percolation on square lattices (analysis.json <code>percolation</code>)"
@@ -353,7 +346,7 @@ std::string table13(const Ctx& ctx) {
 namespace {
 
 /// eta_c, the <M_2/M_1> peak and tau by R, with the power laws of the peak in R.
-std::string by_radius_tables(const std::vector<RadiusRow>& per, const json& a) {
+std::string by_radius_tables(const std::vector<RadiusRow>& per, const std::optional<PeakScaling>& ps) {
   Reasons why;
   std::string s =
       "<div class=\"wide\"><h3>By radius</h3>\n<table class=\"compact\">\n" +
@@ -371,21 +364,19 @@ std::string by_radius_tables(const std::vector<RadiusRow>& per, const json& a) {
               ve_html(r.order_at_eta_c), why.cell(tau), range_html(win)});
   }
   s += "</table>\n";
-  if (const json* ps = member(a, "M2M1_peak_scaling"); ps && ps->is_object()) {
+  if (ps) {
     s += "<table>\n" + row({"power law in R (cm)", "exponent (dimensionless)", "radii"}, true);
-    for (const auto& [k, fit] : ps->items()) {
-      if (fit.is_null()) continue;
-      const Reading r =
-          fragsim::read_measurement(&fit, Quantity::any_sign, "the exponent", "no estimate could be made", "slope",
-                                    "slope_error");
-      s += row({escape_markup(k), why.cell(r), fmt_num(num(fit, "n"), 3, Style::html)});
+    for (const auto& [k, fit] : {std::pair{"log_height_vs_log_R", &ps->height}, std::pair{"log_width_vs_log_R", &ps->width}}) {
+      if (!present(*fit)) continue;
+      const Reading r = reading(*fit, Quantity::any_sign, "the exponent", "slope", "slope_error");
+      s += row({k, why.cell(r), fmt_num(num(*fit, "n"), 3, Style::html)});
     }
     s += "</table>\n";
   }
   return s + why.list() + "</div>\n";
 }
 
-std::string tau_window_table(const Ctx& ctx, const json& tw) {
+std::string tau_window_table(const Ctx& ctx, const std::vector<EstimateJson>& tw) {
   Reasons why;
   std::string s =
       "<div><h3>τ against its window (" + ctx.largest_R_html() +
@@ -403,18 +394,17 @@ std::string tau_window_table(const Ctx& ctx, const json& tw) {
   return s + "</table>\n" + why.list() + "</div>\n";
 }
 
-std::string moment_threshold_table(const Ctx& ctx, const json& mt) {
+std::string moment_threshold_table(const Ctx& ctx, const std::vector<MomentThresholdRow>& mt) {
   Reasons why;
   std::string s =
       "<div><h3>Moment-scatter slopes against the threshold</h3>\n<p class=\"sub\">Events with "
       "M<sub>2</sub>/M<sub>1</sub> at least the fraction of the largest one at " +
       ctx.largest_R_html() + "; the slopes are dimensionless, with their fit standard errors.</p>\n<table>\n" +
       row({"fraction", "threshold (g)", "μ<sub>3</sub>/μ<sub>2</sub>", "μ<sub>5</sub>/μ<sub>2</sub>", "events"}, true);
-  for (const auto& t : mt) {
-    s += row({fmt_num(num(t, "fraction"), 3, Style::html), fmt_num(num(t, "threshold"), 3, Style::html),
-              why.cell(reading(t, "mu3_mu2", Quantity::moment_ratio, "mu_3/mu_2")),
-              why.cell(reading(t, "mu5_mu2", Quantity::moment_ratio, "mu_5/mu_2")),
-              fmt_num(num(t, "n"), 4, Style::html)});
+  for (const MomentThresholdRow& t : mt) {
+    s += row({fmt_num(t.fraction, 3, Style::html), fmt_num(t.threshold, 3, Style::html),
+              why.cell(reading(t.mu3_mu2, Quantity::moment_ratio, "mu_3/mu_2")),
+              why.cell(reading(t.mu5_mu2, Quantity::moment_ratio, "mu_5/mu_2")), fmt_num(num(t.n), 4, Style::html)});
   }
   return s + "</table>\n" + why.list() + "</div>\n";
 }
@@ -422,14 +412,12 @@ std::string moment_threshold_table(const Ctx& ctx, const json& mt) {
 }  // namespace
 
 std::string finite_size_tables(const Ctx& ctx) {
-  const json& a = ctx.a;
   std::string s =
       "<section id=\"finite-size\" class=\"table\">\n<h2>Finite size and the fit windows</h2>\n"
       "<div class=\"tables\">\n";
-  if (!ctx.A.eta_c_by_R.empty()) s += by_radius_tables(ctx.A.eta_c_by_R, a);
-  if (const json* tw = member(a, "tau_windows"); tw && tw->is_array() && !tw->empty()) s += tau_window_table(ctx, *tw);
-  if (const json* mt = member(a, "moment_thresholds"); mt && mt->is_array() && !mt->empty())
-    s += moment_threshold_table(ctx, *mt);
+  if (!ctx.A.eta_c_by_R.empty()) s += by_radius_tables(ctx.A.eta_c_by_R, ctx.A.M2M1_peak_scaling);
+  if (!ctx.A.tau_windows.empty()) s += tau_window_table(ctx, ctx.A.tau_windows);
+  if (!ctx.A.moment_thresholds.empty()) s += moment_threshold_table(ctx, ctx.A.moment_thresholds);
   s += "</div>\n" + std::string(kDimensionless) + "</section>\n";
   return s;
 }
@@ -437,8 +425,8 @@ std::string finite_size_tables(const Ctx& ctx) {
 // ---------------------------------------------------------------- variants
 
 std::string variants_table(const Ctx& ctx) {
-  const json* v = member(ctx.a, "variants");
-  if (!v || !v->is_array() || v->size() < 2) return {};
+  const std::vector<VariantRow>& v = ctx.A.variants;
+  if (v.size() < 2) return {};
   Reasons why;
   std::string s =
       "<section id=\"variants\" class=\"table\">\n<h2>Variants</h2>\n<p class=\"sub\">One key changed at a "
@@ -458,18 +446,21 @@ std::string variants_table(const Ctx& ctx) {
                          row({"variant", "jet share of E<sub>0</sub> at η = 1 (fraction)", "bending-dominated breaks (%)",
                               "breaks under compression (%)", "capped events"},
                              true);
-  for (const auto& r : *v) {
-    auto share = [&](const char* k) {
-      const double x = num(r, k);
+  for (const VariantRow& r : v) {
+    auto share = [&](double x) {
       return std::isfinite(x) ? fmt_num(100.0 * x, 3, Style::html) + " %" : std::string("—");
     };
-    const std::string name = escape_markup(r.value("name", std::string("?")));
-    transition += row({name, fmt_num(num(r, "events"), 5, Style::html), fmt_num(num(r, "E_s"), 4, Style::html),
-                       ve_html(r, "eta_0"), why.cell(eta_c_of(r, "eta_c_epsR")), why.cell(eta_c_of(r, "eta_c_M2M1")),
-                       fmt_num(num(r, "epsR_max"), 3, Style::html), ve_html(r, "order_at_eta_c"),
-                       ve_html(r, "order_at_1.5"), member(r, "R") ? why.cell(tau_of(r)) : std::string("—")});
-    breaking += row({name, ve_html(r, "jet_fraction_at_1"), share("bending_share"), share("compression_share"),
-                     fmt_num(num(r, "capped"), 4, Style::html)});
+    const std::string name = escape_markup(r.name.empty() ? std::string("?") : r.name);
+    // A variant without events yet has none of the members measured at the largest R.
+    const VariantAtLargestR none;
+    const VariantAtLargestR& m = r.at_largest_R ? *r.at_largest_R : none;
+    transition += row({name, fmt_num(num(r.events), 5, Style::html), fmt_num(r.E_s, 4, Style::html),
+                       ve_html(m.eta_0), why.cell(reading(m.eta_c_epsR, Quantity::eta_c, "eta_c")),
+                       why.cell(reading(m.eta_c_M2M1, Quantity::eta_c, "eta_c")), fmt_num(m.epsR_max, 3, Style::html),
+                       ve_html(m.order_at_eta_c), ve_html(m.order_at_1_5),
+                       r.at_largest_R ? why.cell(reading(m.tau, Quantity::tau, "tau")) : std::string("—")});
+    breaking += row({name, ve_html(m.jet_fraction_at_1), share(m.bending_share), share(m.compression_share),
+                     fmt_num(num(m.capped), 4, Style::html)});
   }
   s += "<div class=\"tables single\">\n<div>\n" + transition + "</table>\n" + why.list() + "</div>\n<div>\n" +
        breaking + "</table>\n</div>\n</div>\n</section>\n";
@@ -479,44 +470,41 @@ std::string variants_table(const Ctx& ctx) {
 // ---------------------------------------------------------------- the refinement
 
 std::string refinement_table(const Ctx& ctx) {
-  const json* ref = member(ctx.a, "refinement");
-  if (!ref || !ref->is_object()) return {};
+  if (!ctx.A.refinement || !*ctx.A.refinement) return {};
+  const Refinement& ref = **ctx.A.refinement;
   std::string body;
   std::size_t n_points = 0;
-  const json* planned = member(*ref, "planned");
-  if (planned && planned->is_array()) {
-    for (const auto& r : *planned) {
+  {
+    for (const RefineRoundRow& r : ref.planned) {
       const std::string variant =
-          num(r, "variant") != 0.0 ? escape_markup(r.value("variant_name", std::string("?"))) + ", " : "";
-      const std::string where = variant + "R = " + fmt_num(num(r, "R"), 4, Style::html) + " cm";
-      const std::string round = fmt_num(num(r, "round"), 2, Style::html);
-      const std::string why = escape_markup(r.value("reason", std::string()));
-      const json* pts = member(r, "points");
+          num(r.variant) != 0.0 ? escape_markup(r.variant_name.empty() ? std::string("?") : r.variant_name) + ", " : "";
+      const std::string where = variant + "R = " + fmt_num(r.R, 4, Style::html) + " cm";
+      const std::string round = fmt_num(num(r.round), 2, Style::html);
+      const std::string why = escape_markup(r.reason);
       // The reason is text: left-aligned, unlike the number cells of row().
       auto line = [&](const std::string& eta, const std::string& events) {
         std::string cells = row({where, eta, round, events});
         return cells.substr(0, cells.size() - 6) + "<td>" + why + "</td></tr>\n";
       };
-      if (!pts || !pts->is_array() || pts->empty()) {
+      if (r.points.empty()) {
         body += line("—", "—");
         continue;
       }
-      for (const auto& p : *pts) {
+      for (const RefinePointRow& p : r.points) {
         ++n_points;
-        body += line(fmt_num(num(p, "eta"), 4, Style::html), fmt_num(num(p, "events_stored"), 4, Style::html) +
-                                                                " / " + fmt_num(num(p, "n_events"), 4, Style::html));
+        body += line(fmt_num(p.eta, 4, Style::html),
+                     fmt_num(num(p.events_stored), 4, Style::html) + " / " + fmt_num(num(p.n_events), 4, Style::html));
       }
     }
   }
   std::string s =
       "<section id=\"refinement\" class=\"table\">\n<h2>Points added by the refinement</h2>\n<p class=\"sub\">"
       "[study.refine] (STUDY.md section 1): after the coarse grid, per R, eta points at spacing " +
-      fmt_num(num(*ref, "spacing"), 3, Style::html) +
+      fmt_num(ref.spacing, 3, Style::html) +
       " across the window that holds both estimates of η<sub>c</sub> (the maxima of ⟨ε<sub>R</sub>⟩ and "
       "⟨M<sub>2</sub>/M<sub>1</sub>⟩, each ± its bootstrap error), widened by half_width " +
-      fmt_num(num(*ref, "half_width"), 3, Style::html) + " on each side, " +
-      fmt_num(num(*ref, "n_events"), 4, Style::html) + " events each, in up to " +
-      fmt_num(num(*ref, "rounds"), 2, Style::html) + " rounds; " + std::to_string(n_points) +
+      fmt_num(ref.half_width, 3, Style::html) + " on each side, " + fmt_num(num(ref.n_events), 4, Style::html) +
+      " events each, in up to " + fmt_num(num(ref.rounds), 2, Style::html) + " rounds; " + std::to_string(n_points) +
       " points added so far (<code>data/refinement.csv</code>). Points already in the grid are not added "
       "again.</p>\n";
   if (body.empty()) return s + "<p class=\"note\">No round planned yet: the coarse grid is not complete.</p>\n</section>\n";
@@ -527,28 +515,32 @@ std::string refinement_table(const Ctx& ctx) {
 // ---------------------------------------------------------------- the largest fragments
 
 std::string largest_fragments_table(const Ctx& ctx) {
-  const json* rows = member(ctx.a, "largest_fragments");
-  if (!rows || !rows->is_array() || rows->empty() || !std::isfinite(ctx.R_max)) return {};
+  if (!ctx.A.largest_fragments || ctx.A.largest_fragments->empty() || !std::isfinite(ctx.R_max)) return {};
+  const std::vector<LargestFragmentRow>& rows = *ctx.A.largest_fragments;
   // The base configuration at the largest R: the largest and the second largest fragment of each eta.
+  auto base_at_R_max = [&](const LargestFragmentRow& r, std::int64_t rank) {
+    return r.variant == 0 && r.R == ctx.R_max && r.rank == rank;
+  };
   std::string body;
-  for (const auto& r1 : *rows) {
-    if (num(r1, "variant") != 0.0 || num(r1, "R") != ctx.R_max || num(r1, "rank") != 0.0) continue;
-    const json* r2 = nullptr;
-    for (const auto& r : *rows) {
-      if (num(r, "variant") == 0.0 && num(r, "R") == ctx.R_max && num(r, "rank") == 1.0 &&
-          num(r, "eta_index") == num(r1, "eta_index"))
-        r2 = &r;
+  for (const LargestFragmentRow& r1 : rows) {
+    if (!base_at_R_max(r1, 0)) continue;
+    const LargestFragmentRow* r2 = nullptr;
+    for (const LargestFragmentRow& r : rows) {
+      if (base_at_R_max(r, 1) && r.eta_index == r1.eta_index) r2 = &r;
     }
-    std::vector<std::string> c = {fmt_num(num(r1, "eta"), 3, Style::html), fmt_num(num(r1, "events"), 4, Style::html)};
-    for (const json* r : {&r1, r2}) {
-      for (const char* k : {"mass_fraction", "speed", "spin", "angle_deg"}) c.push_back(r ? ve_html(*r, k) : "—");
+    std::vector<std::string> c = {fmt_num(r1.eta, 3, Style::html), fmt_num(num(r1.events), 4, Style::html)};
+    for (const LargestFragmentRow* r : {&r1, r2}) {
+      for (const EstimateJson LargestFragmentRow::*k : {&LargestFragmentRow::mass_fraction, &LargestFragmentRow::speed,
+                                                         &LargestFragmentRow::spin, &LargestFragmentRow::angle_deg})
+        c.push_back(r ? ve_html(r->*k) : "—");
     }
     body += "<tr><th>" + c[0] + "</th>";
     for (std::size_t k = 1; k < c.size(); ++k) body += "<td class=\"num\">" + c[k] + "</td>";
     body += "</tr>\n";
   }
   if (body.empty()) return {};
-  const double no_spin = num(ctx.a, "largest_fragments_events_without_spin");
+  const double no_spin =
+      ctx.A.largest_fragments_events_without_spin ? num(*ctx.A.largest_fragments_events_without_spin) : kNaN;
   std::string s =
       "<section id=\"largest-fragments\" class=\"table\">\n<h2>The largest fragments</h2>\n<p class=\"sub\">"
       "The largest (1) and second largest (2) fragment at " +

@@ -617,8 +617,8 @@ an::Mean mean_direction(const std::vector<double>& deg) {
 /// standard errors, into data/largest_fragments.csv and the analysis.json members
 /// "largest_fragments" and "largest_fragments_events_without_spin". Events stored before schema 4
 /// have no spin (NaN): they are left out of the spin columns only, and counted.
-json largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& data) {
-  json rows = json::array();
+void add_largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& data, StudyAnalysis& A) {
+  std::vector<LargestFragmentRow> rows;
   std::size_t without_spin = 0;
   DataCsv c(data, data_files::kLargestFragments);
   for (std::size_t v = 0; v < var.size(); ++v) {
@@ -644,26 +644,25 @@ json largest_fragments(const std::vector<VariantAnalysis>& var, const fs::path& 
           const std::size_t missing = spin.size() - w.n;
           c.row(v, a.R, p.index, p.eta, rank, frac.size(), mf.value, mf.se, sp.value, sp.se, w.value, w.se, w.n, missing,
                 th.value, th.se);
-          rows.push_back({{"variant", v},
-                          {"R", a.R},
-                          {"eta_index", p.index},
-                          {"eta", or_null(p.eta)},
-                          {"rank", rank},
-                          {"events", frac.size()},
-                          {"mass_fraction", value_error(mf.value, mf.se)},
-                          {"speed", value_error(sp.value, sp.se)},
-                          {"spin", value_error(w.value, w.se)},
-                          {"spin_events", w.n},
-                          {"spin_missing", missing},
-                          {"angle_deg", value_error(th.value, th.se)}});
+          auto count = [](std::size_t n) { return static_cast<std::int64_t>(n); };
+          rows.push_back({.variant = count(v),
+                          .R = a.R,
+                          .eta_index = p.index,
+                          .eta = p.eta,
+                          .rank = count(rank),
+                          .events = count(frac.size()),
+                          .mass_fraction = value_error(mf.value, mf.se),
+                          .speed = value_error(sp.value, sp.se),
+                          .spin = value_error(w.value, w.se),
+                          .spin_events = count(w.n),
+                          .spin_missing = count(missing),
+                          .angle_deg = value_error(th.value, th.se)});
         }
       }
     }
   }
-  json out = json::object();
-  out["largest_fragments"] = rows;
-  out["largest_fragments_events_without_spin"] = without_spin;
-  return out;
+  A.largest_fragments = std::move(rows);
+  A.largest_fragments_events_without_spin = static_cast<std::int64_t>(without_spin);
 }
 
 // ------------------------------------------------------------------ analysis.json
@@ -702,13 +701,13 @@ std::array<const char*, 2> pair_inputs(an::ExponentPair p) {
 /// from: where either is not measured, so is everything it derives; each derived value goes through the rule too
 /// (sigma and the exponents positive, 1 < tau < 3, alpha of any sign). Each entry is {"value", "error"} or
 /// {"value": null, "error": null, "reason"}; "deviation" is null unless both sides are measured.
-json scaling_json(const an::SeriesAnalysis& A, const std::map<std::string, Estimate>& inputs) {
+std::vector<ScalingRow> scaling_rows(const an::SeriesAnalysis& A, const std::map<std::string, Estimate>& inputs) {
   const an::ScalingTable table = an::scaling_table({A.tau.value, A.tau.se}, {A.beta.value, fit_error(A.beta)},
                                                    {A.gamma.value, fit_error(A.gamma)});
   auto quantity = [](const std::string& k) {
     return k == "tau" ? Quantity::tau : k == "alpha" ? Quantity::any_sign : Quantity::exponent;
   };
-  json scaling = json::array();
+  std::vector<ScalingRow> scaling;
   for (const an::ScalingRow& r : table.rows) {
     const auto in = pair_inputs(r.pair);
     std::string upstream;
@@ -716,10 +715,21 @@ json scaling_json(const an::SeriesAnalysis& A, const std::map<std::string, Estim
       const Estimate& e = inputs.at(k);
       if (upstream.empty()) upstream = rests_on("derived from", k, not_measured_reason(quantity(k), k, e));
     }
-    json row = {{"from", an::pair_name(r.pair)}, {"derived", an::derived_name(r.pair)}};
-    const std::pair<const char*, const an::Value*> entries[] = {
-        {"sigma", &r.sigma}, {"tau", &r.tau}, {"beta", &r.beta}, {"gamma", &r.gamma}, {"alpha", &r.alpha}};
-    for (const auto& [k, v] : entries) {
+    ScalingRow& row = scaling.emplace_back();
+    row.from = an::pair_name(r.pair);
+    row.derived = an::derived_name(r.pair);
+    struct Entry {
+      const char* key;
+      const an::Value* v;
+      EstimateJson ScalingRow::*out;
+    };
+    const Entry entries[] = {{"sigma", &r.sigma, &ScalingRow::sigma},
+                             {"tau", &r.tau, &ScalingRow::tau},
+                             {"beta", &r.beta, &ScalingRow::beta},
+                             {"gamma", &r.gamma, &ScalingRow::gamma},
+                             {"alpha", &r.alpha, &ScalingRow::alpha}};
+    const EstimateJson* derived = nullptr;
+    for (const auto& [k, v, out] : entries) {
       const std::string key = k;
       const bool is_input = key == in[0] || key == in[1];
       Estimate e;
@@ -730,21 +740,20 @@ json scaling_json(const an::SeriesAnalysis& A, const std::map<std::string, Estim
         e.error = v->se;
         e.upstream = upstream;
       }
-      row[key] = measurement_json(quantity(key), key, e);
+      row.*out = measurement_json(quantity(key), key, e);
+      if (key == row.derived) derived = &(row.*out);
     }
-    const std::string derived = an::derived_name(r.pair);
-    const bool both = !row[derived].contains("reason") &&
-                      !not_measured_reason(quantity(derived), derived, inputs.at(derived)).has_value();
-    row["deviation"] = both ? or_null(r.deviation) : json(nullptr);
-    scaling.push_back(row);
+    const bool both = derived && !derived->contains("reason") &&
+                      !not_measured_reason(quantity(row.derived), row.derived, inputs.at(row.derived)).has_value();
+    row.deviation = both ? r.deviation : NAN;
   }
   return scaling;
 }
 
 /// The moment-scatter slopes mu_3/mu_2 and mu_5/mu_2, and their predictions (1 + k - tau) / (3 - tau) from
 /// tau (not measured when tau is not): {"value", "error", "slope", "intercept", "threshold", "n", "prediction"}.
-json moments_json(const an::SeriesAnalysis& A, const Estimate& tau, const an::AnalysisParams& p) {
-  json moments = json::object();
+Moments moments_of(const an::SeriesAnalysis& A, const Estimate& tau, const an::AnalysisParams& p) {
+  Moments moments;
   const std::string tau_upstream = rests_on("predicted from", "tau", not_measured_reason(Quantity::tau, "tau", tau));
   for (const an::MomentScatter* m : {&A.scatter3, &A.scatter5}) {
     const std::string name = "mu_" + std::to_string(m->k) + "/mu_2";
@@ -761,15 +770,16 @@ json moments_json(const an::SeriesAnalysis& A, const Estimate& tau, const an::An
       j["intercept"] = m->fit.line.intercept;
     }
     j["prediction"] = measurement_json(Quantity::moment_ratio, name, pred);
-    moments[std::to_string(m->k)] = j;
+    (m->k == 3 ? moments.mu3 : moments.mu5) = j;
   }
   return moments;
 }
 
 /// tau for every choice of window edges, each judged by the rule (inverted windows, too few bins, tau outside
 /// 1 < tau < 3, and everything when eta_c is not measured).
-json tau_windows_json(const an::SeriesAnalysis& A, const std::string& upstream, const an::AnalysisParams& p) {
-  json tau_scan = json::array();
+std::vector<EstimateJson> tau_windows(const an::SeriesAnalysis& A, const std::string& upstream,
+                                      const an::AnalysisParams& p) {
+  std::vector<EstimateJson> tau_scan;
   for (const an::TauWindow& w : A.tau_scan) {
     const Estimate e = fit_estimate(w.fit, 1.0, p, upstream, "g");
     tau_scan.push_back(measurement_json(Quantity::tau, "tau", e,
@@ -782,8 +792,8 @@ json tau_windows_json(const an::SeriesAnalysis& A, const std::string& upstream, 
 }
 
 /// The moment-scatter slopes for every threshold (the fits' standard errors: the scan is not bootstrapped).
-json moment_thresholds_json(const an::SeriesAnalysis& A, const an::AnalysisParams& p) {
-  json scatter_scan = json::array();
+std::vector<MomentThresholdRow> moment_thresholds(const an::SeriesAnalysis& A, const an::AnalysisParams& p) {
+  std::vector<MomentThresholdRow> scatter_scan;
   auto slope = [&](const an::ExponentFit& f, int k) {
     Estimate e = fit_estimate(f, 1.0, p, "");
     e.error = f.se;
@@ -791,11 +801,11 @@ json moment_thresholds_json(const an::SeriesAnalysis& A, const an::AnalysisParam
     return measurement_json(Quantity::moment_ratio, "mu_" + std::to_string(k) + "/mu_2", e, {{"n", f.n()}});
   };
   for (const an::ScatterThreshold& t : A.scatter_scan) {
-    scatter_scan.push_back({{"fraction", t.fraction},
-                            {"threshold", or_null(t.threshold)},
-                            {"mu3_mu2", slope(t.fit3, 3)},
-                            {"mu5_mu2", slope(t.fit5, 5)},
-                            {"n", t.fit3.n()}});
+    scatter_scan.push_back({.fraction = t.fraction,
+                            .threshold = t.threshold,
+                            .mu3_mu2 = slope(t.fit3, 3),
+                            .mu5_mu2 = slope(t.fit5, 5),
+                            .n = static_cast<std::int64_t>(t.fit3.n())});
   }
   return scatter_scan;
 }
@@ -805,7 +815,6 @@ json moment_thresholds_json(const an::SeriesAnalysis& A, const an::AnalysisParam
 /// "tau_cutoff_mass", "unit_mass", "moments", "moment_thresholds" and "scaling". beta and gamma are taken
 /// relative to eta_c, and tau at the grid point nearest it: none of them is measured when that eta_c is not.
 void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, StudyAnalysis& S) {
-  json& out = S.rest;
   const an::SeriesAnalysis& A = V.res.back();
   const double eta_c = A.eta_c;
   const std::optional<std::string> why = eta_c_reason(A);
@@ -818,16 +827,16 @@ void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, S
   S.gamma = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), p, relative);
   S.tau = tau_json(A.tau, why, A.eta_c_source, p);
   S.tau_eta = A.points.empty() ? NAN : A.points[A.tau_point].eta;
-  out["tau_windows"] = tau_windows_json(A, nearest, p);
+  S.tau_windows = tau_windows(A, nearest, p);
   S.tau_cutoff_mass = A.tau_cutoff_mass;
   S.unit_mass = V.series.back().unit_mass;
   const std::map<std::string, Estimate> inputs = {
       {"tau", fit_estimate(A.tau, 1.0, p, nearest, "g")},
       {"beta", fit_estimate(A.beta, std::fabs(eta_c), p, relative)},
       {"gamma", fit_estimate(A.gamma, std::fabs(eta_c), p, relative)}};
-  out["moments"] = moments_json(A, inputs.at("tau"), p);
-  out["moment_thresholds"] = moment_thresholds_json(A, p);
-  out["scaling"] = scaling_json(A, inputs);
+  S.moments = moments_of(A, inputs.at("tau"), p);
+  S.moment_thresholds = moment_thresholds(A, p);
+  S.scaling = scaling_rows(A, inputs);
 }
 
 /// Full width at half maximum of <M_2/M_1> against eta of one series.
@@ -927,16 +936,16 @@ json extrapolated_json(const std::vector<double>& x, const EtaCByR& c, std::size
 
 /// eta_c(R) of each estimator extrapolated in 1/R and in R^-3/4, for studies of at least two radii; an
 /// estimator some of whose radii have a measured eta_c without an error is left out (no weight for it).
-json extrapolation_json(const FiniteSizePoints& f, std::size_t n_radii, const an::AnalysisParams& p) {
-  json extrapolation = json::object();
+EtaCExtrapolation extrapolation(const FiniteSizePoints& f, std::size_t n_radii, const an::AnalysisParams& p) {
+  EtaCExtrapolation extrapolation;
   if (n_radii < 2) return extrapolation;
-  auto extrapolate = [&](const EtaCByR& c, const std::string& est) {
+  auto extrapolate = [&](const EtaCByR& c, Absent<Extrapolation>& out) {
     if (c.without_error > 0 && c.first_not_measured.empty()) return;
-    extrapolation[est] = {{"1/R", extrapolated_json(c.invR, c, n_radii, p)},
-                          {"R^-3/4", extrapolated_json(c.invR34, c, n_radii, p)}};
+    out = Extrapolation{.inv_R = extrapolated_json(c.invR, c, n_radii, p),
+                        .inv_R34 = extrapolated_json(c.invR34, c, n_radii, p)};
   };
-  extrapolate(f.eps, "epsR");
-  extrapolate(f.size, "M2M1");
+  extrapolate(f.eps, extrapolation.epsR);
+  extrapolate(f.size, extrapolation.M2M1);
   return extrapolation;
 }
 
@@ -963,7 +972,6 @@ json peak_law_json(const std::vector<double>& logR, const std::vector<double>& l
 /// the height and width of the <M_2/M_1> peak against R, into the analysis.json members
 /// "eta_c_by_R", "eta_c_extrapolation" and "M2M1_peak_scaling".
 void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, StudyAnalysis& A) {
-  json& out = A.rest;
   FiniteSizePoints f;
   for (std::size_t r = 0; r < V.res.size(); ++r) {
     const an::SeriesAnalysis& a = V.res[r];
@@ -971,13 +979,11 @@ void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, Stud
     A.eta_c_by_R.push_back(radius_row(a, V.series[r].unit_mass, height, width, p));
     f.add(a, height, width);
   }
-  json peak_scaling = nullptr;
   if (f.logR.size() >= 2) {
-    peak_scaling = {{"log_height_vs_log_R", peak_law_json(f.logR, f.log_height, p)},
-                    {"log_width_vs_log_R", peak_law_json(f.logR, f.log_width, p)}};
+    A.M2M1_peak_scaling = PeakScaling{.height = peak_law_json(f.logR, f.log_height, p),
+                                      .width = peak_law_json(f.logR, f.log_width, p)};
   }
-  out["eta_c_extrapolation"] = extrapolation_json(f, V.res.size(), p);
-  out["M2M1_peak_scaling"] = peak_scaling;
+  A.eta_c_extrapolation = extrapolation(f, V.res.size(), p);
 }
 
 /// A mean at a grid point, with the grid point's eta.
@@ -1006,7 +1012,8 @@ BreakCounts break_counts(const std::vector<EventRecord>& grid, double R) {
 /// The members of a variant's row in "variants" that are measured at its largest R, and that R's <eps_R>
 /// into data/variants_epsR.csv.
 void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::size_t v, const VariantAnalysis& W,
-                              const an::AnalysisParams& params, DataCsv<data_files::kVariantsEpsR.width>& c, json& row) {
+                              const an::AnalysisParams& params, DataCsv<data_files::kVariantsEpsR.width>& c,
+                              VariantAtLargestR& row) {
   const an::SeriesAnalysis& a = W.res.back();
   for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
   const ThresholdAt t = threshold_at(store, def, static_cast<int>(v), a.R, W.E_s_cal);
@@ -1016,32 +1023,34 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
   const an::Mean jet =
       over(events_at(W.by_point, a.R, p10.index), [](const EventRecord& e) { return e.jet_K / e.E_0; });
   const BreakCounts b = break_counts(W.grid, a.R);
-  row["R"] = a.R;
-  row["eta_0"] = value_error(t.eta_0, t.eta_0_error);
-  row["eta_c_epsR"] = eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R);
-  row["eta_c_M2M1"] = eta_c_json(a.eta_c_M2M1, a.points, an::CriticalFrom::M2M1);
-  row["epsR_max"] = or_null(a.eta_c_eps.fit.y_max);
-  row["order_at_eta_c"] = mean_at(pc.eta, pc.order);
-  row["order_at_1.5"] = mean_at(p15.eta, p15.order);
-  row["tau"] = tau_json(a.tau, eta_c_reason(a), a.eta_c_source, params);
-  row["jet_fraction_at_1"] = mean_at(p10.eta, jet);
-  row["bending_share"] = or_null(b.broken > 0 ? b.bending / b.broken : NAN);
-  row["compression_share"] = or_null(b.broken > 0 ? b.compression / b.broken : NAN);
-  row["capped"] = b.capped;
+  row.R = a.R;
+  row.eta_0 = value_error(t.eta_0, t.eta_0_error);
+  row.eta_c_epsR = eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R);
+  row.eta_c_M2M1 = eta_c_json(a.eta_c_M2M1, a.points, an::CriticalFrom::M2M1);
+  row.epsR_max = a.eta_c_eps.fit.y_max;
+  row.order_at_eta_c = mean_at(pc.eta, pc.order);
+  row.order_at_1_5 = mean_at(p15.eta, p15.order);
+  row.tau = tau_json(a.tau, eta_c_reason(a), a.eta_c_source, params);
+  row.jet_fraction_at_1 = mean_at(p10.eta, jet);
+  row.bending_share = b.broken > 0 ? b.bending / b.broken : NAN;
+  row.compression_share = b.broken > 0 ? b.compression / b.broken : NAN;
+  row.capped = static_cast<std::int64_t>(b.capped);
 }
 
 /// The variants side by side, at the largest R (docs/STUDY.md section 9): the analysis.json member "variants"
 /// and data/variants_epsR.csv.
-json variants_json(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
-                   const an::AnalysisParams& p, const fs::path& data) {
-  json variants = json::array();
+std::vector<VariantRow> variant_rows(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
+                                     const an::AnalysisParams& p, const fs::path& data) {
+  std::vector<VariantRow> variants;
   DataCsv c(data, data_files::kVariantsEpsR);
   for (std::size_t v = 0; v < var.size(); ++v) {
     const VariantAnalysis& W = var[v];
-    json row = {{"index", v}, {"name", def.variants[v].name}, {"events", W.grid.size()}};
-    row["E_s"] = or_null(W.E_s_cal);
-    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, p, c, row);
-    variants.push_back(row);
+    VariantRow& row = variants.emplace_back();
+    row.index = static_cast<std::int64_t>(v);
+    row.name = def.variants[v].name;
+    row.events = static_cast<std::int64_t>(W.grid.size());
+    row.E_s = W.E_s_cal;
+    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, p, c, row.at_largest_R.emplace());
   }
   return variants;
 }
@@ -1087,15 +1096,15 @@ void add_study(const StudyDef& def, const std::string& config_text, std::size_t 
   out.grid_events = static_cast<std::int64_t>(V.grid.size());
   out.cpu_seconds = cpu;
   out.radii = def.radii;
-  out.rest["material"] = cfg.at("material");
-  out.rest["lattice"] = cfg.at("lattice");
+  out.material = cfg.at("material");
+  out.lattice = cfg.at("lattice");
   out.E_s_calibration = E_s_cal;
   out.calibration_eta = def.calibration_eta;
   out.calibration_R = def.calibration_radius();
-  out.rest["E_s"] = E_s_cal;  // the calibrated E_s is the study's E_s
+  out.E_s = E_s_cal;  // the calibrated E_s is the study's E_s
   out.E_s_pooled = E_s_pooled;
   out.E_s_pooled_relative_change = (E_s_pooled - E_s_cal) / E_s_cal;
-  out.rest["E_b"] = energy_to_break_all(V);
+  out.E_b = energy_to_break_all(V);
   out.v0_range = v0_range(V.grid);
 }
 
@@ -1116,12 +1125,18 @@ json windows_json(const an::AnalysisParams& params) {
 /// added point) and the analysis.json member "refinement": the settings and, per variant, R and
 /// round, the two estimates of eta_c it started from, the window, the points added (with the
 /// events stored at each) and those of the window already in the grid. Null without [study.refine].
-json refinement_json(ResultsStore& store, const StudyDef& def, const std::vector<EventRecord>& all,
-                     const fs::path& data) {
-  if (!def.refine) return nullptr;
+std::optional<Refinement> refinement(ResultsStore& store, const StudyDef& def, const std::vector<EventRecord>& all,
+                                     const fs::path& data) {
+  if (!def.refine) return std::nullopt;
   std::map<std::tuple<int, double, int>, std::size_t> stored;  // events per (variant, R, eta_index)
   for (const EventRecord& e : all) ++stored[{e.key.variant, e.key.R, e.key.eta_index}];
-  json rounds = json::array();
+  const RefineDef& rd = *def.refine;
+  Refinement out{.spacing = rd.spacing,
+                 .half_width = rd.half_width,
+                 .n_events = rd.n_events,
+                 .rounds = rd.rounds,
+                 .max_points = rd.max_points,
+                 .planned = {}};
   DataCsv c(data, data_files::kRefinement);
   for (int var = 0; var < static_cast<int>(def.variants.size()); ++var) {
     for (double R : def.radii) {
@@ -1129,30 +1144,30 @@ json refinement_json(ResultsStore& store, const StudyDef& def, const std::vector
         const auto m = store.get_meta(refine_meta_key(var, R, round));
         if (!m) break;
         const RefineRound r = refine_round_from_json(*m);
-        json pts = json::array();
+        RefineRoundRow& row = out.planned.emplace_back();
         for (const RefinePoint& p : r.points) {
           const auto it = stored.find({var, R, p.eta_index});
           const std::size_t n = it == stored.end() ? 0 : it->second;
-          pts.push_back({{"eta_index", p.eta_index}, {"eta", p.eta}, {"n_events", p.n_events}, {"events_stored", n}});
+          row.points.push_back({.eta_index = p.eta_index,
+                                .eta = p.eta,
+                                .n_events = p.n_events,
+                                .events_stored = static_cast<std::int64_t>(n)});
           c.row(var, R, round, p.eta_index, p.eta, p.n_events, n, r.eta_c_epsR, r.eta_c_epsR_error, r.eta_c_M2M1,
                 r.eta_c_M2M1_error, r.window_lo, r.window_hi);
         }
-        rounds.push_back({{"variant", var},
-                          {"variant_name", def.variants[static_cast<std::size_t>(var)].name},
-                          {"R", R},
-                          {"round", round},
-                          {"eta_c_epsR", value_error(r.eta_c_epsR, r.eta_c_epsR_error)},
-                          {"eta_c_M2M1", value_error(r.eta_c_M2M1, r.eta_c_M2M1_error)},
-                          {"window", {or_null(r.window_lo), or_null(r.window_hi)}},
-                          {"points", pts},
-                          {"present", r.present},
-                          {"reason", r.reason}});
+        row.variant = var;
+        row.variant_name = def.variants[static_cast<std::size_t>(var)].name;
+        row.R = R;
+        row.round = round;
+        row.eta_c_epsR = value_error(r.eta_c_epsR, r.eta_c_epsR_error);
+        row.eta_c_M2M1 = value_error(r.eta_c_M2M1, r.eta_c_M2M1_error);
+        row.window = {r.window_lo, r.window_hi};
+        row.present = r.present;
+        row.reason = r.reason;
       }
     }
   }
-  const RefineDef& rd = *def.refine;
-  return {{"spacing", rd.spacing},     {"half_width", rd.half_width}, {"n_events", rd.n_events},
-          {"rounds", rd.rounds},       {"max_points", rd.max_points}, {"planned", rounds}};
+  return out;
 }
 
 }  // namespace
@@ -1170,20 +1185,19 @@ StudyAnalysis analyze_study(ResultsStore& store, const fs::path& report_dir, con
   const VariantAnalysis& V = var.front();  // the base configuration: every figure
   write_figures(V, params, data);
   StudyAnalysis A;
-  json& out = A.rest;
   A.threshold = thresholds(store, def, V.E_s_cal);
   add_critical_point(V, params, A);
   add_finite_size(V, params, A);
   std::vector<std::optional<std::string>> eta_c_why;
   for (const an::SeriesAnalysis& a : V.res) eta_c_why.push_back(eta_c_reason(a));
-  out["critical"] = critical_json(def, V.series, V.res, eta_c_why, params, data);
-  out["variants"] = variants_json(store, def, var, params, data);
+  A.critical = critical_summary(def, V.series, V.res, eta_c_why, params, data);
+  A.variants = variant_rows(store, def, var, params, data);
   add_study(def, store.info().config_text, all.size(), stored.cpu, V, A);
-  out["windows"] = windows_json(params);
+  A.windows = windows_json(params);
   run_checks(V.res, V.by_point, data, A);
-  out.update(largest_fragments(var, data));
+  add_largest_fragments(var, data, A);
   A.capped_calibration_events = static_cast<std::int64_t>(stored.capped_calibration);
-  out["refinement"] = refinement_json(store, def, all, data);
+  A.refinement = refinement(store, def, all, data);
   write_events_csv(all, def, data);
   write_file_atomically(data / "analysis.json", analysis_json(A).dump(2) + '\n');
   return A;

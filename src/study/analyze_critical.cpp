@@ -49,27 +49,33 @@ json value_measurement(Quantity q, const std::string& name, an::Value v, const s
   return measurement_json(q, name, e);
 }
 
-json pooled_json(const an::PooledTau& t, const an::AnalysisParams& p, const std::string& upstream) {
-  json scan = json::array();
+std::int64_t count(std::size_t n) { return static_cast<std::int64_t>(n); }
+
+PooledTauRow pooled_row(const an::PooledTau& t, const an::AnalysisParams& p, const std::string& upstream) {
+  PooledTauRow row{.half_width = t.half_width,
+                   .points = count(t.points),
+                   .events = count(t.events),
+                   .cutoff_mass = t.cutoff_mass,
+                   .tau = fit_measurement(Quantity::tau, "tau", t.fit, p, upstream),
+                   .window_scan = {}};
   for (const an::TauWindow& w : t.scan) {
-    scan.push_back({{"lo_units", w.lo_units}, {"hi_cutoff", w.hi_cutoff},
-                    {"tau", fit_measurement(Quantity::tau, "tau", w.fit, p, upstream)}});
+    row.window_scan.push_back(
+        {.lo_units = w.lo_units, .hi_cutoff = w.hi_cutoff, .tau = fit_measurement(Quantity::tau, "tau", w.fit, p, upstream)});
   }
-  return {{"half_width", num(t.half_width)}, {"points", t.points}, {"events", t.events},
-          {"cutoff_mass", num(t.cutoff_mass)}, {"tau", fit_measurement(Quantity::tau, "tau", t.fit, p, upstream)},
-          {"window_scan", scan}};
+  return row;
 }
 
-json collapse_json(const an::CollapseFit& c, double t_max) {
+Collapse collapse_of(const an::CollapseFit& c, double t_max) {
   const std::string why = c.ok() ? "" : "the collapse is not measured: " + c.reason;
-  return {{"quality_S", num(c.S)},
-          {"points", c.n},
-          {"rule", "Houdayer-Hartmann S over the points with |eta - eta_c(R)| <= " + std::to_string(t_max).substr(0, 4) +
-                       " eta_c(R); errors where S rises by max(1, S_min) / n, the other parameters held"},
-          {"eta_c", value_measurement(Quantity::eta_c, "eta_c", c.eta_c, why)},
-          {"gamma_over_nu", value_measurement(Quantity::exponent, "gamma/nu", c.a, why)},
-          {"inv_nu", value_measurement(Quantity::exponent, "1/nu", c.b, why)},
-          {"reason", c.ok() ? json(nullptr) : json(c.reason)}};
+  return {.quality_S = c.S,
+          .points = count(c.n),
+          .rule = "Houdayer-Hartmann S over the points with |eta - eta_c(R)| <= " + std::to_string(t_max).substr(0, 4) +
+                  " eta_c(R); errors where S rises by max(1, S_min) / n, the other parameters held",
+          .eta_c = value_measurement(Quantity::eta_c, "eta_c", c.eta_c, why),
+          .gamma_over_nu = value_measurement(Quantity::exponent, "gamma/nu", c.a, why),
+          .inv_nu = value_measurement(Quantity::exponent, "1/nu", c.b, why),
+          .reason = c.ok() ? std::string() : c.reason,
+          .exact = {}};
 }
 
 /// The scaled points of the best collapse, for its figure (figure 19).
@@ -89,52 +95,49 @@ void write_collapse_csv(const fs::path& data, const std::vector<an::SeriesAnalys
 
 }  // namespace
 
-json critical_json(const StudyDef& def, const std::vector<an::Series>& series, const std::vector<an::SeriesAnalysis>& res,
+Critical critical_summary(const StudyDef& def, const std::vector<an::Series>& series, const std::vector<an::SeriesAnalysis>& res,
                    const std::vector<std::optional<std::string>>& eta_c_why, const an::AnalysisParams& p,
                    const fs::path& data) {
   an::CriticalParams cp;
   cp.spacing = grid_spacing(def);
   const an::CriticalSummary cs = an::critical_summary(series, res, p, cp);
-  json out = json::object();
-  out["spacing"] = cp.spacing;
-  out["collapse"] = collapse_json(cs.collapse, cp.collapse_t_max);
+  Critical out;
+  out.spacing = cp.spacing;
+  out.collapse = collapse_of(cs.collapse, cp.collapse_t_max);
   write_collapse_csv(data, res, cs.collapse, cp.collapse_t_max);
   const std::string inf_why = cs.eta_inf.ok() ? "" : cs.eta_inf.reason;
-  out["eta_c_inf"] = value_measurement(Quantity::eta_c, "eta_c(R -> inf)", cs.eta_inf.eta_inf, inf_why);
+  out.eta_c_inf = value_measurement(Quantity::eta_c, "eta_c(R -> inf)", cs.eta_inf.eta_inf, inf_why);
 
-  json by_R = json::array();
   {
     DataCsv o(data, data_files::kTauPooled);
     for (std::size_t r = 0; r < cs.sizes.size(); ++r) {
       const an::SizeSummary& s = cs.sizes[r];
       const std::optional<std::string> why = r < eta_c_why.size() ? eta_c_why[r] : std::nullopt;
       const std::string up = why ? "rests on eta_c at R = " + num(s.R).dump() + " cm, which is not measured: " + *why : "";
-      json pooled = json::array();
+      std::vector<PooledTauRow> pooled;
       for (const an::PooledTau& t : s.tau) {
-        pooled.push_back(pooled_json(t, p, up));
+        pooled.push_back(pooled_row(t, p, up));
         o.row(s.R, t.half_width, t.points, t.events, p.tau_lo_units, p.tau_hi_cutoff, t.fit.value, t.fit.se, t.fit.n());
       }
       const auto& z = s.sensitivity;
       auto three = [&](Quantity q, const char* name, const an::ExponentFit& lo, const an::ExponentFit& mid,
                        const an::ExponentFit& hi) {
-        return json{{"eta_c_minus", fit_measurement(q, name, lo, p, up)},
-                    {"eta_c", fit_measurement(q, name, mid, p, up)},
-                    {"eta_c_plus", fit_measurement(q, name, hi, p, up)}};
+        return AtShiftedEtaC{.eta_c_minus = fit_measurement(q, name, lo, p, up),
+                             .eta_c = fit_measurement(q, name, mid, p, up),
+                             .eta_c_plus = fit_measurement(q, name, hi, p, up)};
       };
       // eta_c as a measurement (null with the reason where the study's rule refuses it), and the shift of
       // the sensitivity fits only where it is one.
-      by_R.push_back({{"R", s.R},
-                      {"eta_c", value_measurement(Quantity::eta_c, "eta_c", s.eta_c, why ? *why : "")},
-                      {"tau_pooled", pooled},
-                      {"eta_c_shift", why ? json(nullptr) : num(z.shift)},
-                      {"beta", three(Quantity::exponent, "beta", z.beta_lo, z.beta_mid, z.beta_hi)},
-                      {"gamma", three(Quantity::exponent, "gamma", z.gamma_lo, z.gamma_mid, z.gamma_hi)}});
+      out.by_R.push_back({.R = s.R,
+                          .eta_c = value_measurement(Quantity::eta_c, "eta_c", s.eta_c, why ? *why : ""),
+                          .tau_pooled = std::move(pooled),
+                          .eta_c_shift = why ? NAN : z.shift,
+                          .beta = three(Quantity::exponent, "beta", z.beta_lo, z.beta_mid, z.beta_hi),
+                          .gamma = three(Quantity::exponent, "gamma", z.gamma_lo, z.gamma_mid, z.gamma_hi)});
     }
   }
-  out["by_R"] = by_R;
 
   // The percolation twin of every R with a measured eta_c.
-  json twin = json::array();
   std::vector<an::TwinResult> twins;
   for (std::size_t i = 0; i < res.size() && i < series.size(); ++i) {
     const an::SeriesAnalysis& a = res[i];
@@ -147,9 +150,10 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
     }
     const std::optional<std::string> why = i < eta_c_why.size() ? eta_c_why[i] : std::nullopt;
     if (why || !std::isfinite(a.eta_c) || !(a.eta_c > 0.0) || !std::isfinite(polygons)) {
-      twin.push_back({{"R", a.R},
-                      {"reason", why ? "no twin: its grid is placed around eta_c, which is not measured: " + *why
-                                     : std::string("no twin: the polygons of a disc at this R are not known")}});
+      TwinRow& row = out.twin.emplace_back();
+      row.R = a.R;
+      row.reason = why ? "no twin: its grid is placed around eta_c, which is not measured: " + *why
+                       : std::string("no twin: the polygons of a disc at this R are not known");
       continue;
     }
     std::vector<int> n;
@@ -162,40 +166,50 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
     twins.push_back(an::percolation_twin(spec, p));
     const an::TwinResult& t = twins.back();
     const an::SeriesAnalysis& ta = t.analysis;
-    json rounds = json::array();
-    for (const an::TwinRound& r : t.rounds) {
-      rounds.push_back({{"round", r.round}, {"x_c", num(r.x_c)}, {"x_c_error", num(r.x_c_error)},
-                        {"window", {num(r.window.lo), num(r.window.hi)}}, {"added", r.added}});
-    }
+    TwinRow& row = out.twin.emplace_back();
+    row.R = a.R;
+    TwinMeasured& m = row.measured.emplace();
+    m.L = t.L;
+    m.sites = t.L * t.L;
+    m.polygons_per_disc = polygons;
+    m.points = count(ta.points.size());
+    for (const an::TwinRound& r : t.rounds)
+      m.rounds.push_back(
+          {.round = r.round, .x_c = r.x_c, .x_c_error = r.x_c_error, .window = {r.window.lo, r.window.hi}, .added = r.added});
     const std::optional<std::string> x_c_why = eta_c_reason(ta);
-    json m = {{"x_c", value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_M2M1.boot_sd}, x_c_why.value_or(""))},
-              {"tau", fit_measurement(Quantity::tau, "tau", t.tau.fit, p)},
-              {"beta", fit_measurement(Quantity::exponent, "beta", ta.beta, p)},
-              {"gamma", fit_measurement(Quantity::exponent, "gamma", ta.gamma, p)},
-              {"mu3_mu2", fit_measurement(Quantity::moment_ratio, "mu3/mu2", ta.scatter3.fit, p)},
-              {"mu5_mu2", fit_measurement(Quantity::moment_ratio, "mu5/mu2", ta.scatter5.fit, p)}};
+    m.x_c = value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_M2M1.boot_sd}, x_c_why.value_or(""));
+    m.tau = fit_measurement(Quantity::tau, "tau", t.tau.fit, p);
+    m.beta = fit_measurement(Quantity::exponent, "beta", ta.beta, p);
+    m.gamma = fit_measurement(Quantity::exponent, "gamma", ta.gamma, p);
+    m.mu3_mu2 = fit_measurement(Quantity::moment_ratio, "mu3/mu2", ta.scatter3.fit, p);
+    m.mu5_mu2 = fit_measurement(Quantity::moment_ratio, "mu5/mu2", ta.scatter5.fit, p);
     using X = an::PercolationExact;
-    const json exact = {{"x_c", 1.0 - X::p_c},
-                        {"tau", X::tau},
-                        {"beta", X::beta},
-                        {"gamma", X::gamma},
-                        {"mu3_mu2", (4.0 - X::tau) / (3.0 - X::tau)},
-                        {"mu5_mu2", (6.0 - X::tau) / (3.0 - X::tau)}};
+    m.exact = {.x_c = 1.0 - X::p_c,
+               .tau = X::tau,
+               .beta = X::beta,
+               .gamma = X::gamma,
+               .mu3_mu2 = (4.0 - X::tau) / (3.0 - X::tau),
+               .mu5_mu2 = (6.0 - X::tau) / (3.0 - X::tau)};
     // The bias of a measured quantity: measured - exact; none where nothing was measured.
-    json bias = json::object();
-    for (const auto& [k, v] : m.items()) {
-      if (v.at("value").is_number()) {
-        bias[k] = {{"value", v.at("value").get<double>() - exact.at(k).get<double>()}, {"error", v.at("error")}};
-      } else {
-        bias[k] = {{"value", nullptr}, {"reason", k + " of the twin is not measured"}};
-      }
+    struct Of {
+      const char* key;
+      EstimateJson TwinMeasured::*measured;
+      double TwinExact::*exact;
+      EstimateJson TwinEstimates::*bias;
+    };
+    static constexpr Of kOf[] = {{"x_c", &TwinMeasured::x_c, &TwinExact::x_c, &TwinEstimates::x_c},
+                                 {"tau", &TwinMeasured::tau, &TwinExact::tau, &TwinEstimates::tau},
+                                 {"beta", &TwinMeasured::beta, &TwinExact::beta, &TwinEstimates::beta},
+                                 {"gamma", &TwinMeasured::gamma, &TwinExact::gamma, &TwinEstimates::gamma},
+                                 {"mu3_mu2", &TwinMeasured::mu3_mu2, &TwinExact::mu3_mu2, &TwinEstimates::mu3_mu2},
+                                 {"mu5_mu2", &TwinMeasured::mu5_mu2, &TwinExact::mu5_mu2, &TwinEstimates::mu5_mu2}};
+    for (const Of& o : kOf) {
+      const json& v = m.*o.measured;
+      m.bias.*o.bias = v.at("value").is_number()
+                           ? json{{"value", v.at("value").get<double>() - m.exact.*o.exact}, {"error", v.at("error")}}
+                           : json{{"value", nullptr}, {"reason", std::string(o.key) + " of the twin is not measured"}};
     }
-    json row = {{"R", a.R}, {"L", t.L}, {"sites", t.L * t.L}, {"polygons_per_disc", polygons},
-                {"points", ta.points.size()}, {"rounds", rounds}, {"bias", bias}, {"exact", exact}};
-    row.update(m);
-    twin.push_back(row);
   }
-  out["twin"] = twin;
   {
     DataCsv o(data, data_files::kTwin);
     for (const an::TwinResult& t : twins) {
@@ -209,10 +223,8 @@ json critical_json(const StudyDef& def, const std::vector<an::Series>& series, c
     box.eta_c_lo = 0.3;
     box.eta_c_hi = 0.7;
     const an::CollapseFit tc = an::fit_collapse(curves, box);
-    out["twin_collapse"] = collapse_json(tc, cp.collapse_t_max);
-    out["twin_collapse"]["exact"] = {{"inv_nu", 0.75}, {"gamma_over_nu", 43.0 / 24.0}, {"x_c", 0.5}};
-  } else {
-    out["twin_collapse"] = nullptr;
+    out.twin_collapse = collapse_of(tc, cp.collapse_t_max);
+    out.twin_collapse->exact = CollapseExact{.inv_nu = 0.75, .gamma_over_nu = 43.0 / 24.0, .x_c = 0.5};
   }
   return out;
 }

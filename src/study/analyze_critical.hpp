@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "fragsim/analysis/study_analysis.hpp"
 
 #include "analysis/stats.hpp"
 #include "study/study.hpp"
@@ -19,12 +19,11 @@ namespace fragsim {
 /// fragmentation series and its percolation twin); nullopt when it is. Defined in analyze.cpp.
 std::optional<std::string> eta_c_reason(const analysis::SeriesAnalysis& a);
 
-/// Writes data/fig19_collapse.csv, data/tau_pooled.csv and data/twin.csv and returns "critical":
-/// {"spacing", "collapse", "eta_c_inf", "by_R", "twin", "twin_collapse"}; every estimate as
-/// measurement_json writes it (a value, or null with the reason).
+/// Writes data/fig19_collapse.csv, data/tau_pooled.csv and data/twin.csv and returns analysis.json's
+/// "critical"; every estimate as measurement_json writes it (a value, or null with the reason).
 /// `eta_c_why[r]`: why eta_c of res[r] is not measured (the study's rule), empty when it is;
 /// what rests on it (tau pooled around it, beta and gamma, the collapse's window) says so.
-nlohmann::json critical_json(const StudyDef& def, const std::vector<analysis::Series>& series,
+Critical critical_summary(const StudyDef& def, const std::vector<analysis::Series>& series,
                              const std::vector<analysis::SeriesAnalysis>& res,
                              const std::vector<std::optional<std::string>>& eta_c_why,
                              const analysis::AnalysisParams& p, const std::filesystem::path& data);

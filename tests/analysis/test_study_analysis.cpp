@@ -1,6 +1,7 @@
 // StudyAnalysis (fragsim/analysis/study_analysis.hpp): analysis.json read into the type and
 // written back from it by the same tables. The file of the sizes study checked in under
-// docs/results/sizes/ is the real case.
+// docs/results/sizes/ is the real case; the files of fresh analyses (with the critical section
+// and the refinement) are read back in tests/study/test_analyze.cpp and test_refine.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,8 +83,86 @@ TEST(StudyAnalysis, TheSizesStudysFileIsReadIntoItsTypedMembers) {
                           "run_length", "eta_c_by_R", "code_version", "configuration", "eta_c_epsR", "eta_c_M2M1",
                           "eta_c_used", "beta", "gamma", "tau", "tau_eta", "tau_cutoff_mass", "unit_mass"})
     EXPECT_FALSE(a.rest.contains(key)) << key;
-  for (const char* key : {"tau_windows", "moments", "scaling", "variants", "material", "E_s", "E_b"})
-    EXPECT_TRUE(a.rest.contains(key)) << key;
+  // Every member of this file is typed: nothing is left to read by its key.
+  EXPECT_TRUE(a.rest.empty()) << a.rest.dump();
+  EXPECT_NEAR(a.E_s, 1438384.44136, 1e-4);
+  EXPECT_NEAR(a.E_b, 23820032256.89, 1e-1);
+  EXPECT_EQ(a.material.at("t_eps").get<double>(), 0.03);
+  EXPECT_EQ(a.lattice.at("xi").get<double>(), 1.0);
+  EXPECT_EQ(a.windows.at("bootstrap_replicates").get<int>(), 200);
+  ASSERT_TRUE(a.moments.has_value());
+  EXPECT_NEAR(a.moments->mu3.at("slope").get<double>(), 1.76539, 1e-5);
+  EXPECT_NEAR(a.moments->mu5.at("prediction").get<double>(), 2.58312, 1e-5);
+  ASSERT_FALSE(a.moment_thresholds.empty());
+  EXPECT_EQ(a.moment_thresholds[0].fraction, 0.02);
+  EXPECT_EQ(a.moment_thresholds[0].n, 74);
+  EXPECT_NEAR(a.moment_thresholds[0].threshold, 20.7495, 1e-4);
+  EXPECT_NEAR(a.moment_thresholds[0].mu5_mu2.at("value").get<double>(), 3.27412, 1e-5);
+  ASSERT_EQ(a.scaling.size(), 3u);
+  EXPECT_EQ(a.scaling[0].from, "tau, beta");
+  EXPECT_EQ(a.scaling[0].derived, "gamma");
+  EXPECT_TRUE(std::isnan(a.scaling[0].deviation)) << "written as null in this file";
+  EXPECT_NEAR(a.scaling[1].alpha[0].get<double>(), 1.99529, 1e-5);
+  ASSERT_TRUE(a.M2M1_peak_scaling.has_value());
+  EXPECT_NEAR(a.M2M1_peak_scaling->height.at("slope").get<double>(), 2.26795, 1e-5);
+  EXPECT_NEAR(a.M2M1_peak_scaling->width.at("slope").get<double>(), -0.22718, 1e-5);
+  ASSERT_TRUE(a.eta_c_extrapolation.M2M1.has_value());
+  ASSERT_TRUE(a.eta_c_extrapolation.epsR.has_value());
+  EXPECT_NEAR(a.eta_c_extrapolation.M2M1->inv_R.at("intercept").get<double>(), 0.46724, 1e-5);
+  EXPECT_NEAR(a.eta_c_extrapolation.epsR->inv_R34.at("intercept").get<double>(), 0.275158, 1e-6);
+  ASSERT_FALSE(a.tau_windows.empty());
+  EXPECT_EQ(a.tau_windows[0].at("hi_cutoff").get<double>(), 0.05);
+  ASSERT_FALSE(a.variants.empty());
+  EXPECT_EQ(a.variants[0].name, "base");
+  EXPECT_EQ(a.variants[0].index, 0);
+  EXPECT_EQ(a.variants[0].events, 328);
+  ASSERT_TRUE(a.variants[0].at_largest_R.has_value());
+  EXPECT_EQ(a.variants[0].at_largest_R->R, 30.0);
+  EXPECT_EQ(a.variants[0].at_largest_R->capped, 2);
+  EXPECT_NEAR(a.variants[0].at_largest_R->bending_share, 0.652002, 1e-6);
+  EXPECT_EQ(a.variants[0].at_largest_R->order_at_1_5.at("eta").get<double>(), 1.5);
+  // Members younger than the file are absent, not empty: written back, they stay out.
+  EXPECT_FALSE(a.critical.has_value());
+  EXPECT_FALSE(a.largest_fragments.has_value());
+  EXPECT_FALSE(a.largest_fragments_events_without_spin.has_value());
+  EXPECT_FALSE(a.refinement.has_value());
+}
+
+// A variant without events has none of the members measured at its largest R, and its row
+// leaves them out; a twin without a measurement has its reason and no measured members.
+TEST(StudyAnalysis, RowsWithoutTheirMeasuredMembersLeaveThemOut) {
+  const json variants = json::array(
+      {{{"index", 0}, {"name", "base"}, {"events", 8}, {"E_s", 2.5}, {"R", 30.0}, {"capped", 1}, {"epsR_max", 0.3}},
+       {{"index", 1}, {"name", "material.mu = 0.5"}, {"events", 0}, {"E_s", nullptr}}});
+  const json twin = json::array({{{"R", 20.0}, {"reason", "no twin: eta_c is not measured"}},
+                                 {{"R", 30.0}, {"L", 40}, {"sites", 1600}, {"tau", {{"value", 2.0}, {"error", 0.1}}}}});
+  const json critical = {{"spacing", 0.02}, {"twin", twin}, {"twin_collapse", nullptr}};
+  const json in = {{"variants", variants}, {"critical", critical}, {"refinement", nullptr}};
+  const StudyAnalysis a = study_analysis_from_json(in);
+  ASSERT_EQ(a.variants.size(), 2u);
+  ASSERT_TRUE(a.variants[0].at_largest_R.has_value());
+  EXPECT_EQ(a.variants[0].at_largest_R->capped, 1);
+  EXPECT_FALSE(a.variants[1].at_largest_R.has_value());
+  EXPECT_TRUE(std::isnan(a.variants[1].E_s));
+  ASSERT_TRUE(a.critical.has_value());
+  ASSERT_EQ(a.critical->twin.size(), 2u);
+  EXPECT_EQ(a.critical->twin[0].reason, "no twin: eta_c is not measured");
+  EXPECT_FALSE(a.critical->twin[0].measured.has_value());
+  EXPECT_FALSE(a.critical->twin[1].reason.has_value());
+  ASSERT_TRUE(a.critical->twin[1].measured.has_value());
+  EXPECT_EQ(a.critical->twin[1].measured->L, 40);
+  EXPECT_FALSE(a.critical->twin_collapse.has_value());
+  ASSERT_TRUE(a.refinement.has_value()) << "a null refinement is present: the study has no [study.refine]";
+  EXPECT_FALSE(a.refinement->has_value());
+  const json back = analysis_json(a);
+  EXPECT_FALSE(back.at("variants")[1].contains("R"));
+  EXPECT_FALSE(back.at("variants")[1].contains("capped"));
+  EXPECT_EQ(back.at("variants")[0].at("capped"), 1);
+  EXPECT_FALSE(back.at("critical").at("twin")[0].contains("L"));
+  EXPECT_FALSE(back.at("critical").at("twin")[1].contains("reason"));
+  EXPECT_TRUE(back.at("critical").at("twin_collapse").is_null());
+  EXPECT_TRUE(back.at("refinement").is_null());
+  EXPECT_FALSE(back.contains("largest_fragments")) << "absent in the file, absent written back";
 }
 
 /// The members in which two analysis.json differ.
@@ -134,6 +213,10 @@ TEST(StudyAnalysis, AMemberOfTheWrongTypeIsRefusedByItsKey) {
   EXPECT_NE(message({{"threshold", {{{"n", "three"}}}}}).find("\"n\""), std::string::npos);
   EXPECT_NE(message({{"grid_points", 3}}).find("\"grid_points\""), std::string::npos);
   EXPECT_NE(message({{"eta_c_by_R", {{{"tau", "steep"}}}}}).find("\"tau\""), std::string::npos);
+  EXPECT_NE(message({{"variants", {{{"capped", "two"}}}}}).find("\"capped\""), std::string::npos);
+  EXPECT_NE(message(json::parse(R"({"critical": {"by_R": [{"tau_pooled": [{"events": "x"}]}]}})")).find("\"events\""),
+            std::string::npos);
+  EXPECT_NE(message({{"moments", "steep"}}).find("\"moments\""), std::string::npos);
   EXPECT_NE(message(json::array()).find("not a JSON object"), std::string::npos);
   // a count written as a whole float by another writer is that count
   EXPECT_EQ(study_analysis_from_json({{"capped_events", 3.0}}).capped_events, 3);

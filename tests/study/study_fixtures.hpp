@@ -9,10 +9,14 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
+#include "fragsim/analysis/study_analysis.hpp"
 #include "fragsim/config/config.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
@@ -29,6 +33,17 @@ calibration_events = 2
 threshold_events = 1
 picture_eta = []
 )";
+
+/// An analysis.json that `fragsim analyze` wrote, read into StudyAnalysis and written back: the
+/// same file, with nothing left untyped (every member it writes is in a table of fields).
+inline void expect_analysis_round_trips(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  ASSERT_TRUE(in.good()) << file;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const StudyAnalysis a = study_analysis_from_json(j);
+  EXPECT_TRUE(a.rest.empty()) << "members no table names: " << a.rest.dump();
+  EXPECT_TRUE(analysis_json(a).dump(2) == j.dump(2)) << file;
+}
 
 /// The message with which parse_study refuses `text`; empty when it accepts it.
 inline std::string refusal(const std::string& text) {

@@ -22,6 +22,7 @@
 #include "study/runner.hpp"
 #include "study/store.hpp"
 #include "study/study.hpp"
+#include "study/study_fixtures.hpp"
 
 namespace fs = std::filesystem;
 
@@ -111,6 +112,7 @@ TEST(Analyze, FromTheStoreAlone) {
   EXPECT_EQ(rows(d / "fig02_energy.csv"), 4u);
   EXPECT_GT(rows(d / "fig06_F_eta.csv"), 4u);
   EXPECT_TRUE(fs::exists(d / "analysis.json"));
+  testing_study::expect_analysis_round_trips(d / "analysis.json");
   // eps_R of each grid point is the mean over its events.
   std::ifstream in(d / "fig03_epsR.csv");
   std::string header, first;
@@ -463,6 +465,7 @@ picture_eta = []
   EXPECT_DOUBLE_EQ(a.at("variants")[1].at("E_s").get<double>(), std::stod(*st.get_meta(calibration_meta_key(1))));
   EXPECT_EQ(a.at("variants")[1].at("events").get<int>(), 4);
   EXPECT_TRUE(fs::exists(dir / "report" / "data" / "variants_epsR.csv"));
+  testing_study::expect_analysis_round_trips(dir / "report" / "data" / "analysis.json");
   // The report draws them side by side: the table and figure 17.
   write_report(dir / "report", dir / "pictures");
   std::ifstream page(dir / "report" / "index.html");

@@ -366,6 +366,7 @@ TEST_F(StudyRefine, KilledWhileRefiningResumesToTheSameStore) {
   std::size_t listed = 0;
   for (const auto& r : a["refinement"]["planned"]) listed += r["points"].size();
   EXPECT_EQ(listed * 2, refined_events(full));
+  testing_study::expect_analysis_round_trips(dir_ / "full" / "report" / "data" / "analysis.json");
   std::ifstream html(dir_ / "full" / "report" / "index.html");
   const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   EXPECT_THAT(page, HasSubstr("Points added by the refinement"));
