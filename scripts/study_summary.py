@@ -1,9 +1,15 @@
 #!/usr/bin/env python3
 """Prints the main numbers of a study's analysis.json as markdown tables, so that a
-write-up quotes only what the checked-in data give. Usage:
+write-up quotes only what the checked-in data give: the run checks, the transition per R,
+the exponents, the critical point across sizes with the percolation twin's bias, the
+refinement and where E_0 went (from fig18_energy_stack.csv beside analysis.json, when it is
+there). An estimate that is not a measurement is printed as "not measured (why)", never as a
+number. Usage:
     python3 scripts/study_summary.py docs/results/sizes/data/analysis.json"""
+import csv
 import json
 import sys
+from pathlib import Path
 
 
 def pm(v, digits=3, value="value", error="error"):
@@ -23,10 +29,32 @@ def num(x, digits=3):
     return "n/a" if x is None else f"{x:.{digits}g}"
 
 
+def run_checks(a):
+    """The grid per R (points, events per point), the capped events and the largest ledger error."""
+    points = a.get("grid_points") or []
+    if not points:
+        return
+    print("Run checks:\n")
+    for R in sorted({p["R"] for p in points}):
+        at = [p for p in points if p["R"] == R]
+        n = [p["events"] for p in at if p.get("events") is not None]
+        capped = sum(p.get("capped") or 0 for p in at)
+        etas = sorted(p["eta"] for p in at if p.get("eta") is not None)
+        print(f"- R = {R:g} cm: {len(at)} grid points, eta {etas[0]:g} … {etas[-1]:g}, "
+              f"{min(n)} … {max(n)} events per point ({sum(n)} in all), {capped} capped")
+    worst = max((p for p in points if p.get("max_rel_error") is not None), key=lambda p: p["max_rel_error"],
+                default=None)
+    if worst:
+        print(f"- largest ledger error: {worst['max_rel_error']:.2g} of E_0 (R = {worst['R']:g} cm, "
+              f"eta = {worst['eta']:g})")
+    print(f"- capped calibration events: {a.get('capped_calibration_events', 'n/a')}\n")
+
+
 a = json.load(open(sys.argv[1]))
 print(f"Study `{a['study']}`, code {a['code_version']}: {a['events']} events "
       f"({a['grid_events']} on the grid), {a['cpu_seconds'] / 3600:.2f} CPU hours; "
       f"{a.get('capped_events', 'n/a')} capped grid events.\n")
+run_checks(a)
 print(f"- E_s = {a['E_s_calibration']:.4g} erg (calibration at eta = {a['calibration_eta']}); "
       f"pooled energy per break of the grid {num(a.get('E_s_pooled'), 4)} erg "
       f"({100 * (a.get('E_s_pooled_relative_change') or 0):+.1f} %).")
@@ -92,3 +120,88 @@ if len(variants) > 1:
               f"{pm(v.get('order_at_eta_c'))} | {pm(v.get('order_at_1.5'))} | {pm(v.get('tau'))} | "
               f"{pm(v.get('jet_fraction_at_1'))} | {share('bending_share')} | {share('compression_share')} | "
               f"{v.get('capped', 'n/a')} |")
+
+
+def refinement(a):
+    """[study.refine] and the points each round added, with the estimates it started from."""
+    ref = a.get("refinement")
+    if not ref:
+        return
+    print(f"\nRefinement: spacing {ref['spacing']:g}, half_width {ref['half_width']:g}, {ref['n_events']} events "
+          f"per added point, up to {ref['rounds']} rounds of at most {ref['max_points']} points.\n")
+    if not ref.get("planned"):
+        print("- no round planned yet: the coarse grid is not complete")
+        return
+    print("| R (cm) | round | eta_c (eps_R) | eta_c (M2/M1) | window | points added (events stored / planned) |")
+    print("|---|---|---|---|---|---|")
+    for r in ref["planned"]:
+        w = r.get("window") or [None, None]
+        win = "none" if w[0] is None else f"{w[0]:.3g} … {w[1]:.3g}"
+        pts = ", ".join(f"{p['eta']:g} ({p['events_stored']}/{p['n_events']})" for p in r.get("points", [])) or "none"
+        name = f"{r['variant_name']}, " if r.get("variant") else ""
+        print(f"| {name}{r['R']:g} | {r['round']} | {pm(r['eta_c_epsR'])} | {pm(r['eta_c_M2M1'])} | {win} | {pts} |")
+
+
+def spread(rows):
+    """The range of the measured values of a list of estimates: how a value moves with its window."""
+    v = [r["value"] for r in rows if isinstance(r, dict) and r.get("value") is not None]
+    return f"{min(v):.3g} … {max(v):.3g} over {len(v)} of {len(rows)} windows" if v else "none measured"
+
+
+def critical(a):
+    """The critical point across sizes: the collapse against the twin's and the exact one, eta_c(R -> inf),
+    tau pooled near eta_c with its window sensitivity, beta and gamma with eta_c moved, the twin's bias."""
+    c = a.get("critical")
+    if not c:
+        return
+    col, twin_col = c.get("collapse") or {}, c.get("twin_collapse")
+    exact = (twin_col or {}).get("exact") or {}
+    print(f"\nThe critical point across sizes (spacing {c['spacing']:g}):\n")
+    print("| collapse | fragmentation | percolation twin | exact |\n|---|---|---|---|")
+    for k, label in (("gamma_over_nu", "gamma/nu"), ("inv_nu", "1/nu"), ("eta_c", "eta_c (twin: x_c)")):
+        tw = pm(twin_col.get(k)) if twin_col else "no twin collapse"
+        ex = num(exact.get("x_c" if k == "eta_c" else k), 4) if exact else "n/a"
+        print(f"| {label} | {pm(col.get(k))} | {tw} | {ex} |")
+    def quality(c):
+        if not c:
+            return "no twin collapse"
+        return "not measured" if c.get("quality_S") is None else f"{c['quality_S']:.3g} ({c.get('points')} points)"
+    print(f"| quality S | {quality(col)} | {quality(twin_col)} | |")
+    print(f"\n- eta_c(R -> inf) from the collapse's 1/nu: {pm(c.get('eta_c_inf'))}")
+    print("\n| R (cm) | eta_c | tau pooled (half width: tau, events; its range over the window edges) | "
+          "beta at eta_c - err, eta_c, + err | gamma at eta_c - err, eta_c, + err |\n|---|---|---|---|---|")
+    for r in c.get("by_R", []):
+        taus = "<br>".join(f"±{t['half_width']:g}: {pm(t['tau'])}, events {t['events']}; "
+                           f"{spread([w['tau'] for w in t.get('window_scan', [])])}" for t in r.get("tau_pooled", []))
+        three = lambda e: " / ".join(pm(e.get(k)) for k in ("eta_c_minus", "eta_c", "eta_c_plus"))
+        print(f"| {r['R']:g} | {pm(r['eta_c'])} | {taus or 'none'} | {three(r['beta'])} | {three(r['gamma'])} |")
+    print("\nThe percolation twin (bias = twin - exact; an exponent of the discs is compared with anything only "
+          "together with its bias):\n")
+    print("| R (cm) | lattice | quantity | twin | exact | bias |\n|---|---|---|---|---|---|")
+    for t in c.get("twin", []):
+        if t.get("reason"):
+            print(f"| {t['R']:g} | | | {t['reason']} | | |")
+            continue
+        for k in ("x_c", "tau", "beta", "gamma", "mu3_mu2", "mu5_mu2"):
+            print(f"| {t['R']:g} | {t['L']} x {t['L']} | {k} | {pm(t.get(k))} | {num(t['exact'][k], 4)} | "
+                  f"{pm(t['bias'][k])} |")
+
+
+def energy(path):
+    """Where E_0 went at every grid point (fractions of E_0), from data/fig18_energy_stack.csv."""
+    if not path.is_file():
+        return
+    rows = list(csv.DictReader(open(path)))
+    if not rows:
+        return
+    print("\nWhere E_0 went (fractions of E_0; breaking E_R, rigid motion of the fragments, dissipated, left "
+          "stored):\n\n| R (cm) | eta | E_R | K_rigid | E_diss | left | ledger error |\n|---|---|---|---|---|---|---|")
+    for r in rows:
+        f = {k: float(v) for k, v in r.items()}
+        print(f"| {f['R']:g} | {f['eta']:g} | {f['E_R']:.3f} | {f['K_rigid']:.3f} | {f['E_diss']:.3f} | "
+              f"{f['left']:.3f} | {f['ledger_error']:.1g} |")
+
+
+refinement(a)
+critical(a)
+energy(Path(sys.argv[1]).with_name("fig18_energy_stack.csv"))

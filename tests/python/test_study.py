@@ -189,6 +189,10 @@ def test_analysis_says_what_is_not_measured(tiny_study):
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert f"beta = not measured ({a['beta']['reason']})" in p.stdout, p.stdout
+    # The run checks and the critical point across sizes, with no NaN printed as a number.
+    assert "Run checks:" in p.stdout and "largest ledger error" in p.stdout, p.stdout
+    assert "The critical point across sizes" in p.stdout, p.stdout
+    assert "nan" not in p.stdout.lower().replace("nano", ""), p.stdout
 
 
 def test_run_study_from_a_dict_with_progress(tmp_path):
