@@ -1,5 +1,6 @@
 """open_study reads a study's store read-only, also while the study writes it; run_study
 resumes it from Python."""
+import json
 import math
 import shutil
 import sqlite3
@@ -193,6 +194,30 @@ def test_analysis_says_what_is_not_measured(tiny_study):
     assert "Run checks:" in p.stdout and "largest ledger error" in p.stdout, p.stdout
     assert "The critical point across sizes" in p.stdout, p.stdout
     assert "nan" not in p.stdout.lower().replace("nano", ""), p.stdout
+
+
+def test_study_summary_applies_the_rule_to_a_file_without_reasons(tmp_path):
+    """An analysis.json written before the reasons: the summary judges each estimate by the rule of
+    include/fragsim/base/measurement.hpp, and shows no non-measurement as a number."""
+    a = {"study": "old", "code_version": "0.1.0+old", "events": 3, "grid_events": 2, "cpu_seconds": 36.0,
+         "E_s_calibration": 1.0e6, "calibration_eta": 1.0, "threshold": [], "eta_c_by_R": [],
+         "tau": {"value": 3.3, "error": 0.18, "n": 4},                 # outside 1 < tau < 3
+         "beta": [0.1, 0.5],                                           # consistent with zero
+         "gamma": {"value": 1.2, "error": 1e-16, "n": 5},              # round-off: no error
+         "tau_windows": [{"lo_polygons": 4.0, "hi_cutoff": 0.1, "tau": 2.1, "error": 0.1, "n": 2,
+                          "window": [4.0, 30.0]}]}                     # too few bins
+    f = tmp_path / "analysis.json"
+    f.write_text(json.dumps(a))
+    script = Path(__file__).resolve().parents[2] / "scripts" / "study_summary.py"
+    p = subprocess.run([sys.executable, str(script), str(f)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout
+    assert "tau = not measured (3.3 is outside its physical range 1 < x < 3)" in out, out
+    assert "beta = not measured (its error 0.5 is not smaller than the magnitude of its value 0.1" in out, out
+    assert "gamma = 1.2 (" not in out and "gamma = 1.2," in out, out
+    assert "| 4 | 0.1 | not measured (its fit has 2 points, fewer than the 3 it needs) | 2 |" in out, out
+    for shown in ("3.3 ±", "0.1 ± 0.5", "2.1 ±"):
+        assert shown not in out, out
 
 
 def test_run_study_from_a_dict_with_progress(tmp_path):
