@@ -26,7 +26,6 @@
 // The public API alone (include/fragsim/): the build gives this file no other include root.
 #include "fragsim/io/checkpoint.hpp"
 #include "fragsim/config/config.hpp"
-#include "fragsim/base/measurement.hpp"
 #include "fragsim/output/outputs.hpp"
 #include "fragsim/analysis/percolation.hpp"
 #include "fragsim/io/picture.hpp"
@@ -316,40 +315,10 @@ int cmd_run(const std::string& config_path, const std::vector<std::string>& over
 }
 
 
-/// One estimate of an analysis.json as the summary prints it: "0.4474 +- 0.011", or "not measured (why)"
-/// by the rule that the report and analysis.json follow (fragsim/base/measurement.hpp).
-std::string measured_text(const EstimateJson& e, Quantity q, const char* name) {
-  const Reading r = read_measurement(e.is_null() ? nullptr : &e, q, name);
-  if (!r.measured) return "not measured (" + r.reason + ")";
-  char b[96];
-  if (std::isfinite(r.error)) {
-    std::snprintf(b, sizeof b, "%.4g +- %.2g", r.value, r.error);
-  } else {
-    std::snprintf(b, sizeof b, "%.4g", r.value);
-  }
-  return b;
-}
-
-/// Prints the study's main results from its analysis.
-void print_analysis(const StudyAnalysis& A) {
-  std::printf("E_s: %.4e erg (calibration at eta = %g; it fixes the eta axis); pooled energy per break %.4e erg "
-              "(%+.1f %%)\n",
-              A.E_s_calibration, A.calibration_eta, A.E_s_pooled, 100.0 * A.E_s_pooled_relative_change);
-  for (const ThresholdRow& t : A.threshold) {
-    std::printf("R = %g cm: E_d = %.4e erg, eta_0 = %.4f (%lld events)\n", t.R, t.E_d, t.eta_0,
-                static_cast<long long>(t.n.value_or(0)));
-  }
-  std::printf("eta_c from <eps_R>: %s\n", measured_text(A.eta_c_epsR, Quantity::eta_c, "eta_c").c_str());
-  std::printf("eta_c from <M2/M1>: %s\n", measured_text(A.eta_c_M2M1, Quantity::eta_c, "eta_c").c_str());
-  std::printf("beta = %s\n", measured_text(A.beta, Quantity::exponent, "beta").c_str());
-  std::printf("gamma = %s\n", measured_text(A.gamma, Quantity::exponent, "gamma").c_str());
-  std::printf("tau = %s\n", measured_text(A.tau, Quantity::tau, "tau").c_str());
-}
-
 int cmd_analyze(const std::string& db, std::string out_dir, bool quiet, bool draw, double bins_per_decade) {
   if (out_dir.empty()) out_dir = (fs::path(db).parent_path() / "report").string();
   const StudyAnalysis a = analyze_study_store(db, out_dir, bins_per_decade);
-  if (!quiet) print_analysis(a);
+  if (!quiet) std::fputs(analysis_summary(a).c_str(), stdout);
   if (draw) {
     write_report(out_dir, fs::path(db).parent_path() / "pictures");
     if (!quiet) std::printf("report: %s\n", (fs::absolute(out_dir) / "index.html").string().c_str());
@@ -423,7 +392,7 @@ int cmd_study(StudyRequest rq, bool quiet, int rank) {
                 o.events_run, o.events_skipped, o.events_failed);
     if (!o.first_failure.empty()) std::printf("first failure: %s\n", o.first_failure.c_str());
     std::printf("results in %s\n", o.db.string().c_str());
-    print_analysis(o.analysis);
+    std::fputs(analysis_summary(o.analysis).c_str(), stdout);
   }
   std::printf("report: %s\n", (fs::absolute(o.report_dir) / "index.html").string().c_str());
   return o.events_failed > 0 ? kExitRuntime : 0;

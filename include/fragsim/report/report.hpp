@@ -15,6 +15,9 @@
 // A missing or empty CSV skips its figure with a note on the page; a fit given
 // as null is drawn without its line and the figure says so.
 #include <filesystem>
+#include <string>
+
+#include "fragsim/analysis/study_analysis.hpp"
 
 namespace fragsim {
 
@@ -25,5 +28,12 @@ namespace fragsim {
 /// gnuplot's message, also kept in figNN_name.log) and on std::cerr; the other
 /// figures are still drawn.
 void write_report(const std::filesystem::path& report_dir, const std::filesystem::path& pictures_dir);
+
+/// The main results of an analysis as lines of text, as `fragsim study` and `fragsim analyze` print
+/// them: the energy scale, the damage threshold per R, eta_c per R and the collapse (several radii),
+/// and at the largest R eta_c by both estimators and beta, gamma, tau, each with the bias that the
+/// same analysis has on its percolation twin when the twin was measured. An estimate that is not a
+/// measurement reads "not measured (why)" (fragsim/base/measurement.hpp).
+std::string analysis_summary(const StudyAnalysis& A);
 
 }  // namespace fragsim
