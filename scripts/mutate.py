@@ -226,6 +226,12 @@ MUTANTS: list[Mutant] = [
     Mutant("jets-lab-frame", "src/run/event_record.cpp",
            "if (std::hypot(f.vx - ux, f.vy - uy) > v_jet) {", "if (std::hypot(f.vx, f.vy) > v_jet) {",
            "jet speeds in the lab frame, not the centre-of-mass frame", "Records.*:Analyze.*:*EventRecord*"),
+    Mutant("collapse-no-moves", "src/analysis/finite_size.cpp",
+           "constexpr int kMaxMoves = 50;", "constexpr int kMaxMoves = 1;",
+           "the collapse's grid levels stop at their sub-box's face instead of following the valley", "Collapse.*"),
+    Mutant("collapse-edge-as-error", "src/analysis/finite_size.cpp",
+           "if (finite(edge[0]) && finite(edge[1])) {", "if (finite(edge[0]) || finite(edge[1])) {",
+           "a collapse parameter whose interval reaches the box's edge on one side gets an error", "Collapse.*"),
 ]
 
 SMOKE = ["mass-h", "hist-no-width", "moments-one-body"]

@@ -44,7 +44,9 @@ CriticalSummary critical_summary(const std::vector<Series>& series, const std::v
     box.eta_c_hi = hi + c.collapse_eta_margin;
   }
   out.collapse = fit_collapse(curves, box);
-  if (out.collapse.ok()) {
+  if (out.collapse.ok() && !out.collapse.unbounded[2].empty()) {
+    out.eta_inf.reason = "1/nu is not measured: " + out.collapse.unbounded[2];
+  } else if (out.collapse.ok()) {
     out.eta_inf = extrapolate_eta_c(L, etas, out.collapse.b.value, out.collapse.b.se);
   } else {
     out.eta_inf.reason = "no collapse, so no 1/nu: " + out.collapse.reason;

@@ -105,20 +105,41 @@ CollapseFit fit_collapse(std::span<const CollapseCurve> curves, const CollapseSe
   };
   std::array<double, 3> lo = lo0, hi = hi0, best{};
   CollapseQuality best_q{std::numeric_limits<double>::infinity(), 0};
+  // Each level searches a sub-box; while its best node lies on a face of the sub-box that is
+  // not a face of the whole box, the sub-box moves (same size) to centre on it and is searched
+  // again, so that a level follows a valley that runs out of it (a and b are correlated)
+  // instead of stopping at its face. Then the next level searches +-1 step around the best.
+  constexpr int kMaxMoves = 50;
   for (int level = 0; level < std::max(1, search.levels); ++level) {
     std::array<double, 3> step{};
-    for (int d = 0; d < 3; ++d) step[d] = (hi[d] - lo[d]) / (nodes - 1);
-    for (int i = 0; i < nodes; ++i) {
-      for (int j = 0; j < nodes; ++j) {
-        for (int k = 0; k < nodes; ++k) {
-          const std::array<double, 3> q{lo[0] + i * step[0], lo[1] + j * step[1], lo[2] + k * step[2]};
-          const CollapseQuality c = S_at(q);
-          if (c.S < best_q.S) {
-            best_q = c;
-            best = q;
+    for (int move = 0; move < kMaxMoves; ++move) {
+      for (int d = 0; d < 3; ++d) step[d] = (hi[d] - lo[d]) / (nodes - 1);
+      std::array<int, 3> at{-1, -1, -1};
+      for (int i = 0; i < nodes; ++i) {
+        for (int j = 0; j < nodes; ++j) {
+          for (int k = 0; k < nodes; ++k) {
+            const std::array<double, 3> q{lo[0] + i * step[0], lo[1] + j * step[1], lo[2] + k * step[2]};
+            const CollapseQuality c = S_at(q);
+            if (c.S < best_q.S) {
+              best_q = c;
+              best = q;
+              at = {i, j, k};
+            }
           }
         }
       }
+      bool moved = false;
+      for (int d = 0; d < 3; ++d) {
+        const double tol = 1e-9 * (hi0[d] - lo0[d]);
+        const bool low_face = at[d] == 0 && lo[d] > lo0[d] + tol;
+        const bool high_face = at[d] == nodes - 1 && hi[d] < hi0[d] - tol;
+        if (!low_face && !high_face) continue;
+        const double w = hi[d] - lo[d];
+        lo[d] = std::clamp(best[d] - 0.5 * w, lo0[d], hi0[d] - w);
+        hi[d] = lo[d] + w;
+        moved = true;
+      }
+      if (!moved) break;
     }
     if (!finite(best_q.S)) break;
     for (int d = 0; d < 3; ++d) {
@@ -176,7 +197,15 @@ CollapseFit fit_collapse(std::span<const CollapseCurve> curves, const CollapseSe
         prev_S = Sv;
       }
     }
-    if (finite(edge[0]) && finite(edge[1])) out[d]->se = 0.5 * (edge[1] - edge[0]);
+    if (finite(edge[0]) && finite(edge[1])) {
+      out[d]->se = 0.5 * (edge[1] - edge[0]);
+    } else {
+      std::ostringstream m;
+      m << "the collapse does not bound " << names[d] << ": S stays below S_min + max(1, S_min) / n = " << limit
+        << " from " << names[d] << " = " << best[d] << " out to the searched box's edge at "
+        << (finite(edge[0]) ? hi0[d] : lo0[d]) << ", the others held";
+      f.unbounded[d] = m.str();
+    }
   }
   return f;
 }

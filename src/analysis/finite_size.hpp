@@ -15,12 +15,15 @@
 //       (y_s - Y)^2 / (dy_s^2 + dY^2).
 // S is about 1 when the curves fall onto one within their errors. The best parameters
 // minimise S over a box: a grid search refined around its best node (deterministic; no
-// start point to choose). The error of each parameter is the half width of the interval,
+// start point to choose), each level's sub-box moved along while its best node lies on one of
+// its faces, so that the search follows the valley of correlated a and b. The error of each parameter is the half width of the interval,
 // with the other two held at the minimum, over which S stays below
 // S_min + max(1, S_min) / N: the one-sigma rule for N S read as a chi-square, rescaled by
 // S_min when the collapse is worse than the errors allow (as a fit's errors are by its
 // reduced chi-square). Holding the others fixed neglects their correlation, so the errors
-// are lower bounds; an interval that reaches the box's edge gives no error (NaN).
+// are lower bounds. An interval that reaches the box's edge on a side bounds nothing there:
+// that parameter gets no error (NaN) and the reason (`unbounded`), and is not measured.
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -64,6 +67,9 @@ struct CollapseFit {
   std::size_t n = 0;                         ///< points in S at the minimum
   /// Empty when measured; else why not (too few curves or points, minimum on the box's edge).
   std::string reason;
+  /// Per parameter (eta_c, a, b): empty when its error interval closes inside the box, else why
+  /// it does not (S stays below its limit out to the box's edge), and so why it is not measured.
+  std::array<std::string, 3> unbounded;
   bool ok() const { return reason.empty(); }
 };
 

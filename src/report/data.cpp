@@ -66,6 +66,12 @@ Reading reading(const EstimateJson& e, Quantity q, const char* name, const char*
   return fragsim::read_measurement(present(e), q, name, "no estimate could be made", value_key, error_key);
 }
 
+Reading bias_reading(const EstimateJson& b, const char* name) {
+  const double v = num(b, "value");
+  if (std::isfinite(v)) return Reading{.measured = true, .value = v, .error = num(b, "error"), .reason = {}};
+  return fragsim::read_measurement(present(b), Quantity::any_sign, name);
+}
+
 std::optional<ValErr> measured(const Reading& r) {
   if (!r.measured) return std::nullopt;
   return ValErr{r.value, r.error};

@@ -69,6 +69,11 @@ Reading reading(const json& j, const char* key, Quantity q, const char* name, co
 Reading reading(const EstimateJson& e, Quantity q, const char* name, const char* value_key = "value",
                 const char* error_key = "error");
 
+/// A bias of the percolation twin (measured - exact), as analysis.json gives it: its value and
+/// error as they are, since a bias consistent with zero is a result and not a failed
+/// measurement (error NaN when none is given); else not measured, with the reason.
+Reading bias_reading(const EstimateJson& b, const char* name);
+
 /// The value and error of a measurement; nullopt when it is not one.
 std::optional<ValErr> measured(const Reading& r);
 

@@ -265,8 +265,10 @@ void draw_collapse(const Ctx& ctx, Figure& f) {
       "η<sub>c</sub>(R), at the parameters that minimise the Houdayer–Hartmann quality S (about 1 when the "
       "curves fall onto one within their errors; STUDY.md section 5).";
   if (!measured(g) || !measured(b) || !measured(e)) {
+    const auto& [name, r] = !measured(g) ? std::pair{"γ/ν", &g} : !measured(b) ? std::pair{"1/ν", &b}
+                                                                                : std::pair{"η<sub>c</sub>", &e};
     f.reason = !col.reason.empty() ? "the collapse is not measured: " + escape_markup(col.reason) + "."
-                                   : "γ/ν is " + not_measured_html(g) + ".";
+                                   : std::string(name) + " is " + not_measured_html(*r) + ".";
     return;
   }
   f.caption += " Here γ/ν = " + fmt_pm(g.value, g.error, Style::html) + ", 1/ν = " +

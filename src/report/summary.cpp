@@ -9,6 +9,7 @@
 
 #include "fragsim/base/measurement.hpp"
 #include "fragsim/report/report.hpp"
+#include "report/data.hpp"
 
 namespace fragsim {
 
@@ -38,21 +39,15 @@ std::string measured_text(const EstimateJson& e, Quantity q, const char* name) {
   return s;
 }
 
-/// A bias of the percolation twin (measured - exact): its value and error as they are (a bias
-/// consistent with zero is a result, not a failed measurement), or "not measured (why)".
-std::string bias_text(const EstimateJson& b) {
-  const auto v = b.is_object() ? b.find("value") : b.end();
-  if (v == b.end() || !v->is_number()) {
-    const auto why = b.is_object() ? b.find("reason") : b.end();
-    return "not measured (" + (why != b.end() && why->is_string() ? why->get<std::string>() : std::string("absent")) +
-           ")";
-  }
-  const auto e = b.find("error");
+/// A bias of the percolation twin (bias_reading) as text, signed.
+std::string bias_text(const EstimateJson& b, const char* name) {
+  const Reading r = report_detail::bias_reading(b, name);
+  if (!r.measured) return "not measured (" + r.reason + ")";
   std::string s;
-  if (e != b.end() && e->is_number()) {
-    appendf(s, "%+.3g +- %.2g", v->get<double>(), e->get<double>());
+  if (std::isfinite(r.error)) {
+    appendf(s, "%+.3g +- %.2g", r.value, r.error);
   } else {
-    appendf(s, "%+.3g", v->get<double>());
+    appendf(s, "%+.3g", r.value);
   }
   return s;
 }
@@ -96,15 +91,15 @@ std::string analysis_summary(const StudyAnalysis& A) {
   appendf(out, "eta_c from <M2/M1>: %s\n", measured_text(A.eta_c_M2M1, Quantity::eta_c, "eta_c").c_str());
   // Each exponent with the bias that the same analysis has on its percolation twin at that R.
   const TwinMeasured* twin = twin_at(A, R_max);
-  auto with_bias = [&](const std::string& text, EstimateJson TwinEstimates::*bias) {
+  auto with_bias = [&](const std::string& text, EstimateJson TwinEstimates::*bias, const char* name) {
     if (!twin) return text;
     const std::string L = std::to_string(twin->L.value_or(0));
-    return text + "; the method's bias on its percolation twin (" + L + " x " + L + "): " + bias_text(twin->bias.*bias);
+    return text + "; the method's bias on its percolation twin (" + L + " x " + L + "): " + bias_text(twin->bias.*bias, name);
   };
-  appendf(out, "beta = %s\n", with_bias(measured_text(A.beta, Quantity::exponent, "beta"), &TwinEstimates::beta).c_str());
+  appendf(out, "beta = %s\n", with_bias(measured_text(A.beta, Quantity::exponent, "beta"), &TwinEstimates::beta, "beta").c_str());
   appendf(out, "gamma = %s\n",
-          with_bias(measured_text(A.gamma, Quantity::exponent, "gamma"), &TwinEstimates::gamma).c_str());
-  appendf(out, "tau = %s\n", with_bias(measured_text(A.tau, Quantity::tau, "tau"), &TwinEstimates::tau).c_str());
+          with_bias(measured_text(A.gamma, Quantity::exponent, "gamma"), &TwinEstimates::gamma, "gamma").c_str());
+  appendf(out, "tau = %s\n", with_bias(measured_text(A.tau, Quantity::tau, "tau"), &TwinEstimates::tau, "tau").c_str());
   return out;
 }
 

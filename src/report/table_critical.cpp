@@ -56,13 +56,12 @@ std::string by_radius_rows(const std::vector<CriticalRadiusRow>& by_R, Reasons& 
   return s;
 }
 
-/// A bias, measured - exact, where the quantity was measured: its value and error as they are (a bias
-/// consistent with zero is a result, not a failed measurement); else "not measured" with the reason.
+/// A bias (bias_reading) in a cell: "—" where the twin has no such estimate.
 std::string bias_cell(const EstimateJson& b, const char* name, Reasons& why) {
   if (!present(b)) return "—";
-  const double v = num(b, "value"), e = num(b, "error");
-  if (std::isfinite(v)) return std::isfinite(e) ? fmt_pm(v, e, Style::html) : fmt_num(v, 3, Style::html);
-  return why.cell(fragsim::read_measurement(&b, Quantity::any_sign, name));
+  const Reading r = bias_reading(b, name);
+  if (!r.measured) return why.cell(r);
+  return std::isfinite(r.error) ? fmt_pm(r.value, r.error, Style::html) : fmt_num(r.value, 3, Style::html);
 }
 
 /// The twin of each R: every quantity measured on it, the exact value and the bias.

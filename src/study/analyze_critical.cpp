@@ -67,13 +67,14 @@ PooledTauRow pooled_row(const an::PooledTau& t, const an::AnalysisParams& p, con
 
 Collapse collapse_of(const an::CollapseFit& c, double t_max) {
   const std::string why = c.ok() ? "" : "the collapse is not measured: " + c.reason;
+  auto why_of = [&](int d) { return why.empty() ? c.unbounded[static_cast<std::size_t>(d)] : why; };
   return {.quality_S = c.S,
           .points = count(c.n),
           .rule = "Houdayer-Hartmann S over the points with |eta - eta_c(R)| <= " + std::to_string(t_max).substr(0, 4) +
                   " eta_c(R); errors where S rises by max(1, S_min) / n, the other parameters held",
-          .eta_c = value_measurement(Quantity::eta_c, "eta_c", c.eta_c, why),
-          .gamma_over_nu = value_measurement(Quantity::exponent, "gamma/nu", c.a, why),
-          .inv_nu = value_measurement(Quantity::exponent, "1/nu", c.b, why),
+          .eta_c = value_measurement(Quantity::eta_c, "eta_c", c.eta_c, why_of(0)),
+          .gamma_over_nu = value_measurement(Quantity::exponent, "gamma/nu", c.a, why_of(1)),
+          .inv_nu = value_measurement(Quantity::exponent, "1/nu", c.b, why_of(2)),
           .reason = c.ok() ? std::string() : c.reason,
           .exact = {}};
 }

@@ -60,6 +60,15 @@ std::vector<CollapseCurve> scaling_curves(double eta_c, double a, double b, doub
   return out;
 }
 
+/// The search box of the tests below: eta_c over [0.2, 0.6] around the true 0.4, the default
+/// ranges of gamma/nu and 1/nu.
+CollapseSearch box_around_eta_c() {
+  CollapseSearch box;
+  box.eta_c_lo = 0.2;
+  box.eta_c_hi = 0.6;
+  return box;
+}
+
 TEST(Collapse, TheTrueExponentsCollapseBetterThanWrongOnes) {
   const auto c = scaling_curves(0.4, 1.2, 0.75, 0.02, false);
   const double at_truth = collapse_quality(c, 0.4, 1.2, 0.75).S;
@@ -70,9 +79,7 @@ TEST(Collapse, TheTrueExponentsCollapseBetterThanWrongOnes) {
 
 TEST(Collapse, RecoversTheExponentsOfNoisyScalingData) {
   const auto c = scaling_curves(0.4, 1.2, 0.75, 0.02, true);
-  CollapseSearch box;
-  box.eta_c_lo = 0.2;
-  box.eta_c_hi = 0.6;
+  CollapseSearch box = box_around_eta_c();
   const CollapseFit f = fit_collapse(c, box);
   ASSERT_TRUE(f.ok()) << f.reason;
   EXPECT_GT(f.n, 30u);
@@ -89,9 +96,7 @@ TEST(Collapse, RecoversTheExponentsOfNoisyScalingData) {
 
 TEST(Collapse, RefusesWhatItCannotMeasure) {
   auto c = scaling_curves(0.4, 1.2, 0.75, 0.02, true);
-  CollapseSearch box;
-  box.eta_c_lo = 0.2;
-  box.eta_c_hi = 0.6;
+  CollapseSearch box = box_around_eta_c();
   const std::vector<CollapseCurve> one{c[0]};
   EXPECT_NE(fit_collapse(one, box).reason.find("at least 2 sizes"), std::string::npos);
   // A box that leaves the true 1/nu out puts the best collapse on its edge.
@@ -102,6 +107,52 @@ TEST(Collapse, RefusesWhatItCannotMeasure) {
   EXPECT_NE(edge.reason.find("edge"), std::string::npos) << edge.reason;
   box.b_hi = 0.05;
   EXPECT_NE(fit_collapse(c, box).reason.find("empty"), std::string::npos);
+}
+
+TEST(Collapse, ASmallerBoxAroundTheMinimumFindsTheSameMinimum) {
+  // a and b are correlated: S has a diagonal valley, which a grid refined only around its
+  // first best node leaves where the valley runs out of the refined box.
+  const auto c = scaling_curves(0.4, 1.2, 0.75, 0.02, true);
+  CollapseSearch wide = box_around_eta_c();
+  const CollapseFit f = fit_collapse(c, wide);
+  ASSERT_TRUE(f.ok()) << f.reason;
+  for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{0.45, 1.3}, {0.70, 0.80}, {0.735, 0.77}, {0.72, 0.745}}) {
+    CollapseSearch narrow = wide;
+    narrow.b_lo = lo;
+    narrow.b_hi = hi;
+    const CollapseFit g = fit_collapse(c, narrow);
+    ASSERT_TRUE(g.ok()) << g.reason;
+    // The same minimum: S alike within 1 % of its one-sigma rise (S jumps where a point
+    // leaves the overlap, so the grid's last step still shows), the parameters within a
+    // fifth of their errors.
+    const std::string box = "1/nu in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    EXPECT_LE(f.S, g.S + 0.01 * std::max(1.0, g.S) / static_cast<double>(g.n)) << box;
+    for (const auto& [u, v, name] : {std::tuple{f.eta_c, g.eta_c, "eta_c"}, std::tuple{f.a, g.a, "gamma/nu"},
+                                     std::tuple{f.b, g.b, "1/nu"}}) {
+      EXPECT_LT(std::fabs(u.value - v.value), 0.2 * u.se) << box << ": " << name << " " << v.value << " against " << u.value;
+    }
+  }
+}
+
+TEST(Collapse, AParameterItsBoxDoesNotBoundIsNotMeasured) {
+  const auto c = scaling_curves(0.4, 1.2, 0.75, 0.02, true);
+  CollapseSearch box = box_around_eta_c();
+  const CollapseFit wide = fit_collapse(c, box);
+  ASSERT_TRUE(wide.ok()) << wide.reason;
+  for (const std::string& u : wide.unbounded) EXPECT_TRUE(u.empty()) << u;
+  ASSERT_TRUE(std::isfinite(wide.b.se) && wide.b.se > 0.0);
+  // A box whose upper edge in 1/nu lies inside the minimum's one-sigma interval: the minimum
+  // stays inside, but the interval does not close on that side. (S of these data jumps just
+  // below the minimum, where a point leaves the overlap, so the interval closes on that side.)
+  box.b_lo = wide.b.value - 5.0 * wide.b.se;
+  box.b_hi = wide.b.value + 0.3 * wide.b.se;
+  const CollapseFit f = fit_collapse(c, box);
+  ASSERT_TRUE(f.ok()) << f.reason;
+  EXPECT_NEAR(f.b.value, wide.b.value, 0.1 * wide.b.se);
+  EXPECT_TRUE(std::isnan(f.b.se)) << f.b.value << " +- " << f.b.se;
+  EXPECT_NE(f.unbounded[2].find("does not bound 1/nu"), std::string::npos) << f.unbounded[2];
+  EXPECT_TRUE(f.unbounded[0].empty()) << f.unbounded[0];
+  EXPECT_TRUE(std::isfinite(f.eta_c.se));
 }
 
 TEST(FiniteSize, EtaCExtrapolationOfExactData) {

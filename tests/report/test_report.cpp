@@ -716,6 +716,33 @@ TEST(Report, CriticalSectionShowsTheCollapseAndTheTwinsBias) {
   EXPECT_NE(html.find("1/ν = 0.610 ± 0.030"), std::string::npos);
 }
 
+// A collapse whose gamma/nu is measured but whose 1/nu the data do not bound: no figure 19, and
+// its note names 1/nu with the reason (not gamma/nu, which is measured).
+TEST(Report, ACollapseWithOneParameterNotMeasuredNamesThatOne) {
+  const fs::path root = test_dir();
+  write_synthetic(root, {});
+  const fs::path data = root / "report" / "data";
+  json a = json::parse(slurp(data / "analysis.json"));
+  const std::string why = "the collapse does not bound 1/nu: S stays below 0.15 out to the box's edge";
+  a["critical"] = {{"spacing", 0.02},
+                   {"collapse",
+                    {{"quality_S", 0.08},
+                     {"points", 13},
+                     {"eta_c", {{"value", 0.30}, {"error", 0.01}}},
+                     {"gamma_over_nu", {{"value", 1.78}, {"error", 0.2}}},
+                     {"inv_nu", {{"value", nullptr}, {"error", nullptr}, {"reason", why}}},
+                     {"reason", nullptr}}},
+                   {"eta_c_inf", {{"value", nullptr}, {"reason", "1/nu is not measured: " + why}}}};
+  spit(data / "analysis.json", a.dump(2));
+  const fs::path rep = root / "report";
+  write_report(rep, root / "pictures");
+  EXPECT_FALSE(fs::exists(rep / "fig19_collapse.png"));
+  const std::string html = slurp(rep / "index.html");
+  EXPECT_NE(html.find("1/ν is <span class=\"nm\">not measured</span>: the collapse does not bound 1/nu"),
+            std::string::npos);
+  EXPECT_EQ(html.find("γ/ν is <span class=\"nm\">not measured"), std::string::npos);
+}
+
 // Without "critical" (an analysis of an older fragsim): no section, no figure 19.
 TEST(Report, NoCriticalMemberNoSectionAndNoFigure19) {
   const fs::path root = test_dir();
