@@ -232,6 +232,9 @@ MUTANTS: list[Mutant] = [
     Mutant("collapse-edge-as-error", "src/analysis/finite_size.cpp",
            "if (finite(edge[0]) && finite(edge[1])) {", "if (finite(edge[0]) || finite(edge[1])) {",
            "a collapse parameter whose interval reaches the box's edge on one side gets an error", "Collapse.*"),
+    Mutant("exponent-3-points", "src/analysis/stats.hpp",
+           "std::size_t min_exponent_points = 4;", "std::size_t min_exponent_points = 3;",
+           "beta and gamma fitted through 3 grid points (one degree of freedom)", "AnalysisPipeline.*"),
 ]
 
 SMOKE = ["mass-h", "hist-no-width", "moments-one-body"]

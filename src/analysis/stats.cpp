@@ -452,8 +452,15 @@ ParabolaMax critical_point(std::span<const PointSummary> s, CriticalFrom from, i
 
 namespace {
 
-ExponentFit finish_fit(ExponentFit f, double sign, const AnalysisParams& p) {
-  if (f.x.size() >= std::max<std::size_t>(p.min_fit_points, 2)) {
+/// A fit that needs `min_points` points (at least 2), before its points are gathered.
+ExponentFit new_fit(std::size_t min_points) {
+  ExponentFit f;
+  f.min_points = std::max<std::size_t>(min_points, 2);
+  return f;
+}
+
+ExponentFit finish_fit(ExponentFit f, double sign) {
+  if (f.x.size() >= f.min_points) {
     f.line = fit_line(f.x, f.y);
     if (f.line.ok()) {
       f.value = sign * f.line.slope;
@@ -468,7 +475,7 @@ ExponentFit finish_fit(ExponentFit f, double sign, const AnalysisParams& p) {
 }  // namespace
 
 ExponentFit fit_beta(std::span<const PointSummary> s, double eta_c, const AnalysisParams& p) {
-  ExponentFit f;
+  ExponentFit f = new_fit(p.min_exponent_points);
   f.window_lo = p.beta_t_min;
   f.window_hi = p.beta_t_max;
   if (!finite(eta_c) || eta_c == 0.0) return f;
@@ -479,11 +486,11 @@ ExponentFit fit_beta(std::span<const PointSummary> s, double eta_c, const Analys
     f.x.push_back(std::log(d));
     f.y.push_back(std::log(q.order.value));
   }
-  return finish_fit(std::move(f), 1.0, p);
+  return finish_fit(std::move(f), 1.0);
 }
 
 ExponentFit fit_gamma(std::span<const PointSummary> s, double eta_c, const AnalysisParams& p) {
-  ExponentFit f;
+  ExponentFit f = new_fit(p.min_exponent_points);
   f.window_lo = p.gamma_t_min;
   f.window_hi = p.gamma_t_max;
   if (!finite(eta_c) || eta_c == 0.0) return f;
@@ -494,11 +501,11 @@ ExponentFit fit_gamma(std::span<const PointSummary> s, double eta_c, const Analy
     f.x.push_back(std::log(d));
     f.y.push_back(std::log(q.M2M1.value));
   }
-  return finish_fit(std::move(f), -1.0, p);
+  return finish_fit(std::move(f), -1.0);
 }
 
 ExponentFit fit_tau(const LogHistogram& F, double m_lo, double m_hi, const AnalysisParams& p) {
-  ExponentFit f;
+  ExponentFit f = new_fit(p.min_fit_points);
   f.window_lo = m_lo;
   f.window_hi = m_hi;
   if (!(m_lo > 0.0) || !(m_hi > m_lo)) return f;
@@ -507,11 +514,11 @@ ExponentFit fit_tau(const LogHistogram& F, double m_lo, double m_hi, const Analy
     f.x.push_back(std::log(F.centre[i]));
     f.y.push_back(std::log(F.F[i]));
   }
-  return finish_fit(std::move(f), -1.0, p);
+  return finish_fit(std::move(f), -1.0);
 }
 
 ExponentFit fit_moment_scatter(std::span<const GridPoint> points, int k, double threshold, const AnalysisParams& p) {
-  ExponentFit f;
+  ExponentFit f = new_fit(p.min_fit_points);
   f.window_lo = threshold;
   if (k < 0 || k > 5) return f;
   for (const GridPoint& g : points) {
@@ -522,7 +529,7 @@ ExponentFit fit_moment_scatter(std::span<const GridPoint> points, int k, double 
       if (!(f.window_hi >= *e.M2M1)) f.window_hi = *e.M2M1;
     }
   }
-  return finish_fit(std::move(f), 1.0, p);
+  return finish_fit(std::move(f), 1.0);
 }
 
 namespace {

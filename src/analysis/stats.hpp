@@ -280,6 +280,9 @@ struct AnalysisParams {
   std::vector<double> scatter_scan{0.02, 0.05, 0.1, 0.2, 0.3, 0.5};
   /// A fit with fewer points than this is not made (its slope is NaN).
   std::size_t min_fit_points = 3;
+  /// A beta or gamma fit with fewer grid points than this is not made: a straight line (two
+  /// parameters) through 3 grid points has one degree of freedom, too few to tell a power law.
+  std::size_t min_exponent_points = 4;
 };
 
 /// A fit of an exponent: its window (in the unit stated by the field), the points and
@@ -291,6 +294,7 @@ struct ExponentFit {
   LineFit line;
   double value = kNaN, se = kNaN;
   double boot_mean = kNaN, boot_sd = kNaN;
+  std::size_t min_points = 2;                 ///< the points this fit needed (fewer: not made)
   std::size_t n() const { return line.n; }
   bool ok() const { return std::isfinite(value); }
 };

@@ -101,13 +101,13 @@ namespace {
 
 /// The rule's view of an exponent fit: the exponent, its error, the points, the window (times
 /// window_scale, in `unit`).
-Estimate fit_estimate(const an::ExponentFit& f, double window_scale, const an::AnalysisParams& p,
+Estimate fit_estimate(const an::ExponentFit& f, double window_scale,
                       std::string upstream, std::string unit = "") {
   Estimate e;
   e.value = f.value;
   e.error = fit_error(f);
   e.points = static_cast<long>(f.n());
-  e.min_points = static_cast<long>(std::max<std::size_t>(p.min_fit_points, 2));
+  e.min_points = static_cast<long>(f.min_points);
   e.window = std::pair{f.window_lo * window_scale, f.window_hi * window_scale};
   e.window_unit = std::move(unit);
   e.upstream = std::move(upstream);
@@ -117,8 +117,8 @@ Estimate fit_estimate(const an::ExponentFit& f, double window_scale, const an::A
 /// An exponent fit as the report reads it: the window, the points and the sign always; the
 /// exponent, its errors and the line when it is a measurement, else the reason.
 json fit_json(Quantity q, const std::string& name, const an::ExponentFit& f, double sign, double window_scale,
-              const an::AnalysisParams& p, std::string upstream, std::string unit = "") {
-  const Estimate e = fit_estimate(f, window_scale, p, std::move(upstream), std::move(unit));
+              std::string upstream, std::string unit = "") {
+  const Estimate e = fit_estimate(f, window_scale, std::move(upstream), std::move(unit));
   json j = measurement_json(q, name, e,
                             {{"sign", sign}, {"window", {or_null(e.window->first), or_null(e.window->second)}},
                              {"n", f.n()}});
@@ -131,9 +131,8 @@ json fit_json(Quantity q, const std::string& name, const an::ExponentFit& f, dou
 }
 
 /// The tau fit of a series: at the grid point nearest its eta_c, so not measured when that is not.
-json tau_json(const an::ExponentFit& f, const std::optional<std::string>& eta_c_why, an::CriticalFrom from,
-              const an::AnalysisParams& p) {
-  return fit_json(Quantity::tau, "tau", f, -1.0, 1.0, p,
+json tau_json(const an::ExponentFit& f, const std::optional<std::string>& eta_c_why, an::CriticalFrom from) {
+  return fit_json(Quantity::tau, "tau", f, -1.0, 1.0,
                   rests_on("taken at the grid point nearest", eta_c_name(from), eta_c_why), "g");
 }
 
@@ -752,12 +751,12 @@ std::vector<ScalingRow> scaling_rows(const an::SeriesAnalysis& A, const std::map
 
 /// The moment-scatter slopes mu_3/mu_2 and mu_5/mu_2, and their predictions (1 + k - tau) / (3 - tau) from
 /// tau (not measured when tau is not): {"value", "error", "slope", "intercept", "threshold", "n", "prediction"}.
-Moments moments_of(const an::SeriesAnalysis& A, const Estimate& tau, const an::AnalysisParams& p) {
+Moments moments_of(const an::SeriesAnalysis& A, const Estimate& tau) {
   Moments moments;
   const std::string tau_upstream = rests_on("predicted from", "tau", not_measured_reason(Quantity::tau, "tau", tau));
   for (const an::MomentScatter* m : {&A.scatter3, &A.scatter5}) {
     const std::string name = "mu_" + std::to_string(m->k) + "/mu_2";
-    Estimate e = fit_estimate(m->fit, 1.0, p, "");
+    Estimate e = fit_estimate(m->fit, 1.0, "");
     e.window.reset();  // from the threshold to the largest M_2/M_1 of the events fitted: never inverted
     Estimate pred;
     pred.value = m->prediction;
@@ -777,11 +776,10 @@ Moments moments_of(const an::SeriesAnalysis& A, const Estimate& tau, const an::A
 
 /// tau for every choice of window edges, each judged by the rule (inverted windows, too few bins, tau outside
 /// 1 < tau < 3, and everything when eta_c is not measured).
-std::vector<EstimateJson> tau_windows(const an::SeriesAnalysis& A, const std::string& upstream,
-                                      const an::AnalysisParams& p) {
+std::vector<EstimateJson> tau_windows(const an::SeriesAnalysis& A, const std::string& upstream) {
   std::vector<EstimateJson> tau_scan;
   for (const an::TauWindow& w : A.tau_scan) {
-    const Estimate e = fit_estimate(w.fit, 1.0, p, upstream, "g");
+    const Estimate e = fit_estimate(w.fit, 1.0, upstream, "g");
     tau_scan.push_back(measurement_json(Quantity::tau, "tau", e,
                                         {{"lo_polygons", w.lo_units},
                                          {"hi_cutoff", w.hi_cutoff},
@@ -792,10 +790,10 @@ std::vector<EstimateJson> tau_windows(const an::SeriesAnalysis& A, const std::st
 }
 
 /// The moment-scatter slopes for every threshold (the fits' standard errors: the scan is not bootstrapped).
-std::vector<MomentThresholdRow> moment_thresholds(const an::SeriesAnalysis& A, const an::AnalysisParams& p) {
+std::vector<MomentThresholdRow> moment_thresholds(const an::SeriesAnalysis& A) {
   std::vector<MomentThresholdRow> scatter_scan;
   auto slope = [&](const an::ExponentFit& f, int k) {
-    Estimate e = fit_estimate(f, 1.0, p, "");
+    Estimate e = fit_estimate(f, 1.0, "");
     e.error = f.se;
     e.window.reset();
     return measurement_json(Quantity::moment_ratio, "mu_" + std::to_string(k) + "/mu_2", e, {{"n", f.n()}});
@@ -814,7 +812,7 @@ std::vector<MomentThresholdRow> moment_thresholds(const an::SeriesAnalysis& A, c
 /// members "eta_c_epsR", "eta_c_M2M1", "eta_c_used", "beta", "gamma", "tau", "tau_eta", "tau_windows",
 /// "tau_cutoff_mass", "unit_mass", "moments", "moment_thresholds" and "scaling". beta and gamma are taken
 /// relative to eta_c, and tau at the grid point nearest it: none of them is measured when that eta_c is not.
-void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, StudyAnalysis& S) {
+void add_critical_point(const VariantAnalysis& V, StudyAnalysis& S) {
   const an::SeriesAnalysis& A = V.res.back();
   const double eta_c = A.eta_c;
   const std::optional<std::string> why = eta_c_reason(A);
@@ -823,19 +821,19 @@ void add_critical_point(const VariantAnalysis& V, const an::AnalysisParams& p, S
   S.eta_c_epsR = eta_c_json(A.eta_c_eps, A.points, an::CriticalFrom::eps_R);
   S.eta_c_M2M1 = eta_c_json(A.eta_c_M2M1, A.points, an::CriticalFrom::M2M1);
   S.eta_c_used = A.eta_c_source == an::CriticalFrom::eps_R ? "eta_c_epsR" : "eta_c_M2M1";
-  S.beta = fit_json(Quantity::exponent, "beta", A.beta, 1.0, std::fabs(eta_c), p, relative);
-  S.gamma = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), p, relative);
-  S.tau = tau_json(A.tau, why, A.eta_c_source, p);
+  S.beta = fit_json(Quantity::exponent, "beta", A.beta, 1.0, std::fabs(eta_c), relative);
+  S.gamma = fit_json(Quantity::exponent, "gamma", A.gamma, -1.0, std::fabs(eta_c), relative);
+  S.tau = tau_json(A.tau, why, A.eta_c_source);
   S.tau_eta = A.points.empty() ? NAN : A.points[A.tau_point].eta;
-  S.tau_windows = tau_windows(A, nearest, p);
+  S.tau_windows = tau_windows(A, nearest);
   S.tau_cutoff_mass = A.tau_cutoff_mass;
   S.unit_mass = V.series.back().unit_mass;
   const std::map<std::string, Estimate> inputs = {
-      {"tau", fit_estimate(A.tau, 1.0, p, nearest, "g")},
-      {"beta", fit_estimate(A.beta, std::fabs(eta_c), p, relative)},
-      {"gamma", fit_estimate(A.gamma, std::fabs(eta_c), p, relative)}};
-  S.moments = moments_of(A, inputs.at("tau"), p);
-  S.moment_thresholds = moment_thresholds(A, p);
+      {"tau", fit_estimate(A.tau, 1.0, nearest, "g")},
+      {"beta", fit_estimate(A.beta, std::fabs(eta_c), relative)},
+      {"gamma", fit_estimate(A.gamma, std::fabs(eta_c), relative)}};
+  S.moments = moments_of(A, inputs.at("tau"));
+  S.moment_thresholds = moment_thresholds(A);
   S.scaling = scaling_rows(A, inputs);
 }
 
@@ -850,8 +848,7 @@ double peak_width(const an::SeriesAnalysis& a) {
 }
 
 /// One R of the finite-size analysis: eta_c by both estimators, the <M_2/M_1> peak, tau and its grid point.
-RadiusRow radius_row(const an::SeriesAnalysis& a, double unit_mass, double height, double width,
-                     const an::AnalysisParams& p) {
+RadiusRow radius_row(const an::SeriesAnalysis& a, double unit_mass, double height, double width) {
   const an::PointSummary& pc = a.points[a.tau_point];
   return {.R = a.R,
           .eta_c_epsR = eta_c_json(a.eta_c_eps, a.points, an::CriticalFrom::eps_R),
@@ -859,7 +856,7 @@ RadiusRow radius_row(const an::SeriesAnalysis& a, double unit_mass, double heigh
           .epsR_max = a.eta_c_eps.fit.y_max,
           .M2M1_peak_height = height,
           .M2M1_peak_width = width,
-          .tau = tau_json(a.tau, eta_c_reason(a), a.eta_c_source, p),
+          .tau = tau_json(a.tau, eta_c_reason(a), a.eta_c_source),
           .tau_eta = pc.eta,
           .order_at_eta_c = value_error(pc.order.value, pc.order.se),
           .unit_mass = unit_mass,
@@ -976,7 +973,7 @@ void add_finite_size(const VariantAnalysis& V, const an::AnalysisParams& p, Stud
   for (std::size_t r = 0; r < V.res.size(); ++r) {
     const an::SeriesAnalysis& a = V.res[r];
     const double height = a.eta_c_M2M1.fit.y_max, width = peak_width(a);
-    A.eta_c_by_R.push_back(radius_row(a, V.series[r].unit_mass, height, width, p));
+    A.eta_c_by_R.push_back(radius_row(a, V.series[r].unit_mass, height, width));
     f.add(a, height, width);
   }
   if (f.logR.size() >= 2) {
@@ -1012,7 +1009,7 @@ BreakCounts break_counts(const std::vector<EventRecord>& grid, double R) {
 /// The members of a variant's row in "variants" that are measured at its largest R, and that R's <eps_R>
 /// into data/variants_epsR.csv.
 void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::size_t v, const VariantAnalysis& W,
-                              const an::AnalysisParams& params, DataCsv<data_files::kVariantsEpsR.width>& c,
+                              DataCsv<data_files::kVariantsEpsR.width>& c,
                               VariantAtLargestR& row) {
   const an::SeriesAnalysis& a = W.res.back();
   for (const an::PointSummary& p : a.points) c.row(v, p.eta, p.eps_R.value, p.eps_R.se);
@@ -1030,7 +1027,7 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
   row.epsR_max = a.eta_c_eps.fit.y_max;
   row.order_at_eta_c = mean_at(pc.eta, pc.order);
   row.order_at_1_5 = mean_at(p15.eta, p15.order);
-  row.tau = tau_json(a.tau, eta_c_reason(a), a.eta_c_source, params);
+  row.tau = tau_json(a.tau, eta_c_reason(a), a.eta_c_source);
   row.jet_fraction_at_1 = mean_at(p10.eta, jet);
   row.bending_share = b.broken > 0 ? b.bending / b.broken : NAN;
   row.compression_share = b.broken > 0 ? b.compression / b.broken : NAN;
@@ -1040,7 +1037,7 @@ void add_variant_at_largest_R(ResultsStore& store, const StudyDef& def, std::siz
 /// The variants side by side, at the largest R (docs/STUDY.md section 9): the analysis.json member "variants"
 /// and data/variants_epsR.csv.
 std::vector<VariantRow> variant_rows(ResultsStore& store, const StudyDef& def, const std::vector<VariantAnalysis>& var,
-                                     const an::AnalysisParams& p, const fs::path& data) {
+                                     const fs::path& data) {
   std::vector<VariantRow> variants;
   DataCsv c(data, data_files::kVariantsEpsR);
   for (std::size_t v = 0; v < var.size(); ++v) {
@@ -1050,7 +1047,7 @@ std::vector<VariantRow> variant_rows(ResultsStore& store, const StudyDef& def, c
     row.name = def.variants[v].name;
     row.events = static_cast<std::int64_t>(W.grid.size());
     row.E_s = W.E_s_cal;
-    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, p, c, row.at_largest_R.emplace());
+    if (!W.res.empty()) add_variant_at_largest_R(store, def, v, W, c, row.at_largest_R.emplace());
   }
   return variants;
 }
@@ -1118,7 +1115,9 @@ json windows_json(const an::AnalysisParams& params) {
           {"tau (from tau_lo_units polygon masses to tau_hi_cutoff times m_xi = <M3/M2>)",
            {params.tau_lo_units, params.tau_hi_cutoff}},
           {"scatter_fraction (of the largest M2/M1 of the series, dimensionless)", params.scatter_fraction},
-          {"min_fit_points (points a fit needs; fewer: not measured)", params.min_fit_points}};
+          {"min_fit_points (points a fit needs; fewer: not measured)", params.min_fit_points},
+          {"min_exponent_points (grid points a beta or gamma fit needs; fewer: not measured)",
+           params.min_exponent_points}};
 }
 
 /// The rounds of [study.refine] stored so far (refine.hpp), into data/refinement.csv (one row per
@@ -1186,12 +1185,12 @@ StudyAnalysis analyze_study(ResultsStore& store, const fs::path& report_dir, con
   write_figures(V, params, data);
   StudyAnalysis A;
   A.threshold = thresholds(store, def, V.E_s_cal);
-  add_critical_point(V, params, A);
+  add_critical_point(V, A);
   add_finite_size(V, params, A);
   std::vector<std::optional<std::string>> eta_c_why;
   for (const an::SeriesAnalysis& a : V.res) eta_c_why.push_back(eta_c_reason(a));
   A.critical = critical_summary(def, V.series, V.res, eta_c_why, params, data);
-  A.variants = variant_rows(store, def, var, params, data);
+  A.variants = variant_rows(store, def, var, data);
   add_study(def, store.info().config_text, all.size(), stored.cpu, V, A);
   A.windows = windows_json(params);
   run_checks(V.res, V.by_point, data, A);

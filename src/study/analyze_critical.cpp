@@ -29,13 +29,13 @@ double grid_spacing(const StudyDef& def) {
   return std::isfinite(s) ? s : 0.0;
 }
 
-json fit_measurement(Quantity q, const std::string& name, const an::ExponentFit& f, const an::AnalysisParams& p,
+json fit_measurement(Quantity q, const std::string& name, const an::ExponentFit& f,
                      const std::string& upstream = "") {
   Estimate e;
   e.value = f.value;
   e.error = std::isfinite(f.boot_sd) ? f.boot_sd : f.se;
   e.points = static_cast<long>(f.n());
-  e.min_points = static_cast<long>(std::max<std::size_t>(p.min_fit_points, 2));
+  e.min_points = static_cast<long>(f.min_points);
   if (std::isfinite(f.window_lo) && std::isfinite(f.window_hi)) e.window = std::pair{f.window_lo, f.window_hi};
   e.upstream = upstream;
   return measurement_json(q, name, e, {{"n", f.n()}});
@@ -51,16 +51,16 @@ json value_measurement(Quantity q, const std::string& name, an::Value v, const s
 
 std::int64_t count(std::size_t n) { return static_cast<std::int64_t>(n); }
 
-PooledTauRow pooled_row(const an::PooledTau& t, const an::AnalysisParams& p, const std::string& upstream) {
+PooledTauRow pooled_row(const an::PooledTau& t, const std::string& upstream) {
   PooledTauRow row{.half_width = t.half_width,
                    .points = count(t.points),
                    .events = count(t.events),
                    .cutoff_mass = t.cutoff_mass,
-                   .tau = fit_measurement(Quantity::tau, "tau", t.fit, p, upstream),
+                   .tau = fit_measurement(Quantity::tau, "tau", t.fit, upstream),
                    .window_scan = {}};
   for (const an::TauWindow& w : t.scan) {
     row.window_scan.push_back(
-        {.lo_units = w.lo_units, .hi_cutoff = w.hi_cutoff, .tau = fit_measurement(Quantity::tau, "tau", w.fit, p, upstream)});
+        {.lo_units = w.lo_units, .hi_cutoff = w.hi_cutoff, .tau = fit_measurement(Quantity::tau, "tau", w.fit, upstream)});
   }
   return row;
 }
@@ -117,15 +117,15 @@ Critical critical_summary(const StudyDef& def, const std::vector<an::Series>& se
       const std::string up = why ? "rests on eta_c at R = " + num(s.R).dump() + " cm, which is not measured: " + *why : "";
       std::vector<PooledTauRow> pooled;
       for (const an::PooledTau& t : s.tau) {
-        pooled.push_back(pooled_row(t, p, up));
+        pooled.push_back(pooled_row(t, up));
         o.row(s.R, t.half_width, t.points, t.events, p.tau_lo_units, p.tau_hi_cutoff, t.fit.value, t.fit.se, t.fit.n());
       }
       const auto& z = s.sensitivity;
       auto three = [&](Quantity q, const char* name, const an::ExponentFit& lo, const an::ExponentFit& mid,
                        const an::ExponentFit& hi) {
-        return AtShiftedEtaC{.eta_c_minus = fit_measurement(q, name, lo, p, up),
-                             .eta_c = fit_measurement(q, name, mid, p, up),
-                             .eta_c_plus = fit_measurement(q, name, hi, p, up)};
+        return AtShiftedEtaC{.eta_c_minus = fit_measurement(q, name, lo, up),
+                             .eta_c = fit_measurement(q, name, mid, up),
+                             .eta_c_plus = fit_measurement(q, name, hi, up)};
       };
       // eta_c as a measurement (null with the reason where the study's rule refuses it), and the shift of
       // the sensitivity fits only where it is one.
@@ -179,11 +179,11 @@ Critical critical_summary(const StudyDef& def, const std::vector<an::Series>& se
           {.round = r.round, .x_c = r.x_c, .x_c_error = r.x_c_error, .window = {r.window.lo, r.window.hi}, .added = r.added});
     const std::optional<std::string> x_c_why = eta_c_reason(ta);
     m.x_c = value_measurement(Quantity::eta_c, "x_c", {ta.eta_c, ta.eta_c_M2M1.boot_sd}, x_c_why.value_or(""));
-    m.tau = fit_measurement(Quantity::tau, "tau", t.tau.fit, p);
-    m.beta = fit_measurement(Quantity::exponent, "beta", ta.beta, p);
-    m.gamma = fit_measurement(Quantity::exponent, "gamma", ta.gamma, p);
-    m.mu3_mu2 = fit_measurement(Quantity::moment_ratio, "mu3/mu2", ta.scatter3.fit, p);
-    m.mu5_mu2 = fit_measurement(Quantity::moment_ratio, "mu5/mu2", ta.scatter5.fit, p);
+    m.tau = fit_measurement(Quantity::tau, "tau", t.tau.fit);
+    m.beta = fit_measurement(Quantity::exponent, "beta", ta.beta);
+    m.gamma = fit_measurement(Quantity::exponent, "gamma", ta.gamma);
+    m.mu3_mu2 = fit_measurement(Quantity::moment_ratio, "mu3/mu2", ta.scatter3.fit);
+    m.mu5_mu2 = fit_measurement(Quantity::moment_ratio, "mu5/mu2", ta.scatter5.fit);
     using X = an::PercolationExact;
     m.exact = {.x_c = 1.0 - X::p_c,
                .tau = X::tau,

@@ -533,16 +533,37 @@ TEST(AnalysisPipeline, RecoversKnownTransitionAndExponents) {
 
 TEST(AnalysisPipeline, FitsNeedTheirMinimumNumberOfPoints) {
   AnalysisParams p;
-  std::vector<PointSummary> s(2);
-  s[0].eta = 0.3;
-  s[0].order.value = 0.5;
-  s[1].eta = 0.35;
-  s[1].order.value = 0.6;
-  const ExponentFit f = fit_beta(s, 0.4, p);
-  EXPECT_EQ(f.n(), 2u);
-  EXPECT_FALSE(f.ok());
-  p.min_fit_points = 2;
+  // beta below eta_c = 0.4 and gamma above it, each through 3 grid points in its window
+  // (t in [0.04, 0.4]): fewer than the 4 an exponent needs.
+  std::vector<PointSummary> s(6);
+  for (int i = 0; i < 3; ++i) {
+    s[i].eta = 0.26 + 0.04 * i;
+    s[i].order.value = 0.5 + 0.1 * i;
+    s[3 + i].eta = 0.46 + 0.04 * i;
+    s[3 + i].M2M1.value = 30.0 - 5.0 * i;
+  }
+  for (const ExponentFit& f : {fit_beta(s, 0.4, p), fit_gamma(s, 0.4, p)}) {
+    EXPECT_EQ(f.n(), 3u);
+    EXPECT_EQ(f.min_points, 4u);
+    EXPECT_FALSE(f.ok());
+  }
+  p.min_exponent_points = 3;
   EXPECT_TRUE(fit_beta(s, 0.4, p).ok());
+  EXPECT_TRUE(fit_gamma(s, 0.4, p).ok());
+  // The other fits keep min_fit_points: a line fit of 2 points is not made, of 3 it is.
+  std::vector<GridPoint> g(1);
+  for (double m2m1 : {10.0, 20.0}) {
+    EventStats e;
+    e.M2M1 = m2m1;
+    e.M = {1.0, 1.0, m2m1, m2m1 * m2m1, 1.0, 1.0};
+    g[0].events.push_back(e);
+  }
+  EXPECT_FALSE(fit_moment_scatter(g, 2, 1.0, p).ok());
+  EXPECT_EQ(fit_moment_scatter(g, 2, 1.0, p).min_points, 3u);
+  g[0].events.push_back(g[0].events[0]);
+  g[0].events.back().M2M1 = 40.0;
+  g[0].events.back().M[2] = 40.0;
+  EXPECT_TRUE(fit_moment_scatter(g, 2, 1.0, p).ok());
 }
 
 }  // namespace
