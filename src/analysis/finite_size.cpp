@@ -281,7 +281,12 @@ PooledTau tau_pooled(const Series& s, double eta_c, double half_width, const Ana
     pooled.total += s.pooled[i].total;
     for (const EventStats& e : s.points[i].events) m32.push_back(e.M[2] > 0.0 ? e.M[3] / e.M[2] : kNaN);
   }
-  if (t.points == 0) return t;
+  if (t.events == 0) {
+    std::ostringstream m;
+    m << "no event lies within " << half_width << " of eta_c = " << eta_c << " (no grid point with events there)";
+    t.reason = m.str();
+    return t;
+  }
   std::sort(pooled.counts.begin(), pooled.counts.end());
   std::vector<std::pair<double, std::uint64_t>> merged;
   for (const auto& c : pooled.counts) {

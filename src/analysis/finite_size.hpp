@@ -107,6 +107,8 @@ struct PooledTau {
   double cutoff_mass = kNaN;                 ///< m_xi
   ExponentFit fit;
   std::vector<TauWindow> scan;
+  /// Why there is nothing to fit, when no event lies within half_width of eta_c; else empty.
+  std::string reason;
 };
 PooledTau tau_pooled(const Series& s, double eta_c, double half_width, const AnalysisParams& p);
 

@@ -51,7 +51,8 @@ json value_measurement(Quantity q, const std::string& name, an::Value v, const s
 
 std::int64_t count(std::size_t n) { return static_cast<std::int64_t>(n); }
 
-PooledTauRow pooled_row(const an::PooledTau& t, const std::string& upstream) {
+PooledTauRow pooled_row(const an::PooledTau& t, std::string upstream) {
+  if (upstream.empty()) upstream = t.reason;
   PooledTauRow row{.half_width = t.half_width,
                    .points = count(t.points),
                    .events = count(t.events),

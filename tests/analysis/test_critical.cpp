@@ -56,6 +56,8 @@ TEST(CriticalSummary, ExponentsOfSyntheticScalingData) {
     ASSERT_EQ(z.tau.size(), c.tau_pool_widths.size());
     EXPECT_EQ(z.tau.front().points, 0u);
     EXPECT_FALSE(z.tau.front().fit.ok());
+    EXPECT_NE(z.tau.front().reason.find("no event lies within 0.02 of eta_c = 0.4"), std::string::npos)
+        << z.tau.front().reason;
   }
 }
 
