@@ -235,8 +235,9 @@ void draw_exponent_fit(const Ctx& ctx, Figure& f, ExponentOf which, const std::s
       s.items.push_back(b + " using 1:2 with points pt 6 ps 1.1 lc rgb \"#777777\" title \"outside the window\"");
     }
     exponent_fit_line(ctx, f, s, which, sym_html, sym_gp, sign);
-    s.settings << kLogLogAxes << log_tics("x", span(c, d, ok).first, span(c, d, ok).second)
-               << log_tics("y", span(c, y, ok).first, span(c, y, ok).second) << "set xlabel \"|η − η_c|\"\nset ylabel "
+    // Room below the points for the key (bottom left), above them for the note of a missing fit.
+    s.settings << kLogLogAxes << log_axis("x", span(c, d, ok).first, span(c, d, ok).second, 1.3, 1.3)
+               << log_axis("y", span(c, y, ok).first, span(c, y, ok).second, 1.8, 1.4) << "set xlabel \"|η − η_c|\"\nset ylabel "
                << gp_quote(ylabel) << "\nset key bottom left\n"
                << "set title " << gp_quote("The " + sym_gp + " fit") << "\n";
     return true;

@@ -112,6 +112,12 @@ std::string log_tics(const char* axis, double lo, double hi) {
   return s + ")\n";
 }
 
+std::string log_axis(const char* axis, double lo, double hi, double below, double above) {
+  if (!(lo > 0.0) || !(hi >= lo) || !std::isfinite(hi) || !(below > 1.0) || !(above > 1.0)) return {};
+  const double a = lo / below, b = hi * above;
+  return std::string("set ") + axis + "range [" + g17(a) + ":" + g17(b) + "]\n" + log_tics(axis, a, b);
+}
+
 // ---------------------------------------------------------------- running gnuplot
 
 namespace {

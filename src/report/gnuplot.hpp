@@ -61,6 +61,11 @@ std::string eq_filter(int c, double v);
 /// (gnuplot labels only the powers of ten, which may leave one or two labels).
 std::string log_tics(const char* axis, double lo, double hi);
 
+/// A log axis over the data's span [lo, hi] widened by the factors `below` and `above` (> 1): its range,
+/// and log_tics of that range, so that the labels are as dense as the plotted span allows (gnuplot's own
+/// range would widen to whole decades and crowd them). Empty for a span that is not positive.
+std::string log_axis(const char* axis, double lo, double hi, double below, double above);
+
 /// Writes the script, runs gnuplot in the report folder and checks its exit status
 /// and both outputs.
 void run_gnuplot(const Ctx& ctx, Figure& f, const Script& script, const Csv& csv);

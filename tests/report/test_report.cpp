@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragsim/report/report.hpp"
+#include "report/gnuplot.hpp"
 
 namespace fragsim {
 namespace {
@@ -853,3 +854,47 @@ TEST(Report, WithoutGnuplotTellsWhatToInstall) {
 
 }  // namespace
 }  // namespace fragsim
+
+namespace fragsim::report_detail {
+namespace {
+
+/// The values of a gnuplot tics list "set ytics ("a" v, "b" w, ...)".
+std::vector<double> tic_values(const std::string& s) {
+  std::vector<double> v;
+  const std::size_t open = s.find("tics (");
+  if (open == std::string::npos) return v;
+  std::istringstream in(s.substr(open + 6, s.find(')', open) - open - 6));
+  std::string item;
+  while (std::getline(in, item, ',')) v.push_back(std::stod(item.substr(item.rfind(' ') + 1)));
+  return v;
+}
+
+// A log axis over less than a decade of data: its range is the data's widened by the factors,
+// and its labels, within that range, are spaced so that they do not crowd (gnuplot's own range
+// widens to whole decades, where the labels of 1 ... 9 x 10^k ran into each other).
+TEST(ReportAxes, ALogAxisSpansTheDataWidenedAndLabelsItWithoutCrowding) {
+  for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{360.0, 1150.0}, {0.77, 1.0}, {0.02, 0.9}, {3.0, 3.0}}) {
+    const std::string s = log_axis("y", lo, hi, 1.8, 1.4);
+    ASSERT_EQ(s.rfind("set yrange [", 0), 0u) << s;
+    const double a = std::stod(s.substr(12)), b = std::stod(s.substr(s.find(':') + 1));
+    EXPECT_DOUBLE_EQ(a, lo / 1.8);
+    EXPECT_DOUBLE_EQ(b, hi * 1.4);
+    if (std::log10(b / a) >= 2.0) {  // two decades or more: gnuplot's labels at the powers of ten
+      EXPECT_EQ(s.find("tics ("), std::string::npos) << s;
+      continue;
+    }
+    std::vector<double> in;
+    for (double v : tic_values(s)) {
+      if (v >= a && v <= b) in.push_back(v);
+    }
+    EXPECT_GE(in.size(), 2u) << s;
+    for (std::size_t i = 1; i < in.size(); ++i) {
+      EXPECT_GE(std::log10(in[i] / in[i - 1]), 0.05 * std::log10(b / a)) << in[i - 1] << " and " << in[i] << ": " << s;
+    }
+  }
+  EXPECT_EQ(log_axis("y", 0.0, 1.0, 1.8, 1.4), "");
+  EXPECT_EQ(log_axis("y", 2.0, 1.0, 1.8, 1.4), "");
+}
+
+}  // namespace
+}  // namespace fragsim::report_detail
