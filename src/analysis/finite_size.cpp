@@ -135,8 +135,8 @@ CollapseFit fit_collapse(std::span<const CollapseCurve> curves, const CollapseSe
         const bool high_face = at[d] == nodes - 1 && hi[d] < hi0[d] - tol;
         if (!low_face && !high_face) continue;
         const double w = hi[d] - lo[d];
-        lo[d] = std::clamp(best[d] - 0.5 * w, lo0[d], hi0[d] - w);
-        hi[d] = lo[d] + w;
+        lo[d] = std::max(lo0[d], std::min(best[d] - 0.5 * w, hi0[d] - w));
+        hi[d] = std::min(hi0[d], lo[d] + w);
         moved = true;
       }
       if (!moved) break;
